@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.20)
+project(glassgen VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# SANITIZE=address,undefined from the Makefile.
+set(GLASSGEN_SANITIZE "" CACHE STRING "comma-separated -fsanitize= list")
+if(GLASSGEN_SANITIZE)
+  add_compile_options(-fsanitize=${GLASSGEN_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${GLASSGEN_SANITIZE})
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(Threads REQUIRED)
+find_package(CGAL REQUIRED)
+# Debian's OpenImageIOConfig.cmake references OpenCV and PyImath paths that
+# are not installed; pkg-config describes the library correctly.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+
+# The library: every module of the pipeline, linked by the command, tests and benchmarks.
+file(GLOB GLASSGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/generator/src/*.cpp
+     ${CMAKE_SOURCE_DIR}/generator/src/util/*.cpp)
+# OBJECT: every module is linked, so stages that register themselves are kept.
+add_library(glassgen_lib OBJECT ${GLASSGEN_SOURCES})
+target_include_directories(glassgen_lib PUBLIC ${CMAKE_SOURCE_DIR}/generator/src)
+target_compile_definitions(glassgen_lib PUBLIC GLASSGEN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(glassgen_lib PUBLIC CGAL::CGAL PkgConfig::OIIO
+                      nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+
+add_executable(glassgen ${CMAKE_SOURCE_DIR}/generator/cmd/glassgen.cpp)
+target_link_libraries(glassgen PRIVATE glassgen_lib)
+
+# Tests: every tests/*_test.cpp is one GoogleTest binary registered with ctest.
+enable_testing()
+include(GoogleTest)
+file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
+foreach(src ${GLASSGEN_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE glassgen_lib GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    GLASSGEN_BIN="$<TARGET_FILE:glassgen>"
+    GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(${name} glassgen)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
+
+# Benchmarks: generator/bench/*.cpp, each a Google Benchmark binary.
+if(benchmark_FOUND)
+  file(GLOB GLASSGEN_BENCHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/generator/bench/*.cpp)
+  foreach(src ${GLASSGEN_BENCHES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE glassgen_lib benchmark::benchmark)
+  endforeach()
+endif()

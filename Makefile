@@ -1,0 +1,54 @@
+# glassgen — top-level entry points. `make scene` renders, `make test` tests.
+# Every target that needs packages depends on `deps`, so a fresh Debian 12
+# machine needs nothing but these two commands.
+
+SHELL      := /bin/bash
+JOBS       ?= $(shell nproc)
+SANITIZE   ?=
+BUILD      ?= $(if $(SANITIZE),build-san,build)
+BIN        := $(BUILD)/bin/glassgen
+QUALITY    ?= preview
+SCENE      ?= pane
+SIZE       ?=
+QUICK      ?=
+
+DEBIAN_PACKAGES := povray povray-includes libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
+  libopenimageio-dev openimageio-tools cmake ninja-build g++ make libgtest-dev googletest \
+  libbenchmark-dev libcli11-dev nlohmann-json3-dev librsvg2-bin gnuplot-nox time \
+  python3 python3-numpy libxml2-utils pkg-config
+
+.PHONY: all deps build test scene scenes bench fuzz clean
+all: build
+
+# Install only what is missing (dpkg -s is cheap; apt-get update only when needed).
+deps:
+	@missing=""; for p in $(DEBIAN_PACKAGES); do \
+	  dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "make deps: installing$$missing"; \
+	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+$(BUILD)/build.ninja: CMakeLists.txt | deps
+	cmake -S . -B $(BUILD) -G Ninja -DGLASSGEN_SANITIZE=$(SANITIZE)
+
+build: deps $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+scene: build
+	@QUALITY=$(QUALITY) SIZE=$(SIZE) BUILD=$(BUILD) scenes/render.sh $(SCENE)
+
+scenes: build
+	@for s in pane church turtle; do [ -f scenes/$$s.pov ] || continue; \
+	  QUALITY=$(QUALITY) SIZE=$(SIZE) BUILD=$(BUILD) scenes/render.sh $$s || exit 1; done
+
+bench: build
+	@QUICK=$(QUICK) BUILD=$(BUILD) generator/bench/run.sh
+
+clean:
+	rm -rf build build-san

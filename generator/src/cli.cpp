@@ -1,0 +1,285 @@
+// `glassgen window` and `glassgen verify`: option parsing, the pipeline
+// run, the summary line and exit codes (README: Exit codes).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+#include "cells.h"
+#include "layout_json.h"
+#include "pipeline.h"
+#include "util/error.h"
+#include "util/parse.h"
+#include "verify.h"
+
+namespace glassgen {
+
+namespace {
+std::vector<Stage>& Registry() {
+  static std::vector<Stage> stages;
+  return stages;
+}
+}  // namespace
+
+bool RegisterStage(Stage stage) {
+  auto& r = Registry();
+  r.push_back(std::move(stage));
+  std::stable_sort(r.begin(), r.end(), [](const Stage& a, const Stage& b) { return a.order < b.order; });
+  return true;
+}
+const std::vector<Stage>& Stages() { return Registry(); }
+
+namespace {
+
+const char* kReserved[] = {
+    // POV-Ray 3.7 reserved words that a generated identifier could collide with
+    // are all lower case; identifiers must start with an upper-case letter
+    // (the include-file convention), which rules every one of them out.
+    nullptr};
+
+void CheckName(const std::string& name) {
+  if (name.empty() || name.size() > 32)
+    throw InputError("--name: must be 1 to 32 characters (it prefixes POV-Ray identifiers)");
+  if (!(name[0] >= 'A' && name[0] <= 'Z'))
+    throw InputError("--name: '" + name +
+                     "' must start with an upper-case letter A-Z (POV-Ray identifiers; lower-case "
+                     "words can clash with reserved words)");
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+      throw InputError("--name: '" + name + "' may contain only letters, digits and '_'");
+  (void)kReserved;
+}
+
+std::string JoinCommandLine(int argc, char** argv) {
+  std::string s;
+  for (int k = 0; k < argc; ++k) {
+    if (k) s += ' ';
+    std::string a = argv[k];
+    if (k == 0) a = "glassgen";
+    bool plain = !a.empty() && a.find_first_of(" \t\n'\"\\$`*?;&|<>()") == std::string::npos;
+    if (plain) {
+      s += a;
+    } else {
+      s += '\'';
+      for (char c : a) {
+        if (c == '\'') s += "'\\''";
+        else if (c == '\n') s += "\\n";
+        else s += c;
+      }
+      s += '\'';
+    }
+  }
+  return s;
+}
+
+// Raw string values of the core options, validated after parsing.
+struct RawCore {
+  std::string outline = "rect", size = "600x900", cell = "50", jitter = "1", seed = "1", origin = "0,0",
+              tolerance = "0.1", formats = "json", came = "6.35", heart = "1.6", came_depth = "6",
+              border_came = "12.7", max_cells = "20000000";
+};
+
+void FinishCore(const RawCore& raw, CoreOptions& o) {
+  CheckName(o.name);
+  auto kind = ParseOutlineKind(raw.outline);
+  if (!kind) throw InputError("--outline: unknown outline '" + raw.outline + "' (rect, arch, lancet, rose)");
+  o.outline = *kind;
+  const double kMaxMm = 1e7;  // 10 km: beyond any window
+  if (o.outline == OutlineKind::Rose && raw.size.find('x') == std::string::npos) {
+    o.width = o.height = ParseDouble("--size", raw.size);
+  } else {
+    auto [w, h] = ParsePair("--size", raw.size, 'x', false);
+    o.width = w;
+    o.height = o.outline == OutlineKind::Rose ? w : h;
+  }
+  CheckPositive("--size", o.width, kMaxMm);
+  CheckPositive("--size", o.height, kMaxMm);
+  auto [s, t] = ParsePair("--cell", raw.cell, 'x', true);
+  CheckPositive("--cell", s, kMaxMm);
+  CheckPositive("--cell", t, kMaxMm);
+  o.cell_w = s, o.cell_h = t;
+  o.jitter = ParseDouble("--jitter", raw.jitter);
+  CheckRange("--jitter", o.jitter, 0, 1);
+  int64_t seed = ParseInt("--seed", raw.seed);
+  if (seed < 0) throw InputError("--seed: must be a non-negative integer");
+  o.seed = static_cast<uint64_t>(seed);
+  auto comma = raw.origin.find(',');
+  if (comma == std::string::npos) throw InputError("--origin: '" + raw.origin + "' must look like I,J");
+  o.origin_i = ParseInt("--origin", raw.origin.substr(0, comma));
+  o.origin_j = ParseInt("--origin", raw.origin.substr(comma + 1));
+  const int64_t kMaxOrigin = int64_t(1) << 60;
+  if (std::llabs(o.origin_i) > kMaxOrigin || std::llabs(o.origin_j) > kMaxOrigin)
+    throw InputError("--origin: at most 2^60 in magnitude");
+  o.tolerance = ParseDouble("--tolerance", raw.tolerance);
+  CheckPositive("--tolerance", o.tolerance, kMaxMm);
+  o.came = ParseDouble("--came", raw.came);
+  CheckRange("--came", o.came, 0, 1000);
+  o.heart = ParseDouble("--heart", raw.heart);
+  CheckRange("--heart", o.heart, 0, 100);
+  if (o.came > 0 && o.heart > o.came) throw InputError("--heart: the heart (" + raw.heart + " mm) is wider than the came face (--came " + raw.came + " mm)");
+  o.came_depth = ParseDouble("--came-depth", raw.came_depth);
+  CheckRange("--came-depth", o.came_depth, 0, 1000);
+  o.border_came = ParseDouble("--border-came", raw.border_came);
+  CheckRange("--border-came", o.border_came, 0, 1000);
+  if (o.came_style != "geometry" && o.came_style != "painted" && o.came_style != "none")
+    throw InputError("--came-style: unknown style '" + o.came_style + "' (geometry, painted, none)");
+  int64_t mc = ParseInt("--max-cells", raw.max_cells);
+  if (mc <= 0) throw InputError("--max-cells: must be positive");
+  o.max_cells = mc;
+  if (o.threads < 0 || o.threads > 256) throw InputError("--threads: must be in [0, 256]");
+  // Formats.
+  std::set<std::string> known = {"json", "none"};
+  for (const Stage& st : Stages())
+    for (const auto& f : st.formats) known.insert(f);
+  o.formats.clear();
+  std::stringstream ss(raw.formats);
+  std::string f;
+  while (std::getline(ss, f, ',')) {
+    if (!known.count(f)) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError("--formats: unknown format '" + f + "' (" + list + ")");
+    }
+    if (f != "none") o.formats.insert(f);
+  }
+  if (raw.formats.empty()) throw InputError("--formats: empty list");
+}
+
+// Cells the window will have, roughly, before computing anything.
+double EstimateCells(const CoreOptions& o) {
+  return (o.width / o.cell_w + 4) * (o.height / o.cell_h + 4);
+}
+
+struct VerifyArgs {
+  std::string layout;
+  std::string tol = "1e-9";
+};
+
+int RunVerify(const VerifyArgs& v) {
+  double tol = ParseDouble("--tol", v.tol);
+  if (!(tol >= 0)) throw InputError("--tol: must be non-negative");
+  auto t0 = std::chrono::steady_clock::now();
+  Layout layout = ReadLayoutJson(v.layout);
+  VerifyReport r = VerifyLayout(layout, tol);
+  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("verify %s: %zu cells compared, %zu missing, %zu neighbour-set mismatches, "
+              "%zu vertex-count mismatches, max vertex deviation %.3g lattice units (tol %.3g), "
+              "max cell area error %.3g, area sum relative error %.3g (%.2f s)\n",
+              v.layout.c_str(), r.cells_compared, r.missing_cells, r.neighbor_mismatches,
+              r.vertex_count_mismatches, r.max_vertex_dev, tol, r.max_area_error, r.area_sum_rel_error, secs);
+  if (!r.Ok(tol)) {
+    std::fprintf(stderr, "glassgen: verify: %s: disagrees with CGAL: %s\n", v.layout.c_str(), r.first_problem.c_str());
+    return static_cast<int>(ExitCode::VerifyMismatch);
+  }
+  return 0;
+}
+
+int RunWindow(CoreOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (EstimateCells(o) > static_cast<double>(o.max_cells))
+    throw InputError("--size/--cell: about " + std::to_string(static_cast<long long>(EstimateCells(o))) +
+                     " cells exceed the budget of " + std::to_string(o.max_cells) + " (raise it with --max-cells)");
+  for (const Stage& st : Stages())
+    if (st.check) st.check(o);
+  Outline outline = MakeOutline(o.outline, o.width, o.height, o.tolerance);
+  Lattice lattice;
+  lattice.cell_w = o.cell_w, lattice.cell_h = o.cell_h, lattice.jitter = o.jitter, lattice.seed = o.seed;
+  lattice.origin_i = o.origin_i, lattice.origin_j = o.origin_j;
+  CellOptions co;
+  co.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Outputs are staged before any computing so an unwritable --out fails fast.
+  std::unique_ptr<OutputSet> out;
+  if (!o.formats.empty()) out = std::make_unique<OutputSet>(o.out);
+  Layout layout = ComputeCells(outline, lattice, co);
+  if (layout.cells.empty()) throw InputError("--size/--cell: the window has no cells");
+  const auto t_cells = std::chrono::steady_clock::now();
+  RunContext ctx{o, layout, out.get(), {}, {}, {}, {}, {}, {}};
+  for (const Stage& st : Stages()) {
+    if (!st.run) continue;
+    st.run(ctx);
+  }
+  if (out) out->Commit();
+  const auto t1 = std::chrono::steady_clock::now();
+  if (!o.quiet) {
+    std::string extra;
+    for (const auto& s : ctx.summary) extra += ", " + s;
+    std::printf("glassgen: %s: %zu cells (%.3f s cells, %.3f s total)%s\n", o.name.c_str(), layout.cells.size(),
+                std::chrono::duration<double>(t_cells - t0).count(), std::chrono::duration<double>(t1 - t0).count(),
+                extra.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int Main(int argc, char** argv) {
+  CLI::App app{"glassgen " GLASSGEN_VERSION ": stained-glass patterns for POV-Ray and for cutting"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "glassgen " GLASSGEN_VERSION);
+  app.footer("Exit codes: 0 success, 1 verify disagreement, 2 bad arguments or input, 3 output cannot be written.");
+
+  CoreOptions o;
+  RawCore raw;
+  o.command_line = JoinCommandLine(argc, argv);
+  CLI::App* win = app.add_subcommand("window", "compute a window's cells and write its files");
+  win->add_option("--name", o.name, "identifier prefix and file stem (upper-case first letter)")->type_name("NAME")->capture_default_str();
+  win->add_option("--out", o.out, "output directory, created if missing")->type_name("DIR")->capture_default_str();
+  win->add_option("--outline", raw.outline, "window outline: rect, arch, lancet, rose")->type_name("KIND")->capture_default_str();
+  win->add_option("--size", raw.size, "window size in mm (rose: diameter W)")->type_name("WxH")->capture_default_str();
+  win->add_option("--cell", raw.cell, "lattice cell size in mm, S or SxT")->type_name("S[xT]")->capture_default_str();
+  win->add_option("--jitter", raw.jitter, "site jitter, 0 (square grid) to 1")->type_name("J")->capture_default_str();
+  win->add_option("--seed", raw.seed, "pattern seed (sites and colours)")->type_name("N")->capture_default_str();
+  win->add_option("--origin", raw.origin, "lattice index of the window's lower-left corner")->type_name("I,J")->capture_default_str();
+  win->add_option("--tolerance", raw.tolerance, "largest chord error of curved outlines, mm")->type_name("MM")->capture_default_str();
+  win->add_option("--formats", raw.formats, "files to write: comma list of json, png, inc, svg, dxf, ... or none")->type_name("LIST")->capture_default_str();
+  win->add_option("--threads", o.threads, "worker threads (0: all cores); output does not depend on it")->type_name("N")->capture_default_str();
+  win->add_option("--max-cells", raw.max_cells, "refuse windows with more cells than this")->type_name("N")->capture_default_str();
+  win->add_option("--came", raw.came, "lead came face width, mm (0: no lead, blended regions)")->type_name("MM")->capture_default_str();
+  win->add_option("--heart", raw.heart, "came heart (gap between pieces), mm")->type_name("MM")->capture_default_str();
+  win->add_option("--came-depth", raw.came_depth, "came depth (thickness across the glass), mm")->type_name("MM")->capture_default_str();
+  win->add_option("--border-came", raw.border_came, "border came face width, mm")->type_name("MM")->capture_default_str();
+  win->add_option("--came-style", o.came_style, "geometry (real came), painted (lead layer only), none")->type_name("STYLE")->capture_default_str();
+  win->add_flag("-q,--quiet", o.quiet, "no summary line");
+  win->add_flag("-v,--verbose", o.verbose, "progress and timings per stage");
+  for (const Stage& st : Stages())
+    if (st.add_options) st.add_options(*win);
+
+  VerifyArgs va;
+  CLI::App* ver = app.add_subcommand("verify", "recompute a layout's cells with CGAL and compare");
+  ver->add_option("layout", va.layout, "layout file NAME.json")->required()->type_name("LAYOUT.json");
+  ver->add_option("--tol", va.tol, "largest vertex deviation allowed, lattice units")->type_name("X")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "glassgen: %s\n", e.what());
+    return static_cast<int>(ExitCode::BadInput);
+  }
+  try {
+    if (*ver) return RunVerify(va);
+    FinishCore(raw, o);
+    return RunWindow(o);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "glassgen: %s\n", e.what());
+    return static_cast<int>(ExitCode::BadInput);
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "glassgen: %s\n", e.what());
+    return static_cast<int>(ExitCode::OutputFailed);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "glassgen: out of memory (lower --size, raise --cell or lower the image resolution)\n");
+    return static_cast<int>(ExitCode::BadInput);
+  }
+}
+
+}  // namespace glassgen

@@ -1,0 +1,37 @@
+// Atomic output (OIIO style): every file is written to a hidden temp file in
+// its destination folder and renamed into place only when the whole run has
+// succeeded. On failure or on SIGINT/SIGTERM the temp files are removed, so
+// no partial output appears and nothing of the user's is overwritten.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace glassgen {
+
+class OutputSet {
+ public:
+  // `dir` is created if missing; throws OutputError naming it when it is a
+  // file or cannot be written.
+  explicit OutputSet(const std::string& dir);
+  ~OutputSet();  // removes temp files that were not committed
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+
+  // A fresh temp path to write `name` (a file name within the folder) to.
+  std::string Stage(const std::string& name);
+  // Writes bytes to a staged file for `name` in one call.
+  void WriteFile(const std::string& name, const std::string& bytes);
+  // Renames every staged file into place.
+  void Commit();
+  // Final path of `name`.
+  std::string FinalPath(const std::string& name) const;
+  const std::string& dir() const { return dir_; }
+
+ private:
+  struct Entry { std::string temp, final_path; };
+  std::string dir_;
+  std::vector<Entry> entries_;
+  bool committed_ = false;
+};
+
+}  // namespace glassgen

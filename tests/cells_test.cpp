@@ -1,0 +1,175 @@
+// Invariants of the exact cells, and agreement with CGAL on hard cases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "cells.h"
+#include "predicates.h"
+#include "verify.h"
+
+namespace glassgen {
+namespace {
+
+struct Fixture {
+  const char* name;
+  OutlineKind kind;
+  double w, h, s, t, jitter;
+  uint64_t seed;
+  int64_t oi, oj;
+};
+
+Layout Make(const Fixture& f, int threads = 1) {
+  Lattice l;
+  l.cell_w = f.s, l.cell_h = f.t, l.jitter = f.jitter, l.seed = f.seed, l.origin_i = f.oi, l.origin_j = f.oj;
+  Outline o = MakeOutline(f.kind, f.w, f.h, std::min(f.w, f.h) * 1e-3);
+  return ComputeCells(o, l, CellOptions{threads});
+}
+
+void CheckInvariants(const Fixture& f, const Layout& layout) {
+  SCOPED_TRACE(std::string("fixture ") + f.name + " seed " + std::to_string(f.seed));
+  ASSERT_FALSE(layout.cells.empty());
+  double sum = 0;
+  for (size_t id = 0; id < layout.cells.size(); ++id) {
+    const Cell& c = layout.cells[id];
+    sum += c.area;
+    ASSERT_GE(c.polygon.size(), 3u) << "cell " << id;
+    // Convex and counter-clockwise, in lattice units so tolerances are scale-free.
+    Polygon lat;
+    for (Vec2 v : c.polygon) lat.push_back(layout.lattice.FromMm(v));
+    EXPECT_TRUE(IsConvexCcw(lat, 1e-9)) << "cell " << id;
+    // No repeated vertices (closed, no zero-length edges).
+    for (size_t k = 0; k < lat.size(); ++k) EXPECT_FALSE(lat[k] == lat[(k + 1) % lat.size()]) << "cell " << id;
+    // The site lies in its own cell when it lies in the window.
+    Vec2 site = layout.lattice.FromMm(c.site);
+    Polygon win;
+    for (Vec2 v : layout.outline.polygon) win.push_back(layout.lattice.FromMm(v));
+    if (ContainsConvex(win, site, 1e-9)) EXPECT_TRUE(ContainsConvex(lat, site, 1e-9)) << "cell " << id;
+    // Symmetric neighbour relation.
+    for (int n : c.neighbors) {
+      const auto& nn = layout.cells[static_cast<size_t>(n)].neighbors;
+      EXPECT_TRUE(std::binary_search(nn.begin(), nn.end(), static_cast<int>(id))) << id << " -> " << n;
+    }
+  }
+  EXPECT_NEAR(sum / layout.outline.Area(), 1.0, 1e-10);
+}
+
+const Fixture kFixtures[] = {
+    {"rect", OutlineKind::Rect, 600, 900, 50, 50, 1, 1, 0, 0},
+    {"arch", OutlineKind::Arch, 500, 1200, 40, 40, 1, 2, 0, 0},
+    {"lancet", OutlineKind::Lancet, 400, 1300, 35, 35, 0.8, 3, 0, 0},
+    {"rose", OutlineKind::Rose, 900, 900, 45, 45, 1, 4, 0, 0},
+    {"jitter0", OutlineKind::Rect, 500, 400, 50, 50, 0, 5, 0, 0},
+    {"jitter0_offgrid", OutlineKind::Rect, 510, 415, 50, 50, 0, 5, 0, 0},
+    {"jitter1_small", OutlineKind::Rect, 300, 300, 10, 10, 1, 6, 0, 0},
+    {"origin_1e6", OutlineKind::Rect, 300, 300, 10, 10, 1, 7, 1000000, 1000000},
+    {"origin_1e9", OutlineKind::Arch, 300, 400, 10, 10, 1, 8, 1000000000, -1000000000},
+    {"origin_1e12", OutlineKind::Lancet, 300, 600, 10, 10, 1, 9, 1000000000000, 1000000000000},
+    {"cell_1e-3", OutlineKind::Rect, 0.05, 0.04, 1e-3, 1e-3, 1, 10, 0, 0},
+    {"cell_1e4", OutlineKind::Rect, 4e5, 3e5, 1e4, 1e4, 1, 11, 0, 0},
+    {"aspect_100", OutlineKind::Rect, 3000, 30, 100, 1, 1, 12, 0, 0},
+    {"aspect_0.01", OutlineKind::Rect, 30, 3000, 1, 100, 1, 13, 0, 0},
+    {"smaller_than_cell", OutlineKind::Rect, 20, 15, 50, 50, 1, 14, 0, 0},
+    {"rose_smaller_than_cell", OutlineKind::Rose, 20, 20, 50, 50, 0.5, 15, 0, 0},
+    {"on_lattice_lines", OutlineKind::Rect, 200, 300, 50, 50, 0, 16, 0, 0},
+    {"arch_jitter0", OutlineKind::Arch, 400, 600, 50, 50, 0, 17, 0, 0},
+};
+
+class HardCases : public ::testing::TestWithParam<Fixture> {};
+
+TEST_P(HardCases, InvariantsHold) {
+  const Fixture& f = GetParam();
+  CheckInvariants(f, Make(f));
+}
+
+TEST_P(HardCases, AgreesWithCgal) {
+  const Fixture& f = GetParam();
+  Layout layout = Make(f);
+  VerifyReport r = VerifyLayout(layout, 1e-9);
+  EXPECT_TRUE(r.Ok(1e-9)) << "fixture " << f.name << ": " << r.first_problem << " (max dev " << r.max_vertex_dev << ")";
+  EXPECT_EQ(r.cells_compared, layout.cells.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(Cells, HardCases, ::testing::ValuesIn(kFixtures),
+                         [](const auto& info) {
+                           std::string n = info.param.name;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+TEST(Cells, JitterZeroIsTheRegularGrid) {
+  Fixture f{"grid", OutlineKind::Rect, 500, 400, 50, 50, 0, 3, 0, 0};
+  Layout layout = Make(f);
+  ASSERT_EQ(layout.cells.size(), 80u);
+  for (const Cell& c : layout.cells) {
+    ASSERT_EQ(c.polygon.size(), 4u);  // cocircular corners give one vertex
+    EXPECT_DOUBLE_EQ(c.area, 2500.0);
+    EXPECT_DOUBLE_EQ(c.site.x, (c.i + 0.5) * 50);
+    EXPECT_LE(c.neighbors.size(), 4u);  // diagonal cells touch at a point only
+  }
+}
+
+TEST(Cells, SeedIsAHashInputNotAnOffset) {
+  Fixture a{"s1", OutlineKind::Rect, 500, 500, 50, 50, 1, 1, 0, 0};
+  Fixture b = a;
+  b.seed = 2;
+  Layout la = Make(a), lb = Make(b);
+  size_t moved = 0, n = std::min(la.cells.size(), lb.cells.size());
+  for (size_t k = 0; k < n; ++k) moved += !(la.cells[k].site == lb.cells[k].site);
+  EXPECT_GT(moved, n * 95 / 100);
+}
+
+TEST(Cells, SameResultForAnyThreadCount) {
+  Fixture f{"threads", OutlineKind::Rose, 900, 900, 20, 20, 1, 21, 0, 0};
+  Layout a = Make(f, 1), b = Make(f, 2), c = Make(f, 3);
+  ASSERT_EQ(a.cells.size(), b.cells.size());
+  ASSERT_EQ(a.cells.size(), c.cells.size());
+  for (size_t k = 0; k < a.cells.size(); ++k) {
+    EXPECT_EQ(a.cells[k].polygon, b.cells[k].polygon);
+    EXPECT_EQ(a.cells[k].polygon, c.cells[k].polygon);
+    EXPECT_EQ(a.cells[k].neighbors, c.cells[k].neighbors);
+  }
+}
+
+TEST(Cells, SweepOverSeedsAndJittersAgreesWithCgal) {
+  const double jitters[] = {0, 1e-12, 0.25, 2.0 / 3, 0.9, 1};
+  for (double j : jitters)
+    for (uint64_t seed = 100; seed < 106; ++seed) {
+      Fixture f{"sweep", OutlineKind::Arch, 300, 420, 20, 20, j, seed, static_cast<int64_t>(seed) * 7919, -3};
+      Layout layout = Make(f);
+      VerifyReport r = VerifyLayout(layout, 1e-9);
+      EXPECT_TRUE(r.Ok(1e-9)) << "sweep jitter " << j << " seed " << seed << ": " << r.first_problem;
+      CheckInvariants(f, layout);
+    }
+}
+
+TEST(Cells, ThreeByThreeSearchIsWrongSomewhereAtFullJitter) {
+  // The fast-but-wrong variant must differ from the exact cells in some
+  // cell over a large window: otherwise the benchmark's comparison is moot.
+  Lattice l;
+  l.jitter = 1, l.seed = 77, l.cell_w = l.cell_h = 1;
+  size_t differing = 0;
+  for (int64_t j = 0; j < 300 && differing == 0; ++j)
+    for (int64_t i = 0; i < 300; ++i) {
+      LocalCell a = ComputeLocalCell(l, i, j, NeighborSearch::Exact);
+      LocalCell b = ComputeLocalCell(l, i, j, NeighborSearch::ThreeByThree);
+      if (a.generators != b.generators) ++differing;
+    }
+  EXPECT_GT(differing, 0u);
+}
+
+TEST(Predicates, InCircleExactOnCocircularSquares) {
+  // A naive determinant gets the sign of exactly cocircular squares wrong
+  // about half the time; the exact predicate says 0 for all.
+  int wrong = 0;
+  for (int k = 0; k < 2000; ++k) {
+    double x = 0.1 * k + 1e6, y = 0.37 * k - 1e5, s = 0.001 * (k + 1);
+    if (InCircle({x, y}, {x + s, y}, {x + s, y + s}, {x, y + s}) != 0) ++wrong;
+  }
+  EXPECT_EQ(wrong, 0);
+}
+
+}  // namespace
+}  // namespace glassgen
