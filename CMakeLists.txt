@@ -41,6 +41,10 @@ target_link_libraries(glassgen_lib PUBLIC CGAL::CGAL PkgConfig::OIIO
 add_executable(glassgen ${CMAKE_SOURCE_DIR}/generator/cmd/glassgen.cpp)
 target_link_libraries(glassgen PRIVATE glassgen_lib)
 
+# stitch: assembles tiled renders (scripts/render_tiles.sh); OpenImageIO only.
+add_executable(stitch ${CMAKE_SOURCE_DIR}/generator/tools/stitch.cpp)
+target_link_libraries(stitch PRIVATE PkgConfig::OIIO)
+
 # Tests: every tests/*_test.cpp is one GoogleTest binary registered with ctest.
 enable_testing()
 include(GoogleTest)

@@ -16,6 +16,9 @@ DEBIAN_PACKAGES := povray povray-includes libcgal-dev libgmp-dev libmpfr-dev lib
   libopenimageio-dev openimageio-tools cmake ninja-build g++ make libgtest-dev googletest \
   libbenchmark-dev libcli11-dev nlohmann-json3-dev librsvg2-bin gnuplot-nox time \
   python3 python3-numpy libxml2-utils pkg-config
+# Tiled and animated renders (scripts/render_tiles.sh, scripts/animate.sh):
+# GNU parallel, rsync for its --basefile/--return, sshd for the loopback ssh test.
+DEBIAN_PACKAGES += parallel rsync openssh-client openssh-server
 
 .PHONY: all deps build test scene scenes bench fuzz clean
 all: build
@@ -49,6 +52,22 @@ scenes: build
 
 bench: build
 	@QUICK=$(QUICK) BUILD=$(BUILD) generator/bench/run.sh
+
+# Tiled render: make render-tiles SCENE=church QUALITY=final SIZE=6000x4000 TILES=4x4
+#   [HOSTS=host1,host2] [ENGINE=slurm]; options in scripts/render_tiles.sh --help.
+TILES   ?= 2x2
+ENGINE  ?= parallel
+HOSTS   ?=
+FRAMES  ?= 24
+.PHONY: render-tiles animate
+render-tiles: build
+	@QUALITY=$(QUALITY) SIZE=$(SIZE) TILES=$(TILES) ENGINE=$(ENGINE) HOSTS=$(HOSTS) BUILD=$(BUILD) \
+	  scripts/render_tiles.sh $(SCENE)
+
+# Animation (clock 0..1 over the frames): make animate SCENE=church FRAMES=48 [ENGINE=..] [HOSTS=..]
+animate: build
+	@QUALITY=$(QUALITY) SIZE=$(SIZE) FRAMES=$(FRAMES) ENGINE=$(ENGINE) HOSTS=$(HOSTS) BUILD=$(BUILD) \
+	  scripts/animate.sh $(SCENE)
 
 clean:
 	rm -rf build build-san

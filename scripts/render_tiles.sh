@@ -1,0 +1,269 @@
+#!/bin/bash
+# render_tiles.sh: renders one POV-Ray image as CxR tiles (+SC/+EC/+SR/+ER
+# partial renders) through GNU parallel (here, or over ssh with --hosts) or
+# as a Slurm job array, and stitches them with OpenImageIO (bin/stitch)
+# into one image of the same size, format and metadata as a single render.
+#
+#   scripts/render_tiles.sh [options] SCENE        scenes/SCENE.pov
+#   scripts/render_tiles.sh [options] --pov FILE   any scene file
+#
+# Without radiosity the stitched image equals the single render pixel for
+# pixel. With radiosity (detected by a 2x2-pixel probe render), a pretrace
+# pass over the whole frame (no anti-aliasing) saves the samples with +RFO,
+# and every tile loads them with +RFI, so all tiles share one sample set.
+# Generated includes and image maps are made once (glassgen window for every
+# line of scenes/SCENE.windows, sized for the whole image) and shipped with
+# the job: copied into the job folder, sent to ssh hosts once as a parallel
+# --basefile, read from the shared job folder by Slurm tasks.
+# A failed tile is retried by the engine (parallel --retries, Slurm
+# requeue); finished tiles are kept and not rendered again by a re-run with
+# the same settings (a changed scene, asset or setting starts afresh); a
+# tile still missing at the end fails the stitch, which names it.
+#
+# Options (defaults in brackets; the Makefile passes its variables):
+#   --quality Q      draft|preview|final: scenes/quality/Q.ini [preview]
+#   --ini FILE       POV-Ray ini to use instead of the quality preset
+#   --size WxH       image size [from the ini]
+#   --tiles CxR      columns x rows of tiles [2x2]
+#   --engine E       parallel | slurm [parallel]
+#   --hosts LIST     ssh logins for parallel --sshlogin, "h1,h2" or "4/h1"; [this machine]
+#   --ssh CMD        ssh command for parallel --ssh (e.g. "ssh -F cfg") [ssh]
+#   --remote-dir D   work folder on ssh hosts, relative to their home [glassgen-tiles/<job>]
+#   --jobs N         tiles at a time per host [one per core]
+#   --threads N      POV-Ray threads per tile (+WT) [1]
+#   --retries N      attempts per tile [3]
+#   --radiosity M    auto | on | off: pretrace pass with +RFO/+RFI [auto]
+#   --pov FILE       scene file instead of scenes/SCENE.pov
+#   --assets DIR     folder of includes/images to ship [generated for SCENE; FILE's folder with --pov]
+#   --povray-opts S  extra POV-Ray switches, space separated (e.g. "+A0.3 +AM2")
+#   --out FILE       stitched image [BUILD/renders/SCENE_tiled.png]
+#   --jobdir DIR     job folder [BUILD/tiles/SCENE-WxH-CxR-Q]
+#   --build DIR      build folder (bin/glassgen, bin/stitch) [build]
+#   --dry-run        prepare the job folder (and Slurm script) but do not render
+#   --stage S        pretrace | stitch: one step of an existing --jobdir (Slurm jobs use this)
+#   -q               quiet
+# Output: the stitched image; JOBDIR/timing.txt with the measured times; a
+# summary line on stderr.
+# Exit codes: 0 ok, 2 bad arguments, 3 cannot write, 4 a render or the stitch failed.
+set -u -o pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/tiles_lib.sh"
+
+# ---- options
+SCENE="" QUALITY=${QUALITY:-preview} INI="" SIZE=${SIZE:-} TILES=${TILES:-2x2} ENGINE=${ENGINE:-parallel}
+HOSTS=${HOSTS:-} SSH_CMD=${TILES_SSH:-} REMOTE_DIR="" JOBS="" THREADS=1 RETRIES=3 RADIOSITY=auto
+POV="" ASSETS="" ASSETS_SET=0 POVOPTS="" OUT="" JOBDIR="" BUILD=${BUILD:-build} DRY=0 STAGE="" TL_QUIET=0
+while [ $# -gt 0 ]; do
+  opt=$1
+  case $opt in
+    --quality|--ini|--size|--tiles|--engine|--hosts|--ssh|--remote-dir|--jobs|--threads|--retries|--radiosity|\
+    --pov|--assets|--povray-opts|--out|--jobdir|--build|--stage)
+      [ $# -ge 2 ] || tl_die "$opt: needs a value"
+      val=$2; shift 2
+      case $opt in
+        --quality) QUALITY=$val ;; --ini) INI=$val ;; --size) SIZE=$val ;; --tiles) TILES=$val ;;
+        --engine) ENGINE=$val ;; --hosts) HOSTS=$val ;; --ssh) SSH_CMD=$val ;; --remote-dir) REMOTE_DIR=$val ;;
+        --jobs) JOBS=$val ;; --threads) THREADS=$val ;; --retries) RETRIES=$val ;; --radiosity) RADIOSITY=$val ;;
+        --pov) POV=$val ;; --assets) ASSETS=$val ASSETS_SET=1 ;; --povray-opts) POVOPTS=$val ;; --out) OUT=$val ;;
+        --jobdir) JOBDIR=$val ;; --build) BUILD=$val ;; --stage) STAGE=$val ;;
+      esac ;;
+    --dry-run) DRY=1; shift ;;
+    -q) TL_QUIET=1; shift ;;
+    -h|--help) sed -n '2,/^set -u/p' "$0" | sed -e '$d' -e 's/^# \{0,1\}//'; exit 0 ;;
+    -*) tl_die "$opt: unknown option (see --help)" ;;
+    *) [ -z "$SCENE" ] || tl_die "$opt: only one scene may be given"; SCENE=$1; shift ;;
+  esac
+done
+BUILD=$(cd "$TL_REPO" && mkdir -p "$BUILD" && cd "$BUILD" && pwd)
+STITCH=${STITCH:-$BUILD/bin/stitch}
+
+# ---- one step of an existing job (what Slurm runs)
+pretrace() {  # renders the radiosity samples of the whole frame once
+  [ -s "$JOBDIR/bundle/radiosity.rca" ] && return 0
+  local t0; t0=$(tl_now)
+  tl_log "render_tiles: radiosity pretrace over the whole ${W}x${H} frame (+RFO, no anti-aliasing)"
+  (cd "$JOBDIR/bundle" && /usr/bin/time -f "%e %U %S" -o ../pretrace.time.part \
+     povray job.ini -A -F +RFO +RFradiosity.rca.part > ../pretrace.log 2>&1) ||
+    tl_die "$JOBDIR/pretrace.log: the radiosity pretrace failed" 4
+  [ -s "$JOBDIR/bundle/radiosity.rca.part" ] || tl_die "$JOBDIR/pretrace.log: POV-Ray saved no radiosity samples" 4
+  mv "$JOBDIR/bundle/radiosity.rca.part" "$JOBDIR/bundle/radiosity.rca"
+  tail -n 1 "$JOBDIR/pretrace.time.part" > "$JOBDIR/pretrace.time" && rm -f "$JOBDIR/pretrace.time.part"
+  rm -f "$JOBDIR/bundle.tar.gz"  # the archive must carry the samples
+  tl_log "render_tiles: pretrace took $(tl_elapsed "$t0") s"
+}
+stitch() {
+  [ -x "$STITCH" ] || tl_die "$STITCH: the stitch tool is not built (run make build)" 2
+  mkdir -p "$(dirname "$OUT")" || tl_die "$OUT: cannot create its folder" 3
+  local t0; t0=$(tl_now)
+  "$STITCH" -q --manifest "$JOBDIR/manifest.txt" -o "$OUT" || tl_die "$OUT: stitching failed (see above)" 4
+  STITCH_S=$(tl_elapsed "$t0")
+}
+if [ -n "$STAGE" ]; then
+  [ -n "$JOBDIR" ] && [ -f "$JOBDIR/config.sh" ] || tl_die "--stage: needs --jobdir of a prepared job"
+  source "$JOBDIR/config.sh"
+  case $STAGE in pretrace) pretrace ;; stitch|finish) stitch ;; *) tl_die "--stage: '$STAGE' must be pretrace or stitch" ;; esac
+  exit 0
+fi
+
+# ---- check the settings
+[ -n "$SCENE$POV" ] || tl_die "SCENE: give a scene name (scenes/SCENE.pov) or --pov FILE"
+if [ -n "$POV" ]; then
+  [ -f "$POV" ] || tl_die "--pov: $POV: no such file"
+  POV=$(cd "$(dirname "$POV")" && pwd)/$(basename "$POV")
+  [ -n "$SCENE" ] || SCENE=$(basename "$POV" .pov)
+  [ "$ASSETS_SET" = 1 ] || ASSETS=$(dirname "$POV")
+else
+  POV="$TL_REPO/scenes/$SCENE.pov"
+  [ -f "$POV" ] || tl_die "SCENE: scenes/$SCENE.pov does not exist"
+fi
+[[ $SCENE =~ ^[A-Za-z0-9_.-]+$ ]] || tl_die "SCENE: '$SCENE' may contain only letters, digits, '_', '-', '.'"
+case $QUALITY in draft|preview|final) ;; *) tl_die "QUALITY: '$QUALITY' must be draft, preview or final" ;; esac
+[[ $TILES =~ ^([0-9]+)x([0-9]+)$ ]] || tl_die "TILES: '$TILES' must be CxR, e.g. 4x4"
+TC=${BASH_REMATCH[1]} TR=${BASH_REMATCH[2]}
+[ "$TC" -ge 1 ] && [ "$TR" -ge 1 ] || tl_die "TILES: '$TILES' needs at least one column and one row"
+case $ENGINE in parallel|slurm) ;; *) tl_die "ENGINE: '$ENGINE' must be parallel or slurm" ;; esac
+case $RADIOSITY in auto|on|off) ;; *) tl_die "--radiosity: '$RADIOSITY' must be auto, on or off" ;; esac
+[[ $THREADS =~ ^[1-9][0-9]*$ ]] || tl_die "--threads: '$THREADS' must be a positive integer"
+[[ $RETRIES =~ ^[1-9][0-9]*$ ]] || tl_die "--retries: '$RETRIES' must be a positive integer"
+[ -z "$JOBS" ] || [[ $JOBS =~ ^[1-9][0-9]*$ ]] || tl_die "--jobs: '$JOBS' must be a positive integer"
+[ "$ENGINE" = slurm ] && [ -n "$HOSTS" ] && tl_die "HOSTS: Slurm chooses the hosts; use HOSTS with ENGINE=parallel"
+command -v povray >/dev/null || tl_die "povray: not installed (make deps)"
+
+if [ -n "$INI" ]; then
+  [ -f "$INI" ] || tl_die "--ini: $INI: no such file"
+else
+  INI=$(tl_quality_ini "$QUALITY")
+fi
+if [ -n "$SIZE" ]; then
+  tl_parse_size SIZE "$SIZE"
+elif [ -n "$INI" ] && read -r TL_W TL_H < <(tl_ini_size "$INI"); then :
+else
+  tl_die "SIZE: not given and ${INI:-no quality preset} sets no Width/Height"
+fi
+W=$TL_W H=$TL_H
+# POV-Ray reads an end column/row of 1 as the fraction 100%: tiles need 2+ pixels.
+[ $((W / TC)) -ge 2 ] && [ $((H / TR)) -ge 2 ] || tl_die "TILES: $TILES tiles of a ${W}x${H} image would be under 2 pixels"
+[ -n "$JOBDIR" ] || JOBDIR="$BUILD/tiles/$SCENE-${W}x$H-$TILES-$QUALITY"
+mkdir -p "$JOBDIR" && JOBDIR=$(cd "$JOBDIR" && pwd) || tl_die "$JOBDIR: cannot create the job folder" 3
+[ -n "$OUT" ] || OUT="$BUILD/renders/${SCENE}_tiled.png"
+case $OUT in /*) ;; *) OUT="$(pwd)/$OUT" ;; esac
+[ -n "$REMOTE_DIR" ] || REMOTE_DIR="glassgen-tiles/$(basename "$JOBDIR")"
+
+# ---- generated includes and image maps: once, for the whole image
+T_ALL=$(tl_now)
+if [ "$ASSETS_SET" = 0 ] && [ "$POV" = "$TL_REPO/scenes/$SCENE.pov" ]; then
+  ASSETS="$JOBDIR/assets"
+  tl_generate_assets "$SCENE" "$W" "$H" "$ASSETS" "$BUILD/bin/glassgen"
+fi
+[ -z "$ASSETS" ] || [ -d "$ASSETS" ] || tl_die "--assets: $ASSETS: no such folder"
+
+# ---- the bundle: scene, assets, include folders, job.ini
+ini_text="; job.ini: written by scripts/render_tiles.sh for $SCENE ${W}x$H, $TILES tiles"
+if [ -n "$INI" ]; then
+  ini_text+=$'\n'"; from $INI"$'\n'"$(cat "$INI")"
+else  # the quality contract's Declare, when the presets are not there yet
+  ini_text+=$'\n'"Declare=Quality=$(tl_quality_number "$QUALITY")"
+fi
+ini_text+="
+Input_File_Name=$(basename "$POV")
+Width=$W
+Height=$H
+Library_Path=lib/pov
+Library_Path=lib/scenes
+Library_Path=/usr/share/povray-3.7/include
+Display=Off
+Pause_When_Done=Off
+Output_File_Type=N
+Work_Threads=$THREADS"
+for s in $POVOPTS; do ini_text+=$'\n'"$s"; done
+tl_make_bundle "$JOBDIR" "$POV" "$ASSETS" "$ini_text" "radiosity=$RADIOSITY"
+[ "$TL_FRESH" = 1 ] && tl_log "render_tiles: new job folder $JOBDIR" || tl_log "render_tiles: reusing $JOBDIR"
+
+# ---- radiosity: does the scene use it at these settings?
+if [ ! -f "$JOBDIR/bundle/.radiosity" ]; then
+  if [ "$RADIOSITY" = auto ]; then
+    (cd "$JOBDIR/bundle" && povray job.ini -F +SC1 +EC2 +SR1 +ER2 > ../probe.log 2>&1) ||
+      tl_die "$JOBDIR/probe.log: the scene does not render (see the log)" 4
+    if grep -q 'Radiosity Time: *No radiosity' "$JOBDIR/probe.log"; then echo off; else echo on; fi > "$JOBDIR/bundle/.radiosity"
+  else
+    echo "$RADIOSITY" > "$JOBDIR/bundle/.radiosity"
+  fi
+fi
+RAD=$(cat "$JOBDIR/bundle/.radiosity")
+
+# ---- tiles: jobs.txt and the stitch manifest (tile r/c covers [x0,x1) x [y0,y1))
+rfi=""; [ "$RAD" = on ] && rfi=" +RFI +RFradiosity.rca"
+{ echo "# stitch manifest: written by scripts/render_tiles.sh"; echo "size $W $H"; } > "$JOBDIR/manifest.txt"
+: > "$JOBDIR/jobs.txt"
+for ((r = 0; r < TR; r++)); do
+  y0=$((r * H / TR)) y1=$(((r + 1) * H / TR))
+  for ((c = 0; c < TC; c++)); do
+    x0=$((c * W / TC)) x1=$(((c + 1) * W / TC))
+    name=$(printf 'r%0*dc%0*d' "${#TR}" "$r" "${#TC}" "$c")
+    echo "$name +SC$((x0 + 1)) +EC$x1 +SR$((y0 + 1)) +ER$y1$rfi" >> "$JOBDIR/jobs.txt"
+    echo "tile $name out/$name.png $x0 $y0 $x1 $y1" >> "$JOBDIR/manifest.txt"
+  done
+done
+tl_write_todo "$JOBDIR"
+ntiles=$((TC * TR)) ntodo=$(wc -l < "$JOBDIR/todo.txt")
+cat > "$JOBDIR/config.sh" <<EOF
+# written by scripts/render_tiles.sh: what --stage reads
+W=$W H=$H TILES=$TILES RAD=$RAD
+OUT=$(printf %q "$OUT")
+STITCH=$(printf %q "$STITCH")
+EOF
+
+# ---- Slurm: a job array on the shared job folder
+if [ "$ENGINE" = slurm ]; then
+  tl_slurm_job "$JOBDIR" "$0" "$SCENE" "$BUILD" "$THREADS" "$RETRIES" "$JOBS" "$RAD" "$ntodo" "$OUT"
+  if [ "$DRY" = 1 ] || ! command -v sbatch >/dev/null; then
+    tl_log "render_tiles: Slurm job ready, $ntodo of $ntiles tiles to render: run $JOBDIR/submit.sh on the cluster"
+    [ "$DRY" = 1 ] || tl_log "render_tiles: (sbatch is not installed here, so nothing was submitted)"
+    exit 0
+  fi
+  "$JOBDIR/submit.sh" || tl_die "sbatch: submitting $JOBDIR/submit.sh failed" 4
+  exit 0
+fi
+
+if [ "$DRY" = 1 ]; then
+  tl_log "render_tiles: job ready, $ntodo of $ntiles tiles to render: $JOBDIR"
+  exit 0
+fi
+
+# ---- GNU parallel, here or over ssh
+[ "$RAD" = on ] && pretrace
+T_TILES=$(tl_now)
+if [ "$ntodo" -gt 0 ]; then
+  tl_log "render_tiles: $ntodo of $ntiles tiles of $SCENE ${W}x$H through GNU parallel on ${HOSTS:-this machine}"
+  tl_run_parallel "$JOBDIR" "$RETRIES" "$JOBS" "$HOSTS" "$SSH_CMD" "$REMOTE_DIR"
+  failed=$?
+  [ -n "$HOSTS" ] && [ "$failed" = 0 ] && tl_clean_remote "$HOSTS" "$SSH_CMD" "$REMOTE_DIR"
+  [ "$failed" = 0 ] || tl_log "render_tiles: $failed tile(s) still failed after $RETRIES attempts"
+else
+  tl_log "render_tiles: all $ntiles tiles already rendered"
+fi
+TILES_S=$(tl_elapsed "$T_TILES")
+stitch
+
+# ---- timing: the tiles' summed CPU and wall time against the job's wall time
+read -r n sumwall sumcpu < <(tl_sum_times "$JOBDIR")
+pre="0 0 0"; [ -f "$JOBDIR/pretrace.time" ] && pre=$(cat "$JOBDIR/pretrace.time")
+read -r prewall preuser presys <<< "$pre"
+total=$(tl_elapsed "$T_ALL")
+cat > "$JOBDIR/timing.txt" <<EOF
+scene $SCENE
+size ${W}x$H
+tiles $TILES
+engine $ENGINE
+hosts ${HOSTS:-local}
+radiosity $RAD
+tiles_rendered_now $ntodo
+tiles_wall_sum $sumwall
+tiles_cpu_sum $sumcpu
+pretrace_wall $prewall
+pretrace_cpu $(awk -v u="$preuser" -v s="$presys" 'BEGIN { printf "%.2f", u + s }')
+tiles_phase_wall $TILES_S
+stitch_wall $STITCH_S
+job_wall $total
+EOF
+tl_log "render_tiles: $SCENE ${W}x$H as $TILES tiles ($ntodo rendered now, radiosity $RAD): tiles ${TILES_S} s wall" \
+       "(summed: ${sumwall} s wall, ${sumcpu} s CPU), pretrace ${prewall} s, stitch ${STITCH_S} s -> $OUT"
