@@ -1,0 +1,433 @@
+// Came geometry (order 30: NAME_Came, NAME_Came_Depth) and the window object
+// (order 40: NAME_Glass, NAME). See came.h for the contract.
+#include "came.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <tuple>
+
+#include <CLI/CLI.hpp>
+
+#include "pipeline.h"
+#include "util/error.h"
+
+namespace glassgen {
+
+std::optional<CameRepr> ParseCameRepr(const std::string& s) {
+  if (s == "mesh2") return CameRepr::Mesh2;
+  if (s == "prism") return CameRepr::Prism;
+  if (s == "box") return CameRepr::Box;
+  return std::nullopt;
+}
+
+std::string ToString(CameRepr r) {
+  switch (r) {
+    case CameRepr::Mesh2: return "mesh2";
+    case CameRepr::Prism: return "prism";
+    case CameRepr::Box: return "box";
+  }
+  return "?";
+}
+
+namespace detail {
+
+LabeledPolygon InsetPerEdge(const Polygon& poly, const std::vector<double>& dist) {
+  LabeledPolygon work;
+  work.vertices = poly;
+  const size_t n = poly.size();
+  for (size_t k = 0; k < n; ++k) work.labels.push_back(static_cast<long long>(k));
+  for (size_t k = 0; k < n && !work.vertices.empty(); ++k) {
+    if (!(dist[k] > 0)) continue;  // edge stays where it is, keeping label k
+    Vec2 a = poly[k], b = poly[(k + 1) % n];
+    Vec2 e = b - a;
+    double len = Length(e);
+    if (len == 0) continue;
+    Vec2 outward{e.y / len, -e.x / len};
+    ClipHalfPlane(work, outward, Dot(outward, a) - dist[k], static_cast<long long>(k), 0.0);
+  }
+  return work;
+}
+
+}  // namespace detail
+
+namespace {
+
+double Scale(const Layout& layout) { return std::max(layout.outline.width, layout.outline.height); }
+
+Vec2 Centroid(const Polygon& p) {
+  double a = 0, cx = 0, cy = 0;
+  for (size_t k = 0; k < p.size(); ++k) {
+    Vec2 u = p[k], v = p[(k + 1) % p.size()];
+    double c = Cross(u, v);
+    a += c, cx += (u.x + v.x) * c, cy += (u.y + v.y) * c;
+  }
+  if (a == 0) return p.empty() ? Vec2{} : p[0];
+  return {cx / (3 * a), cy / (3 * a)};
+}
+
+Vec2 InwardNormal(Vec2 a, Vec2 b) {
+  Vec2 e = b - a;
+  double len = Length(e);
+  return len > 0 ? Vec2{-e.y / len, e.x / len} : Vec2{0, 0};
+}
+
+}  // namespace
+
+CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
+  CameGeometry geo;
+  geo.cells.resize(layout.cells.size());
+  const double face = params.face > 0 ? params.face : 0;
+  const double border = face > 0 && params.border > 0 ? params.border : 0;
+  const double eps = 1e-9 * Scale(layout);       // merge distance for inset vertices
+  const double min_area = eps * Scale(layout);   // facets below this are dropped (zero width)
+  for (size_t id = 0; id < layout.cells.size(); ++id) {
+    const Cell& c = layout.cells[id];
+    CameCell& out = geo.cells[id];
+    const Polygon& P = c.polygon;
+    const size_t n = P.size();
+    std::vector<double> dist(n);
+    for (size_t k = 0; k < n; ++k) dist[k] = c.edge_neighbors[k] == kBorder ? border : face / 2;
+    auto add = [&](CameFacet f) {
+      double a = SignedArea(f.poly);
+      if (a <= min_area) return;  // zero width (dist 0) or a degenerate corner
+      // Ridge-to-flange distance: the inner vertices' distance from the edge
+      // (dist for a trapezoid, more for a triangle whose inset edge vanished).
+      f.width = 0;
+      for (size_t q = 2; q < f.poly.size(); ++q) f.width = std::max(f.width, Dot(f.inward, f.poly[q] - f.poly[0]));
+      f.width = std::max(f.width, eps);
+      geo.lead_area += a;
+      out.facets.push_back(std::move(f));
+    };
+    LabeledPolygon in = detail::InsetPerEdge(P, dist);
+    MergeShortEdges(in, eps);
+    if (in.vertices.size() < 3 || SignedArea(in.vertices) <= min_area) {
+      // All lead: fan from the centroid, which sits at flange height.
+      Vec2 ctr = Centroid(P);
+      for (size_t k = 0; k < n; ++k) {
+        Vec2 a = P[k], b = P[(k + 1) % n];
+        add({{a, b, ctr}, InwardNormal(a, b), std::max(dist[k], eps), static_cast<int>(k)});
+      }
+      continue;
+    }
+    out.inset = in.vertices;
+    geo.glass_area += SignedArea(out.inset);
+    const size_t m = in.vertices.size();
+    for (size_t i = 0; i < m; ++i) {
+      const size_t L = static_cast<size_t>(in.labels[i]);
+      const size_t i1 = (i + 1) % m;
+      const Vec2 vi = in.vertices[i], vi1 = in.vertices[i1];
+      Vec2 a = P[L], b = P[(L + 1) % n];
+      add({{a, b, vi1, vi}, InwardNormal(a, b), dist[L], static_cast<int>(L)});
+      // Edges whose inset vanished between inset edges i and i+1: fan to v_{i+1}.
+      const size_t L1 = static_cast<size_t>(in.labels[i1]);
+      for (size_t j = (L + 1) % n; j != L1; j = (j + 1) % n) {
+        Vec2 p = P[j], q = P[(j + 1) % n];
+        // (Also when dist[j] is 0: the edge is cut off by its neighbours' insets.)
+        add({{p, q, vi1}, InwardNormal(p, q), dist[j], static_cast<int>(j)});
+      }
+    }
+  }
+  for (const auto& cc : geo.cells) geo.facet_count += cc.facets.size();
+  return geo;
+}
+
+// ---- SDL writers
+
+namespace {
+
+// Fixed-point writer with a resolution tied to the window's size.
+struct Num {
+  int decimals;
+  explicit Num(const Layout& layout) {
+    double step = 1e-6 * std::max(1e-300, std::min(layout.lattice.cell_w, layout.lattice.cell_h));
+    decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step))), 2, 12);
+  }
+  void Put(std::string& s, double v) const {
+    char buf[64];
+    int len = std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    // Trim trailing zeros (and a bare point) to keep the include small.
+    while (len > 1 && buf[len - 1] == '0') --len;
+    if (len > 1 && buf[len - 1] == '.') --len;
+    if (len == 2 && buf[0] == '-' && buf[1] == '0') buf[0] = '0', len = 1;
+    s.append(buf, static_cast<size_t>(len));
+  }
+  void Vec(std::string& s, double x, double y, double z) const {
+    s += '<';
+    Put(s, x);
+    s += ',';
+    Put(s, y);
+    s += ',';
+    Put(s, z);
+    s += '>';
+  }
+  void Uv(std::string& s, Vec2 p) const {
+    s += '<';
+    Put(s, p.x);
+    s += ',';
+    Put(s, p.y);
+    s += '>';
+  }
+};
+
+void Tri(std::string& s, size_t a, size_t b, size_t c) {
+  s += '<' + std::to_string(a) + ',' + std::to_string(b) + ',' + std::to_string(c) + ">,\n";
+}
+
+std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const Num& num) {
+  const double zr = p.depth / 2, zf = zr * (1 - kFlangeDrop);
+  struct V3 { double x, y, z; };
+  std::vector<V3> verts, normals = {{0, 0, -1}, {0, 0, 1}};
+  struct Face { size_t v[3], n[3]; };
+  std::vector<Face> faces;
+  // Vertices are shared between facets (and cells) when bit-identical.
+  std::map<std::tuple<double, double, double>, size_t> index;
+  auto vert = [&](Vec2 q, double z) {
+    auto [it, fresh] = index.emplace(std::make_tuple(q.x, q.y, z), verts.size());
+    if (fresh) verts.push_back({q.x, q.y, z});
+    return it->second;
+  };
+  auto normal = [&](double x, double y, double z) {
+    double l = std::sqrt(x * x + y * y + z * z);
+    normals.push_back({x / l, y / l, z / l});
+    return normals.size() - 1;
+  };
+  for (size_t id = 0; id < geo.cells.size(); ++id) {
+    const CameCell& cc = geo.cells[id];
+    if (cc.facets.empty()) continue;
+    for (const CameFacet& f : cc.facets) {
+      // Facet vertices: front and back; ridge (first two) and flange (rest).
+      // Rounding: the normal is vertical on the ridge and tilted twice the
+      // facet's slope on the flange edge.
+      const double k = 2 * (zr - zf) / f.width;
+      const size_t nf = normal(k * f.inward.x, k * f.inward.y, -1), nb = normal(k * f.inward.x, k * f.inward.y, 1);
+      std::vector<size_t> front, back, nfront, nback;
+      for (size_t q = 0; q < f.poly.size(); ++q) {
+        bool ridge = q < 2;
+        front.push_back(vert(f.poly[q], ridge ? -zr : -zf));
+        back.push_back(vert(f.poly[q], ridge ? zr : zf));
+        nfront.push_back(ridge ? 0 : nf);
+        nback.push_back(ridge ? 1 : nb);
+      }
+      for (size_t q = 1; q + 1 < f.poly.size(); ++q) {
+        faces.push_back({{front[0], front[q], front[q + 1]}, {nfront[0], nfront[q], nfront[q + 1]}});
+        faces.push_back({{back[0], back[q + 1], back[q]}, {nback[0], nback[q + 1], nback[q]}});
+      }
+      // Flange wall down to the glass (inner side of a trapezoid: poly[3] -> poly[2]).
+      if (f.poly.size() == 4 && !cc.inset.empty()) {
+        const size_t w = normal(f.inward.x, f.inward.y, 0);
+        size_t a0 = front[3], a1 = front[2], b0 = back[3], b1 = back[2];
+        faces.push_back({{a0, a1, b1}, {w, w, w}});
+        faces.push_back({{a0, b1, b0}, {w, w, w}});
+      }
+      // Outline wall: the outside of the border came.
+      if (layout.cells[id].edge_neighbors[static_cast<size_t>(f.edge)] == kBorder) {
+        const size_t w = normal(-f.inward.x, -f.inward.y, 0);
+        size_t a0 = front[0], a1 = front[1], b0 = back[0], b1 = back[1];
+        faces.push_back({{a0, b1, a1}, {w, w, w}});
+        faces.push_back({{a0, b0, b1}, {w, w, w}});
+      }
+    }
+  }
+  std::string s = "mesh2 {\n  vertex_vectors { " + std::to_string(verts.size()) + ",\n";
+  for (const V3& v : verts) {
+    num.Vec(s, v.x, v.y, v.z);
+    s += ",\n";
+  }
+  s += "  }\n  normal_vectors { " + std::to_string(normals.size()) + ",\n";
+  for (const V3& v : normals) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "<%.6f,%.6f,%.6f>,\n", v.x, v.y, v.z);
+    s += buf;
+  }
+  s += "  }\n  face_indices { " + std::to_string(faces.size()) + ",\n";
+  for (const Face& f : faces) Tri(s, f.v[0], f.v[1], f.v[2]);
+  s += "  }\n  normal_indices { " + std::to_string(faces.size()) + ",\n";
+  for (const Face& f : faces) Tri(s, f.n[0], f.n[1], f.n[2]);
+  s += "  }\n";
+  return s;
+}
+
+std::string PrismSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const Num& num, size_t& objects) {
+  const double zr = p.depth / 2;
+  std::string s;
+  for (size_t id = 0; id < geo.cells.size(); ++id) {
+    const CameCell& cc = geo.cells[id];
+    if (cc.facets.empty()) continue;
+    const Polygon& clean = layout.cells[id].polygon;
+    const size_t count = clean.size() + 1 + (cc.inset.empty() ? 0 : cc.inset.size() + 1);
+    s += "  prism { linear_sweep linear_spline ";
+    num.Put(s, -zr);
+    s += ", ";
+    num.Put(s, zr);
+    s += ", " + std::to_string(count) + ",\n   ";
+    for (Vec2 v : clean) num.Uv(s, v), s += ',';
+    num.Uv(s, clean[0]);
+    if (!cc.inset.empty()) {
+      s += ",\n   ";
+      for (Vec2 v : cc.inset) num.Uv(s, v), s += ',';
+      num.Uv(s, cc.inset[0]);
+    }
+    s += "\n    rotate -90*x }\n";
+    ++objects;
+  }
+  return s;
+}
+
+std::string BoxSdl(const Layout& layout, const CameParams& p, const Num& num, size_t& objects) {
+  const double zr = p.depth / 2, w = p.face, b = p.face > 0 ? p.border : 0;
+  std::string s;
+  for (size_t id = 0; id < layout.cells.size(); ++id) {
+    const Cell& c = layout.cells[id];
+    const size_t n = c.polygon.size();
+    for (size_t k = 0; k < n; ++k) {
+      const int nb = c.edge_neighbors[k];
+      if (nb != kBorder && nb < static_cast<int>(id)) continue;  // each shared edge once
+      Vec2 a = c.polygon[k], e = c.polygon[(k + 1) % n] - a;
+      double len = Length(e);
+      if (len == 0) continue;
+      double cs = e.x / len, sn = e.y / len, y0, y1, x0 = 0, x1 = len;
+      if (nb == kBorder) {
+        if (!(b > 0)) continue;
+        y0 = 0, y1 = b;
+      } else {
+        if (!(w > 0)) continue;
+        y0 = -w / 2, y1 = w / 2;
+        // Extend into joints, not past the outline.
+        if (c.edge_neighbors[(k + n - 1) % n] != kBorder) x0 = -w / 2;
+        if (c.edge_neighbors[(k + 1) % n] != kBorder) x1 = len + w / 2;
+      }
+      s += "  box { ";
+      num.Vec(s, x0, y0, -zr);
+      s += ", ";
+      num.Vec(s, x1, y1, zr);
+      s += " matrix <";
+      num.Put(s, cs), s += ',', num.Put(s, sn), s += ",0,";
+      num.Put(s, -sn), s += ',', num.Put(s, cs), s += ",0,0,0,1,";
+      num.Put(s, a.x), s += ',', num.Put(s, a.y), s += ",0> }\n";
+      ++objects;
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string CameObjectSdl(const Layout& layout, const CameGeometry& geo, const CameParams& params, CameRepr repr,
+                          const std::string& name) {
+  const Num num(layout);
+  const std::string tex = "  texture { " + name + "_Came_Texture }\n";
+  if (repr == CameRepr::Mesh2) {
+    if (geo.facet_count == 0) return "";
+    return MeshSdl(layout, geo, params, num) + tex + "}\n";
+  }
+  size_t objects = 0;
+  std::string body = repr == CameRepr::Prism ? PrismSdl(layout, geo, params, num, objects) : BoxSdl(layout, params, num, objects);
+  if (objects == 0) return "";
+  if (objects == 1) return "object {\n" + body + tex + "}\n";
+  return "union {\n" + body + tex + "}\n";
+}
+
+// ---- The stage
+
+namespace {
+
+std::string g_repr = "mesh2";
+
+void AddOptions(CLI::App& app) {
+  app.add_option("--came-repr", g_repr,
+                 "advanced: POV-Ray representation of the came (mesh2, prism, box); see generator/bench/came_repr.sh")
+      ->type_name("REPR")
+      ->capture_default_str()
+      ->group("");  // hidden: for re-running the representation comparison
+}
+
+void Check(const CoreOptions&) {
+  if (!ParseCameRepr(g_repr)) throw InputError("--came-repr: unknown representation '" + g_repr + "' (mesh2, prism, box)");
+}
+
+std::string Fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+void Run(RunContext& ctx) {
+  const CoreOptions& o = ctx.core;
+  const std::string& n = o.name;
+  const bool geometry = o.came_style == "geometry" && o.came > 0;
+  const CameRepr repr = *ParseCameRepr(g_repr);
+  CameParams params{o.came, o.border_came, o.came_depth};
+  CameGeometry geo;
+  std::string object;
+  if (geometry) {
+    geo = BuildCame(ctx.layout, params);
+    if (ctx.WantsFormat("inc")) object = CameObjectSdl(ctx.layout, geo, params, repr, n);
+  }
+  const bool has = !object.empty();
+  if (geometry) {
+    ctx.summary.push_back("came " + ToString(repr) + " " + std::to_string(geo.facet_count) + " facets");
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "{\"style\": \"%s\", \"repr\": \"%s\", \"face\": %.17g, \"border\": %.17g, \"depth\": %.17g, "
+                  "\"facets\": %zu, \"lead_area\": %.17g, \"glass_area\": %.17g}",
+                  o.came_style.c_str(), ToString(repr).c_str(), o.came, o.border_came, o.came_depth, geo.facet_count,
+                  geo.lead_area, geo.glass_area);
+    ctx.json.top_level.emplace_back("came", buf);
+  } else {
+    ctx.json.top_level.emplace_back("came", "{\"style\": \"" + o.came_style + "\", \"face\": " + Fmt(o.came) + "}");
+  }
+  if (!ctx.WantsFormat("inc")) return;
+
+  // Order 30: the came.
+  std::string s;
+  s += "// Lead came (--came-style " + o.came_style + ", face " + Fmt(o.came) + " mm, border " + Fmt(o.border_came) +
+       " mm, depth " + Fmt(o.came_depth) + " mm).\n";
+  s += "// The face is the ring between each cell and its inset by half the face width\n";
+  s += "// (by the border width on the outline); ridge at z = -/+ " + n + "_Came_Depth / 2.\n";
+  s += "#declare " + n + "_Came_Depth = " + Fmt(o.came_depth) + ";\n";
+  s += "#declare " + n + "_Has_Came = " + (has ? "true" : "false") + ";\n";
+  s += "#ifndef(" + n + "_Came_Texture)\n";
+  s += "  #ifdef(SG_T_Lead)\n";
+  s += "    #declare " + n + "_Came_Texture = texture { SG_T_Lead }\n";
+  s += "  #else\n";
+  s += "    #declare " + n + "_Came_Texture = texture { pigment { rgb <0.035, 0.036, 0.04> }\n";
+  s += "      finish { diffuse 0.5 specular 0.35 roughness 0.02 metallic 0.6 } }\n";
+  s += "  #end\n#end\n";
+  if (has) {
+    s += "#declare " + n + "_Came =\n" + object;
+  } else {
+    s += "// No came geometry: " +
+         std::string(o.came_style != "geometry" ? "--came-style " + o.came_style : "--came 0") +
+         " (an invisible, empty-safe placeholder).\n";
+    s += "#declare " + n + "_Came = box { <0, 0, 0>, <0, 0, 0> no_image no_shadow no_reflection no_radiosity }\n";
+  }
+  ctx.inc_sections.push_back({30, n + "_Came_Depth, " + n + "_Has_Came, " + n + "_Came_Texture, " + n + "_Came", s});
+
+  // Order 40: the pane (one surface, so the colour filters once) and the window.
+  const Num num(ctx.layout);
+  const Polygon& outline = ctx.layout.outline.polygon;
+  std::string g;
+  g += "// The glass: one polygon at z = 0 (a single surface filters once; a box would\n";
+  g += "// filter twice). Without image layers it is plain clear glass.\n";
+  g += "#ifndef(" + n + "_Texture)\n";
+  g += "  #declare " + n + "_Texture = texture { pigment { rgbf <0.96, 0.97, 0.96, 0.92> }\n";
+  g += "    finish { ambient 0 diffuse 0.05 specular 0.5 roughness 0.005 reflection 0.04 } }\n";
+  g += "#end\n";
+  g += "#declare " + n + "_Glass = polygon { " + std::to_string(outline.size() + 1) + ",\n  ";
+  for (size_t k = 0; k <= outline.size(); ++k) {
+    Vec2 v = outline[k % outline.size()];
+    num.Vec(g, v.x, v.y, 0);
+    g += k == outline.size() ? "\n" : (k % 6 == 5 ? ",\n  " : ", ");
+  }
+  g += "  texture { " + n + "_Texture }\n}\n";
+  g += "#declare " + n + " = union { object { " + n + "_Glass } object { " + n + "_Came } }\n";
+  ctx.inc_sections.push_back({40, n + "_Glass, " + n, g});
+}
+
+}  // namespace
+
+GLASSGEN_REGISTER_STAGE(Stage{"came", 30, AddOptions, Check, Run, {}});
+
+}  // namespace glassgen

@@ -1,0 +1,82 @@
+// Lead came as geometry (stage order 30) and the window object (order 40).
+//
+// Contract: the came face of each cell is the ring between its polygon and
+// the polygon inset by W/2 on edges shared with a neighbour (W = --came) and
+// by B on edges on the window outline (B = --border-came). The rings of all
+// cells and the inset pieces tile the window exactly (both are cut from the
+// cells along the same lines), so joints are clean at every vertex - three-
+// way, four-way, at the border - with no gaps, overlaps or spikes.
+//
+// Each ring is split into planar facets, one per cell edge: the trapezoid
+// between the edge and the inset edge it produced, or, where the inset has
+// lost an edge (short edges, acute corners), a triangle from the edge to the
+// inset vertex. A facet's outer side lies on the cell edge (the came's ridge,
+// z = -depth/2 in front, +depth/2 behind) and its inner side on the flange
+// edge (lower by kFlangeDrop of the half depth), which gives the face a bevel;
+// mesh2 normals round it.
+//
+// Units: millimetres, window in the x-y plane, lower-left at the origin,
+// glass (a single surface) at z = 0 facing -z; polygons counter-clockwise.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cells.h"
+#include "geometry.h"
+
+namespace glassgen {
+
+// How NAME_Came is written to NAME.inc (hidden option --came-repr).
+enum class CameRepr {
+  Mesh2,  // one mesh2 of bevelled facets with rounding normals (default: see came_repr.sh)
+  Prism,  // one flat-faced prism per cell (outer polygon minus inset)
+  Box     // one box per edge, extended at joints (baseline; overlaps and spikes)
+};
+std::optional<CameRepr> ParseCameRepr(const std::string& s);
+std::string ToString(CameRepr r);
+
+struct CameParams {
+  double face = 6.35;     // H-came face width W, mm
+  double border = 12.7;   // border came face width B, mm
+  double depth = 6.0;     // overall depth, mm (front ridge at -depth/2, back at +depth/2)
+};
+
+// Fraction of the half depth by which the face drops from ridge to flange edge.
+constexpr double kFlangeDrop = 0.45;
+
+// One planar facet of a cell's came face.
+struct CameFacet {
+  Polygon poly;     // CCW: first the 2 vertices on the cell edge, then 1 or 2 on the flange edge
+  Vec2 inward;      // unit normal of the cell edge, pointing into the cell
+  double width = 0; // ridge-to-flange distance (W/2 or B), mm
+  int edge = 0;     // cell edge index
+};
+
+struct CameCell {
+  Polygon inset;                   // the visible glass (empty when the cell is all lead)
+  std::vector<CameFacet> facets;   // tile polygon minus inset
+};
+
+struct CameGeometry {
+  std::vector<CameCell> cells;  // by cell id
+  double lead_area = 0;         // sum of facet areas, mm^2
+  double glass_area = 0;        // sum of inset areas, mm^2
+  size_t facet_count = 0;
+};
+
+// The came face of every cell. Deterministic, single-threaded.
+CameGeometry BuildCame(const Layout& layout, const CameParams& params);
+
+// The NAME_Came object (POV-Ray SDL, no trailing newline issues), for tests
+// and for the stage. `name` prefixes identifiers.
+std::string CameObjectSdl(const Layout& layout, const CameGeometry& geo, const CameParams& params,
+                          CameRepr repr, const std::string& name);
+
+namespace detail {
+// Polygon inset by a distance per edge (convex CCW in/out); labels[k] of the
+// result is the input edge whose moved line produced result edge k.
+LabeledPolygon InsetPerEdge(const Polygon& poly, const std::vector<double>& dist);
+}  // namespace detail
+
+}  // namespace glassgen

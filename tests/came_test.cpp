@@ -1,0 +1,258 @@
+// Came geometry: the came faces and the inset pieces tile the window (no gap,
+// no overlap), the came never exceeds its face width (no spikes), and the
+// stage writes what --came-style and --came-repr ask for.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "came.h"
+#include "cells.h"
+
+namespace glassgen {
+namespace {
+
+struct Fixture {
+  const char* name;
+  OutlineKind kind;
+  double w, h, cell, jitter;
+  uint64_t seed;
+  CameParams came;
+};
+
+const Fixture kFixtures[] = {
+    {"rect-jitter1", OutlineKind::Rect, 600, 900, 50, 1, 1, {6.35, 12.7, 6}},
+    {"grid-jitter0 (4-way joints)", OutlineKind::Rect, 400, 300, 50, 0, 3, {6.35, 12.7, 6}},
+    {"grid-offset (edges end on border)", OutlineKind::Rect, 425, 310, 50, 0, 3, {9, 9, 6}},
+    {"arch", OutlineKind::Arch, 500, 1000, 45, 1, 2, {6.35, 12.7, 6}},
+    {"lancet (acute corners)", OutlineKind::Lancet, 400, 1200, 40, 0.9, 5, {6.35, 12.7, 6}},
+    {"rose", OutlineKind::Rose, 700, 700, 60, 1, 7, {5, 10, 5}},
+    {"wide came (all-lead cells)", OutlineKind::Rect, 300, 300, 15, 1, 9, {12, 12.7, 6}},
+    {"no border came", OutlineKind::Rect, 300, 200, 40, 1, 4, {6.35, 0, 6}},
+};
+
+Layout Make(const Fixture& f) {
+  Lattice l;
+  l.cell_w = l.cell_h = f.cell, l.jitter = f.jitter, l.seed = f.seed;
+  return ComputeCells(MakeOutline(f.kind, f.w, f.h, 0.05), l);
+}
+
+// Signed distance from p to the line of a -> b, positive to the left (inside a CCW polygon).
+double LeftDistance(Vec2 a, Vec2 b, Vec2 p) { return Cross(b - a, p - a) / Length(b - a); }
+
+class CameTiling : public ::testing::TestWithParam<Fixture> {};
+
+TEST_P(CameTiling, FacesAndInsetsTileTheWindow) {
+  const Fixture& f = GetParam();
+  SCOPED_TRACE(std::string("fixture ") + f.name + " seed " + std::to_string(f.seed));
+  Layout layout = Make(f);
+  CameGeometry geo = BuildCame(layout, f.came);
+  ASSERT_EQ(geo.cells.size(), layout.cells.size());
+  const double area = layout.outline.Area();
+  // 1. Areas: lead + glass = window, to rounding.
+  EXPECT_NEAR((geo.lead_area + geo.glass_area) / area, 1.0, 1e-9);
+  EXPECT_GT(geo.lead_area, 0);
+
+  // 2. Every facet and inset is convex and lies inside its cell; the came
+  // reaches no farther from an edge than its face width (no spikes), and the
+  // glass starts no nearer than it (no gaps under a too-thin came).
+  struct Piece { Polygon poly; double x0, y0, x1, y1; };
+  std::vector<Piece> pieces;
+  auto add_piece = [&](const Polygon& p) {
+    Piece q{p, 1e300, 1e300, -1e300, -1e300};
+    for (Vec2 v : p) q.x0 = std::min(q.x0, v.x), q.y0 = std::min(q.y0, v.y), q.x1 = std::max(q.x1, v.x), q.y1 = std::max(q.y1, v.y);
+    pieces.push_back(std::move(q));
+  };
+  const double tol = 1e-7 * std::max(f.w, f.h);
+  for (size_t id = 0; id < layout.cells.size(); ++id) {
+    const Cell& c = layout.cells[id];
+    const CameCell& cc = geo.cells[id];
+    const size_t n = c.polygon.size();
+    auto width_of = [&](size_t k) { return c.edge_neighbors[k] == kBorder ? f.came.border : f.came.face / 2; };
+    for (const CameFacet& fa : cc.facets) {
+      ASSERT_GE(fa.poly.size(), 3u);
+      EXPECT_TRUE(IsConvexCcw(fa.poly, 1e-9)) << "cell " << id << " edge " << fa.edge;
+      const size_t k = static_cast<size_t>(fa.edge);
+      Vec2 a = c.polygon[k], b = c.polygon[(k + 1) % n];
+      EXPECT_TRUE(fa.poly[0] == a && fa.poly[1] == b) << "facet starts on its cell edge, cell " << id;
+      for (Vec2 v : fa.poly) {
+        EXPECT_TRUE(ContainsConvex(c.polygon, v, tol)) << "cell " << id;
+        // Lead is within its face width of some edge (the ring is the union of
+        // those strips); a trapezoid stays within its own edge's strip.
+        double excess = 1e300;
+        for (size_t e = 0; e < n; ++e)
+          excess = std::min(excess, LeftDistance(c.polygon[e], c.polygon[(e + 1) % n], v) - width_of(e));
+        EXPECT_LE(excess, tol) << "spike: cell " << id << " edge " << k;
+        if (fa.poly.size() == 4) EXPECT_LE(LeftDistance(a, b, v), width_of(k) + tol) << "cell " << id << " edge " << k;
+      }
+      add_piece(fa.poly);
+    }
+    if (!cc.inset.empty()) {
+      EXPECT_TRUE(IsConvexCcw(cc.inset, 1e-9)) << "cell " << id;
+      for (Vec2 v : cc.inset)
+        for (size_t k = 0; k < n; ++k)
+          EXPECT_GE(LeftDistance(c.polygon[k], c.polygon[(k + 1) % n], v), width_of(k) - tol) << "cell " << id;
+      add_piece(cc.inset);
+    }
+  }
+
+  // 3. Coverage: points of a fine grid (irrational offsets keep them off
+  // the lines) are covered exactly once inside the outline.
+  const int nx = 600, ny = static_cast<int>(600 * f.h / f.w);
+  const double bx = f.w * 0.03, by = f.h * 0.03;  // look a little outside too
+  const int gx = 64, gy = 64;
+  std::vector<std::vector<int>> bins(static_cast<size_t>(gx * gy));
+  auto bin_of = [&](double x, double y) {
+    int i = std::clamp(static_cast<int>(x / layout.outline.width * gx), 0, gx - 1);
+    int j = std::clamp(static_cast<int>(y / layout.outline.height * gy), 0, gy - 1);
+    return j * gx + i;
+  };
+  for (size_t p = 0; p < pieces.size(); ++p) {
+    int i0 = bin_of(pieces[p].x0, pieces[p].y0) % gx, j0 = bin_of(pieces[p].x0, pieces[p].y0) / gx;
+    int i1 = bin_of(pieces[p].x1, pieces[p].y1) % gx, j1 = bin_of(pieces[p].x1, pieces[p].y1) / gx;
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) bins[static_cast<size_t>(j * gx + i)].push_back(static_cast<int>(p));
+  }
+  long gaps = 0, overlaps = 0, samples = 0;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      Vec2 p{-bx + (f.w + 2 * bx) * (i + 0.5 + 0.1234567 * M_SQRT2) / nx, -by + (f.h + 2 * by) * (j + 0.5 + 0.0765432 * M_PI) / ny};
+      int count = 0;
+      for (int q : bins[static_cast<size_t>(bin_of(p.x, p.y))])
+        if (ContainsConvex(pieces[static_cast<size_t>(q)].poly, p, 0)) ++count;
+      // (Pieces lie inside their cells, checked above, so covered points are
+      // inside the outline; the outline test is only needed for uncovered ones.)
+      ++samples;
+      if (count == 0 && ContainsConvex(layout.outline.polygon, p, 0)) ++gaps;
+      if (count > 1) ++overlaps;
+    }
+  }
+  EXPECT_EQ(gaps, 0) << "of " << samples << " samples";
+  EXPECT_EQ(overlaps, 0) << "of " << samples << " samples";
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, CameTiling, ::testing::ValuesIn(kFixtures));
+
+TEST(Came, FourWayJointsOfAGridAreSquare) {
+  // Jitter 0: every interior vertex is a 4-way cross; the came there is the
+  // W x W square made of four triangles' corners, with no sliver facets.
+  Fixture f = kFixtures[1];
+  Layout layout = Make(f);
+  CameGeometry geo = BuildCame(layout, f.came);
+  const double w = f.came.face / 2;
+  for (size_t id = 0; id < layout.cells.size(); ++id) {
+    const Cell& c = layout.cells[id];
+    if (c.polygon.size() != 4) continue;
+    for (const CameFacet& fa : geo.cells[id].facets) {
+      EXPECT_EQ(fa.poly.size(), 4u) << "cell " << id;
+      double d = LeftDistance(fa.poly[0], fa.poly[1], fa.poly[2]);
+      EXPECT_NEAR(d, fa.width, 1e-9);
+      EXPECT_TRUE(std::fabs(fa.width - w) < 1e-9 || std::fabs(fa.width - f.came.border) < 1e-9) << fa.width;
+    }
+  }
+}
+
+TEST(Came, InsetPerEdgeLabelsEdges) {
+  Polygon sq = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  LabeledPolygon in = detail::InsetPerEdge(sq, {1, 2, 3, 4});
+  ASSERT_EQ(in.vertices.size(), 4u);
+  EXPECT_NEAR(SignedArea(in.vertices), (10 - 1 - 3) * (10 - 2 - 4), 1e-12);
+  for (size_t k = 0; k < 4; ++k) {
+    // Edge k of the result lies on the moved line of the input edge it names.
+    size_t L = static_cast<size_t>(in.labels[k]);
+    Vec2 a = sq[L], b = sq[(L + 1) % 4];
+    double d = LeftDistance(a, b, in.vertices[k]);
+    EXPECT_NEAR(d, 1.0 + L, 1e-12);
+    EXPECT_NEAR(LeftDistance(a, b, in.vertices[(k + 1) % 4]), 1.0 + L, 1e-12);
+  }
+}
+
+TEST(Came, ReprNamesRoundTrip) {
+  for (CameRepr r : {CameRepr::Mesh2, CameRepr::Prism, CameRepr::Box}) EXPECT_EQ(ParseCameRepr(ToString(r)), r);
+  EXPECT_FALSE(ParseCameRepr("sphere_sweep"));
+}
+
+// ---- The command.
+
+struct ShellResult {
+  int code;
+  std::string out;
+};
+
+ShellResult Shell(const std::string& cmd) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::string s;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) s.append(buf, n);
+  int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, s};
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string TempDir(const std::string& tag) {
+  std::string d = ::testing::TempDir() + "came_test_" + tag + "_" + std::to_string(getpid());
+  Shell("rm -rf '" + d + "' && mkdir -p '" + d + "'");
+  return d;
+}
+
+const std::string kWindow = std::string(GLASSGEN_BIN) + " window --name Tw --size 300x400 --cell 50 --seed 3 -q";
+
+TEST(CameCommand, StylesAndRepresentations) {
+  std::string d = TempDir("styles");
+  for (const char* repr : {"mesh2", "prism", "box"}) {
+    ShellResult r = Shell(kWindow + " --formats inc --out " + d + " --came-repr " + repr);
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::string inc = Slurp(d + "/Tw.inc");
+    EXPECT_NE(inc.find("#declare Tw_Came =\n" + std::string(repr == std::string("mesh2") ? "mesh2" : "union")), std::string::npos) << repr;
+    EXPECT_NE(inc.find("#declare Tw_Has_Came = true;"), std::string::npos);
+    EXPECT_NE(inc.find("#declare Tw_Came_Depth = 6;"), std::string::npos);
+    EXPECT_NE(inc.find("#declare Tw_Glass = polygon {"), std::string::npos);
+    EXPECT_NE(inc.find("#declare Tw = union { object { Tw_Glass } object { Tw_Came } }"), std::string::npos);
+  }
+  for (const char* style : {"--came-style painted", "--came-style none", "--came 0"}) {
+    ShellResult r = Shell(kWindow + " --formats inc,json --out " + d + " " + style);
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::string inc = Slurp(d + "/Tw.inc");
+    EXPECT_NE(inc.find("#declare Tw_Has_Came = false;"), std::string::npos) << style;
+    EXPECT_EQ(inc.find("mesh2"), std::string::npos) << style;
+    EXPECT_EQ(inc.find("prism"), std::string::npos) << style;
+    EXPECT_NE(inc.find("#declare Tw_Came = box { <0, 0, 0>, <0, 0, 0> no_image"), std::string::npos) << style;
+    EXPECT_LT(inc.size(), 6000u) << style << ": no geometry written";
+  }
+  ShellResult bad = Shell(kWindow + " --formats inc --out " + d + " --came-repr sweep");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("glassgen: --came-repr: unknown representation 'sweep'"), std::string::npos) << bad.out;
+  // Hidden from --help: it is for the representation benchmark only.
+  EXPECT_EQ(Shell(std::string(GLASSGEN_BIN) + " window --help").out.find("--came-repr"), std::string::npos);
+}
+
+TEST(CameCommand, SameBytesWhateverThreads) {
+  std::string d1 = TempDir("t1"), d2 = TempDir("t2");
+  ASSERT_EQ(Shell(kWindow + " --formats inc,json --threads 1 --out " + d1).code, 0);
+  ASSERT_EQ(Shell(kWindow + " --formats inc,json --threads 2 --out " + d2).code, 0);
+  // The header names the command line (with --threads); the rest must agree.
+  auto body = [](std::string s) {
+    size_t a = s.find("// Command:"), b = s.find('\n', a);
+    return a == std::string::npos ? s : s.erase(a, b - a);
+  };
+  std::string a = body(Slurp(d1 + "/Tw.inc")), b = body(Slurp(d2 + "/Tw.inc"));
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(Slurp(d1 + "/Tw.json"), Slurp(d2 + "/Tw.json"));
+}
+
+}  // namespace
+}  // namespace glassgen
