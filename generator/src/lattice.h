@@ -33,7 +33,11 @@ struct Lattice {
   Vec2 ToMm(Vec2 lattice) const { return {lattice.x * cell_w, lattice.y * cell_h}; }
   Vec2 FromMm(Vec2 mm) const { return {mm.x / cell_w, mm.y / cell_h}; }
 
-  static double Quantize(double u) { return std::ldexp(std::nearbyint(std::ldexp(u, 48)), -48); }
+  // u in [0, 1): multiplying by powers of two is exact, the cast truncates.
+  static double Quantize(double u) {
+    constexpr double kScale = 281474976710656.0;  // 2^48
+    return static_cast<double>(static_cast<int64_t>(u * kScale + 0.5)) * (1.0 / kScale);
+  }
 };
 
 }  // namespace glassgen

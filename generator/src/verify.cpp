@@ -43,13 +43,15 @@ Layout ComputeCellsCgal(const Outline& outline, const Lattice& lattice) {
   Polygon clip;
   for (Vec2 v : outline.polygon) clip.push_back(lattice.FromMm(v));
   const double eps = 1e-13 * std::max({1.0, static_cast<double>(nx), static_cast<double>(ny)});
-  std::map<Key, LabeledPolygon> raw;
-  std::map<Key, long long> index_of;
-  auto pack = [&](Key k) { return (k.second + m) * (nx + 2 * m) + (k.first + m); };
+  // Dense per-site storage (the reference should be fair to CGAL in benchmarks).
+  const int64_t gw = nx + 2 * m;
+  auto pack = [&](Key k) { return (k.second + m) * gw + (k.first + m); };
+  std::vector<LabeledPolygon> raw(pts.size());
+  std::vector<char> has(pts.size(), 0);
   for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
     const Key key = v->info();
     if (key.first < -3 || key.second < -3 || key.first > nx + 3 || key.second > ny + 3) continue;
-    LabeledPolygon poly;
+    LabeledPolygon& poly = raw[static_cast<size_t>(pack(key))];
     auto fc = dt.incident_faces(v), done = fc;
     bool infinite = false;
     do {
@@ -76,25 +78,28 @@ Layout ComputeCellsCgal(const Outline& outline, const Lattice& lattice) {
     GLASSGEN_CHECK(!infinite);
     ClipConvex(poly, clip, -1, eps);
     MergeShortEdges(poly, kMinEdge);
-    if (poly.vertices.size() < 3 || SignedArea(poly.vertices) <= 1e-12) continue;
-    raw[key] = std::move(poly);
+    if (poly.vertices.size() < 3 || SignedArea(poly.vertices) <= 1e-12) {
+      poly = {};
+      continue;
+    }
+    has[static_cast<size_t>(pack(key))] = 1;
   }
-  // Row-major order like ComputeCells.
-  std::vector<Key> keys;
-  for (auto& [k, p] : raw) keys.push_back(k);
-  std::sort(keys.begin(), keys.end(), [](Key a, Key b) { return std::tie(a.second, a.first) < std::tie(b.second, b.first); });
-  std::map<long long, int> id_of;
-  for (size_t id = 0; id < keys.size(); ++id) id_of[pack(keys[id])] = static_cast<int>(id);
-  for (Key k : keys) {
+  // Row-major order like ComputeCells: the packed index is row-major.
+  std::vector<int> id_of(pts.size(), -1);
+  int next_id = 0;
+  for (size_t k = 0; k < pts.size(); ++k)
+    if (has[k]) id_of[k] = next_id++;
+  out.cells.reserve(static_cast<size_t>(next_id));
+  for (size_t k = 0; k < pts.size(); ++k) {
+    if (!has[k]) continue;
     const LabeledPolygon& p = raw[k];
     Cell c;
-    c.i = k.first;
-    c.j = k.second;
-    c.site = lattice.ToMm(lattice.Site(k.first, k.second));
+    c.i = static_cast<int64_t>(k % static_cast<size_t>(gw)) - m;
+    c.j = static_cast<int64_t>(k / static_cast<size_t>(gw)) - m;
+    c.site = lattice.ToMm(lattice.Site(c.i, c.j));
     for (size_t e = 0; e < p.vertices.size(); ++e) {
       c.polygon.push_back(lattice.ToMm(p.vertices[e]));
-      auto it = p.labels[e] >= 0 ? id_of.find(p.labels[e]) : id_of.end();
-      int nb = it == id_of.end() ? kBorder : it->second;
+      int nb = p.labels[e] >= 0 ? id_of[static_cast<size_t>(p.labels[e])] : kBorder;
       c.edge_neighbors.push_back(nb);
       if (nb >= 0) c.neighbors.push_back(nb);
     }
