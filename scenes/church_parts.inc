@@ -1,0 +1,172 @@
+// church_parts.inc: materials and props of scenes/church.pov (metres, y up).
+//
+// Contents:
+//   CP_Stone, CP_Floor, CP_Marble, CP_Brass, CP_Iron   textures
+//   CP_Opening(Kind, W, H, D)      a window-shaped hole for a wall
+//   CP_Candle_Stand(H)             iron torchere with a lit candle at height H
+//   CP_Flame                       emissive flame (no shadow, no light)
+//
+// Window kinds use glassgen's outline definitions (generator/src/outline.cpp):
+// arch = rectangle plus a semicircle of radius W/2; lancet = equilateral
+// pointed arch (arcs of radius W centred on the opposite springing points,
+// apex W*sqrt(3)/2 above the springing line).
+
+#ifndef(CP_Parts_Inc_Temp)
+#declare CP_Parts_Inc_Temp = version;
+#version 3.7;
+
+#declare CP_Kind_Arch = 0;
+#declare CP_Kind_Lancet = 1;
+
+// ---- Materials
+#declare CP_Stone_Finish = finish { ambient 0.06 diffuse 0.72 specular 0.04 roughness 0.1 }
+#declare CP_Stone = texture {
+  pigment {
+    brick
+      pigment { rgb <0.46, 0.43, 0.38> }  // mortar
+      pigment {
+        granite
+        color_map {
+          [0.0 rgb <0.80, 0.73, 0.60>]
+          [0.5 rgb <0.74, 0.66, 0.53>]
+          [1.0 rgb <0.66, 0.58, 0.46>]
+        }
+        scale 0.9
+      }
+    brick_size <0.9, 0.42, 0.9>
+    mortar 0.018
+  }
+  normal { granite 0.12 scale 0.15 }
+  finish { CP_Stone_Finish }
+}
+#declare CP_Plain_Stone = texture {
+  pigment { granite color_map { [0 rgb <0.78, 0.71, 0.58>] [1 rgb <0.68, 0.60, 0.48>] } scale 0.7 }
+  normal { granite 0.1 scale 0.15 }
+  finish { CP_Stone_Finish }
+}
+#declare CP_Marble_Light = texture {
+  pigment {
+    marble turbulence 1.3 omega 0.6
+    color_map {
+      [0.00 rgb <0.86, 0.85, 0.82>]
+      [0.70 rgb <0.80, 0.79, 0.76>]
+      [0.90 rgb <0.55, 0.54, 0.55>]
+      [1.00 rgb <0.40, 0.40, 0.44>]
+    }
+    scale 0.35 rotate <10, 35, 5>
+  }
+  finish { ambient 0.06 diffuse 0.65 specular 0.5 roughness 0.008 reflection { 0.02, 0.08 } }
+}
+#declare CP_Marble_Dark = texture {
+  pigment {
+    marble turbulence 1.1 omega 0.55
+    color_map {
+      [0.00 rgb <0.34, 0.14, 0.11>]
+      [0.75 rgb <0.28, 0.11, 0.09>]
+      [0.92 rgb <0.62, 0.52, 0.44>]
+      [1.00 rgb <0.75, 0.68, 0.58>]
+    }
+    scale 0.3 rotate <0, -20, 15>
+  }
+  finish { ambient 0.06 diffuse 0.6 specular 0.5 roughness 0.008 reflection { 0.02, 0.08 } }
+}
+#declare CP_Marble = CP_Marble_Light;
+// Floor: 0.75 m tiles, light and dark marble in a checker with thin joints.
+#declare CP_Floor = texture {
+  checker texture { CP_Marble_Light } texture { CP_Marble_Dark }
+  scale 0.75
+}
+#declare CP_Brass = texture {
+  pigment { rgb <0.62, 0.45, 0.20> }
+  finish { ambient 0.04 diffuse 0.45 specular 0.7 roughness 0.01 metallic reflection { 0.25 metallic } }
+}
+#declare CP_Iron = texture {
+  pigment { rgb <0.06, 0.055, 0.05> }
+  finish { ambient 0.04 diffuse 0.5 specular 0.4 roughness 0.03 }
+}
+
+// ---- Openings
+// CP_Opening: the window-shaped hole through a wall, in window-local
+// coordinates (lower-left of the outline's bounding box at the origin,
+// x-y plane), spanning z from -D to D.
+// Input: Kind (CP_Kind_Arch or CP_Kind_Lancet), W, H (window size), D (> 0).
+// Output: a solid for `difference`.
+#macro CP_Opening(Kind, W, H, D)
+  #if (W <= 0 | H <= 0 | D <= 0)
+    #error "CP_Opening: W, H and D must be positive"
+  #end
+  #if (Kind = CP_Kind_Arch)
+    #local Spring = H - W / 2;
+    #if (Spring < 0) #error "CP_Opening: an arch needs H >= W/2" #end
+    merge {
+      box { <0, -1e-3, -D>, <W, Spring + 1e-4, D> }
+      cylinder { <W / 2, Spring, -D>, <W / 2, Spring, D>, W / 2 }
+    }
+  #else
+    #local Spring = H - W * sqrt(3) / 2;
+    #if (Spring < 0) #error "CP_Opening: a lancet needs H >= W*sqrt(3)/2" #end
+    merge {
+      box { <0, -1e-3, -D>, <W, Spring + 1e-4, D> }
+      intersection {
+        cylinder { <0, Spring, -D>, <0, Spring, D>, W }
+        cylinder { <W, Spring, -D>, <W, Spring, D>, W }
+        box { <0, Spring, -D * 1.01>, <W, H + 1, D * 1.01> }
+      }
+    }
+  #end
+#end
+
+// ---- Props
+#declare CP_Flame = union {
+  sphere { 0, 1 scale <0.012, 0.03, 0.012> translate y * 0.028
+    texture { pigment { rgbt <1, 0.7, 0.3, 0.3> } finish { ambient 0 diffuse 0 emission <3.2, 1.9, 0.7> } } }
+  sphere { 0, 1 scale <0.006, 0.014, 0.006> translate y * 0.02
+    texture { pigment { rgbt <1, 1, 1, 0.2> } finish { ambient 0 diffuse 0 emission <2.5, 2.6, 3.0> } } }
+  no_shadow
+  no_radiosity
+}
+
+// CP_Candle_Stand: a wrought-iron candle stand on the floor at the origin;
+// the candle's wick is at height H (put the point light there).
+// Input: H (wick height, > 0.4 m).
+// Output: an object (the flame included).
+#macro CP_Candle_Stand(H)
+  #if (H <= 0.4) #error "CP_Candle_Stand: H must exceed 0.4 m" #end
+  #local Dish = H - 0.2;
+  union {
+    union {
+      // Three curled feet and a stem.
+      #local K = 0;
+      #while (K < 3)
+        union {
+          cylinder { <0, 0.08, 0>, <0.22, 0.012, 0>, 0.012 }
+          sphere { <0.22, 0.012, 0>, 0.018 }
+          rotate y * (120 * K + 30)
+        }
+        #local K = K + 1;
+      #end
+      cylinder { <0, 0.06, 0>, <0, Dish, 0>, 0.016 }
+      sphere { <0, 0.09, 0>, 0.035 }
+      sphere { <0, Dish * 0.55, 0>, 0.028 scale <1, 1.4, 1> translate y * 0 }
+      // Drip dish.
+      difference {
+        cylinder { <0, Dish - 0.01, 0>, <0, Dish + 0.025, 0>, 0.11 }
+        cylinder { <0, Dish + 0.005, 0>, <0, Dish + 0.05, 0>, 0.1 }
+      }
+      texture { CP_Iron }
+    }
+    // The candle, with a slightly worn top.
+    cylinder { <0, Dish, 0>, <0, H - 0.01, 0>, 0.035
+      texture {
+        pigment { rgb <0.93, 0.88, 0.76> }
+        finish { ambient 0.1 diffuse 0.7 specular 0.2 roughness 0.05 }
+      }
+      no_shadow
+    }
+    cylinder { <0, H - 0.012, 0>, <0, H + 0.004, 0>, 0.0015 pigment { rgb 0.02 } no_shadow }
+    object { CP_Flame translate y * (H - 0.005) }
+  }
+#end
+
+#version CP_Parts_Inc_Temp;
+#end

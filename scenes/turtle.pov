@@ -1,0 +1,100 @@
+// turtle.pov: a turtle with a mosaiced stained-glass shell, close up.
+// The turtle is modelled here from primitives (scenes/turtle_parts.inc);
+// its domed shell is a mesh2 (scenes/glass_surfaces.inc) that carries one
+// glassgen rose window seamlessly: the window's centre is the shell's apex
+// and its rim the shell's rim, so cells and lead run coherently over the
+// whole dome. Low sun through the shell throws its colours on the sand.
+//
+// Render: make scene SCENE=turtle QUALITY=draft|preview|final
+// Declares read: Quality (0 draft, 1 preview, 2 final).
+// Units: metres.
+#version 3.7;
+
+#ifndef(Quality) #declare Quality = 1; #end
+
+global_settings {
+  assumed_gamma 1.0
+  max_trace_level 16
+  #if (Quality > 0)
+    radiosity {
+      pretrace_start 0.08
+      pretrace_end   (Quality > 1 ? 0.005 : 0.02)
+      count          (Quality > 1 ? 150 : 45)
+      nearest_count  (Quality > 1 ? 10 : 5)
+      error_bound    (Quality > 1 ? 0.6 : 1.2)
+      recursion_limit 1
+      low_error_factor 0.5
+      minimum_reuse  0.015
+      brightness     1.0
+      normal on
+    }
+  #end
+}
+
+#include "turtle_parts.inc"
+#include "glass_surfaces.inc"
+#include "Shell.inc"
+
+#default { finish { ambient 0.06 diffuse 0.7 } }
+
+camera {
+  perspective
+  location <-1.05, 0.78, -1.0>
+  look_at  <-0.08, 0.2, 0.02>
+  right    x * image_width / image_height
+  angle    42
+}
+
+sky_sphere {
+  pigment {
+    gradient y
+    color_map {
+      [0.0 rgb <1.00, 0.92, 0.80>]
+      [0.25 rgb <0.62, 0.75, 1.00>]
+      [1.0 rgb <0.30, 0.48, 0.95>]
+    }
+  }
+}
+// Low afternoon sun from behind the turtle, so the shell's coloured
+// shadow falls towards the camera.
+light_source {
+  vnormalize(<0.9, 0.75, 1.1>) * 1000
+  rgb <1.6, 1.40, 1.12> * 1.15
+  parallel point_at 0
+}
+
+// Sand with ripples and a few pebbles.
+plane { y, 0
+  texture {
+    pigment { granite color_map { [0 rgb <0.62, 0.52, 0.38>] [1 rgb <0.52, 0.43, 0.30>] } scale 0.05 }
+    normal { average normal_map {
+      [1 wrinkles 0.35 scale 0.03]
+      [1 waves 0.25 scale <0.12, 1, 0.5> rotate y * 25 turbulence 0.4]
+    } }
+    finish { ambient 0.05 diffuse 0.75 }
+  }
+}
+#declare Seed = seed(42);
+#for (K, 1, 40)
+  #local P = <rand(Seed) * 4 - 1.6, 0, rand(Seed) * 4 - 1.2>;
+  #if (vlength(P * <1, 0, 1.3>) > 0.75)
+    sphere { 0, 1 scale <0.03 + 0.04 * rand(Seed), 0.015 + 0.015 * rand(Seed), 0.03 + 0.03 * rand(Seed)>
+      rotate y * 360 * rand(Seed) translate P
+      texture { pigment { granite color_map { [0 rgb 0.35] [1 rgb <0.6, 0.55, 0.5>] } scale 0.02 }
+                finish { specular 0.3 roughness 0.02 } } }
+  #end
+#end
+
+// The turtle.
+union {
+  object { TP_Body }
+  object { TP_Rim }
+  // The glass shell.
+  object {
+    SG_Dome_Mesh(TP_Shell_A, TP_Shell_B, TP_Shell_C, TP_Shell_Pw,
+                 (Quality > 1 ? 56 : 40), (Quality > 1 ? 192 : 144))
+    uv_mapping SG_Uv_Texture(Shell_Texture, Shell_Width, Shell_Height)
+    translate y * TP_Rim_Y
+  }
+  rotate y * -28
+}
