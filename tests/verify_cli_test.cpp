@@ -1,0 +1,123 @@
+// `glassgen window` + `glassgen verify` end to end on the hard cases, and
+// verify's ability to catch a wrong layout (it must be able to fail).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <functional>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+std::string TempDir() {
+  char tmpl[] = "/tmp/glassgen-verify-XXXXXX";
+  const char* d = mkdtemp(tmpl);
+  EXPECT_NE(d, nullptr);
+  return d ? d : "/tmp";
+}
+
+int RunCmd(const std::string& cmd, std::string* out = nullptr) {
+  std::string full = cmd + " 2>&1";
+  FILE* p = popen(full.c_str(), "r");
+  std::string text;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
+  int status = pclose(p);
+  if (out) *out = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct Case {
+  const char* name;
+  const char* args;
+};
+
+const Case kCases[] = {
+    {"jitter0", "--outline rect --size 500x400 --cell 50 --jitter 0"},
+    {"jitter1", "--outline rect --size 500x400 --cell 20 --jitter 1"},
+    {"origin_1e6", "--outline arch --size 300x500 --cell 10 --origin 1000000,1000000"},
+    {"origin_1e9", "--outline lancet --size 300x700 --cell 10 --origin 1000000000,-1000000000"},
+    {"origin_1e12", "--outline rose --size 300 --cell 10 --origin 1000000000000,1000000000000"},
+    {"cell_1e-3", "--outline rect --size 0.05x0.04 --cell 0.001 --tolerance 0.00001"},
+    {"cell_1e4", "--outline arch --size 400000x600000 --cell 10000 --tolerance 10"},
+    {"aspect_100", "--outline rect --size 3000x30 --cell 100x1"},
+    {"aspect_0.01", "--outline rect --size 30x3000 --cell 1x100"},
+    {"smaller_than_cell", "--outline lancet --size 20x40 --cell 50"},
+    {"on_lattice_lines", "--outline rect --size 200x300 --cell 50 --jitter 0"},
+    {"lancet_jitter0", "--outline lancet --size 400x900 --cell 50 --jitter 0"},
+};
+
+class VerifyCli : public ::testing::TestWithParam<Case> {};
+
+TEST_P(VerifyCli, WindowThenVerifyAgrees) {
+  const Case& c = GetParam();
+  std::string dir = TempDir(), out;
+  ASSERT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " window -q --came 0 --name T --out " + dir + " " + c.args, &out), 0) << c.name << ": " << out;
+  EXPECT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " verify " + dir + "/T.json", &out), 0) << c.name << ": " << out;
+  EXPECT_NE(out.find("0 neighbour-set mismatches"), std::string::npos) << out;
+  std::system(("rm -rf " + dir).c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(HardCases, VerifyCli, ::testing::ValuesIn(kCases), [](const auto& info) {
+  std::string n = info.param.name;
+  for (char& ch : n)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+});
+
+// Rewrites T.json with `edit` applied, then expects verify to exit 1.
+void ExpectVerifyCatches(const std::function<void(nlohmann::json&)>& edit, const char* what) {
+  std::string dir = TempDir(), out;
+  ASSERT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " window -q --name T --size 300x300 --cell 30 --out " + dir), 0);
+  nlohmann::json j;
+  {
+    std::ifstream in(dir + "/T.json");
+    in >> j;
+  }
+  edit(j);
+  {
+    std::ofstream o(dir + "/T.json");
+    o << j.dump();
+  }
+  EXPECT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " verify " + dir + "/T.json", &out), 1) << what << ": " << out;
+  EXPECT_NE(out.find("disagrees with CGAL"), std::string::npos) << out;
+  std::system(("rm -rf " + dir).c_str());
+}
+
+TEST(VerifyCli, CatchesAMovedVertex) {
+  ExpectVerifyCatches([](nlohmann::json& j) {
+    auto& v = j["cells"][5]["polygon"][0];
+    v[0] = v[0].get<double>() + 1e-6;  // 3e-8 lattice units: above the 1e-9 tolerance
+  }, "moved vertex");
+}
+
+TEST(VerifyCli, CatchesAMissingNeighbour) {
+  ExpectVerifyCatches([](nlohmann::json& j) { j["cells"][7]["neighbors"].erase(0); }, "missing neighbour");
+}
+
+TEST(VerifyCli, CatchesADroppedCell) {
+  // Drop the last cell and every reference to it: a well-formed layout that
+  // is missing a cell.
+  ExpectVerifyCatches([](nlohmann::json& j) {
+    auto& cells = j["cells"];
+    const int last = static_cast<int>(cells.size()) - 1;
+    cells.erase(static_cast<size_t>(last));
+    for (auto& c : cells) {
+      std::vector<int> nb;
+      for (int n : c["neighbors"]) if (n != last) nb.push_back(n);
+      c["neighbors"] = nb;
+      for (auto& e : c["edge_neighbors"]) if (e.get<int>() == last) e = -1;
+    }
+  }, "dropped cell");
+}
+
+TEST(VerifyCli, CatchesADifferentSeed) {
+  ExpectVerifyCatches([](nlohmann::json& j) { j["lattice"]["seed"] = 2; }, "other seed");
+}
+
+}  // namespace
