@@ -61,6 +61,8 @@ struct RunContext {
   std::vector<IncSection> inc_sections;
   // Pieces of the final summary line ("1234 cells", "png 512x768", ...).
   std::vector<std::string> summary;
+  // Pigment density per cell (1 full pigment, 0 clear glass), set by the colour stage; may be empty.
+  std::vector<double> densities;
   bool WantsFormat(const std::string& f) const { return core.formats.count(f) > 0; }
 };
 
