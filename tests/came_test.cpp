@@ -174,7 +174,7 @@ TEST(Came, InsetPerEdgeLabelsEdges) {
 }
 
 TEST(Came, ReprNamesRoundTrip) {
-  for (CameRepr r : {CameRepr::Mesh2, CameRepr::Prism, CameRepr::Box}) EXPECT_EQ(ParseCameRepr(ToString(r)), r);
+  for (CameRepr r : {CameRepr::Mesh2, CameRepr::Meshes, CameRepr::Prism, CameRepr::Box}) EXPECT_EQ(ParseCameRepr(ToString(r)), r);
   EXPECT_FALSE(ParseCameRepr("sphere_sweep"));
 }
 
@@ -212,7 +212,7 @@ const std::string kWindow = std::string(GLASSGEN_BIN) + " window --name Tw --siz
 
 TEST(CameCommand, StylesAndRepresentations) {
   std::string d = TempDir("styles");
-  for (const char* repr : {"mesh2", "prism", "box"}) {
+  for (const char* repr : {"mesh2", "meshes", "prism", "box"}) {
     ShellResult r = Shell(kWindow + " --formats inc --out " + d + " --came-repr " + repr);
     ASSERT_EQ(r.code, 0) << r.out;
     std::string inc = Slurp(d + "/Tw.inc");

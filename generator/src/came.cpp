@@ -17,6 +17,7 @@ namespace glassgen {
 
 std::optional<CameRepr> ParseCameRepr(const std::string& s) {
   if (s == "mesh2") return CameRepr::Mesh2;
+  if (s == "meshes") return CameRepr::Meshes;
   if (s == "prism") return CameRepr::Prism;
   if (s == "box") return CameRepr::Box;
   return std::nullopt;
@@ -25,6 +26,7 @@ std::optional<CameRepr> ParseCameRepr(const std::string& s) {
 std::string ToString(CameRepr r) {
   switch (r) {
     case CameRepr::Mesh2: return "mesh2";
+    case CameRepr::Meshes: return "meshes";
     case CameRepr::Prism: return "prism";
     case CameRepr::Box: return "box";
   }
@@ -175,7 +177,9 @@ void Tri(std::string& s, size_t a, size_t b, size_t c) {
   s += '<' + std::to_string(a) + ',' + std::to_string(b) + ',' + std::to_string(c) + ">,\n";
 }
 
-std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const Num& num) {
+// One mesh2 of the facets of cells [first, last).
+std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const Num& num,
+                    size_t first, size_t last) {
   const double zr = p.depth / 2, zf = zr * (1 - kFlangeDrop);
   struct V3 { double x, y, z; };
   std::vector<V3> verts, normals = {{0, 0, -1}, {0, 0, 1}};
@@ -193,7 +197,7 @@ std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CamePar
     normals.push_back({x / l, y / l, z / l});
     return normals.size() - 1;
   };
-  for (size_t id = 0; id < geo.cells.size(); ++id) {
+  for (size_t id = first; id < last; ++id) {
     const CameCell& cc = geo.cells[id];
     if (cc.facets.empty()) continue;
     for (const CameFacet& f : cc.facets) {
@@ -320,7 +324,18 @@ std::string CameObjectSdl(const Layout& layout, const CameGeometry& geo, const C
   const std::string tex = "  texture { " + name + "_Came_Texture }\n";
   if (repr == CameRepr::Mesh2) {
     if (geo.facet_count == 0) return "";
-    return MeshSdl(layout, geo, params, num) + tex + "}\n";
+    return MeshSdl(layout, geo, params, num, 0, geo.cells.size()) + tex + "}\n";
+  }
+  if (repr == CameRepr::Meshes) {
+    std::string body;
+    size_t objects = 0;
+    for (size_t id = 0; id < geo.cells.size(); ++id) {
+      if (geo.cells[id].facets.empty()) continue;
+      body += MeshSdl(layout, geo, params, num, id, id + 1) + "}\n";
+      ++objects;
+    }
+    if (objects == 0) return "";
+    return (objects == 1 ? "object {\n" : "union {\n") + body + tex + "}\n";
   }
   size_t objects = 0;
   std::string body = repr == CameRepr::Prism ? PrismSdl(layout, geo, params, num, objects) : BoxSdl(layout, params, num, objects);
@@ -337,14 +352,14 @@ std::string g_repr = "mesh2";
 
 void AddOptions(CLI::App& app) {
   app.add_option("--came-repr", g_repr,
-                 "advanced: POV-Ray representation of the came (mesh2, prism, box); see generator/bench/came_repr.sh")
+                 "advanced: POV-Ray representation of the came (mesh2, meshes, prism, box); see generator/bench/came_repr.sh")
       ->type_name("REPR")
       ->capture_default_str()
       ->group("");  // hidden: for re-running the representation comparison
 }
 
 void Check(const CoreOptions&) {
-  if (!ParseCameRepr(g_repr)) throw InputError("--came-repr: unknown representation '" + g_repr + "' (mesh2, prism, box)");
+  if (!ParseCameRepr(g_repr)) throw InputError("--came-repr: unknown representation '" + g_repr + "' (mesh2, meshes, prism, box)");
 }
 
 std::string Fmt(double v) {

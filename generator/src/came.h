@@ -30,6 +30,7 @@ namespace glassgen {
 // How NAME_Came is written to NAME.inc (hidden option --came-repr).
 enum class CameRepr {
   Mesh2,  // one mesh2 of bevelled facets with rounding normals (default: see came_repr.sh)
+  Meshes, // the same, one mesh2 per cell
   Prism,  // one flat-faced prism per cell (outer polygon minus inset)
   Box     // one box per edge, extended at joints (baseline; overlaps and spikes)
 };

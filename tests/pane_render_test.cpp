@@ -1,0 +1,349 @@
+// Renders a generated window with POV-Ray at thumbnail size, backlit and
+// orthographic (1 pixel per mm), and checks the picture against the layout:
+// POV-Ray exits 0 without warnings; the image is neither black nor flat; at
+// cell centroids the glass has the cell's colour; pixels inside the lead
+// region are lead-dark everywhere (no light leaks at joints) and edge
+// midpoints are dark; pixels well inside the glass are bright (no came
+// spikes over the glass). Also renders scenes/render.sh pane (draft).
+//
+// Tolerances (linear RGB, 0..1): centroid colour 0.10 per channel (glass
+// finish: 4% reflection of the backlight, clear-glass filter 0.96); lead
+// 0.06 (the lead is unlit in this render: only its reflection could show).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
+
+#include "came.h"
+#include "layout_json.h"
+
+namespace glassgen {
+namespace {
+
+struct ShellResult {
+  int code;
+  std::string out;
+};
+
+ShellResult Shell(const std::string& cmd) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::string s;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) s.append(buf, n);
+  int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, s};
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string TempDir(const std::string& tag) {
+  std::string d = ::testing::TempDir() + "pane_render_" + tag + "_" + std::to_string(getpid());
+  Shell("rm -rf '" + d + "' && mkdir -p '" + d + "'");
+  return d;
+}
+
+// POV-Ray warnings, ignoring the banner's "Warning Stream" line and Debian's
+// missing user configuration notice.
+std::string Warnings(const std::string& log) {
+  std::stringstream ss(log);
+  std::string line, w;
+  while (std::getline(ss, line))
+    if ((line.find("Warning") != std::string::npos && line.find("Warning Stream") == std::string::npos) ||
+        line.find("Possible") != std::string::npos)
+      w += line + "\n";
+  return w;
+}
+
+struct Image {
+  int w = 0, h = 0, ch = 0;
+  std::vector<float> px;  // linear
+  float At(int x, int y, int c) const { return px[(static_cast<size_t>(y) * w + x) * ch + c]; }
+};
+
+float SrgbToLinear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
+
+Image ReadPng(const std::string& path, bool linearize) {
+  Image img;
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return img;
+  const OIIO::ImageSpec& spec = in->spec();
+  img.w = spec.width, img.h = spec.height, img.ch = spec.nchannels;
+  img.px.resize(static_cast<size_t>(img.w) * img.h * img.ch);
+  in->read_image(0, 0, 0, img.ch, OIIO::TypeDesc::FLOAT, img.px.data());
+  in->close();
+  if (linearize)
+    for (float& v : img.px) v = SrgbToLinear(v);
+  return img;
+}
+
+// Which cell, and whether lead or glass, a point of the window is in.
+class Classifier {
+ public:
+  Classifier(const Layout& layout, const CameGeometry& geo) : layout_(layout), geo_(geo) {
+    bins_.resize(kBins * kBins);
+    for (size_t id = 0; id < layout.cells.size(); ++id) {
+      double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+      for (Vec2 v : layout.cells[id].polygon)
+        x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+      for (int j = Bin(y0, layout.outline.height); j <= Bin(y1, layout.outline.height); ++j)
+        for (int i = Bin(x0, layout.outline.width); i <= Bin(x1, layout.outline.width); ++i)
+          bins_[static_cast<size_t>(j * kBins + i)].push_back(static_cast<int>(id));
+    }
+  }
+  enum Kind { Outside, Lead, Glass };
+  Kind At(Vec2 p, int* cell = nullptr) const {
+    if (p.x < 0 || p.y < 0 || p.x > layout_.outline.width || p.y > layout_.outline.height) return Outside;
+    for (int id : bins_[static_cast<size_t>(Bin(p.y, layout_.outline.height) * kBins + Bin(p.x, layout_.outline.width))]) {
+      if (!ContainsConvex(layout_.cells[static_cast<size_t>(id)].polygon, p, 0)) continue;
+      if (cell) *cell = id;
+      const Polygon& inset = geo_.cells[static_cast<size_t>(id)].inset;
+      return !inset.empty() && ContainsConvex(inset, p, 0) ? Glass : Lead;
+    }
+    return Outside;
+  }
+  // Kind of p if every point within r of it (9 probes) has that kind, else Outside.
+  Kind Solid(Vec2 p, double r) const {
+    Kind k = At(p);
+    for (int a = 0; a < 8 && k != Outside; ++a) {
+      double t = a * M_PI / 4;
+      if (At({p.x + r * std::cos(t), p.y + r * std::sin(t)}) != k) return Outside;
+    }
+    return k;
+  }
+
+ private:
+  static constexpr int kBins = 32;
+  static int Bin(double v, double size) { return std::clamp(static_cast<int>(v / size * kBins), 0, kBins - 1); }
+  const Layout& layout_;
+  const CameGeometry& geo_;
+  std::vector<std::vector<int>> bins_;
+};
+
+Vec2 Centroid(const Polygon& p) {
+  double a = 0, cx = 0, cy = 0;
+  for (size_t k = 0; k < p.size(); ++k) {
+    Vec2 u = p[k], v = p[(k + 1) % p.size()];
+    double c = Cross(u, v);
+    a += c, cx += (u.x + v.x) * c, cy += (u.y + v.y) * c;
+  }
+  return {cx / (3 * a), cy / (3 * a)};
+}
+
+bool HasImageLayers() {
+  return Shell(std::string(GLASSGEN_BIN) + " window --help").out.find("--max-screen-px") != std::string::npos;
+}
+
+const double kW = 240, kH = 300;  // window, mm; rendered at 1 px per mm
+const double kCame = 6, kBorder = 10, kDepth = 6;
+
+// Generates window "Tp" into dir and renders it backlit and orthographic.
+struct Rendered {
+  std::string dir, log;
+  int code = -1;
+  bool layers = false;
+  Layout layout;
+  Image img;
+  nlohmann::json json;
+};
+
+Rendered RenderWindow(const std::string& tag, const std::string& extra) {
+  Rendered r;
+  r.dir = TempDir(tag);
+  r.layers = HasImageLayers();
+  char size[64];
+  std::snprintf(size, sizeof size, "%gx%g", kW, kH);
+  std::string cmd = std::string(GLASSGEN_BIN) + " window -q --name Tp --size " + size +
+                    " --cell 40 --jitter 0.9 --seed 5 --came " + std::to_string(kCame) + " --border-came " +
+                    std::to_string(kBorder) + " --came-depth " + std::to_string(kDepth) + " --out " + r.dir +
+                    (r.layers ? " --formats inc,json,png --px-per-mm 2" : " --formats inc,json") + " " + extra;
+  ShellResult g = Shell(cmd);
+  EXPECT_EQ(g.code, 0) << cmd << "\n" << g.out;
+  if (g.code != 0) return r;
+  r.layout = ReadLayoutJson(r.dir + "/Tp.json");
+  r.json = nlohmann::json::parse(Slurp(r.dir + "/Tp.json"));
+  // Without image layers the pane gets this known filter colour.
+  std::ofstream pov(r.dir + "/test.pov");
+  pov << "#version 3.7;\n"
+         "global_settings { assumed_gamma 1.0 ambient_light 0 }\n"
+         "#include \"stainedglass.inc\"\n"
+         "#declare Tp_Texture = texture { pigment { rgbf <0.9, 0.45, 0.15, 1> } finish { ambient 0 diffuse 0 } }\n"
+         "#include \"Tp.inc\"\n"
+         "camera { orthographic location <Tp_Width / 2, Tp_Height / 2, -100> direction z\n"
+         "  right Tp_Width * x up Tp_Height * y }\n"
+         "background { rgb 1 }  // the backlight\n"
+         "object { Tp }\n";
+  pov.close();
+  char dims[64];
+  std::snprintf(dims, sizeof dims, " +W%d +H%d", static_cast<int>(kW), static_cast<int>(kH));
+  ShellResult p = Shell("cd " + r.dir + " && povray +Itest.pov +Otest.png -A -D +WT2 +FN" + dims +
+                        " +L" GLASSGEN_SOURCE_DIR "/pov +L/usr/share/povray-3.7/include");
+  r.code = p.code;
+  r.log = p.out;
+  r.img = ReadPng(r.dir + "/test.png", true);
+  return r;
+}
+
+uint32_t ParseHex(const std::string& s) { return static_cast<uint32_t>(std::stoul(s.substr(1), nullptr, 16)); }
+
+void CheckPicture(const Rendered& r, bool check_colours) {
+  ASSERT_EQ(r.code, 0) << r.log;
+  EXPECT_EQ(Warnings(r.log), "");
+  ASSERT_EQ(r.img.w, static_cast<int>(kW));
+  ASSERT_EQ(r.img.h, static_cast<int>(kH));
+  // Neither black nor flat.
+  double sum = 0, sum2 = 0;
+  const size_t n = static_cast<size_t>(r.img.w) * r.img.h;
+  for (int y = 0; y < r.img.h; ++y)
+    for (int x = 0; x < r.img.w; ++x) {
+      double l = (r.img.At(x, y, 0) + r.img.At(x, y, 1) + r.img.At(x, y, 2)) / 3;
+      sum += l, sum2 += l * l;
+    }
+  double mean = sum / n, sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  EXPECT_GT(mean, 0.1);
+  EXPECT_LT(mean, 0.95);
+  EXPECT_GT(sd, 0.1);
+
+  CameGeometry geo = BuildCame(r.layout, {kCame, kBorder, kDepth});
+  Classifier cls(r.layout, geo);
+  auto pixel_of = [&](Vec2 p, int& x, int& y) {
+    x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(kH - p.y));
+    return x >= 0 && y >= 0 && x < r.img.w && y < r.img.h;
+  };
+  // Lead region: every pixel whose centre is 1.2 px inside the lead is dark;
+  // glass pixels 1.5 px inside the glass are lit (backlight through glass).
+  long lead = 0, leaks = 0, glass = 0, dark_glass = 0;
+  std::string first_leak;
+  for (int y = 0; y < r.img.h; ++y) {
+    for (int x = 0; x < r.img.w; ++x) {
+      Vec2 p{x + 0.5, kH - (y + 0.5)};
+      float mx = std::max({r.img.At(x, y, 0), r.img.At(x, y, 1), r.img.At(x, y, 2)});
+      switch (cls.Solid(p, 1.2)) {
+        case Classifier::Lead:
+          ++lead;
+          if (mx > 0.06) {
+            if (!leaks++) first_leak = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") = " + std::to_string(mx);
+          }
+          break;
+        case Classifier::Glass:
+          if (cls.Solid(p, 1.5) != Classifier::Glass) break;
+          ++glass;
+          if (mx < 0.1) ++dark_glass;
+          break;
+        default: break;
+      }
+    }
+  }
+  EXPECT_GT(lead, 2000) << "the came should cover a good part of the window";
+  EXPECT_GT(glass, 20000);
+  EXPECT_EQ(leaks, 0) << "light leaks in the lead region, first at " << first_leak;
+  EXPECT_EQ(dark_glass, 0) << "glass pixels covered by came";
+  // Along edges: every edge midpoint is lead-dark.
+  long edges = 0;
+  for (const Cell& c : r.layout.cells)
+    for (size_t k = 0; k < c.polygon.size(); ++k) {
+      Vec2 m = 0.5 * (c.polygon[k] + c.polygon[(k + 1) % c.polygon.size()]);
+      int x, y;
+      if (!pixel_of(m, x, y)) continue;
+      ++edges;
+      EXPECT_LT(std::max({r.img.At(x, y, 0), r.img.At(x, y, 1), r.img.At(x, y, 2)}), 0.06) << "edge midpoint " << x << "," << y;
+    }
+  EXPECT_GT(edges, 50);
+  if (!check_colours) return;
+
+  // Centroid colours: the cell's colour (image layers), else the known filter.
+  Image filter;
+  double ppm = 0;
+  if (r.layers) {
+    ASSERT_TRUE(r.json.contains("images")) << "image layers without \"images\" in Tp.json";
+    ppm = r.json["images"]["px_per_mm"].get<double>();
+    filter = ReadPng(r.dir + "/" + r.json["images"]["filter"].get<std::string>(), false);
+    ASSERT_GT(filter.w, 0);
+  }
+  int checked = 0;
+  for (size_t id = 0; id < r.layout.cells.size(); ++id) {
+    const Polygon& inset = geo.cells[id].inset;
+    if (inset.empty()) continue;
+    Vec2 c = Centroid(inset);
+    if (cls.Solid(c, 2.5) != Classifier::Glass) continue;
+    int x, y;
+    if (!pixel_of(c, x, y)) continue;
+    double want[3] = {0.9, 0.45, 0.15};
+    if (r.layers) {
+      uint32_t rgb = ParseHex(r.json["cells"][id]["color"].get<std::string>());
+      int fx = std::min(filter.w - 1, static_cast<int>(c.x * ppm));
+      int fy = std::min(filter.h - 1, static_cast<int>((kH - c.y) * ppm));
+      double f = filter.At(fx, fy, 0);  // 1 full pigment, 0 clear glass
+      for (int ch = 0; ch < 3; ++ch) {
+        double col = SrgbToLinear(((rgb >> (16 - 8 * ch)) & 255) / 255.0f);
+        want[ch] = f * col + (1 - f) * 0.96;
+      }
+    }
+    for (int ch = 0; ch < 3; ++ch)
+      EXPECT_NEAR(r.img.At(x, y, ch), want[ch], 0.10) << "cell " << id << " channel " << ch << " at pixel " << x << "," << y;
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+}
+
+TEST(PaneRender, BacklitOrthographicMesh2) {
+  Rendered r = RenderWindow("mesh2", "--came-repr mesh2");
+  CheckPicture(r, true);
+}
+
+TEST(PaneRender, BacklitOrthographicPrism) {
+  Rendered r = RenderWindow("prism", "--came-repr prism");
+  CheckPicture(r, false);
+}
+
+TEST(PaneRender, BoxReprParsesWithoutWarnings) {
+  // Boxes overlap and stick out at joints (the baseline of the comparison):
+  // only a clean parse and render is required of them.
+  Rendered r = RenderWindow("box", "--came-repr box");
+  ASSERT_EQ(r.code, 0) << r.log;
+  EXPECT_EQ(Warnings(r.log), "");
+}
+
+TEST(PaneRender, NoCameStylesRenderWithoutWarnings) {
+  for (const char* style : {"painted", "none"}) {
+    Rendered r = RenderWindow(style, std::string("--came-style ") + style);
+    ASSERT_EQ(r.code, 0) << r.log;
+    EXPECT_EQ(Warnings(r.log), "") << style;
+  }
+}
+
+TEST(PaneRender, MakeSceneDraftThumbnail) {
+  // scenes/render.sh pane, as `make scene` runs it, at thumbnail size into
+  // this build directory.
+  std::string bin = GLASSGEN_BIN;
+  std::string build = bin.substr(0, bin.rfind("/bin/"));
+  ShellResult s = Shell("cd " GLASSGEN_SOURCE_DIR " && QUALITY=draft SIZE=96x72 BUILD=" + build + " scenes/render.sh pane");
+  ASSERT_EQ(s.code, 0) << s.out;
+  EXPECT_NE(s.out.find("render pane: 96x72 draft"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find(", 0 warnings"), std::string::npos) << s.out;
+  Image img = ReadPng(build + "/renders/pane.png", true);
+  ASSERT_EQ(img.w, 96);
+  ASSERT_EQ(img.h, 72);
+  double mx = 0, mn = 1e9;
+  for (float v : img.px) mx = std::max<double>(mx, v), mn = std::min<double>(mn, v);
+  EXPECT_GT(mx, 0.5) << "the backlit pane glows";
+  EXPECT_LT(mn, 0.05) << "the lead is dark";
+}
+
+}  // namespace
+}  // namespace glassgen
