@@ -59,6 +59,10 @@ foreach(src ${GLASSGEN_TESTS})
   add_dependencies(${name} glassgen)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+# tiles_test runs bin/stitch through scripts/render_tiles.sh.
+if(TARGET tiles_test)
+  add_dependencies(tiles_test stitch)
+endif()
 
 # Benchmarks: generator/bench/*.cpp, each a Google Benchmark binary.
 if(benchmark_FOUND)

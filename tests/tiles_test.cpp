@@ -1,0 +1,470 @@
+// Tiled and animated renders (scripts/render_tiles.sh, scripts/animate.sh,
+// bin/stitch) on the small scene tests/data/tiles_scene.pov, at thumbnail
+// sizes. The reference is always a single POV-Ray render made here with the
+// same ini and switches, independently of the job folder the scripts build.
+//   - 2x2 tiles through GNU parallel equal the single render exactly (odd
+//     size, so tiles are uneven), in size, format and metadata too;
+//   - with radiosity, +RFO/+RFI tiles stay within a stated bound of it
+//     (and much closer than tiles that each run their own pretrace);
+//   - a killed tile is retried by parallel; a tile that stays failed makes
+//     the stitch fail with a message naming it; re-runs skip finished tiles;
+//   - ssh: the same job over ssh to an sshd started on a loopback port
+//     (skipped with a message when sshd is not installed);
+//   - Slurm: the generated job script and submit script (no Slurm here):
+//     their content, a run of every array task by hand, and the sbatch
+//     dependency chain recorded by a stand-in sbatch;
+//   - animation: frames follow the clock and equal single renders.
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <OpenImageIO/imageio.h>
+
+namespace {
+
+const std::string kSource = GLASSGEN_SOURCE_DIR;
+const std::string kBinDir = std::string(GLASSGEN_BIN).substr(0, std::string(GLASSGEN_BIN).rfind('/'));
+const std::string kBuild = kBinDir.substr(0, kBinDir.rfind('/'));
+const std::string kScene = kSource + "/tests/data/tiles_scene.pov";
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Result Shell(const std::string& cmd) {
+  FILE* p = popen(("(" + cmd + ") 2>&1").c_str(), "r");
+  if (!p) return {-1, "popen failed"};
+  std::string out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
+}
+
+std::string Q(const std::string& s) { return "'" + s + "'"; }
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool Exists(const std::string& path) { return access(path.c_str(), F_OK) == 0; }
+
+struct Image {
+  int w = 0, h = 0, nc = 0;
+  std::string format;
+  std::vector<unsigned char> bytes;  // native 8-bit pixels
+  std::vector<float> f;              // the same in [0, 1]
+  OIIO::ParamValueList meta;
+};
+
+Image ReadImage(const std::string& path) {
+  Image img;
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return img;
+  const OIIO::ImageSpec& s = in->spec();
+  img.w = s.width, img.h = s.height, img.nc = s.nchannels, img.format = s.format.c_str();
+  img.meta = s.extra_attribs;
+  img.bytes.resize(size_t(img.w) * img.h * img.nc);
+  img.f.resize(img.bytes.size());
+  in->read_image(0, 0, 0, img.nc, OIIO::TypeDesc::UINT8, img.bytes.data());
+  for (size_t k = 0; k < img.bytes.size(); ++k) img.f[k] = img.bytes[k] / 255.0f;
+  return img;
+}
+
+// Largest and mean per-pixel channel difference, and the largest within
+// `band` pixels of the inner tile edges of a cols x rows split.
+struct Diff {
+  double max = 0, mean = 0, border_max = 0;
+  long differing = 0, over2 = 0;  // pixels differing at all, by more than 2/255
+};
+Diff Compare(const Image& a, const Image& b, int cols, int rows, int band = 2) {
+  Diff d;
+  std::vector<int> xs, ys;
+  for (int c = 1; c < cols; ++c) xs.push_back(c * a.w / cols);
+  for (int r = 1; r < rows; ++r) ys.push_back(r * a.h / rows);
+  for (int y = 0; y < a.h; ++y)
+    for (int x = 0; x < a.w; ++x) {
+      double m = 0;
+      for (int c = 0; c < a.nc; ++c) {
+        size_t k = (size_t(y) * a.w + x) * a.nc + c;
+        m = std::max(m, double(std::fabs(a.f[k] - b.f[k])));
+      }
+      bool edge = false;
+      for (int e : xs) edge |= x >= e - band && x < e + band;
+      for (int e : ys) edge |= y >= e - band && y < e + band;
+      d.max = std::max(d.max, m), d.mean += m, d.differing += m > 0, d.over2 += m > 2.5 / 255;
+      if (edge) d.border_max = std::max(d.border_max, m);
+    }
+  d.mean /= double(a.w) * a.h;
+  return d;
+}
+
+std::string Str(const Diff& d) {
+  char s[200];
+  std::snprintf(s, sizeof s,
+                "max %.4f (%.0f/255), mean %.6f, border max %.4f (%.0f/255), %ld pixels differ, %ld by over 2/255",
+                d.max, d.max * 255, d.mean, d.border_max, d.border_max * 255, d.differing, d.over2);
+  return s;
+}
+
+class TilesTest : public ::testing::Test {
+ protected:
+  std::string dir, assets, ini;
+
+  void SetUp() override {
+    char tmpl[] = "/tmp/glassgen_tiles_test.XXXXXX";
+    ASSERT_NE(mkdtemp(tmpl), nullptr);
+    dir = tmpl;
+    assets = dir + "/assets";
+    ASSERT_EQ(mkdir(assets.c_str(), 0755), 0);
+    WriteMap(assets + "/tiles_map.png");
+    // The test's own ini, so the scripts' defaults (presets) do not matter.
+    ini = dir + "/test.ini";
+    std::ofstream(ini) << "; tiles_test\nAntialias=On\nAntialias_Threshold=0.3\nSampling_Method=2\nQuality=9\n";
+  }
+  void TearDown() override {
+    if (!HasFailure()) {
+      Shell("rm -rf " + Q(dir));
+    } else {
+      std::printf("kept %s for inspection\n", dir.c_str());
+    }
+  }
+
+  // The leaded-pane image map the scene reads: a generated asset that must
+  // travel with the job. 4x4 coloured cells with dark lead lines.
+  static void WriteMap(const std::string& path) {
+    const int n = 32;
+    std::vector<unsigned char> px(n * n * 3);
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        unsigned char* p = &px[(y * n + x) * 3];
+        bool lead = x % 8 == 0 || y % 8 == 0;
+        int cell = (x / 8) + 4 * (y / 8);
+        p[0] = lead ? 20 : (cell * 53) % 256;
+        p[1] = lead ? 20 : (cell * 97 + 60) % 256;
+        p[2] = lead ? 20 : (cell * 31 + 120) % 256;
+      }
+    auto out = OIIO::ImageOutput::create(path);
+    OIIO::ImageSpec spec(n, n, 3, OIIO::TypeDesc::UINT8);
+    ASSERT_TRUE(out && out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, px.data()) && out->close());
+  }
+
+  // One plain POV-Ray render of the whole frame: the reference.
+  Image Single(int w, int h, const std::string& extra, const std::string& name) {
+    std::string out = dir + "/" + name;
+    Result r = Shell("cd " + Q(assets) + " && povray " + Q(ini) + " +I" + Q(kScene) + " +O" + Q(out) + " +W" +
+                  std::to_string(w) + " +H" + std::to_string(h) + " -D +WT1 " + extra);
+    EXPECT_EQ(r.code, 0) << r.output;
+    return ReadImage(out);
+  }
+
+  // scripts/render_tiles.sh on the test scene; `args` adds options.
+  Result Tiles(const std::string& jobdir, const std::string& out, const std::string& args,
+            const std::string& env = "") {
+    return Shell(env + " STITCH=" + Q(kBinDir + "/stitch") + " " + Q(kSource + "/scripts/render_tiles.sh") +
+                 " --pov " + Q(kScene) + " --assets " + Q(assets) + " --ini " + Q(ini) + " --build " + Q(kBuild) +
+                 " --jobdir " + Q(jobdir) + " --out " + Q(out) + " " + args);
+  }
+};
+
+// ---- exact tiling without radiosity
+
+TEST_F(TilesTest, TwoByTwoThroughParallelEqualsSingleRender) {
+  const int w = 99, h = 73;  // odd: the tiles are 49/50 x 36/37 pixels
+  Image ref = Single(w, h, "", "single.png");
+  ASSERT_EQ(ref.w, w);
+  Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 99x73 --tiles 2x2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  Image t = ReadImage(dir + "/tiled.png");
+  ASSERT_EQ(t.w, w);
+  ASSERT_EQ(t.h, h);
+  ASSERT_EQ(t.nc, ref.nc);
+  EXPECT_EQ(t.format, ref.format);
+  EXPECT_TRUE(t.bytes == ref.bytes) << "2x2 tiles differ from the single render: " << Str(Compare(t, ref, 2, 2));
+  // Metadata of a single render: same names, same values except the render time.
+  for (const auto& p : ref.meta) {
+    const OIIO::ParamValue* q = t.meta.find_pv(p.name());
+    ASSERT_NE(q, nullptr) << "stitched image lacks " << p.name();
+    std::string n = p.name().string();
+    if (n != "DateTime" && n != "Comment") {
+      EXPECT_EQ(q->get_string(), p.get_string()) << n;
+    }
+  }
+  EXPECT_EQ(t.meta.size(), ref.meta.size());
+  // Four tiles ran, each its own window: tiles are partial renders, black
+  // outside (so the stitch must have taken each tile's own window).
+  Image r0c0 = ReadImage(dir + "/job/out/r0c0.png");
+  ASSERT_EQ(r0c0.w, w);
+  EXPECT_EQ(r0c0.bytes[(size_t(h - 1) * w + (w - 1)) * 3 + 0] + r0c0.bytes[(size_t(h - 1) * w + (w - 1)) * 3 + 1], 0);
+  std::string timing = ReadText(dir + "/job/timing.txt");
+  EXPECT_NE(timing.find("tiles_rendered_now 4"), std::string::npos) << timing;
+  EXPECT_NE(timing.find("radiosity off"), std::string::npos) << timing;
+  std::printf("timing (99x73, 2x2, this machine):\n%s", timing.c_str());
+}
+
+TEST_F(TilesTest, ReRunKeepsFinishedTilesAndRendersOnlyMissingOnes) {
+  ASSERT_EQ(Tiles(dir + "/job", dir + "/a.png", "--size 64x48 --tiles 2x2").code, 0);
+  struct stat before{};
+  ASSERT_EQ(stat((dir + "/job/out/r0c0.png").c_str(), &before), 0);
+  Result again = Tiles(dir + "/job", dir + "/b.png", "--size 64x48 --tiles 2x2");
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("all 4 tiles already rendered"), std::string::npos) << again.output;
+  ASSERT_EQ(std::remove((dir + "/job/out/r1c1.png").c_str()), 0);
+  Result third = Tiles(dir + "/job", dir + "/c.png", "--size 64x48 --tiles 2x2");
+  ASSERT_EQ(third.code, 0) << third.output;
+  EXPECT_NE(third.output.find("1 of 4 tiles"), std::string::npos) << third.output;
+  struct stat after{};
+  ASSERT_EQ(stat((dir + "/job/out/r0c0.png").c_str(), &after), 0);
+  EXPECT_EQ(before.st_mtim.tv_nsec, after.st_mtim.tv_nsec);
+  EXPECT_EQ(before.st_mtime, after.st_mtime);
+  EXPECT_EQ(ReadText(dir + "/job/out/r0c0.attempts"), "1\n");
+  EXPECT_TRUE(ReadImage(dir + "/a.png").bytes == ReadImage(dir + "/c.png").bytes);
+  // A changed setting is a new job: everything is rendered again.
+  Result changed = Tiles(dir + "/job", dir + "/d.png", "--size 64x48 --tiles 2x2 --povray-opts +A0.1");
+  ASSERT_EQ(changed.code, 0) << changed.output;
+  EXPECT_NE(changed.output.find("4 of 4 tiles"), std::string::npos) << changed.output;
+}
+
+// ---- failures
+
+TEST_F(TilesTest, KilledTileIsRetriedByParallel) {
+  Image ref = Single(64, 48, "", "single.png");
+  Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x48 --tiles 2x2 --retries 3",
+                "GLASSGEN_TILES_KILL=r0c1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(Exists(dir + "/job/out/r0c1.faults")) << "the test hook did not kill the tile";
+  EXPECT_EQ(ReadText(dir + "/job/out/r0c1.attempts"), "2\n");
+  std::string history = ReadText(dir + "/job/out/r0c1.history");
+  EXPECT_NE(history.find("attempt 1 host"), std::string::npos) << history;
+  EXPECT_NE(history.find("exit 137"), std::string::npos) << history;  // SIGKILL
+  EXPECT_NE(history.find("attempt 2 host"), std::string::npos) << history;
+  EXPECT_EQ(ReadText(dir + "/job/out/r0c0.attempts"), "1\n");
+  EXPECT_TRUE(ReadImage(dir + "/tiled.png").bytes == ref.bytes);
+}
+
+TEST_F(TilesTest, TileThatStaysFailedFailsTheStitchNamingIt) {
+  // One attempt only: the killed tile is not retried, the stitch must refuse.
+  Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x48 --tiles 2x2 --retries 1",
+                "GLASSGEN_TILES_KILL=r1c0");
+  EXPECT_EQ(r.code, 4) << r.output;
+  EXPECT_NE(r.output.find("glassgen: stitch: missing tile(s): r1c0 ("), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("r0c0 ("), std::string::npos) << r.output;
+  EXPECT_FALSE(Exists(dir + "/tiled.png")) << "no output on failure";
+  // The stitch tool alone, on the finished job with two tiles removed.
+  ASSERT_EQ(Tiles(dir + "/job", dir + "/tiled.png", "--size 64x48 --tiles 2x2").code, 0);
+  ASSERT_EQ(std::remove((dir + "/job/out/r0c1.png").c_str()), 0);
+  ASSERT_EQ(std::remove((dir + "/job/out/r1c1.png").c_str()), 0);
+  Result s = Shell(Q(kBinDir + "/stitch") + " --manifest " + Q(dir + "/job/manifest.txt") + " -o " +
+                Q(dir + "/again.png"));
+  EXPECT_EQ(s.code, 4) << s.output;
+  EXPECT_NE(s.output.find("missing tile(s): r0c1 (" + dir + "/job/out/r0c1.png), r1c1 ("), std::string::npos)
+      << s.output;
+  EXPECT_FALSE(Exists(dir + "/again.png"));
+}
+
+TEST_F(TilesTest, StitchRejectsBadManifests) {
+  std::ofstream(dir + "/overlap.txt") << "size 10 10\ntile a a.png 0 0 6 10\ntile b b.png 5 0 10 10\n";
+  Result o = Shell(Q(kBinDir + "/stitch") + " --manifest " + Q(dir + "/overlap.txt"));
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_NE(o.output.find("covered by 2 tiles"), std::string::npos) << o.output;
+  std::ofstream(dir + "/gap.txt") << "size 10 10\ntile a a.png 0 0 5 10\n";
+  Result g = Shell(Q(kBinDir + "/stitch") + " --manifest " + Q(dir + "/gap.txt"));
+  EXPECT_EQ(g.code, 2) << g.output;
+  EXPECT_NE(g.output.find("covered by 0 tiles"), std::string::npos) << g.output;
+  Result bad = Tiles(dir + "/job", dir + "/x.png", "--size 64x48 --tiles 40x2");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("glassgen: TILES: 40x2"), std::string::npos) << bad.output;
+}
+
+// ---- radiosity: one pretrace (+RFO), every tile loads it (+RFI)
+
+TEST_F(TilesTest, RadiosityTilesShareOnePretraceWithinBound) {
+  const int w = 128, h = 96;
+  Image ref = Single(w, h, "Declare=Radiosity=1", "single.png");
+  Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 128x96 --tiles 2x2 --povray-opts Declare=Radiosity=1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(ReadText(dir + "/job/timing.txt").find("radiosity on"), std::string::npos) << "probe missed radiosity";
+  EXPECT_TRUE(Exists(dir + "/job/bundle/radiosity.rca"));
+  EXPECT_NE(ReadText(dir + "/job/jobs.txt").find("+RFI +RFradiosity.rca"), std::string::npos);
+  Image t = ReadImage(dir + "/tiled.png");
+  ASSERT_EQ(t.w, w);
+  Diff shared = Compare(t, ref, 2, 2);
+  // Tiles that each run their own pretrace, for comparison.
+  Result n = Tiles(dir + "/naive", dir + "/naive.png",
+                "--size 128x96 --tiles 2x2 --radiosity off --povray-opts Declare=Radiosity=1");
+  ASSERT_EQ(n.code, 0) << n.output;
+  Diff naive = Compare(ReadImage(dir + "/naive.png"), ref, 2, 2);
+  std::printf("radiosity, 128x96, 2x2 tiles vs single render:\n  +RFO/+RFI: %s\n  own pretraces: %s\n",
+              Str(shared).c_str(), Str(naive).c_str());
+  // The stated bound (README): across tile borders at most 3/255; mean
+  // under 0.001; under 0.5% of the pixels off by more than 2/255 (measured:
+  // border 1/255, mean 0.0003, 0.2%). A few isolated pixels elsewhere can
+  // differ more: a slightly different radiosity value flips the adaptive
+  // anti-aliasing decision on the distant checker floor.
+  EXPECT_LE(shared.border_max, 3.0 / 255 + 1e-6) << Str(shared);
+  EXPECT_LT(shared.mean, 0.001) << Str(shared);
+  EXPECT_LT(shared.over2, long(0.005 * w * h)) << Str(shared);
+  EXPECT_LT(shared.mean * 3, naive.mean) << "shared samples should beat per-tile pretraces: " << Str(shared)
+                                         << " vs " << Str(naive);
+}
+
+// ---- ssh: parallel --sshlogin against an sshd on a loopback port
+
+class SshTilesTest : public TilesTest {
+ protected:
+  pid_t sshd = 0;
+  std::string cfg;
+
+  static int FreePort() {
+    int s = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof a;
+    if (bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+        getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
+      close(s);
+      return 0;
+    }
+    close(s);
+    return ntohs(a.sin_port);
+  }
+
+  void TearDown() override {
+    if (!cfg.empty()) Shell("ssh -F " + Q(cfg) + " -O exit glassgen-loopback");
+    if (sshd > 0) kill(sshd, SIGTERM);
+    TilesTest::TearDown();
+  }
+};
+
+TEST_F(SshTilesTest, TilesOverSshToLocalhostEqualSingleRender) {
+  if (!Exists("/usr/sbin/sshd")) GTEST_SKIP() << "sshd is not installed (apt-get install openssh-server): ssh run skipped";
+  if (Shell("command -v rsync").code != 0) GTEST_SKIP() << "rsync is not installed: parallel --basefile needs it";
+  int port = FreePort();
+  ASSERT_GT(port, 0);
+  std::string s = dir + "/ssh";
+  ASSERT_EQ(mkdir(s.c_str(), 0700), 0);
+  Result keys = Shell("mkdir -p -m 0755 /run/sshd && ssh-keygen -q -t ed25519 -N '' -f " + Q(s + "/host_key") +
+                   " && ssh-keygen -q -t ed25519 -N '' -f " + Q(s + "/user_key") + " && cp " +
+                   Q(s + "/user_key.pub") + " " + Q(s + "/authorized_keys"));
+  ASSERT_EQ(keys.code, 0) << keys.output;
+  std::ofstream(s + "/sshd_config") << "ListenAddress 127.0.0.1\nPort " << port << "\nHostKey " << s
+                                    << "/host_key\nAuthorizedKeysFile " << s << "/authorized_keys\nPidFile " << s
+                                    << "/sshd.pid\nPasswordAuthentication no\nKbdInteractiveAuthentication no\n"
+                                       "UsePAM no\nStrictModes no\nPermitRootLogin prohibit-password\n";
+  cfg = s + "/ssh_config";
+  std::ofstream(cfg) << "Host glassgen-loopback\n  HostName 127.0.0.1\n  Port " << port << "\n  User "
+                     << (getenv("USER") ? getenv("USER") : "root") << "\n  IdentityFile " << s
+                     << "/user_key\n  IdentitiesOnly yes\n  StrictHostKeyChecking no\n"
+                        "  UserKnownHostsFile /dev/null\n  LogLevel ERROR\n  BatchMode yes\n"
+                        "  KexAlgorithms curve25519-sha256\n  ControlMaster auto\n  ControlPath "
+                     << s << "/cm-%C\n  ControlPersist 20\n";
+  Result start = Shell("/usr/sbin/sshd -D -e -f " + Q(s + "/sshd_config") + " > " + Q(s + "/sshd.log") +
+                    " 2>&1 & echo $!");
+  sshd = std::atoi(start.output.c_str());
+  ASSERT_GT(sshd, 0) << start.output;
+  Result up = Shell("for i in $(seq 50); do ssh -F " + Q(cfg) + " glassgen-loopback true && exit 0; sleep 0.1; done; exit 1");
+  if (up.code != 0) GTEST_SKIP() << "sshd did not accept a loopback login (" << up.output << ReadText(s + "/sshd.log") << ")";
+
+  Image ref = Single(64, 48, "", "single.png");
+  Result r = Tiles(dir + "/job", dir + "/tiled.png",
+                "--size 64x48 --tiles 2x1 --hosts glassgen-loopback --ssh " + Q("ssh -F " + cfg) +
+                    " --remote-dir " + Q(dir + "/remote"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(ReadImage(dir + "/tiled.png").bytes == ref.bytes);
+  std::string joblog = ReadText(dir + "/job/joblog");
+  EXPECT_NE(joblog.find("glassgen-loopback"), std::string::npos) << joblog;
+  EXPECT_NE(ReadText(s + "/sshd.log").find("Accepted publickey"), std::string::npos);
+  EXPECT_FALSE(Exists(dir + "/remote")) << "the remote work folder should be removed after success";
+}
+
+// ---- Slurm: the generated scripts (no Slurm on this machine)
+
+TEST_F(TilesTest, SlurmJobScriptsRenderEveryTileAndChainTheSteps) {
+  Image ref = Single(64, 48, "", "single.png");
+  std::string job = dir + "/job";
+  Result r = Tiles(job, dir + "/tiled.png", "--size 64x48 --tiles 2x2 --engine slurm --jobs 3 --retries 4 --dry-run");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::string script = ReadText(job + "/slurm_job.sh");
+  for (const char* want : {"#SBATCH --requeue", "#SBATCH --cpus-per-task=1", "#SBATCH --chdir=", "scontrol requeue",
+                           "-lt 4 ]", "--stage \"$1\"", "./job.sh \"$name\""})
+    EXPECT_NE(script.find(want), std::string::npos) << want << "\n" << script;
+  EXPECT_EQ(script.find('@'), std::string::npos) << "unreplaced @VAR@ in\n" << script;
+  std::string submit = ReadText(job + "/submit.sh");
+  EXPECT_NE(submit.find("--array=0-3%3 ./slurm_job.sh task"), std::string::npos) << submit;
+  EXPECT_NE(submit.find("afterany:$arr"), std::string::npos) << submit;
+  EXPECT_EQ(submit.find("slurm_job.sh pretrace"), std::string::npos) << "no radiosity, no pretrace step\n" << submit;
+  EXPECT_FALSE(Exists(dir + "/tiled.png"));
+
+  // submit.sh with a stand-in sbatch that records its arguments.
+  std::string fake = dir + "/fakebin";
+  ASSERT_EQ(mkdir(fake.c_str(), 0755), 0);
+  std::ofstream(fake + "/sbatch") << "#!/bin/bash\nn=$(( $(wc -l < " << dir << "/sbatch.log 2>/dev/null || echo 0) + 100 ))\n"
+                                  << "echo \"$n $*\" >> " << dir << "/sbatch.log\necho $n\n";
+  chmod((fake + "/sbatch").c_str(), 0755);
+  Result sub = Shell("PATH=" + Q(fake) + ":$PATH " + Q(job + "/submit.sh"));
+  ASSERT_EQ(sub.code, 0) << sub.output;
+  std::string log = ReadText(dir + "/sbatch.log");
+  EXPECT_NE(log.find("100 --parsable --array=0-3%3 ./slurm_job.sh task"), std::string::npos) << log;
+  EXPECT_NE(log.find("101 --parsable --dependency=afterany:100 --job-name=glassgen-tiles_scene-finish ./slurm_job.sh finish"),
+            std::string::npos) << log;
+
+  // Every array task by hand (as Slurm would run them), then the finish step.
+  for (int k = 0; k < 4; ++k) {
+    Result t = Shell("cd " + Q(job) + " && SLURM_ARRAY_TASK_ID=" + std::to_string(k) + " SLURM_ARRAY_JOB_ID=1 bash slurm_job.sh task");
+    ASSERT_EQ(t.code, 0) << t.output;
+  }
+  Result fin = Shell("cd " + Q(job) + " && STITCH=" + Q(kBinDir + "/stitch") + " bash slurm_job.sh finish");
+  ASSERT_EQ(fin.code, 0) << fin.output;
+  EXPECT_TRUE(ReadImage(dir + "/tiled.png").bytes == ref.bytes);
+
+  // With radiosity the pretrace comes first and the array waits for it.
+  Result rad = Tiles(dir + "/radjob", dir + "/rad.png",
+                  "--size 64x48 --tiles 2x2 --engine slurm --dry-run --povray-opts Declare=Radiosity=1");
+  ASSERT_EQ(rad.code, 0) << rad.output;
+  std::string rsub = ReadText(dir + "/radjob/submit.sh");
+  EXPECT_NE(rsub.find("./slurm_job.sh pretrace"), std::string::npos) << rsub;
+  EXPECT_NE(rsub.find("dep=\"--dependency=afterok:$pre\""), std::string::npos) << rsub;
+}
+
+// ---- animation
+
+TEST_F(TilesTest, AnimationFramesFollowTheClock) {
+  std::string out = dir + "/frames";
+  Result r = Shell("STITCH=unused " + Q(kSource + "/scripts/animate.sh") + " --pov " + Q(kScene) + " --assets " +
+                Q(assets) + " --ini " + Q(ini) + " --build " + Q(kBuild) + " --jobdir " + Q(dir + "/job") +
+                " --out-dir " + Q(out) + " --size 48x36 --frames 3");
+  ASSERT_EQ(r.code, 0) << r.output;
+  Image f0 = ReadImage(out + "/tiles_scene_0000.png"), f2 = ReadImage(out + "/tiles_scene_0002.png");
+  ASSERT_EQ(f0.w, 48);
+  EXPECT_FALSE(f0.bytes == f2.bytes) << "the sun should move between frames";
+  EXPECT_TRUE(f2.bytes == Single(48, 36, "+K1", "k1.png").bytes) << "last frame is clock = 1";
+  EXPECT_TRUE(ReadImage(out + "/tiles_scene_0001.png").bytes == Single(48, 36, "+K0.5", "k05.png").bytes);
+  Image sheet = ReadImage(out + "/tiles_scene_sheet.png");
+  EXPECT_GT(sheet.w, 3 * 48);
+  std::ofstream(dir + "/job/out/f0001.png").close();  // an empty frame counts as missing
+  std::remove((dir + "/job/out/f0001.png").c_str());
+  Result a = Shell(Q(kSource + "/scripts/animate.sh") + " --jobdir " + Q(dir + "/job") + " --stage finish");
+  EXPECT_EQ(a.code, 4) << a.output;
+  EXPECT_NE(a.output.find("missing frame(s): f0001"), std::string::npos) << a.output;
+}
+
+}  // namespace
