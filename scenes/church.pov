@@ -10,12 +10,15 @@
 //   (scenes/render.sh generates the windows of scenes/church.windows into
 //   the working directory and passes scenes/quality/<QUALITY>.ini).
 // Declares read: Quality (0 draft, 1 preview, 2 final), Photons (0/1,
-// optional photon-mapped sun light instead of filtered shadows only).
+// optional photon-mapped sun light instead of filtered shadows only),
+// View (0 the nave; 1 close-up of the near lancet; 2 looking down at its
+// sun patch on the floor - views 1 and 2 are used by the tests).
 // Units: metres (the generated windows are in mm and are scaled by 0.001).
 #version 3.7;
 
 #ifndef(Quality) #declare Quality = 1; #end
 #ifndef(Photons) #declare Photons = 0; #end
+#ifndef(View) #declare View = 0; #end
 
 global_settings {
   assumed_gamma 1.0
@@ -64,10 +67,23 @@ global_settings {
 // ---- Camera
 camera {
   perspective
-  location <2.3, 1.65, -1.6>
-  look_at  <-1.3, 1.75, 7.0>
+  #switch (View)
+    #case (1)  // the lower part of the near lancet, from inside
+      location <-3.0, 2.75, 4.8>
+      look_at  <-5.35, 2.75, 4.8>
+      angle    34
+    #break
+    #case (2)  // straight down onto the lancet's sun patch
+      location <-1.3, 3.0, 3.1>
+      look_at  <-1.3, 0, 3.1001>
+      angle    40
+    #break
+    #else
+      location <2.3, 1.65, -1.6>
+      look_at  <-1.3, 1.75, 7.0>
+      angle    66
+  #end
   right    x * image_width / image_height
-  angle    66
 }
 
 // ---- Sky and sun (outside)

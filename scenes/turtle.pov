@@ -39,10 +39,10 @@ global_settings {
 
 camera {
   perspective
-  location <-1.05, 0.78, -1.0>
-  look_at  <-0.08, 0.2, 0.02>
+  location <-1.2, 0.95, -1.25>
+  look_at  <0.0, 0.12, -0.1>
   right    x * image_width / image_height
-  angle    42
+  angle    46
 }
 
 sky_sphere {
@@ -58,7 +58,7 @@ sky_sphere {
 // Low afternoon sun from behind the turtle, so the shell's coloured
 // shadow falls towards the camera.
 light_source {
-  vnormalize(<0.9, 0.75, 1.1>) * 1000
+  vnormalize(<0.8, 0.78, 1.25>) * 1000
   rgb <1.6, 1.40, 1.12> * 1.15
   parallel point_at 0
 }
@@ -75,13 +75,13 @@ plane { y, 0
   }
 }
 #declare Seed = seed(42);
-#for (K, 1, 40)
-  #local P = <rand(Seed) * 4 - 1.6, 0, rand(Seed) * 4 - 1.2>;
-  #if (vlength(P * <1, 0, 1.3>) > 0.75)
-    sphere { 0, 1 scale <0.03 + 0.04 * rand(Seed), 0.015 + 0.015 * rand(Seed), 0.03 + 0.03 * rand(Seed)>
+#for (K, 1, 26)
+  #local P = <rand(Seed) * 3.2 - 1.4, 0, rand(Seed) * 3.2 - 0.9>;
+  #if (vlength(P * <1, 0, 1.3>) > 0.8)
+    sphere { 0, 1 scale <0.025 + 0.03 * rand(Seed), 0.012 + 0.01 * rand(Seed), 0.02 + 0.025 * rand(Seed)>
       rotate y * 360 * rand(Seed) translate P
-      texture { pigment { granite color_map { [0 rgb 0.35] [1 rgb <0.6, 0.55, 0.5>] } scale 0.02 }
-                finish { specular 0.3 roughness 0.02 } } }
+      texture { pigment { granite color_map { [0 rgb <0.30, 0.26, 0.22>] [1 rgb <0.55, 0.50, 0.44>] } scale 0.02 }
+                finish { specular 0.2 roughness 0.03 } } }
   #end
 #end
 

@@ -67,15 +67,15 @@
 #declare TP_Head = union {
   blob {
     threshold 0.5
-    // Neck from under the shell, then the head.
-    cylinder { <-0.30, TP_Rim_Y + 0.02, 0>, <-0.58, TP_Rim_Y + 0.08, 0>, 0.085, 1 }
-    sphere { <-0.64, TP_Rim_Y + 0.11, 0>, 0.11, 1 scale <1.2, 0.85, 0.9> translate <0.13, 0.02, 0> }
-    sphere { <-0.72, TP_Rim_Y + 0.11, 0>, 0.075, 0.8 }
+    // Neck from under the shell, then a skull tapering to a blunt beak.
+    cylinder { <-0.30, TP_Rim_Y + 0.02, 0>, <-0.56, TP_Rim_Y + 0.085, 0>, 0.085, 1 }
+    sphere { <0, 0, 0>, 0.11, 1 scale <1.25, 0.8, 0.85> translate <-0.60, TP_Rim_Y + 0.12, 0> }
+    cylinder { <-0.62, TP_Rim_Y + 0.12, 0>, <-0.74, TP_Rim_Y + 0.10, 0>, 0.06, 0.9 }
     texture { TP_Skin }
   }
-  // Eyes: dark, glossy.
+  // Eyes: dark, glossy, a little sunken under a brow.
   #for (S, -1, 1, 2)
-    sphere { <-0.69, TP_Rim_Y + 0.155, S * 0.052>, 0.018
+    sphere { <-0.668, TP_Rim_Y + 0.15, S * 0.062>, 0.013
       texture { pigment { rgb <0.02, 0.015, 0.01> }
                 finish { ambient 0 diffuse 0.3 specular 0.9 roughness 0.002 reflection 0.15 } } }
   #end

@@ -1,0 +1,292 @@
+// Scenes: every scenes/*.pov with a .windows file renders through
+// scenes/render.sh at draft thumbnail size (exit 0, no POV-Ray warnings, an
+// image that is neither black nor flat), and checks on the pictures that
+// could fail: coloured sunlight on the church floor (several distinct hues
+// in the sun patch), lead lines across the church's lancet, many distinct
+// cell colours on the turtle's shell.
+//
+// Renders go to a private build folder per process (bin/glassgen is a link
+// to the binary under test), so `make test` never touches build/renders and
+// parallel ctest runs do not share files. ctest runs each test in its own
+// process, so each scene is one test: it renders once and checks all.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = GLASSGEN_SOURCE_DIR;
+const char* kThumb = "160x120";
+
+struct Image {
+  int w = 0, h = 0;
+  std::vector<float> rgb;  // stored (sRGB-encoded) values in [0, 1]
+  std::array<float, 3> At(int x, int y) const {
+    const float* p = &rgb[3 * (static_cast<size_t>(y) * w + x)];
+    return {p[0], p[1], p[2]};
+  }
+};
+
+Image ReadPng(const std::string& path) {
+  Image im;
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return im;
+  const OIIO::ImageSpec& spec = in->spec();
+  im.w = spec.width, im.h = spec.height;
+  std::vector<float> all(static_cast<size_t>(im.w) * im.h * spec.nchannels);
+  in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data());
+  im.rgb.resize(static_cast<size_t>(im.w) * im.h * 3);
+  for (size_t k = 0; k < static_cast<size_t>(im.w) * im.h; ++k)
+    for (int c = 0; c < 3; ++c) im.rgb[3 * k + c] = all[k * spec.nchannels + std::min(c, spec.nchannels - 1)];
+  return im;
+}
+
+struct Hsv { float h, s, v; };  // h in degrees
+Hsv ToHsv(const std::array<float, 3>& c) {
+  float mx = std::max({c[0], c[1], c[2]}), mn = std::min({c[0], c[1], c[2]});
+  Hsv o{0, mx > 0 ? (mx - mn) / mx : 0, mx};
+  float d = mx - mn;
+  if (d <= 0) return o;
+  if (mx == c[0]) o.h = 60 * std::fmod((c[1] - c[2]) / d + 6, 6.0f);
+  else if (mx == c[1]) o.h = 60 * ((c[2] - c[0]) / d + 2);
+  else o.h = 60 * ((c[0] - c[1]) / d + 4);
+  return o;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// A private build folder: bin/glassgen links to the binary under test.
+const fs::path& TestBuild() {
+  static fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("glassgen_scenes_test_" + std::to_string(::getpid()));
+    fs::create_directories(d / "bin");
+    fs::create_symlink(fs::absolute(GLASSGEN_BIN), d / "bin" / "glassgen");
+    return d;
+  }();
+  return dir;
+}
+
+class CleanupBuild : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(fs::temp_directory_path() / ("glassgen_scenes_test_" + std::to_string(::getpid())), ec);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kCleanup = ::testing::AddGlobalTestEnvironment(new CleanupBuild);
+
+struct RenderResult {
+  int rc = -1;
+  std::string output;  // render.sh's stdout + stderr
+  std::string log;     // POV-Ray's log
+  Image image;
+};
+
+// scenes/render.sh SCENE at QUALITY=draft SIZE=kThumb; cached per scene.
+const RenderResult& RenderScene(const std::string& scene) {
+  static std::map<std::string, RenderResult> cache;
+  auto it = cache.find(scene);
+  if (it != cache.end()) return it->second;
+  RenderResult r;
+  const fs::path b = TestBuild();
+  const std::string out = (b / (scene + ".out")).string();
+  std::string cmd = "cd '" + kSource + "' && QUALITY=draft SIZE=" + kThumb + " BUILD='" + b.string() +
+                    "' scenes/render.sh " + scene + " >'" + out + "' 2>&1";
+  int st = std::system(cmd.c_str());
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.output = ReadText(out);
+  r.log = ReadText((b / "scenes" / scene / (scene + ".log")).string());
+  r.image = ReadPng((b / "renders" / (scene + ".png")).string());
+  return cache[scene] = r;
+}
+
+// Another camera (Declare=View=N) of an already generated scene, draft, kThumb.
+Image RenderView(const std::string& scene, int view, std::string* log) {
+  const fs::path b = TestBuild();
+  const fs::path wd = b / "scenes" / scene;
+  const std::string png = "view" + std::to_string(view) + ".png";
+  const std::string lg = (wd / ("view" + std::to_string(view) + ".log")).string();
+  std::string cmd = "cd '" + wd.string() + "' && povray '" + kSource + "/scenes/quality/draft.ini' '+I" + kSource +
+                    "/scenes/" + scene + ".pov' +O" + png + " +W160 +H120 '+L" + kSource + "/pov' '+L" + kSource +
+                    "/scenes' +L/usr/share/povray-3.7/include -D Declare=View=" + std::to_string(view) + " >'" +
+                    lg + "' 2>&1";
+  int st = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << scene << " view " << view << ": povray failed, see " << lg;
+  if (log) *log = ReadText(lg);
+  return ReadPng((wd / png).string());
+}
+
+int CountWarnings(const std::string& log) {
+  int n = 0;
+  for (size_t p = log.find("Warning:"); p != std::string::npos; p = log.find("Warning:", p + 1)) ++n;
+  return n;
+}
+
+std::vector<std::string> Scenes() {
+  std::vector<std::string> v;
+  for (const char* s : {"pane", "church", "turtle"})
+    if (fs::exists(kSource + "/scenes/" + s + ".pov")) v.push_back(s);
+  return v;
+}
+
+bool HavePovray() { return std::system("command -v povray >/dev/null 2>&1") == 0; }
+
+// View 2 looks straight down at the sun patch of the near lancet: the lit
+// floor must show several distinct hues (the floor's own marble is beige
+// and dull red; blues, greens and yellows can only come through the glass).
+void CheckChurchSunPatch() {
+  SCOPED_TRACE("church: sun patch on the floor (View=2)");
+  std::string log;
+  Image im = RenderView("church", 2, &log);
+  ASSERT_EQ(im.w, 160);
+  EXPECT_EQ(CountWarnings(log), 0) << log;
+  std::array<int, 12> bins{};  // 30-degree hue bins of lit, coloured pixels
+  int lit = 0;
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 0; x < im.w; ++x) {
+      Hsv c = ToHsv(im.At(x, y));
+      if (c.v < 0.25 || c.s < 0.25) continue;
+      ++lit;
+      ++bins[static_cast<int>(c.h / 30) % 12];
+    }
+  int distinct = 0, cool = 0;
+  for (int k = 0; k < 12; ++k)
+    if (bins[k] >= 0.02 * lit) {
+      ++distinct;
+      if (k >= 3 && k <= 9) ++cool;  // 90-300 degrees: greens, cyans, blues, violets
+    }
+  std::printf("church floor: %d lit coloured pixels of %d, %d hue bins >= 2%% (%d cool)\n", lit, im.w * im.h,
+              distinct, cool);
+  EXPECT_GT(lit, 0.15 * im.w * im.h) << "too little coloured light on the floor";
+  EXPECT_GE(distinct, 5) << "hue bins with >= 2% of the lit floor: " << distinct;
+  EXPECT_GE(cool, 2) << "no green/blue light from the windows on the floor";
+}
+
+// View 1 is a close-up of the near lancet: lead came must cross it as dark
+// lines (in many rows and columns), between bright coloured glass.
+void CheckChurchLeadLines() {
+  SCOPED_TRACE("church: lead lines on the near lancet (View=1)");
+  std::string log;
+  Image im = RenderView("church", 1, &log);
+  ASSERT_EQ(im.w, 160);
+  EXPECT_EQ(CountWarnings(log), 0) << log;
+  // The glass fills the middle of the frame.
+  const int x0 = im.w * 3 / 10, x1 = im.w * 7 / 10, y0 = im.h / 10, y1 = im.h * 9 / 10;
+  int dark = 0, glass = 0, total = 0;
+  std::set<int> rows, cols;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      Hsv c = ToHsv(im.At(x, y));
+      ++total;
+      if (c.v < 0.12) {
+        ++dark;
+        rows.insert(y), cols.insert(x);
+      } else if (c.v > 0.3 && c.s > 0.3) {
+        ++glass;
+      }
+    }
+  std::printf("church lancet: %d glass, %d lead pixels of %d; lead in %zu of %d rows, %zu of %d columns\n", glass,
+              dark, total, rows.size(), y1 - y0, cols.size(), x1 - x0);
+  EXPECT_GT(glass, 0.3 * total) << "coloured glass pixels: " << glass << " of " << total;
+  EXPECT_GT(dark, 0.03 * total) << "lead pixels: " << dark << " of " << total;
+  EXPECT_LT(dark, 0.45 * total) << "lead pixels: " << dark << " of " << total;
+  EXPECT_GT(rows.size(), 0.6 * (y1 - y0)) << "lead lines reach only " << rows.size() << " rows";
+  EXPECT_GT(cols.size(), 0.6 * (x1 - x0)) << "lead lines reach only " << cols.size() << " columns";
+}
+
+// The shell fills the middle of the turtle's draft render: count distinct
+// glass colours there (6 levels per channel) that cover at least 0.4% each.
+void CheckTurtleShell(const Image& im) {
+  SCOPED_TRACE("turtle: cell colours on the shell");
+  ASSERT_EQ(im.w, 160);
+  const int x0 = im.w * 3 / 10, x1 = im.w * 7 / 10, y0 = im.h * 3 / 10, y1 = im.h * 6 / 10;
+  std::map<int, int> bins;
+  std::set<int> hues;
+  int n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      auto c = im.At(x, y);
+      Hsv h = ToHsv(c);
+      if (h.s < 0.3 || h.v < 0.15) continue;
+      ++n;
+      int key = 0;
+      for (int k = 0; k < 3; ++k) key = key * 6 + std::min(5, static_cast<int>(c[k] * 6));
+      ++bins[key];
+    }
+  int distinct = 0;
+  std::map<int, int> hue_count;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      Hsv h = ToHsv(im.At(x, y));
+      if (h.s >= 0.3 && h.v >= 0.15) ++hue_count[static_cast<int>(h.h / 30) % 12];
+    }
+  for (auto& [k, c] : bins)
+    if (c >= 0.004 * (x1 - x0) * (y1 - y0)) ++distinct;
+  for (auto& [k, c] : hue_count)
+    if (c >= 0.01 * n) hues.insert(k);
+  std::printf("turtle shell: %d coloured pixels of %d, %d colours >= 0.4%%, %zu hue bins >= 1%%\n", n,
+              (x1 - x0) * (y1 - y0), distinct, hues.size());
+  EXPECT_GT(n, 0.3 * (x1 - x0) * (y1 - y0)) << "too few coloured pixels on the shell: " << n;
+  EXPECT_GE(distinct, 12) << "distinct colours on the shell: " << distinct;
+  EXPECT_GE(hues.size(), 5u) << "distinct hues on the shell: " << hues.size();
+}
+
+}  // namespace
+
+class SceneRender : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SceneRender, RendersAtDraftThumbnailWithoutWarningsNotBlackNotFlat) {
+  if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+  const std::string scene = GetParam();
+  const RenderResult& r = RenderScene(scene);
+  ASSERT_EQ(r.rc, 0) << scene << ": render.sh failed:\n" << r.output;
+  EXPECT_EQ(CountWarnings(r.log), 0) << scene << ": POV-Ray warnings:\n" << r.log;
+  ASSERT_EQ(r.image.w, 160) << scene << ": no 160x120 render";
+  ASSERT_EQ(r.image.h, 120);
+  double sum = 0, sum2 = 0;
+  const size_t n = static_cast<size_t>(r.image.w) * r.image.h;
+  for (int y = 0; y < r.image.h; ++y)
+    for (int x = 0; x < r.image.w; ++x) {
+      auto c = r.image.At(x, y);
+      double l = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+      sum += l, sum2 += l * l;
+    }
+  double mean = sum / n, sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  std::printf("%s: mean luminance %.3f, sd %.3f\n", scene.c_str(), mean, sd);
+  EXPECT_GT(mean, 0.08) << scene << ": too dark (mean " << mean << ")";
+  EXPECT_LT(mean, 0.92) << scene << ": washed out (mean " << mean << ")";
+  EXPECT_GT(sd, 0.05) << scene << ": flat image (sd " << sd << ")";
+  if (scene == "church") {
+    CheckChurchSunPatch();
+    CheckChurchLeadLines();
+  } else if (scene == "turtle") {
+    CheckTurtleShell(r.image);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SceneRender, ::testing::ValuesIn(Scenes()),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
