@@ -55,6 +55,25 @@ void CheckName(const std::string& name) {
   (void)kReserved;
 }
 
+// One line on stderr whatever the user typed: control characters in echoed
+// values are escaped.
+void PrintError(const std::string& what) {
+  std::string line = "glassgen: ";
+  for (unsigned char c : what) {
+    if (c == '\n') line += "\\n";
+    else if (c < 0x20 || c == 0x7f) line += '?';
+    else line += static_cast<char>(c);
+  }
+  line += '\n';
+  std::fputs(line.c_str(), stderr);
+}
+
+std::string Approx2(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 std::string JoinCommandLine(int argc, char** argv) {
   std::string s;
   for (int k = 0; k < argc; ++k) {
@@ -77,14 +96,85 @@ std::string JoinCommandLine(int argc, char** argv) {
   return s;
 }
 
+// Cells the window will have, roughly, before computing anything.
+double EstimateCells(const CoreOptions& o) {
+  return (o.width / o.cell_w + 4) * (o.height / o.cell_h + 4);
+}
+
+// Peak bytes per cell, measured (1M cells: 0.56 GB without the JSON text,
+// 1.12 GB with it), rounded up.
+double EstimateBytesPerCell(const CoreOptions& o) { return 640.0 + (o.formats.count("json") ? 640.0 : 0.0); }
+
+std::string Approx(double v) {
+  char buf[64];
+  if (v < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
+  else std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// Budgets are checked before anything is allocated: refusing is better than
+// being killed by the OOM killer half way through.
+void CheckBudgets(const CoreOptions& o, long long max_memory_mb) {
+  const double cells = EstimateCells(o);
+  if (!(cells <= static_cast<double>(o.max_cells)))
+    throw InputError("--size/--cell: about " + Approx(cells) + " cells exceed the budget of " +
+                     std::to_string(o.max_cells) + " cells (raise it with --max-cells)");
+  const double mb = cells * EstimateBytesPerCell(o) / (1024.0 * 1024.0);
+  if (!(mb <= static_cast<double>(max_memory_mb)))
+    throw InputError("--size/--cell: about " + Approx(cells) + " cells need about " + Approx(mb) +
+                     " MB, over the budget of " + std::to_string(max_memory_mb) +
+                     " MB (raise it with --max-memory)");
+}
+
+// A came face at least as wide as a lattice cell covers every piece of a
+// square grid; after computing, any piece the face covers entirely (its
+// inset by half the face is empty) is refused by name.
+void CheckCameFitsCells(const CoreOptions& o) {
+  if (o.came > 0 && o.came_style != "none" && o.came >= std::min(o.cell_w, o.cell_h))
+    throw InputError("--came: a " + Approx2(o.came) + " mm came face is as wide as the cells (--cell " +
+                     Approx2(o.cell_w) + "x" + Approx2(o.cell_h) +
+                     "): every piece would vanish under the lead (lower --came or raise --cell)");
+}
+
+// Interior pieces the came face covers entirely (their inset by half the
+// face is empty). Border pieces are left out: the border came covers them.
+std::vector<int> PiecesUnderCame(const CoreOptions& o, const Layout& layout) {
+  std::vector<int> gone;
+  if (!(o.came > 0) || o.came_style == "none") return gone;
+  for (size_t id = 0; id < layout.cells.size(); ++id) {
+    const auto& en = layout.cells[id].edge_neighbors;
+    if (std::find(en.begin(), en.end(), kBorder) != en.end()) continue;
+    Polygon glass = InsetConvex(layout.cells[id].polygon, o.came / 2);
+    if (glass.size() < 3 || !(SignedArea(glass) > 0)) gone.push_back(static_cast<int>(id));
+  }
+  return gone;
+}
+
+std::string IdList(const std::vector<int>& ids, size_t most) {
+  std::string s;
+  for (size_t k = 0; k < ids.size() && k < most; ++k) s += (k ? ", " : "") + std::to_string(ids[k]);
+  if (ids.size() > most) s += ", ...";
+  return s;
+}
+
+// More than 5% of the pieces under lead is refused; fewer are kept in the
+// layout, listed in NAME.json ("covered_by_came") and named in a warning.
+void CheckPiecesUnderCame(const CoreOptions& o, const Layout& layout, const std::vector<int>& gone) {
+  if (gone.size() * 20 <= layout.cells.size()) return;
+  throw InputError("--came: the " + Approx2(o.came) + " mm came face covers " + std::to_string(gone.size()) +
+                   " of " + std::to_string(layout.cells.size()) + " pieces entirely (cells " + IdList(gone, 5) +
+                   "): lower --came, raise --cell or lower --jitter");
+}
+
 // Raw string values of the core options, validated after parsing.
 struct RawCore {
   std::string outline = "rect", size = "600x900", cell = "50", jitter = "1", seed = "1", origin = "0,0",
               tolerance = "0.1", formats = "json", came = "6.35", heart = "1.6", came_depth = "6",
-              border_came = "12.7", max_cells = "20000000";
+              border_came = "12.7", max_cells = "20000000", max_memory = "8192";
+  long long max_memory_mb = 8192;  // parsed --max-memory
 };
 
-void FinishCore(const RawCore& raw, CoreOptions& o) {
+void FinishCore(RawCore& raw, CoreOptions& o) {
   CheckName(o.name);
   auto kind = ParseOutlineKind(raw.outline);
   if (!kind) throw InputError("--outline: unknown outline '" + raw.outline + "' (rect, arch, lancet, rose)");
@@ -94,8 +184,10 @@ void FinishCore(const RawCore& raw, CoreOptions& o) {
     o.width = o.height = ParseDouble("--size", raw.size);
   } else {
     auto [w, h] = ParsePair("--size", raw.size, 'x', false);
+    if (o.outline == OutlineKind::Rose && w != h)
+      throw InputError("--size: a rose window is round: give one diameter D (or DxD), not '" + raw.size + "'");
     o.width = w;
-    o.height = o.outline == OutlineKind::Rose ? w : h;
+    o.height = h;
   }
   CheckPositive("--size", o.width, kMaxMm);
   CheckPositive("--size", o.height, kMaxMm);
@@ -109,14 +201,18 @@ void FinishCore(const RawCore& raw, CoreOptions& o) {
   if (seed < 0) throw InputError("--seed: must be a non-negative integer");
   o.seed = static_cast<uint64_t>(seed);
   auto comma = raw.origin.find(',');
-  if (comma == std::string::npos) throw InputError("--origin: '" + raw.origin + "' must look like I,J");
+  if (comma == std::string::npos || raw.origin.find(',', comma + 1) != std::string::npos)
+    throw InputError("--origin: '" + raw.origin + "' must look like I,J (two integers)");
   o.origin_i = ParseInt("--origin", raw.origin.substr(0, comma));
   o.origin_j = ParseInt("--origin", raw.origin.substr(comma + 1));
   const int64_t kMaxOrigin = int64_t(1) << 60;
-  if (std::llabs(o.origin_i) > kMaxOrigin || std::llabs(o.origin_j) > kMaxOrigin)
+  if (o.origin_i > kMaxOrigin || o.origin_i < -kMaxOrigin || o.origin_j > kMaxOrigin || o.origin_j < -kMaxOrigin)
     throw InputError("--origin: at most 2^60 in magnitude");
   o.tolerance = ParseDouble("--tolerance", raw.tolerance);
   CheckPositive("--tolerance", o.tolerance, kMaxMm);
+  if (o.outline != OutlineKind::Rect && o.tolerance > std::min(o.width, o.height) / 20)
+    throw InputError("--tolerance: " + Approx2(o.tolerance) + " mm is too coarse for a " +
+                     Approx2(std::min(o.width, o.height)) + " mm curved window (at most a 20th of its size)");
   o.came = ParseDouble("--came", raw.came);
   CheckRange("--came", o.came, 0, 1000);
   o.heart = ParseDouble("--heart", raw.heart);
@@ -131,6 +227,8 @@ void FinishCore(const RawCore& raw, CoreOptions& o) {
   int64_t mc = ParseInt("--max-cells", raw.max_cells);
   if (mc <= 0) throw InputError("--max-cells: must be positive");
   o.max_cells = mc;
+  raw.max_memory_mb = ParseInt("--max-memory", raw.max_memory);
+  if (raw.max_memory_mb <= 0) throw InputError("--max-memory: must be a positive number of MB");
   if (o.threads < 0 || o.threads > 256) throw InputError("--threads: must be in [0, 256]");
   // Formats.
   std::set<std::string> known = {"json", "none"};
@@ -150,21 +248,24 @@ void FinishCore(const RawCore& raw, CoreOptions& o) {
   if (raw.formats.empty()) throw InputError("--formats: empty list");
 }
 
-// Cells the window will have, roughly, before computing anything.
-double EstimateCells(const CoreOptions& o) {
-  return (o.width / o.cell_w + 4) * (o.height / o.cell_h + 4);
-}
-
 struct VerifyArgs {
   std::string layout;
   std::string tol = "1e-9";
+  std::string max_cells = "20000000";
 };
 
 int RunVerify(const VerifyArgs& v) {
   double tol = ParseDouble("--tol", v.tol);
   if (!(tol >= 0)) throw InputError("--tol: must be non-negative");
   auto t0 = std::chrono::steady_clock::now();
+  int64_t max_cells = ParseInt("--max-cells", v.max_cells);
+  if (max_cells <= 0) throw InputError("--max-cells: must be positive");
   Layout layout = ReadLayoutJson(v.layout);
+  // CGAL recomputes every cell of the window: check the budget first.
+  const double cells = (layout.outline.width / layout.lattice.cell_w + 4) * (layout.outline.height / layout.lattice.cell_h + 4);
+  if (!(cells <= static_cast<double>(max_cells)))
+    throw InputError(v.layout + ": its window has about " + Approx(cells) + " cells, over the budget of " +
+                     std::to_string(max_cells) + " cells (raise it with --max-cells)");
   VerifyReport r = VerifyLayout(layout, tol);
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("verify %s: %zu cells compared, %zu missing, %zu neighbour-set mismatches, "
@@ -173,17 +274,16 @@ int RunVerify(const VerifyArgs& v) {
               v.layout.c_str(), r.cells_compared, r.missing_cells, r.neighbor_mismatches,
               r.vertex_count_mismatches, r.max_vertex_dev, tol, r.max_area_error, r.area_sum_rel_error, secs);
   if (!r.Ok(tol)) {
-    std::fprintf(stderr, "glassgen: verify: %s: disagrees with CGAL: %s\n", v.layout.c_str(), r.first_problem.c_str());
+    PrintError("verify: " + v.layout + ": disagrees with CGAL: " + r.first_problem);
     return static_cast<int>(ExitCode::VerifyMismatch);
   }
   return 0;
 }
 
-int RunWindow(CoreOptions& o) {
+int RunWindow(CoreOptions& o, long long max_memory_mb) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (EstimateCells(o) > static_cast<double>(o.max_cells))
-    throw InputError("--size/--cell: about " + std::to_string(static_cast<long long>(EstimateCells(o))) +
-                     " cells exceed the budget of " + std::to_string(o.max_cells) + " (raise it with --max-cells)");
+  CheckBudgets(o, max_memory_mb);
+  CheckCameFitsCells(o);
   for (const Stage& st : Stages())
     if (st.check) st.check(o);
   Outline outline = MakeOutline(o.outline, o.width, o.height, o.tolerance);
@@ -197,8 +297,18 @@ int RunWindow(CoreOptions& o) {
   if (!o.formats.empty()) out = std::make_unique<OutputSet>(o.out);
   Layout layout = ComputeCells(outline, lattice, co);
   if (layout.cells.empty()) throw InputError("--size/--cell: the window has no cells");
+  const std::vector<int> under_came = PiecesUnderCame(o, layout);
+  CheckPiecesUnderCame(o, layout, under_came);
   const auto t_cells = std::chrono::steady_clock::now();
   RunContext ctx{o, layout, out.get(), {}, {}, {}, {}, {}, {}};
+  if (!under_came.empty()) {
+    std::string ids = "[" + IdList(under_came, under_came.size()) + "]";
+    ctx.json.top_level.push_back({"covered_by_came", ids});
+    PrintError("warning: --came: the " + Approx2(o.came) + " mm came face covers " +
+               std::to_string(under_came.size()) + " piece" + (under_came.size() > 1 ? "s" : "") +
+               " entirely (cells " + IdList(under_came, 8) +
+               (o.formats.count("json") ? "; listed in " + o.name + ".json as covered_by_came)" : ")"));
+  }
   for (const Stage& st : Stages()) {
     if (!st.run) continue;
     st.run(ctx);
@@ -239,6 +349,7 @@ int Main(int argc, char** argv) {
   win->add_option("--formats", raw.formats, "files to write: comma list of json, png, inc, svg, dxf, ... or none")->type_name("LIST")->capture_default_str();
   win->add_option("--threads", o.threads, "worker threads (0: all cores); output does not depend on it")->type_name("N")->capture_default_str();
   win->add_option("--max-cells", raw.max_cells, "refuse windows with more cells than this")->type_name("N")->capture_default_str();
+  win->add_option("--max-memory", raw.max_memory, "refuse windows whose cells and layout need more memory than this, MB")->type_name("MB")->capture_default_str();
   win->add_option("--came", raw.came, "lead came face width, mm (0: no lead, blended regions)")->type_name("MM")->capture_default_str();
   win->add_option("--heart", raw.heart, "came heart (gap between pieces), mm")->type_name("MM")->capture_default_str();
   win->add_option("--came-depth", raw.came_depth, "came depth (thickness across the glass), mm")->type_name("MM")->capture_default_str();
@@ -253,7 +364,12 @@ int Main(int argc, char** argv) {
   CLI::App* ver = app.add_subcommand("verify", "recompute a layout's cells with CGAL and compare");
   ver->add_option("layout", va.layout, "layout file NAME.json")->required()->type_name("LAYOUT.json");
   ver->add_option("--tol", va.tol, "largest vertex deviation allowed, lattice units")->type_name("X")->capture_default_str();
+  ver->add_option("--max-cells", va.max_cells, "refuse layouts whose window has more cells than this")->type_name("N")->capture_default_str();
 
+  if (argc >= 2 && argv[1][0] != '-' && std::string(argv[1]) != "window" && std::string(argv[1]) != "verify") {
+    PrintError(std::string("unknown command '") + argv[1] + "' (window, verify; see glassgen --help)");
+    return static_cast<int>(ExitCode::BadInput);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -263,22 +379,26 @@ int Main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "glassgen: %s\n", e.what());
+    PrintError(e.what());
     return static_cast<int>(ExitCode::BadInput);
   }
   try {
     if (*ver) return RunVerify(va);
     FinishCore(raw, o);
-    return RunWindow(o);
+    return RunWindow(o, raw.max_memory_mb);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "glassgen: %s\n", e.what());
+    PrintError(e.what());
     return static_cast<int>(ExitCode::BadInput);
   } catch (const OutputError& e) {
-    std::fprintf(stderr, "glassgen: %s\n", e.what());
+    PrintError(e.what());
     return static_cast<int>(ExitCode::OutputFailed);
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "glassgen: out of memory (lower --size, raise --cell or lower the image resolution)\n");
     return static_cast<int>(ExitCode::BadInput);
+  } catch (const std::exception& e) {
+    // A bug, not bad input; the stack has unwound, so temp files are gone.
+    PrintError(std::string("internal error: ") + e.what());
+    return static_cast<int>(ExitCode::Internal);
   }
 }
 

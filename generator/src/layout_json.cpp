@@ -1,7 +1,9 @@
 #include "layout_json.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 
 #include <nlohmann/json.hpp>
 
@@ -68,6 +70,8 @@ Polygon ReadPolygon(const nlohmann::json& j) {
 }  // namespace
 
 Layout ReadLayoutJson(const std::string& path) {
+  struct stat st;
+  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a layout file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open layout file");
   std::stringstream ss;
@@ -86,6 +90,13 @@ Layout ReadLayoutJson(const std::string& path) {
     layout.outline.width = win.at("width").get<double>();
     layout.outline.height = win.at("height").get<double>();
     layout.outline.polygon = ReadPolygon(win.at("polygon"));
+    const double kMaxMm = 1e7;  // as `glassgen window --size`
+    if (!(layout.outline.width > 0 && layout.outline.width <= kMaxMm && layout.outline.height > 0 &&
+          layout.outline.height <= kMaxMm))
+      throw InputError(path + ": window width and height must be positive and at most 1e7 mm");
+    for (Vec2 v : layout.outline.polygon)
+      if (!(std::isfinite(v.x) && std::isfinite(v.y)))
+        throw InputError(path + ": window polygon has a non-finite vertex");
     const auto& lat = j.at("lattice");
     layout.lattice.cell_w = lat.at("cell").at(0).get<double>();
     layout.lattice.cell_h = lat.at("cell").at(1).get<double>();
@@ -94,20 +105,41 @@ Layout ReadLayoutJson(const std::string& path) {
     layout.lattice.origin_i = lat.at("origin").at(0).get<int64_t>();
     layout.lattice.origin_j = lat.at("origin").at(1).get<int64_t>();
     if (!(layout.lattice.cell_w > 0) || !(layout.lattice.cell_h > 0) || !(layout.lattice.jitter >= 0) ||
-        !(layout.lattice.jitter <= 1))
-      throw InputError(path + ": lattice cell must be positive and jitter in [0, 1]");
+        !(layout.lattice.jitter <= 1) || !(layout.lattice.cell_w <= kMaxMm) || !(layout.lattice.cell_h <= kMaxMm))
+      throw InputError(path + ": lattice cell must be positive (at most 1e7 mm) and jitter in [0, 1]");
+    const int64_t kMaxOrigin = int64_t(1) << 60;
+    for (int64_t v : {layout.lattice.origin_i, layout.lattice.origin_j})
+      if (v > kMaxOrigin || v < -kMaxOrigin) throw InputError(path + ": lattice origin beyond 2^60 in magnitude");
     if (layout.outline.polygon.size() < 3 || !IsConvexCcw(layout.outline.polygon))
       throw InputError(path + ": window polygon must be convex and counter-clockwise");
     for (const auto& jc : j.at("cells")) {
       Cell c;
-      c.i = jc.at("lattice").at(0).get<int64_t>() - layout.lattice.origin_i;
-      c.j = jc.at("lattice").at(1).get<int64_t>() - layout.lattice.origin_j;
+      // Window-relative index, without signed overflow for hostile files.
+      const int64_t ai = jc.at("lattice").at(0).get<int64_t>(), aj = jc.at("lattice").at(1).get<int64_t>();
+      if (ai > kMaxOrigin * 2 || ai < -kMaxOrigin * 2 || aj > kMaxOrigin * 2 || aj < -kMaxOrigin * 2)
+        throw InputError(path + ": cell " + std::to_string(layout.cells.size()) + ": lattice index out of range");
+      c.i = ai - layout.lattice.origin_i;
+      c.j = aj - layout.lattice.origin_j;
       c.site = {jc.at("site").at(0).get<double>(), jc.at("site").at(1).get<double>()};
       c.polygon = ReadPolygon(jc.at("polygon"));
       c.area = jc.at("area").get<double>();
       c.neighbors = jc.at("neighbors").get<std::vector<int>>();
       if (jc.contains("edge_neighbors")) c.edge_neighbors = jc.at("edge_neighbors").get<std::vector<int>>();
+      for (Vec2 v : c.polygon)
+        if (!(std::isfinite(v.x) && std::isfinite(v.y)))
+          throw InputError(path + ": cell " + std::to_string(layout.cells.size()) + ": non-finite polygon vertex");
+      if (!(std::isfinite(c.site.x) && std::isfinite(c.site.y)))
+        throw InputError(path + ": cell " + std::to_string(layout.cells.size()) + ": non-finite site");
       layout.cells.push_back(std::move(c));
+    }
+    // Ids refer to cells of this file.
+    const int n = static_cast<int>(layout.cells.size());
+    for (size_t id = 0; id < layout.cells.size(); ++id) {
+      for (int k : layout.cells[id].neighbors)
+        if (k < 0 || k >= n) throw InputError(path + ": cell " + std::to_string(id) + ": neighbour id " + std::to_string(k) + " out of range");
+      for (int k : layout.cells[id].edge_neighbors)
+        if (k != kBorder && (k < 0 || k >= n))
+          throw InputError(path + ": cell " + std::to_string(id) + ": edge neighbour id " + std::to_string(k) + " out of range");
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": malformed layout: " + e.what());

@@ -9,7 +9,8 @@
 namespace glassgen {
 
 // Exit codes of the command, documented in README.md.
-enum class ExitCode : int { Ok = 0, VerifyMismatch = 1, BadInput = 2, OutputFailed = 3 };
+// 4: an internal error (a bug: please report it); outputs are still atomic.
+enum class ExitCode : int { Ok = 0, VerifyMismatch = 1, BadInput = 2, OutputFailed = 3, Internal = 4 };
 
 // Bad arguments or input files. `what` is "<flag or file>: <why>".
 struct InputError : std::runtime_error {

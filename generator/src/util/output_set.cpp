@@ -1,11 +1,13 @@
 #include "util/output_set.h"
 
 #include <atomic>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <mutex>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -17,13 +19,27 @@ namespace {
 // Temp files alive in this process, for the signal handler. Fixed-size and
 // lock-free to read, since a handler may run at any point.
 constexpr int kMaxTemps = 256;
-char g_temps[kMaxTemps][1024];
+constexpr size_t kMaxPath = 4096;
+char g_temps[kMaxTemps][kMaxPath];
 std::atomic<bool> g_used[kMaxTemps];
+// Directories this process created for --out, deepest last; removed (when
+// still empty) if the run does not commit.
+constexpr int kMaxDirs = 64;
+char g_dirs[kMaxDirs][kMaxPath];
+std::atomic<int> g_dir_count{0};
+std::atomic<bool> g_committed{false};
 std::mutex g_mutex;
 
+void RemoveCreatedDirs() {
+  for (int k = g_dir_count.load() - 1; k >= 0; --k) rmdir(g_dirs[k]);  // fails harmlessly when not empty
+  g_dir_count.store(0);
+}
+
+// Only async-signal-safe calls: unlink, rmdir, signal, raise.
 void OnSignal(int sig) {
   for (int k = 0; k < kMaxTemps; ++k)
     if (g_used[k].load()) unlink(g_temps[k]);
+  if (!g_committed.load()) RemoveCreatedDirs();
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
@@ -33,10 +49,12 @@ void InstallHandlers() {
   std::call_once(once, [] {
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
+    std::signal(SIGHUP, OnSignal);
   });
 }
 
 void Register(const std::string& path) {
+  if (path.size() >= kMaxPath) throw OutputError(path.substr(0, 64) + "...: path too long");
   std::lock_guard<std::mutex> lock(g_mutex);
   for (int k = 0; k < kMaxTemps; ++k) {
     if (!g_used[k].load()) {
@@ -45,6 +63,7 @@ void Register(const std::string& path) {
       return;
     }
   }
+  throw OutputError(path + ": more than 256 output files in one run");
 }
 
 void Unregister(const std::string& path) {
@@ -63,8 +82,15 @@ void MakeDirs(const std::string& dir) {
       if (stat(partial.c_str(), &st) == 0) {
         if (!S_ISDIR(st.st_mode))
           throw OutputError("--out " + dir + ": " + partial + " exists and is not a directory");
-      } else if (mkdir(partial.c_str(), 0777) != 0 && errno != EEXIST) {
-        throw OutputError("--out " + dir + ": cannot create directory: " + std::strerror(errno));
+      } else if (mkdir(partial.c_str(), 0777) == 0) {
+        std::lock_guard<std::mutex> lock(g_mutex);
+        int k = g_dir_count.load();
+        if (k < kMaxDirs && partial.size() < kMaxPath) {
+          std::snprintf(g_dirs[k], sizeof g_dirs[k], "%s", partial.c_str());
+          g_dir_count.store(k + 1);
+        }
+      } else if (errno != EEXIST) {
+        throw OutputError("--out " + dir + ": cannot create directory " + partial + ": " + std::strerror(errno));
       }
     }
   }
@@ -73,10 +99,22 @@ void MakeDirs(const std::string& dir) {
 }  // namespace
 
 OutputSet::OutputSet(const std::string& dir) : dir_(dir.empty() ? "." : dir) {
+  if (dir_.size() >= kMaxPath - 256) throw OutputError("--out: path too long");
   InstallHandlers();
-  MakeDirs(dir_);
-  if (access(dir_.c_str(), W_OK | X_OK) != 0)
-    throw OutputError("--out " + dir_ + ": directory is not writable");
+  g_committed.store(false);
+  try {
+    MakeDirs(dir_);
+    // Probe by creating a file: access() says yes to root on read-only
+    // file systems and pseudo-file systems.
+    std::string probe = dir_ + "/.glassgen-tmp-" + std::to_string(getpid()) + "-probe";
+    int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+    if (fd < 0) throw OutputError("--out " + dir_ + ": directory is not writable: " + std::strerror(errno));
+    close(fd);
+    unlink(probe.c_str());
+  } catch (...) {
+    RemoveCreatedDirs();
+    throw;
+  }
 }
 
 OutputSet::~OutputSet() {
@@ -85,6 +123,7 @@ OutputSet::~OutputSet() {
     unlink(e.temp.c_str());
     Unregister(e.temp);
   }
+  RemoveCreatedDirs();
 }
 
 std::string OutputSet::FinalPath(const std::string& name) const { return dir_ + "/" + name; }
@@ -113,6 +152,9 @@ void OutputSet::Commit() {
     Unregister(e.temp);
   }
   committed_ = true;
+  g_committed.store(true);
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_dir_count.store(0);  // they hold the outputs now
 }
 
 }  // namespace glassgen

@@ -15,15 +15,28 @@ std::string Fmt(double v) {
   os << v;
   return os.str();
 }
+
+// Plain decimal notation only: no spaces, hex floats, "nan" or "inf".
+bool LooksDecimal(const std::string& s, bool allow_fraction) {
+  for (char c : s) {
+    bool ok = (c >= '0' && c <= '9') || c == '+' || c == '-' ||
+              (allow_fraction && (c == '.' || c == 'e' || c == 'E'));
+    if (!ok) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 double ParseDouble(const std::string& flag, const std::string& s) {
   if (s.empty()) throw InputError(flag + ": empty value, expected a number");
+  if (s.size() > 64) throw InputError(flag + ": value too long to be a number");
+  if (s.find_first_of("nNiI") != std::string::npos) throw InputError(flag + ": '" + s + "' is not a finite number");
+  if (!LooksDecimal(s, true)) throw InputError(flag + ": '" + s + "' is not a number");
   errno = 0;
   char* end = nullptr;
   double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size())
-    throw InputError(flag + ": '" + s + "' is not a number");
+  if (end != s.c_str() + s.size()) throw InputError(flag + ": '" + s + "' is not a number");
   if (!std::isfinite(v) || errno == ERANGE) throw InputError(flag + ": '" + s + "' is not a finite number");
   if (s.find_first_of("nNiI") != std::string::npos) throw InputError(flag + ": '" + s + "' is not a finite number");
   return v;
@@ -31,6 +44,7 @@ double ParseDouble(const std::string& flag, const std::string& s) {
 
 int64_t ParseInt(const std::string& flag, const std::string& s) {
   if (s.empty()) throw InputError(flag + ": empty value, expected an integer");
+  if (s.size() > 64 || !LooksDecimal(s, false)) throw InputError(flag + ": '" + (s.size() > 64 ? s.substr(0, 64) + "..." : s) + "' is not an integer");
   errno = 0;
   char* end = nullptr;
   long long v = std::strtoll(s.c_str(), &end, 10);
