@@ -122,9 +122,14 @@ plane { y, -0.02 texture { pigment { rgb <0.35, 0.42, 0.25> } } }
 #declare T_Apse = transform { scale Mm
   translate <-ApseLancet_Width * Mm / 2, Apse_Sill, Z_Apse + Wall_T / 2> }
 
-object { NaveLancet transform T_Lancet }
-object { NaveArch   transform T_Arch }
-object { ApseLancet transform T_Apse }
+// With Photons=1 the windows are photon targets: the sun's light through
+// them is carried by photons (softer, slower) instead of filtered shadows.
+#macro Window_Photons()
+  #if (Photons) photons { target 1.0 refraction on reflection off collect off } #end
+#end
+object { NaveLancet transform T_Lancet Window_Photons() }
+object { NaveArch   transform T_Arch   Window_Photons() }
+object { ApseLancet transform T_Apse   Window_Photons() }
 
 // ---- The building
 #declare Openings = union {
@@ -225,6 +230,14 @@ union {
     cylinder { <0, -0.1, 0>, <0, 0.1, 0>, Hole_R - 0.004 }
     translate y * Table_Top
   }
+  // A white marble slab just under the glass: light crosses the glass, is
+  // scattered by the slab and crosses the glass again, so the lead-free
+  // top reads as bright stained glass rather than a dark hole.
+  difference {
+    box { <-Top_W / 2, Table_Top - 0.05, -Top_D / 2>, <Top_W / 2, Table_Top - 0.004, Top_D / 2> }
+    cylinder { <0, Table_Top - 0.1, 0>, <0, Table_Top + 0.1, 0>, Hole_R }
+    texture { CP_Marble_Light scale 0.5 }
+  }
   // Marble frame round the glass and a marble ring round the hole.
   difference {
     box { <-Top_W / 2 - Frame, Table_Top - 0.06, -Top_D / 2 - Frame>, <Top_W / 2 + Frame, Table_Top + 0.012, Top_D / 2 + Frame> }
@@ -287,7 +300,15 @@ intersection {
   sphere { 0, 1 scale Globe_R * 0.93 }
   plane { -y, -(Globe_R.y * cos(Globe_ThetaMax) + 0.02) }
   translate Table_C + y * Globe_Y
-  texture { pigment { rgb <1, 0.88, 0.7> } finish { ambient 0 diffuse 0 emission 0.75 } }
+  // Brighter where it faces the viewer (aoi 1), dimmer towards the rim
+  // (aoi 0.5), so the glowing ellipsoid reads as round.
+  texture {
+    aoi
+    texture_map {
+      [0.5 pigment { rgb <1, 0.80, 0.55> } finish { ambient 0 diffuse 0 emission 0.12 }]
+      [1.0 pigment { rgb <1, 0.90, 0.74> } finish { ambient 0 diffuse 0 emission 1.0 }]
+    }
+  }
   no_shadow no_radiosity
 }
 

@@ -39,7 +39,7 @@ global_settings {
 
 camera {
   perspective
-  location <-1.2, 0.95, -1.25>
+  location <-1.02, 0.84, -1.06>
   look_at  <0.0, 0.12, -0.1>
   right    x * image_width / image_height
   angle    46
@@ -66,7 +66,7 @@ light_source {
 // Sand with ripples and a few pebbles.
 plane { y, 0
   texture {
-    pigment { granite color_map { [0 rgb <0.62, 0.52, 0.38>] [1 rgb <0.52, 0.43, 0.30>] } scale 0.05 }
+    pigment { granite color_map { [0 rgb <0.56, 0.45, 0.31>] [1 rgb <0.46, 0.36, 0.24>] } scale 0.05 }
     normal { average normal_map {
       [1 wrinkles 0.35 scale 0.03]
       [1 waves 0.25 scale <0.12, 1, 0.5> rotate y * 25 turbulence 0.4]
@@ -74,14 +74,17 @@ plane { y, 0
     finish { ambient 0.05 diffuse 0.75 }
   }
 }
-#declare Seed = seed(42);
-#for (K, 1, 26)
-  #local P = <rand(Seed) * 3.2 - 1.4, 0, rand(Seed) * 3.2 - 0.9>;
-  #if (vlength(P * <1, 0, 1.3>) > 0.8)
-    sphere { 0, 1 scale <0.025 + 0.03 * rand(Seed), 0.012 + 0.01 * rand(Seed), 0.02 + 0.025 * rand(Seed)>
-      rotate y * 360 * rand(Seed) translate P
-      texture { pigment { granite color_map { [0 rgb <0.30, 0.26, 0.22>] [1 rgb <0.55, 0.50, 0.44>] } scale 0.02 }
+#declare Seed = seed(7);
+#declare Pebbles = 0;
+#while (Pebbles < 14)
+  #local P = <rand(Seed) * 3.0 - 1.2, 0, rand(Seed) * 3.0 - 0.8>;
+  #if (vlength(P * <1, 0, 1.3>) > 0.85)
+    sphere { 0, 1 scale <0.02 + 0.035 * rand(Seed), 0.012 + 0.01 * rand(Seed), 0.018 + 0.03 * rand(Seed)>
+      rotate y * 360 * rand(Seed) translate P - y * 0.004
+      texture { pigment { granite color_map { [0 rgb <0.26, 0.22, 0.19>] [1 rgb <0.50, 0.44, 0.38>] } scale 0.02 }
+                normal { granite 0.2 scale 0.01 }
                 finish { specular 0.2 roughness 0.03 } } }
+    #declare Pebbles = Pebbles + 1;
   #end
 #end
 

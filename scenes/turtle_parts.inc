@@ -37,7 +37,7 @@
   finish { ambient 0.04 diffuse 0.7 specular 0.35 roughness 0.02 }
 }
 #declare TP_Plastron_Tex = texture {
-  pigment { bozo color_map { [0 rgb <0.62, 0.52, 0.30>] [1 rgb <0.50, 0.40, 0.22>] } scale 0.04 }
+  pigment { bozo color_map { [0 rgb <0.90, 0.84, 0.66>] [1 rgb <0.80, 0.72, 0.52>] } scale 0.04 }
   finish { ambient 0.04 diffuse 0.7 specular 0.2 roughness 0.05 }
 }
 #declare TP_Rim_Tex = texture {
@@ -77,7 +77,7 @@
   #for (S, -1, 1, 2)
     sphere { <-0.668, TP_Rim_Y + 0.15, S * 0.062>, 0.013
       texture { pigment { rgb <0.02, 0.015, 0.01> }
-                finish { ambient 0 diffuse 0.3 specular 0.9 roughness 0.002 reflection 0.15 } } }
+                finish { ambient 0 diffuse 0.3 specular 0.8 roughness 0.002 reflection 0.04 } } }
   #end
 }
 
