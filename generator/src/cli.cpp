@@ -74,24 +74,42 @@ std::string Approx2(double v) {
   return os.str();
 }
 
+// The command line for file headers, as a shell would take it back. Options
+// that cannot change any output (--threads, -q, -v) are left out so files are
+// byte-identical whatever they are, and control characters are escaped so
+// the line stays one comment line in NAME.inc (a CR would end a POV-Ray
+// comment and let SDL in).
 std::string JoinCommandLine(int argc, char** argv) {
-  std::string s;
-  for (int k = 0; k < argc; ++k) {
-    if (k) s += ' ';
+  std::string s = "glassgen";
+  for (int k = 1; k < argc; ++k) {
     std::string a = argv[k];
-    if (k == 0) a = "glassgen";
-    bool plain = !a.empty() && a.find_first_of(" \t\n'\"\\$`*?;&|<>()") == std::string::npos;
+    if (a == "--threads") {
+      ++k;
+      continue;
+    }
+    if (a.rfind("--threads=", 0) == 0 || a == "-q" || a == "--quiet" || a == "-v" || a == "--verbose") continue;
+    s += ' ';
+    bool plain = !a.empty() && a.find_first_of(" \t\n'\"\\$`*?;&|<>()#") == std::string::npos;
+    for (unsigned char c : a)
+      if (c < 0x20 || c >= 0x7f) plain = false;
     if (plain) {
       s += a;
-    } else {
-      s += '\'';
-      for (char c : a) {
-        if (c == '\'') s += "'\\''";
-        else if (c == '\n') s += "\\n";
-        else s += c;
-      }
-      s += '\'';
+      continue;
     }
+    s += "$'";  // ANSI-C quoting: every byte printable
+    for (unsigned char c : a) {
+      if (c == '\'' || c == '\\') {
+        s += '\\';
+        s += static_cast<char>(c);
+      } else if (c < 0x20 || c >= 0x7f) {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\x%02x", c);
+        s += buf;
+      } else {
+        s += static_cast<char>(c);
+      }
+    }
+    s += '\'';
   }
   return s;
 }
