@@ -1,0 +1,66 @@
+// `make bench QUICK=1` keeps working: runs generator/bench/run.sh in quick
+// mode into a temp dir and checks that the report, its headline table and
+// its plots were written. Never checks timings (the machine is shared).
+// The other engineers' benchmark sections are skipped (BENCH_SKIP=others)
+// to keep this test under a minute; `make bench` runs them.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+namespace {
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+bool IsPng(const std::string& path) {
+  std::string s = ReadFile(path);
+  return s.size() > 1000 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+}
+
+TEST(BenchQuick, WritesReportAndPlots) {
+  const std::string bin = GLASSGEN_BIN;                       // BUILD/bin/glassgen
+  const std::string build = bin.substr(0, bin.rfind("/bin/"));  // BUILD
+  char tmpl[] = "/tmp/glassgen_bench_quick_XXXXXX";
+  ASSERT_NE(mkdtemp(tmpl), nullptr);
+  const std::string out = tmpl;
+  const std::string cmd = "QUICK=1 BENCH_SKIP=others BUILD='" + build + "' BENCH_OUT='" + out + "' '" +
+                          GLASSGEN_SOURCE_DIR "/generator/bench/run.sh' > '" + out + "/log.txt' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  const std::string log = ReadFile(out + "/log.txt");
+  ASSERT_EQ(rc, 0) << log;
+  const std::string report = ReadFile(out + "/report.md");
+  ASSERT_FALSE(report.empty()) << log;
+  EXPECT_EQ(report.rfind("# glassgen benchmark report", 0), 0u);
+  // The machine is named and the headline table is on top, before any section.
+  EXPECT_NE(report.find("Machine: **"), std::string::npos);
+  const size_t headline = report.find("## Headline");
+  const size_t table = report.find("| cells | glassgen 1 thread | glassgen 2 threads | CGAL");
+  const size_t first_section = report.find("## 1. Cells");
+  ASSERT_NE(headline, std::string::npos);
+  ASSERT_NE(table, std::string::npos);
+  ASSERT_NE(first_section, std::string::npos);
+  EXPECT_LT(headline, table);
+  EXPECT_LT(table, first_section);
+  // Two measured sizes, each compared with CGAL.
+  EXPECT_NE(report.find("| 1e4 |"), std::string::npos);
+  EXPECT_NE(report.find("| 1e5 |"), std::string::npos);
+  EXPECT_EQ(report.find("| NO |"), std::string::npos) << "glassgen and CGAL disagree";
+  EXPECT_EQ(report.find("failed:"), std::string::npos) << report;
+  for (const char* png : {"cells_throughput.png", "scaling.png", "crackle_flat.png"})
+    EXPECT_TRUE(IsPng(out + "/" + png)) << png;
+  // The printed headline is the report's.
+  EXPECT_NE(log.find("| cells | glassgen 1 thread"), std::string::npos);
+  std::system(("rm -rf '" + out + "'").c_str());
+}
+
+}  // namespace
