@@ -41,7 +41,28 @@ Polygon InsetPiece(const Polygon& poly, const std::vector<double>& dist, const P
   for (size_t k = 0; k < n; ++k) clip(poly[k], poly[(k + 1) % n], dist[k]);
   const size_t m = outline.size();
   for (size_t k = 0; k < m; ++k) clip(outline[k], outline[(k + 1) % m], outline_dist);
-  return work.vertices;
+  // A border edge and its outline edge are one line clipped twice: drop the
+  // near-duplicate and straight vertices that leaves (cutters want no extra nodes).
+  Polygon& p = work.vertices;
+  double scale = 0;
+  for (Vec2 v : p) scale = std::max(scale, std::max(std::fabs(v.x), std::fabs(v.y)));
+  const double eps = 1e-12 * std::max(1.0, scale);
+  for (bool changed = true; changed && p.size() >= 3;) {
+    changed = false;
+    for (size_t k = 0; k < p.size() && p.size() >= 3; ++k) {
+      Vec2 prev = p[(k + p.size() - 1) % p.size()], cur = p[k], next = p[(k + 1) % p.size()];
+      Vec2 u = cur - prev, w = next - cur;
+      bool dup = Length(u) <= eps;
+      bool straight = !dup && Length(w) > eps && std::fabs(Cross(u, w)) <= 1e-12 * Length(u) * Length(w) && Dot(u, w) > 0;
+      if (dup || straight) {
+        p.erase(p.begin() + static_cast<std::ptrdiff_t>(k));
+        changed = true;
+        break;
+      }
+    }
+  }
+  if (p.size() < 3 || !(SignedArea(p) > 0)) p.clear();
+  return p;
 }
 
 bool ClipSegmentConvex(Vec2& a, Vec2& b, const Polygon& poly) {
@@ -197,7 +218,8 @@ PieceSet BuildPieces(const Layout& layout, const PieceOptions& o) {
   if (o.merge_small) {
     for (size_t c = 0; c < nc; ++c) {
       Piece& p = pieces[c];
-      if (!alive[c] || p.cells.size() != 1 || p.cut_area >= o.min_piece) continue;
+      // Cells all under lead have no glass to save: leave them.
+      if (!alive[c] || p.cells.size() != 1 || p.cut.size() < 3 || p.cut_area >= o.min_piece) continue;
       std::vector<std::pair<double, int>> cand;
       for (size_t e = 0; e < p.polygon.size(); ++e) {
         int nb = p.edge_neighbors[e];
