@@ -79,6 +79,7 @@ struct CellGeom {
   Polygon tex;    // polygon, texel coordinates (y down)
   Polygon glass;  // inset glass polygon, texel coordinates (may be empty)
   std::vector<EdgeLine> edges;
+  std::vector<EdgeLine> outline;  // outline lines within border_came of the cell
   double y0 = 0, y1 = 0;  // texel rows spanned by tex
 };
 
@@ -182,6 +183,23 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
       // Glass: d >= r  <=>  -n.x <= -(n.p) - r... written as a x + b y <= c.
       if (r > 0 && m >= 3) {
         m = ClipLe(a, m, b, -nx, -ny, -(nx * p.x + ny * p.y) - r);
+        std::copy(b, b + m, a);
+      }
+    }
+    // The border came covers every point within border_came of the outline,
+    // also in cells that do not touch it: clip by the outline lines in reach.
+    if (o.border_came > 0 && m >= 3) {
+      const Polygon& ol = layout.outline.polygon;
+      for (size_t k = 0; k < ol.size() && m >= 3; ++k) {
+        const Vec2 p = ol[k], q = ol[(k + 1) % ol.size()];
+        const double len = Length(q - p);
+        if (!(len > 0)) continue;
+        const double nx = -(q.y - p.y) / len, ny = (q.x - p.x) / len;
+        double dmin = 1e300;
+        for (Vec2 v : c.polygon) dmin = std::min(dmin, nx * (v.x - p.x) + ny * (v.y - p.y));
+        if (dmin >= o.border_came) continue;
+        g.outline.push_back({nx, ny, -(nx * p.x + ny * p.y), o.border_came, kBorder});
+        m = ClipLe(a, m, b, -nx, -ny, -(nx * p.x + ny * p.y) - o.border_came);
         std::copy(b, b + m, a);
       }
     }
@@ -297,6 +315,7 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
         if (o.border_falloff > 0) {
           double s = 1e300;
           for (const EdgeLine& e : g.edges) s = std::min(s, e.nx * x + e.ny * y + e.c - e.r);
+          for (const EdgeLine& e : g.outline) s = std::min(s, e.nx * x + e.ny * y + e.c - e.r);
           L.lead[t] = static_cast<float>(std::clamp(0.5 - s / o.border_falloff, 0.0, 1.0));
         } else {
           L.lead[t] = static_cast<float>(std::clamp(1.0 - glass[t], 0.0, 1.0));
@@ -305,17 +324,31 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
         double col[3] = {lin[static_cast<size_t>(id)][0], lin[static_cast<size_t>(id)][1], lin[static_cast<size_t>(id)][2]};
         double rho = dens[static_cast<size_t>(id)];
         if (!lead && o.blend > 0) {
-          double best = 1e300;
-          int nb = -1;
-          for (const EdgeLine& e : g.edges) {
-            if (e.nb < 0) continue;
-            double d = e.nx * x + e.ny * y + e.c;
-            if (d < best) best = d, nb = e.nb;
-          }
-          if (nb >= 0 && best < 0.5 * o.blend) {
-            const double w = 0.5 + std::max(0.0, best) / o.blend;
-            for (int k = 0; k < 3; ++k) col[k] = w * col[k] + (1 - w) * lin[static_cast<size_t>(nb)][k];
-            rho = w * rho + (1 - w) * dens[static_cast<size_t>(nb)];
+          // Partition of unity over the cell and its neighbours: weight
+          // clamp(0.5 + s / blend) of the signed distance s into each cell,
+          // normalised. Continuous everywhere (distances are), 50/50 on an edge.
+          double s_own = 1e300;
+          for (const EdgeLine& e : g.edges) s_own = std::min(s_own, e.nx * x + e.ny * y + e.c);
+          if (s_own < 0.5 * o.blend) {
+            const double w_own = std::min(1.0, 0.5 + s_own / o.blend);
+            double acc[3] = {w_own * col[0], w_own * col[1], w_own * col[2]}, acc_rho = w_own * rho, wsum = w_own;
+            for (int nb : layout.cells[static_cast<size_t>(id)].neighbors) {
+              const Polygon& q = layout.cells[static_cast<size_t>(nb)].polygon;
+              double d2 = 1e300;
+              for (size_t k = 0; k < q.size(); ++k) {
+                const Vec2 a = q[k], ab = q[(k + 1) % q.size()] - a;
+                const double t = std::clamp(((x - a.x) * ab.x + (y - a.y) * ab.y) / Dot(ab, ab), 0.0, 1.0);
+                const double dx = x - a.x - t * ab.x, dy = y - a.y - t * ab.y;
+                d2 = std::min(d2, dx * dx + dy * dy);
+              }
+              const double w = 0.5 - std::sqrt(d2) / o.blend;
+              if (w <= 0) continue;
+              for (int k = 0; k < 3; ++k) acc[k] += w * lin[static_cast<size_t>(nb)][k];
+              acc_rho += w * dens[static_cast<size_t>(nb)];
+              wsum += w;
+            }
+            for (int k = 0; k < 3; ++k) col[k] = acc[k] / wsum;
+            rho = acc_rho / wsum;
           }
         }
         if (look) {

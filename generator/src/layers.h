@@ -8,17 +8,20 @@
 //           outline); ties on a shared edge go to the higher id.
 //   lead    exact box-filtered coverage of the lead: 1 minus the area of the
 //           texel covered by the cells' glass, where a cell's glass is the
-//           cell inset by came / 2 on edges shared with a neighbour and by
-//           border_came on the outline (an intersection of half-planes, so
-//           inside a convex cell the lead is exactly the points within
-//           came / 2 of an edge: the exact distance, one width everywhere).
+//           cell minus the points within came / 2 of its shared edges and
+//           within border_came of the outline: an intersection of half-planes
+//           (inside a convex cell the distance to the nearest edge is the
+//           distance to the nearest edge line), so the lead is exactly the
+//           points within came / 2 of an edge, one width everywhere.
 //           Areas are clipped polygons, analytic up to rounding (< 1e-6).
 //           With --border-falloff F > 0 the lead is instead a linear ramp of
 //           the exact signed distance over F at the texel centre.
 //   filter  pigment density (1 full pigment, 0 clear glass) after the glass look
 //   color   linear-light colour after the glass look, stored as sRGB bytes
 // With came 0 (or --came-style none) there is no cell lead; colours blend
-// linearly across each edge over --blend mm (the seed's table top).
+// across edges over --blend mm (the seed's table top): each texel mixes its
+// cell and the neighbours with weights clamp(0.5 + s / blend) of its signed
+// distance s into each cell, normalised, so colours are continuous.
 // Output is independent of the thread count: rows are split into bands and
 // each texel is written by one band, visiting cells in id order.
 #pragma once
