@@ -603,6 +603,29 @@ TEST(PatternCli, SvgIsValidWithLayersAndPrintsAtOneToOne) {
   }
   // 300 x (400 + legend) mm on 190 x 277 mm printable, 15 mm overlap: 2 x 2 pages.
   EXPECT_EQ(pages, 4);
+  // Registration marks sit at the same pattern positions on neighbouring pages,
+  // inside the overlap band (x in [175, 190] between columns 1 and 2).
+  auto marks = [&](int k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/Pane_page_%02d.svg", k);
+    std::string page = Slurp(dir + name);
+    size_t a = page.find("id=\"registration\""), b = page.find("</g>", a);
+    std::set<std::pair<double, double>> m;
+    std::regex c("<circle cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\"");
+    std::string layer = page.substr(a, b - a);
+    for (auto it = std::sregex_iterator(layer.begin(), layer.end(), c); it != std::sregex_iterator(); ++it)
+      m.insert({std::stod((*it)[1].str()), std::stod((*it)[2].str())});
+    return m;
+  };
+  auto m1 = marks(1), m2 = marks(2);
+  int shared_marks = 0;
+  for (const auto& p : m1)
+    if (m2.count(p)) {
+      ++shared_marks;
+      EXPECT_GT(p.first, 175);
+      EXPECT_LT(p.first, 190);
+    }
+  EXPECT_GE(shared_marks, 3);
   // It renders.
   EXPECT_EQ(Sh("rsvg-convert -w 300 '" + svg_path + "' -o '" + dir + "/preview.png'"), 0);
   EXPECT_GT(Slurp(dir + "/preview.png").size(), 1000u);
@@ -699,6 +722,32 @@ TEST(PatternCli, ColoursLayerMatchesTheIdLayer) {
   EXPECT_GT(checked, tw * th / 2);
   EXPECT_EQ(wrong, 0);
   EXPECT_EQ(far_off, 0);
+  std::system(("rm -rf '" + dir + "' '" + dir + ".log'").c_str());
+}
+
+// Inkscape (optional: skipped when not installed) reads the layers at 1:1.
+TEST(PatternCli, InkscapeReadsTheLayersAtOneToOne) {
+  if (Sh("command -v inkscape >/dev/null 2>&1") != 0) GTEST_SKIP() << "inkscape is not installed";
+  std::string dir = TempDir("ink");
+  ASSERT_EQ(Glassgen(std::string(kWindow) + " --out " + dir + " --formats svg", dir + ".log"), 0) << Slurp(dir + ".log");
+  ASSERT_EQ(Sh("HOME='" + dir + "' inkscape --query-all '" + dir + "/Pane.svg' > '" + dir + "/query.txt' 2>/dev/null"), 0);
+  std::string q = Slurp(dir + "/query.txt");
+  std::map<std::string, std::vector<double>> boxes;
+  std::istringstream in(q);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string part;
+    while (std::getline(ss, part, ',')) f.push_back(part);
+    if (f.size() == 5) boxes[f[0]] = {std::stod(f[1]), std::stod(f[2]), std::stod(f[3]), std::stod(f[4])};
+  }
+  for (const char* layer : {"colours", "cartoon", "cut", "labels", "legend", "warnings"})
+    EXPECT_TRUE(boxes.count(layer)) << layer << "\n" << q.substr(0, 500);
+  // Inkscape reports px at 96 per inch: the colours layer spans the 300 x 400 mm window.
+  ASSERT_TRUE(boxes.count("colours"));
+  EXPECT_NEAR(boxes["colours"][2], 300 * 96 / 25.4, 0.1);
+  EXPECT_NEAR(boxes["colours"][3], 400 * 96 / 25.4, 0.1);
   std::system(("rm -rf '" + dir + "' '" + dir + ".log'").c_str());
 }
 
