@@ -11,6 +11,7 @@
 //   the working directory and passes scenes/quality/<QUALITY>.ini).
 // Declares read: Quality (0 draft, 1 preview, 2 final), Photons (0/1,
 // optional photon-mapped sun light instead of filtered shadows only),
+// Shafts (0/1, optional dusty air showing coloured sun shafts; ~10x slower),
 // View (0 the nave; 1 close-up of the near lancet; 2 looking down at its
 // sun patch on the floor - views 1 and 2 are used by the tests).
 // Units: metres (the generated windows are in mm and are scaled by 0.001).
@@ -19,6 +20,7 @@
 #ifndef(Quality) #declare Quality = 1; #end
 #ifndef(Photons) #declare Photons = 0; #end
 #ifndef(View) #declare View = 0; #end
+#ifndef(Shafts) #declare Shafts = 0; #end
 
 global_settings {
   assumed_gamma 1.0
@@ -34,7 +36,7 @@ global_settings {
       low_error_factor 0.5
       gray_threshold 0.0
       minimum_reuse  0.015
-      brightness     1.0
+      brightness     1.6   // lifts the bounced light only, not the sun patches
       adc_bailout    0.01
       normal on
     }
@@ -130,6 +132,20 @@ plane { y, -0.02 texture { pigment { rgb <0.35, 0.42, 0.25> } } }
 object { NaveLancet transform T_Lancet Window_Photons() }
 object { NaveArch   transform T_Arch   Window_Photons() }
 object { ApseLancet transform T_Apse   Window_Photons() }
+
+// ---- Dusty air: visible coloured sun shafts (optional, Declare=Shafts=1;
+// slow: every ray marches through the nave's air).
+#if (Shafts)
+  box { <-Half_W + 0.01, 0.01, Z_Back + 0.01>, <Half_W - 0.01, Wall_H + Half_W - 0.01, Z_Apse - 0.01>
+    hollow
+    texture { pigment { rgbt 1 } }
+    interior { media {
+      scattering { 1, rgb 0.006 extinction 0.2 }
+      method 3 samples (Quality > 1 ? 20 : 8) intervals 1 jitter 0.3
+    } }
+    no_shadow no_radiosity
+  }
+#end
 
 // ---- The building
 #declare Openings = union {
@@ -293,6 +309,7 @@ light_source {
   Bulb_P
   rgb <1.0, 0.85, 0.62> * 0.9
   fade_distance 1.1 fade_power 2
+  media_interaction off
 }
 // The frosted bulb that makes the glass glow (seen through the glass; it
 // neither blocks the bulb's light nor feeds radiosity).
@@ -320,6 +337,7 @@ light_source {
   Candle_P + y * (Candle_H + 0.03)
   rgb <1.0, 0.62, 0.28> * 2.2
   fade_distance 0.9 fade_power 2
+  media_interaction off
   #if (Quality > 1)
     area_light x * 0.03, z * 0.03, 3, 3 adaptive 1 jitter circular orient
   #end

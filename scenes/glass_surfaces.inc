@@ -26,11 +26,12 @@
 #declare SG_Surfaces_Inc_Temp = version;
 #version 3.7;
 
-// Radial profile of the chart. Chart radius (0 at the apex, 1 at the rim)
-// for arc length S along a meridian of total length L. Stereographic-like
-// profiles keep cells round but shrink them towards the rim; arc length
-// keeps their size but stretches them tangentially. SG_Chart_Power
-// blends: 1 = arc length (equidistant), < 1 compresses the rim.
+// Radial profile of the chart: chart radius (S / L)^SG_Chart_Power for arc
+// length S along a meridian of length L. With 1 (arc length) cells keep
+// their size along the meridians and are squeezed across them by r / S
+// (distance from the axis over arc length: 1 at the apex, about 0.5 on an
+// ellipsoid's equator). A power p > 1 multiplies that ratio by p but makes
+// the cells near the apex larger.
 #ifndef(SG_Chart_Power) #declare SG_Chart_Power = 1.0; #end
 
 // SG_Uv_Texture: a window's planar texture (x in [0, W], y in [0, H] mm)

@@ -217,12 +217,12 @@ void CheckChurchLeadLines() {
   EXPECT_GT(cols.size(), 0.6 * (x1 - x0)) << "lead lines reach only " << cols.size() << " columns";
 }
 
-// The shell fills the middle of the turtle's draft render: count distinct
+// The shell fills x 20-70%, y 20-60% of the turtle's draft render: count distinct
 // glass colours there (6 levels per channel) that cover at least 0.4% each.
 void CheckTurtleShell(const Image& im) {
   SCOPED_TRACE("turtle: cell colours on the shell");
   ASSERT_EQ(im.w, 160);
-  const int x0 = im.w * 3 / 10, x1 = im.w * 7 / 10, y0 = im.h * 3 / 10, y1 = im.h * 6 / 10;
+  const int x0 = im.w * 2 / 10, x1 = im.w * 7 / 10, y0 = im.h * 2 / 10, y1 = im.h * 6 / 10;
   std::map<int, int> bins;
   std::set<int> hues;
   int n = 0;
