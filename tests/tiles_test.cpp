@@ -23,6 +23,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -87,6 +88,21 @@ Image ReadImage(const std::string& path) {
   in->read_image(0, 0, 0, img.nc, OIIO::TypeDesc::UINT8, img.bytes.data());
   for (size_t k = 0; k < img.bytes.size(); ++k) img.f[k] = img.bytes[k] / 255.0f;
   return img;
+}
+
+// The PNG chunks of a file: type, and the data of the header chunks.
+std::vector<std::string> PngChunks(const std::string& path) {
+  std::string d = ReadText(path);
+  std::vector<std::string> out;
+  for (size_t i = 8; i + 12 <= d.size();) {
+    const unsigned char* b = reinterpret_cast<const unsigned char*>(d.data() + i);
+    size_t n = (size_t(b[0]) << 24) | (size_t(b[1]) << 16) | (size_t(b[2]) << 8) | b[3];
+    std::string type = d.substr(i + 4, 4);
+    bool keep_data = type == "IHDR" || type == "gAMA" || type == "sRGB" || type == "sBIT" || type == "oFFs";
+    out.push_back(keep_data ? type + ":" + d.substr(i + 8, n) : type);
+    i += 12 + n;
+  }
+  return out;
 }
 
 // Largest and mean per-pixel channel difference, and the largest within
@@ -209,6 +225,16 @@ TEST_F(TilesTest, TwoByTwoThroughParallelEqualsSingleRender) {
     }
   }
   EXPECT_EQ(t.meta.size(), ref.meta.size());
+  // ... and the same PNG chunks as POV-Ray writes (gAMA, sRGB intent, sBIT, ...).
+  std::vector<std::string> tc = PngChunks(dir + "/tiled.png"), rc = PngChunks(dir + "/single.png");
+  tc.erase(std::unique(tc.begin(), tc.end()), tc.end());  // IDAT chunk counts may differ
+  rc.erase(std::unique(rc.begin(), rc.end()), rc.end());
+  EXPECT_EQ(tc, rc);
+  // The same tiles stitched again give the same bytes.
+  Result again = Shell(Q(kBinDir + "/stitch") + " -q --manifest " + Q(dir + "/job/manifest.txt") + " -o " +
+                       Q(dir + "/again.png"));
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_EQ(ReadText(dir + "/again.png"), ReadText(dir + "/tiled.png"));
   // Four tiles ran, each its own window: tiles are partial renders, black
   // outside (so the stitch must have taken each tile's own window).
   Image r0c0 = ReadImage(dir + "/job/out/r0c0.png");
@@ -218,6 +244,10 @@ TEST_F(TilesTest, TwoByTwoThroughParallelEqualsSingleRender) {
   EXPECT_NE(timing.find("tiles_rendered_now 4"), std::string::npos) << timing;
   EXPECT_NE(timing.find("radiosity off"), std::string::npos) << timing;
   std::printf("timing (99x73, 2x2, this machine):\n%s", timing.c_str());
+  // Threads per tile change nothing (a new job: the settings differ).
+  Result threads = Tiles(dir + "/job2", dir + "/threads.png", "--size 99x73 --tiles 2x2 --threads 2 --jobs 1");
+  ASSERT_EQ(threads.code, 0) << threads.output;
+  EXPECT_TRUE(ReadImage(dir + "/threads.png").bytes == ref.bytes);
 }
 
 TEST_F(TilesTest, ReRunKeepsFinishedTilesAndRendersOnlyMissingOnes) {

@@ -13,7 +13,8 @@
 //   once (no gap, no overlap) and share channels and pixel format.
 //   OUT gets the pixels in the tiles' own format and the first tile's
 //   metadata (a tile is a POV-Ray render of the same frame, so OUT matches a
-//   single render in size, channels, bit depth and tags). OUT is written to
+//   single render in size, channels, bit depth and tags); a PNG OUT of PNG
+//   tiles gets the first tile's header chunks byte for byte. OUT is written to
 //   a temporary file in its folder and renamed: no partial output.
 //   --diff REF prints one line "diff max=A mean=B border_max=C differing=D"
 //   in units of the format's full scale (1/255 for 8 bit), border_max over
@@ -29,6 +30,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -183,13 +185,58 @@ Image Stitch(const Manifest& m) {
   return out;
 }
 
-void WriteAtomically(const Image& img, const std::string& path) {
+namespace detail {
+
+// PNG chunks (length, type, data, crc) of a file in memory.
+struct Chunk { std::string type; std::string bytes; };  // bytes: the whole chunk
+bool ReadPngChunks(const std::string& path, std::vector<Chunk>& chunks) {
+  std::ifstream in(path, std::ios::binary);
+  std::string d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (d.size() < 8 || d.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return false;
+  for (size_t i = 8; i + 12 <= d.size();) {
+    const unsigned char* b = reinterpret_cast<const unsigned char*>(d.data() + i);
+    size_t n = (size_t(b[0]) << 24) | (size_t(b[1]) << 16) | (size_t(b[2]) << 8) | b[3];
+    if (i + 12 + n > d.size()) return false;
+    chunks.push_back({d.substr(i + 4, 4), d.substr(i, 12 + n)});
+    i += 12 + n;
+  }
+  return !chunks.empty() && chunks.front().type == "IHDR" && chunks.back().type == "IEND";
+}
+
+// Rewrites the PNG `written` (made by OpenImageIO from the stitched pixels)
+// with every chunk of the tile PNG `model` except its image data, so the
+// result carries a POV-Ray render's own header chunks byte for byte (gAMA,
+// sRGB intent, sBIT, tIME, tEXt): OpenImageIO would write its own set.
+// Only when both IHDR chunks agree (same size, depth, colour type).
+bool TransplantPngHeader(const std::string& model, const std::string& written) {
+  std::vector<Chunk> m, w;
+  if (!ReadPngChunks(model, m) || !ReadPngChunks(written, w)) return false;
+  if (m.front().bytes != w.front().bytes) return false;
+  std::string out = "\x89PNG\r\n\x1a\n";
+  bool idat_done = false;
+  for (const Chunk& c : m) {
+    if (c.type != "IDAT") { out += c.bytes; continue; }
+    if (idat_done) continue;
+    for (const Chunk& x : w)
+      if (x.type == "IDAT") out += x.bytes;
+    idat_done = true;
+  }
+  if (!idat_done) return false;
+  std::ofstream o(written, std::ios::binary | std::ios::trunc);
+  o.write(out.data(), std::streamsize(out.size()));
+  return bool(o.flush());
+}
+
+}  // namespace detail
+
+void WriteAtomically(const Image& img, const std::string& path, const std::string& model) {
   std::string ext = path.substr(path.rfind('.') == std::string::npos ? path.size() : path.rfind('.') + 1);
   auto o = OIIO::ImageOutput::create(ext.empty() ? "png" : ext);
   if (!o) throw Failure(kOutputFailed, path + ": no OpenImageIO writer for '" + ext + "'");
   const std::string tmp = detail::DirName(path) + "/." + path.substr(path.rfind('/') + 1) + ".tmp" +
                           std::to_string(getpid());
   bool ok = o->open(tmp, img.spec) && o->write_image(img.spec.format, img.pixels.data()) && o->close();
+  if (ok && (ext == "png" || ext == "PNG")) detail::TransplantPngHeader(model, tmp);
   if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::string why = ok ? std::strerror(errno) : o->geterror();
     std::remove(tmp.c_str());
@@ -272,7 +319,7 @@ int Main(int argc, char** argv) {
     if (manifest.empty()) throw Failure(kBadInput, "--manifest: required (see --help)");
     Manifest m = ReadManifest(manifest);
     Image img = Stitch(m);
-    if (!out.empty()) WriteAtomically(img, out);
+    if (!out.empty()) WriteAtomically(img, out, m.tiles.front().file);
     if (!ref.empty()) std::printf("%s\n", Diff(img, m, ref, border).c_str());
     if (!quiet && !out.empty())
       std::fprintf(stderr, "stitch: %zu tiles -> %s (%dx%d, %d channels, %s)\n", m.tiles.size(), out.c_str(),
