@@ -6,7 +6,8 @@
 //   glassgen exact   (NeighborSearch::Exact)        on 1 and 2 threads,
 //   glassgen 3x3     (NeighborSearch::ThreeByThree) on 1 and 2 threads,
 //   CGAL             (ComputeCellsCgal, sequential),
-// each timed as the best of --reps runs (one run when a run takes > 4 s).
+// each timed as the best of --reps runs (one run when a run takes > 4 s),
+// wall time and process CPU time.
 // Exact and CGAL cells are compared by lattice index: cell sets and
 // neighbour sets must be identical ("agree"). The 3x3 variant's error is
 // reported two ways at full jitter:
@@ -24,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <set>
@@ -63,15 +65,26 @@ Outline BenchOutline(double n) {
   return MakeOutline(OutlineKind::Rect, side, side, 0.1);
 }
 
-// Best-of-reps wall time of fn(); fewer reps when one run is long.
+double CpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Best-of-reps wall and process CPU time of fn(); fewer reps when one run is
+// long. On a shared machine CPU time of a 1-thread run is the robust figure.
+struct Timing { double wall = INFINITY, cpu = INFINITY; };
 template <class F>
-double TimeBest(int reps, F&& fn) {
-  double best = INFINITY;
+Timing TimeBest(int reps, F&& fn) {
+  Timing best;
   for (int r = 0; r < reps; ++r) {
     auto t0 = Clock::now();
+    double c0 = CpuSeconds();
     fn();
+    double c = CpuSeconds() - c0;
     double s = Seconds(t0, Clock::now());
-    best = std::min(best, s);
+    best.wall = std::min(best.wall, s);
+    best.cpu = std::min(best.cpu, c);
     if (s > 4) break;
   }
   return best;
@@ -221,7 +234,7 @@ int Run(int argc, char** argv) {
   }
   const Lattice lat = BenchLattice();
   bool all_agree = true;
-  std::string cells_csv = "target,cells,method,threads,seconds,cells_per_s,agree\n";
+  std::string cells_csv = "target,cells,method,threads,seconds,cells_per_s,cpu_seconds,agree\n";
   std::string three_csv = "target,cells,overlap_area_share,cells_differ_share\n";
   for (double n : a.sizes) {
     const Outline outline = BenchOutline(n);
@@ -230,9 +243,9 @@ int Run(int argc, char** argv) {
     Layout exact;
     for (int threads : {1, 2}) {
       Layout keep;
-      double s = TimeBest(a.reps, [&] { keep = ComputeCells(outline, lat, CellOptions{threads, NeighborSearch::Exact}); });
-      std::snprintf(line, sizeof line, "%.0f,%zu,glassgen,%d,%.6f,%.6g,\n", n, keep.cells.size(), threads, s,
-                    static_cast<double>(keep.cells.size()) / s);
+      Timing s = TimeBest(a.reps, [&] { keep = ComputeCells(outline, lat, CellOptions{threads, NeighborSearch::Exact}); });
+      std::snprintf(line, sizeof line, "%.0f,%zu,glassgen,%d,%.6f,%.6g,%.6f,\n", n, keep.cells.size(), threads, s.wall,
+                    static_cast<double>(keep.cells.size()) / s.wall, s.cpu);
       cells_csv += line;
       std::fputs(line, stdout);
       std::fflush(stdout);
@@ -241,11 +254,11 @@ int Run(int argc, char** argv) {
     // 3x3 variant.
     for (int threads : {1, 2}) {
       Layout three;
-      double s = TimeBest(a.reps, [&] {
+      Timing s = TimeBest(a.reps, [&] {
         three = ComputeCells(outline, lat, CellOptions{threads, NeighborSearch::ThreeByThree});
       });
-      std::snprintf(line, sizeof line, "%.0f,%zu,glassgen-3x3,%d,%.6f,%.6g,\n", n, three.cells.size(), threads, s,
-                    static_cast<double>(three.cells.size()) / s);
+      std::snprintf(line, sizeof line, "%.0f,%zu,glassgen-3x3,%d,%.6f,%.6g,%.6f,\n", n, three.cells.size(), threads,
+                    s.wall, static_cast<double>(three.cells.size()) / s.wall, s.cpu);
       cells_csv += line;
       std::fputs(line, stdout);
       if (threads == 1) {
@@ -257,11 +270,11 @@ int Run(int argc, char** argv) {
     // CGAL.
     {
       Layout cgal;
-      double s = TimeBest(a.reps, [&] { cgal = ComputeCellsCgal(outline, lat); });
+      Timing s = TimeBest(a.reps, [&] { cgal = ComputeCellsCgal(outline, lat); });
       AgreeResult ag = Compare(exact, cgal);
       all_agree = all_agree && ag.Ok();
-      std::snprintf(line, sizeof line, "%.0f,%zu,cgal,1,%.6f,%.6g,%s\n", n, cgal.cells.size(), s,
-                    static_cast<double>(cgal.cells.size()) / s, ag.Ok() ? "yes" : "NO");
+      std::snprintf(line, sizeof line, "%.0f,%zu,cgal,1,%.6f,%.6g,%.6f,%s\n", n, cgal.cells.size(), s.wall,
+                    static_cast<double>(cgal.cells.size()) / s.wall, s.cpu, ag.Ok() ? "yes" : "NO");
       cells_csv += line;
       std::fputs(line, stdout);
       if (!ag.Ok())

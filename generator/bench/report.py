@@ -17,7 +17,7 @@ import sys
 import time
 
 ARGS = None
-LOG = []
+LAST_CPU = [float("nan")]
 
 
 def say(msg):
@@ -38,10 +38,14 @@ def run(cmd, timeout=900, env=None, cwd=None, check=True):
 
 
 def timed(cmd, timeout=900, cwd=None, check=True):
-    """Runs cmd under /usr/bin/time -v; returns (stdout, stderr, wall s, peak RSS MB)."""
+    """Runs cmd under /usr/bin/time -v; returns (stdout, stderr, wall s, peak RSS MB).
+    The process CPU time (user + sys) of the last call is in LAST_CPU[0]."""
     rc, out, err, dt = run(["/usr/bin/time", "-v"] + cmd, timeout=timeout, cwd=cwd, check=check)
     m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", err)
     rss = int(m.group(1)) / 1024.0 if m else float("nan")
+    u = re.search(r"User time \(seconds\): ([\d.]+)", err)
+    sy = re.search(r"System time \(seconds\): ([\d.]+)", err)
+    LAST_CPU[0] = (float(u.group(1)) if u else float("nan")) + (float(sy.group(1)) if sy else 0.0)
     return out, err, dt, rss
 
 
@@ -150,8 +154,10 @@ def section_cells(H):
         return "## 1. Cells: glassgen against CGAL\n\nnot measured: cells_bench failed: %s\n\n" % err.strip()[-400:]
     rows = {}
     for line in open(os.path.join(data, "cells.csv")).read().splitlines()[1:]:
-        target, cells, method, threads, secs, rate, agree = line.split(",")
-        rows[(float(target), method, int(threads))] = (int(cells), float(secs), float(rate), agree)
+        target, cells, method, threads, secs, rate, cpu, agree = line.split(",")
+        # [2]: cells/s by process CPU time for 1 thread (robust on a shared machine), by wall time for 2.
+        r = int(cells) / float(cpu) if int(threads) == 1 else float(rate)
+        rows[(float(target), method, int(threads))] = (int(cells), float(secs), r, agree, float(rate))
     three = {}
     for line in open(os.path.join(data, "threebythree.csv")).read().splitlines()[1:]:
         target, cells, overlap, differ = line.split(",")
@@ -160,11 +166,14 @@ def section_cells(H):
     texels, wrong, share, ns5, ns3 = int(tex[0]), int(tex[1]), float(tex[2]), float(tex[3]), float(tex[4])
     head = ["cells", "glassgen 1 thread", "glassgen 2 threads", "CGAL (1 thread)", "ratio 1 thread",
             "ratio 2 threads", "same cells and neighbours"]
+    wall_rows = []
     body, dat = [], []
     for s in sizes:
         g1, g2, c = rows[(s, "glassgen", 1)], rows[(s, "glassgen", 2)], rows[(s, "cgal", 1)]
         body.append([fmt_n(s), fmt_rate(g1[2]), fmt_rate(g2[2]), fmt_rate(c[2]), "%.1fx" % (g1[2] / c[2]),
                      "%.1fx" % (g2[2] / c[2]), c[3]])
+        wall_rows.append([fmt_n(s), fmt_rate(g1[4]), fmt_rate(g2[4]), fmt_rate(c[4]), "%.1fx" % (g1[4] / c[4]),
+                          "%.1fx" % (g2[4] / c[4])])
         t1, t2 = rows[(s, "glassgen-3x3", 1)], rows[(s, "glassgen-3x3", 2)]
         dat.append([g1[0], g1[2], g2[2], c[2], t1[2], t2[2]])
     H["cells"] = table(head, body)
@@ -182,10 +191,14 @@ def section_cells(H):
     s += ("Square rect windows of N lattice cells (50 mm, jitter 1, seed 1). glassgen: `ComputeCells` "
           "(exact neighbour search); CGAL: `ComputeCellsCgal` (Delaunay_triangulation_2 with Epick of the "
           "same sites + a 6-cell margin, dual cells, clipped to the same outline), the same Layout out. "
-          "Best of %s runs (one run when a run takes > 4 s). *ratio* = glassgen cells/s / CGAL cells/s. "
-          "The last column compares the two cell sets and every neighbour set by lattice index.\n\n"
+          "Best of %s runs (one run when a run takes > 4 s). *ratio* = glassgen cells/s / CGAL cells/s (CGAL on "
+          "1 thread). 1-thread rates are cells per second of process CPU time, so other work on a shared machine "
+          "does not skew them; 2-thread rates are wall time. The last column compares the two cell sets and "
+          "every neighbour set by lattice index.\n\n"
           % ("1" if ARGS.quick else "3"))
     s += H["cells"] + "\n![throughput](%s)\n\n" % plot
+    s += "The same runs by wall time (load average %.1f now):\n\n" % os.getloadavg()[0]
+    s += table(head[:6], wall_rows) + "\n"
     s += "### The 3x3-neighbour variant (`NeighborSearch::ThreeByThree`): fast but wrong\n\n"
     b3 = []
     for sz in sizes:
@@ -239,8 +252,10 @@ def section_scaling(H):
                 ["--size", "%dx%d" % (side, side), "--cell", "50", "--formats", fmt, "--threads", "1",
                  "--max-memory", "60000"], work, timeout=900)
             size_mb = sum(os.path.getsize(os.path.join(work, f)) for f in os.listdir(work)) / 1e6
-            res[(fmt, n)] = (cells, t_cells, t_total, wall, rss, size_mb)
-            rows.append([fmt, fmt_n(n), cells, "%.3f" % t_cells, "%.3f" % t_total, "%.2f" % wall, "%.0f" % rss,
+            cpu = LAST_CPU[0]
+            res[(fmt, n)] = (cells, t_cells, t_total, wall, rss, size_mb, cpu)
+            rows.append([fmt, fmt_n(n), cells, "%.3f" % t_cells, "%.3f" % t_total, "%.2f" % wall, "%.2f" % cpu,
+                         "%.0f" % rss,
                          "%.0f" % (rss * 1048576 / cells), "%.1f" % size_mb if fmt != "none" else "-"])
             dat.append([fmt, cells, t_cells, t_total, wall, rss])
     shutil.rmtree(work, ignore_errors=True)
@@ -249,13 +264,15 @@ def section_scaling(H):
     exp_mem = fit_exponent([res[("none", n)][0] for n in big], [res[("none", n)][4] for n in big])
     bigj = [n for n in sizes_json if n >= 1e4]
     exp_json = fit_exponent([res[("json", n)][0] for n in bigj], [res[("json", n)][2] for n in bigj])
+    exp_cpu = fit_exponent([res[("none", n)][0] for n in big], [res[("none", n)][6] for n in big])
+    exp_cpu_json = fit_exponent([res[("json", n)][0] for n in bigj], [res[("json", n)][6] for n in bigj])
 
     def marginal(fmt, sizes):
         a, b = res[(fmt, sizes[-2])], res[(fmt, sizes[-1])]
         return (b[4] - a[4]) * 1048576 / (b[0] - a[0])
     mem_none, mem_json = marginal("none", sizes_none), marginal("json", sizes_json)
     H["mem"] = (mem_none, mem_json, fmt_n(sizes_none[-1]), fmt_n(sizes_json[-1]))
-    H["exp"] = (exp_cells, exp_json)
+    H["exp"] = (exp_cells, exp_json, exp_cpu, exp_cpu_json)
     # Texels: the image layers (--formats png) of one window at growing resolution.
     tex_rows, tex_dat = [], []
     helptext = run([os.path.join(ARGS.build, "bin", "glassgen"), "window", "--help"], timeout=30)[1]
@@ -268,11 +285,12 @@ def section_scaling(H):
                 ["--size", "600x900", "--cell", "50", "--formats", "png", "--px-per-mm", "%g" % r, "--threads", "1"],
                 work)
             texels = round(600 * r) * round(900 * r)
+            cpu = LAST_CPU[0]
             size_mb = sum(os.path.getsize(os.path.join(work, f)) for f in os.listdir(work)) / 1e6
             shutil.rmtree(work, ignore_errors=True)
-            tex_rows.append(["%g" % r, "%.3g" % texels, "%.3f" % (t_total - t_cells), "%.0f" % rss, "%.1f" % size_mb,
-                             "%.1f" % ((t_total - t_cells) * 1e9 / texels)])
-            tex_dat.append([texels, t_total - t_cells, rss])
+            tex_rows.append(["%g" % r, "%.3g" % texels, "%.3f" % (t_total - t_cells), "%.2f" % cpu, "%.0f" % rss,
+                             "%.1f" % size_mb, "%.1f" % (cpu * 1e9 / texels)])
+            tex_dat.append([texels, cpu, rss])
         big = tex_dat[-3:]  # the three largest: start-up costs fade
         exp_tex = fit_exponent([d[0] for d in big], [d[1] for d in big])
     H["exp_tex"] = exp_tex
@@ -292,18 +310,20 @@ def section_scaling(H):
     s += ("`glassgen window --size SxS --cell 50 --threads 1` under `/usr/bin/time -v`; *cells s* is the "
           "command's own cells time, *total s* includes writing, *wall s* includes start-up; bytes per cell = "
           "peak RSS / cells.\n\n")
-    s += table(["formats", "target", "cells", "cells s", "total s", "wall s", "peak RSS MB", "bytes/cell",
+    s += table(["formats", "target", "cells", "cells s", "total s", "wall s", "CPU s", "peak RSS MB", "bytes/cell",
                 "files MB"], rows)
-    s += ("\nFitted exponents (log-log least squares, sizes >= 1e4): cells time **%.3f**, peak memory %.3f "
-          "(--formats none); total time with json **%.3f**. Aim: 1.0 within 0.05. Marginal memory per cell "
-          "(between the two largest sizes): %.0f bytes (none), %.0f bytes (json).\n\n"
-          % (exp_cells, exp_mem, exp_json, mem_none, mem_json))
+    s += ("\nFitted exponents (log-log least squares, sizes >= 1e4): cells time **%.3f**, process CPU time %.3f, "
+          "peak memory %.3f (--formats none); with json: total time **%.3f**, process CPU time %.3f. Aim: 1.0 "
+          "within 0.05. Marginal memory per cell (between the two largest sizes): %.0f bytes (none), %.0f bytes "
+          "(json). *CPU s* (user + sys of the whole command, 1 thread) is the robust figure on a shared machine.\n\n"
+          % (exp_cells, exp_cpu, exp_mem, exp_json, exp_cpu_json, mem_none, mem_json))
     s += "![scaling](%s)\n\n" % plot
     if tex_rows:
         s += ("### Texels: image layers of a 600 x 900 mm window (--formats png)\n\n" +
-              table(["px/mm", "texels", "layer s", "peak RSS MB", "PNG MB", "ns/texel"], tex_rows) +
-              "\nFitted exponent of layer time against texels (the three largest): **%.3f**. *layer s* is the "
-              "command's total minus its cells time (colours, layers and the other stages).\n\n" % exp_tex)
+              table(["px/mm", "texels", "layer s", "CPU s", "peak RSS MB", "PNG MB", "CPU ns/texel"], tex_rows) +
+              "\nFitted exponent of the command's CPU time against texels (the three largest): **%.3f**. *layer s* "
+              "is the command's total minus its cells time (wall: colours, layers and the other stages); *CPU s* "
+              "is the whole command's user + sys time, 1 thread.\n\n" % exp_tex)
     else:
         s += "Texels: not measured: this glassgen has no --px-per-mm (image layers).\n\n"
     return s
@@ -487,8 +507,8 @@ def main():
         extra.append("Peak memory per cell: %.0f bytes with `--formats none`, %.0f bytes with json (marginal, "
                      "up to %s / %s cells)." % H["mem"])
     if "exp" in H:
-        extra.append("Scaling exponent of time against cells: %.3f (cells), %.3f (with json)%s."
-                     % (H["exp"][0], H["exp"][1],
+        extra.append("Scaling exponent of time against cells: %.3f (cells), %.3f (whole command, CPU), %.3f (with json)%s."
+                     % (H["exp"][0], H["exp"][2], H["exp"][1],
                         "" if math.isnan(H.get("exp_tex", float("nan"))) else
                         ", %.3f against texels (image layers)" % H["exp_tex"]))
     if "three" in H:
