@@ -21,7 +21,11 @@ namespace {
 constexpr int kMaxTemps = 256;
 constexpr size_t kMaxPath = 4096;
 char g_temps[kMaxTemps][kMaxPath];
+char g_finals[kMaxTemps][kMaxPath];
 std::atomic<bool> g_used[kMaxTemps];
+// Set while Commit renames: a signal then finishes the renames instead of
+// removing the rest, so a run is all or nothing.
+std::atomic<bool> g_committing{false};
 // Directories this process created for --out, deepest last; removed (when
 // still empty) if the run does not commit.
 constexpr int kMaxDirs = 64;
@@ -35,11 +39,15 @@ void RemoveCreatedDirs() {
   g_dir_count.store(0);
 }
 
-// Only async-signal-safe calls: unlink, rmdir, signal, raise.
+// Only async-signal-safe calls: unlink, rename, rmdir, signal, raise.
 void OnSignal(int sig) {
-  for (int k = 0; k < kMaxTemps; ++k)
-    if (g_used[k].load()) unlink(g_temps[k]);
-  if (!g_committed.load()) RemoveCreatedDirs();
+  const bool finish = g_committing.load();
+  for (int k = 0; k < kMaxTemps; ++k) {
+    if (!g_used[k].load()) continue;
+    if (finish) rename(g_temps[k], g_finals[k]);
+    else unlink(g_temps[k]);
+  }
+  if (!g_committed.load() && !finish) RemoveCreatedDirs();
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
@@ -53,12 +61,14 @@ void InstallHandlers() {
   });
 }
 
-void Register(const std::string& path) {
-  if (path.size() >= kMaxPath) throw OutputError(path.substr(0, 64) + "...: path too long");
+void Register(const std::string& path, const std::string& final_path) {
+  if (path.size() >= kMaxPath || final_path.size() >= kMaxPath)
+    throw OutputError(path.substr(0, 64) + "...: path too long");
   std::lock_guard<std::mutex> lock(g_mutex);
   for (int k = 0; k < kMaxTemps; ++k) {
     if (!g_used[k].load()) {
       std::snprintf(g_temps[k], sizeof g_temps[k], "%s", path.c_str());
+      std::snprintf(g_finals[k], sizeof g_finals[k], "%s", final_path.c_str());
       g_used[k].store(true);
       return;
     }
@@ -132,7 +142,7 @@ std::string OutputSet::Stage(const std::string& name) {
   // Keep the real extension last: OpenImageIO picks the format from it.
   std::string temp = dir_ + "/.glassgen-tmp-" + std::to_string(getpid()) + "-" +
                      std::to_string(entries_.size()) + "-" + name;
-  Register(temp);
+  Register(temp, FinalPath(name));
   entries_.push_back({temp, FinalPath(name)});
   return temp;
 }
@@ -146,11 +156,15 @@ void OutputSet::WriteFile(const std::string& name, const std::string& bytes) {
 }
 
 void OutputSet::Commit() {
+  g_committing.store(true);
   for (auto& e : entries_) {
-    if (std::rename(e.temp.c_str(), e.final_path.c_str()) != 0)
+    if (std::rename(e.temp.c_str(), e.final_path.c_str()) != 0) {
+      g_committing.store(false);
       throw OutputError(e.final_path + ": cannot rename into place: " + std::strerror(errno));
+    }
     Unregister(e.temp);
   }
+  g_committing.store(false);
   committed_ = true;
   g_committed.store(true);
   std::lock_guard<std::mutex> lock(g_mutex);
