@@ -78,7 +78,7 @@ plane { y, 0
 #declare Pebbles = 0;
 #while (Pebbles < 14)
   #local P = <rand(Seed) * 3.0 - 1.2, 0, rand(Seed) * 3.0 - 0.8>;
-  #if (vlength(P * <1, 0, 1.3>) > 0.85)
+  #if (vlength(P * <1, 0, 1.3>) > 1.05)
     sphere { 0, 1 scale <0.02 + 0.035 * rand(Seed), 0.012 + 0.01 * rand(Seed), 0.018 + 0.03 * rand(Seed)>
       rotate y * 360 * rand(Seed) translate P - y * 0.004
       texture { pigment { granite color_map { [0 rgb <0.26, 0.22, 0.19>] [1 rgb <0.50, 0.44, 0.38>] } scale 0.02 }

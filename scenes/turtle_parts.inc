@@ -73,9 +73,10 @@
     cylinder { <-0.62, TP_Rim_Y + 0.12, 0>, <-0.74, TP_Rim_Y + 0.10, 0>, 0.06, 0.9 }
     texture { TP_Skin }
   }
-  // Eyes: dark, glossy, a little sunken under a brow.
+  // Eyes: dark, glossy, half sunk into the head (a blob's surface lies at
+  // about 0.54 of its components' radii with threshold 0.5).
   #for (S, -1, 1, 2)
-    sphere { <-0.668, TP_Rim_Y + 0.15, S * 0.062>, 0.013
+    sphere { <-0.645, TP_Rim_Y + 0.145, S * 0.036>, 0.012
       texture { pigment { rgb <0.02, 0.015, 0.01> }
                 finish { ambient 0 diffuse 0.3 specular 0.8 roughness 0.002 reflection 0.04 } } }
   #end
