@@ -59,9 +59,10 @@ TEST_P(CameTiling, FacesAndInsetsTileTheWindow) {
   EXPECT_NEAR((geo.lead_area + geo.glass_area) / area, 1.0, 1e-9);
   EXPECT_GT(geo.lead_area, 0);
 
-  // 2. Every facet and inset is convex and lies inside its cell; the came
-  // reaches no farther from an edge than its face width (no spikes), and the
-  // glass starts no nearer than it (no gaps under a too-thin came).
+  // 2. Every facet and inset is convex and lies inside its cell; lead is
+  // only where it should be (within W/2 of a shared edge or B of the
+  // outline: no spikes) and the glass starts no nearer than that (no gaps
+  // under a too-thin came).
   struct Piece { Polygon poly; double x0, y0, x1, y1; };
   std::vector<Piece> pieces;
   auto add_piece = [&](const Polygon& p) {
@@ -70,34 +71,37 @@ TEST_P(CameTiling, FacesAndInsetsTileTheWindow) {
     pieces.push_back(std::move(q));
   };
   const double tol = 1e-7 * std::max(f.w, f.h);
+  const Polygon& outline = layout.outline.polygon;
+  const double band = f.came.face > 0 ? f.came.border : 0;
+  auto to_outline = [&](Vec2 v) {
+    double d = 1e300;
+    for (size_t k = 0; k < outline.size(); ++k) d = std::min(d, LeftDistance(outline[k], outline[(k + 1) % outline.size()], v));
+    return d;
+  };
   for (size_t id = 0; id < layout.cells.size(); ++id) {
     const Cell& c = layout.cells[id];
     const CameCell& cc = geo.cells[id];
     const size_t n = c.polygon.size();
-    auto width_of = [&](size_t k) { return c.edge_neighbors[k] == kBorder ? f.came.border : f.came.face / 2; };
+    auto width_of = [&](size_t k) { return c.edge_neighbors[k] == kBorder ? band : f.came.face / 2; };
     for (const CameFacet& fa : cc.facets) {
-      ASSERT_GE(fa.poly.size(), 3u);
-      EXPECT_TRUE(IsConvexCcw(fa.poly, 1e-9)) << "cell " << id << " edge " << fa.edge;
-      const size_t k = static_cast<size_t>(fa.edge);
-      Vec2 a = c.polygon[k], b = c.polygon[(k + 1) % n];
-      EXPECT_TRUE(fa.poly[0] == a && fa.poly[1] == b) << "facet starts on its cell edge, cell " << id;
+      ASSERT_EQ(fa.poly.size(), 3u);
+      EXPECT_TRUE(IsConvexCcw(fa.poly, 1e-9)) << "cell " << id;
       for (Vec2 v : fa.poly) {
         EXPECT_TRUE(ContainsConvex(c.polygon, v, tol)) << "cell " << id;
-        // Lead is within its face width of some edge (the ring is the union of
-        // those strips); a trapezoid stays within its own edge's strip.
-        double excess = 1e300;
+        double excess = band > 0 ? to_outline(v) - band : 1e300;
         for (size_t e = 0; e < n; ++e)
           excess = std::min(excess, LeftDistance(c.polygon[e], c.polygon[(e + 1) % n], v) - width_of(e));
-        EXPECT_LE(excess, tol) << "spike: cell " << id << " edge " << k;
-        if (fa.poly.size() == 4) EXPECT_LE(LeftDistance(a, b, v), width_of(k) + tol) << "cell " << id << " edge " << k;
+        EXPECT_LE(excess, tol) << "spike: cell " << id;
       }
       add_piece(fa.poly);
     }
     if (!cc.inset.empty()) {
       EXPECT_TRUE(IsConvexCcw(cc.inset, 1e-9)) << "cell " << id;
-      for (Vec2 v : cc.inset)
+      for (Vec2 v : cc.inset) {
         for (size_t k = 0; k < n; ++k)
           EXPECT_GE(LeftDistance(c.polygon[k], c.polygon[(k + 1) % n], v), width_of(k) - tol) << "cell " << id;
+        if (band > 0) EXPECT_GE(to_outline(v), band - tol) << "glass inside the border came, cell " << id;
+      }
       add_piece(cc.inset);
     }
   }
@@ -140,22 +144,57 @@ TEST_P(CameTiling, FacesAndInsetsTileTheWindow) {
 INSTANTIATE_TEST_SUITE_P(Fixtures, CameTiling, ::testing::ValuesIn(kFixtures));
 
 TEST(Came, FourWayJointsOfAGridAreSquare) {
-  // Jitter 0: every interior vertex is a 4-way cross; the came there is the
-  // W x W square made of four triangles' corners, with no sliver facets.
+  // Jitter 0: every interior vertex is a 4-way cross. A square cell away
+  // from the border has a square of glass W smaller, and its came is the
+  // ring of 8 triangles (two per side, ridge on the cell edge).
   Fixture f = kFixtures[1];
   Layout layout = Make(f);
   CameGeometry geo = BuildCame(layout, f.came);
-  const double w = f.came.face / 2;
+  const double s = f.cell, w = f.came.face;
+  int interior = 0;
   for (size_t id = 0; id < layout.cells.size(); ++id) {
     const Cell& c = layout.cells[id];
-    if (c.polygon.size() != 4) continue;
-    for (const CameFacet& fa : geo.cells[id].facets) {
-      EXPECT_EQ(fa.poly.size(), 4u) << "cell " << id;
-      double d = LeftDistance(fa.poly[0], fa.poly[1], fa.poly[2]);
-      EXPECT_NEAR(d, fa.width, 1e-9);
-      EXPECT_TRUE(std::fabs(fa.width - w) < 1e-9 || std::fabs(fa.width - f.came.border) < 1e-9) << fa.width;
+    bool border = false;
+    for (int nb : c.edge_neighbors) border |= nb == kBorder;
+    double x0 = 1e300, y0 = 1e300;
+    for (Vec2 v : c.polygon) x0 = std::min(x0, v.x), y0 = std::min(y0, v.y);
+    if (border || c.polygon.size() != 4 || x0 < f.came.border || y0 < f.came.border ||
+        x0 + s > f.w - f.came.border || y0 + s > f.h - f.came.border)
+      continue;
+    ++interior;
+    const CameCell& cc = geo.cells[id];
+    ASSERT_EQ(cc.inset.size(), 4u) << "cell " << id;
+    EXPECT_NEAR(SignedArea(cc.inset), (s - w) * (s - w), 1e-9) << "cell " << id;
+    EXPECT_EQ(cc.facets.size(), 8u) << "cell " << id;
+    double lead = 0;
+    for (const CameFacet& fa : cc.facets) {
+      lead += SignedArea(fa.poly);
+      EXPECT_NEAR(fa.width, w / 2, 1e-9) << "cell " << id;
     }
+    EXPECT_NEAR(lead, s * s - (s - w) * (s - w), 1e-9) << "cell " << id;
   }
+  EXPECT_GT(interior, 10);
+}
+
+TEST(Came, BorderCameIsABandAlongTheOutline) {
+  // A cell that comes within B of the outline without touching it is cut
+  // back by the border came too: no glass within B of the outline anywhere.
+  Fixture f = kFixtures[0];
+  Layout layout = Make(f);
+  CameGeometry geo = BuildCame(layout, f.came);
+  int trimmed = 0;
+  for (size_t id = 0; id < layout.cells.size(); ++id) {
+    bool touches = false;
+    for (int nb : layout.cells[id].edge_neighbors) touches |= nb == kBorder;
+    if (touches) continue;
+    for (Vec2 v : layout.cells[id].polygon)
+      if (std::min({v.x, v.y, f.w - v.x, f.h - v.y}) < f.came.border - f.came.face / 2) {
+        ++trimmed;
+        for (Vec2 g : geo.cells[id].inset) EXPECT_GE(std::min({g.x, g.y, f.w - g.x, f.h - g.y}), f.came.border - 1e-9);
+        break;
+      }
+  }
+  EXPECT_GT(trimmed, 0) << "fixture should have cells near the border that do not touch it";
 }
 
 TEST(Came, InsetPerEdgeLabelsEdges) {

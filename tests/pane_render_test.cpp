@@ -225,8 +225,29 @@ void CheckPicture(const Rendered& r, bool check_colours) {
     x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(kH - p.y));
     return x >= 0 && y >= 0 && x < r.img.w && y < r.img.h;
   };
+  Image filter, color;
+  double ppm = 0;
+  if (r.layers) {
+    ASSERT_TRUE(r.json.contains("images")) << "image layers without \"images\" in Tp.json";
+    ppm = r.json["images"]["px_per_mm"].get<double>();
+    filter = ReadPng(r.dir + "/" + r.json["images"]["filter"].get<std::string>(), false);
+    color = ReadPng(r.dir + "/" + r.json["images"]["color"].get<std::string>(), true);
+    ASSERT_GT(filter.w, 0);
+    ASSERT_EQ(color.w, filter.w);
+  }
+  // What the backlit glass shows at p (linear RGB).
+  auto expected_glass = [&](Vec2 p, double* want) {
+    if (!r.layers) {
+      want[0] = 0.9, want[1] = 0.45, want[2] = 0.15;
+      return;
+    }
+    int fx = std::clamp(static_cast<int>(p.x * ppm), 0, filter.w - 1);
+    int fy = std::clamp(static_cast<int>((kH - p.y) * ppm), 0, filter.h - 1);
+    double f = filter.At(fx, fy, 0);  // 1 full pigment, 0 clear glass
+    for (int ch = 0; ch < 3; ++ch) want[ch] = f * color.At(fx, fy, ch) + (1 - f) * 0.96;
+  };
   // Lead region: every pixel whose centre is 1.2 px inside the lead is dark;
-  // glass pixels 1.5 px inside the glass are lit (backlight through glass).
+  // glass pixels 1.5 px inside the glass show the glass (no came over them).
   long lead = 0, leaks = 0, glass = 0, dark_glass = 0;
   std::string first_leak;
   for (int y = 0; y < r.img.h; ++y) {
@@ -242,8 +263,18 @@ void CheckPicture(const Rendered& r, bool check_colours) {
           break;
         case Classifier::Glass:
           if (cls.Solid(p, 1.5) != Classifier::Glass) break;
-          ++glass;
-          if (mx < 0.1) ++dark_glass;
+          {
+            ++glass;
+            double want[3];
+            expected_glass(p, want);
+            for (int ch = 0; ch < 3; ++ch)
+              if (std::fabs(r.img.At(x, y, ch) - want[ch]) > 0.12) {
+                if (!dark_glass++)
+                  first_leak += " glass mismatch at pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") channel " +
+                                std::to_string(ch) + " " + std::to_string(r.img.At(x, y, ch)) + " vs " + std::to_string(want[ch]);
+                break;
+              }
+          }
           break;
         default: break;
       }
@@ -252,7 +283,7 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   EXPECT_GT(lead, 2000) << "the came should cover a good part of the window";
   EXPECT_GT(glass, 20000);
   EXPECT_EQ(leaks, 0) << "light leaks in the lead region, first at " << first_leak;
-  EXPECT_EQ(dark_glass, 0) << "glass pixels covered by came";
+  EXPECT_EQ(dark_glass, 0) << "glass pixels not showing the glass (came over them?):" << first_leak;
   // Along edges: every edge midpoint is lead-dark.
   long edges = 0;
   for (const Cell& c : r.layout.cells)
@@ -266,15 +297,12 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   EXPECT_GT(edges, 50);
   if (!check_colours) return;
 
-  // Centroid colours: the cell's colour (image layers), else the known filter.
-  Image filter;
-  double ppm = 0;
-  if (r.layers) {
-    ASSERT_TRUE(r.json.contains("images")) << "image layers without \"images\" in Tp.json";
-    ppm = r.json["images"]["px_per_mm"].get<double>();
-    filter = ReadPng(r.dir + "/" + r.json["images"]["filter"].get<std::string>(), false);
-    ASSERT_GT(filter.w, 0);
-  }
+  // Centroid colours. With image layers: the pane shows the colour layer
+  // mixed with clear glass by the filter layer (both read back from the PNGs
+  // at the centroid texel, so this checks the maps' placement, scale and
+  // orientation), and that colour is the cell's "color" mixed with white
+  // (the glass look's clear patches): residual of the best mix < 0.1.
+  // Without image layers: the known filter colour of the test texture.
   int checked = 0;
   for (size_t id = 0; id < r.layout.cells.size(); ++id) {
     const Polygon& inset = geo.cells[id].inset;
@@ -283,19 +311,22 @@ void CheckPicture(const Rendered& r, bool check_colours) {
     if (cls.Solid(c, 2.5) != Classifier::Glass) continue;
     int x, y;
     if (!pixel_of(c, x, y)) continue;
-    double want[3] = {0.9, 0.45, 0.15};
+    double want[3], got[3];
+    expected_glass({x + 0.5, kH - (y + 0.5)}, want);
+    for (int ch = 0; ch < 3; ++ch) got[ch] = r.img.At(x, y, ch);
     if (r.layers) {
       uint32_t rgb = ParseHex(r.json["cells"][id]["color"].get<std::string>());
-      int fx = std::min(filter.w - 1, static_cast<int>(c.x * ppm));
-      int fy = std::min(filter.h - 1, static_cast<int>((kH - c.y) * ppm));
-      double f = filter.At(fx, fy, 0);  // 1 full pigment, 0 clear glass
+      double cell[3], num = 0, den = 0;
       for (int ch = 0; ch < 3; ++ch) {
-        double col = SrgbToLinear(((rgb >> (16 - 8 * ch)) & 255) / 255.0f);
-        want[ch] = f * col + (1 - f) * 0.96;
+        cell[ch] = SrgbToLinear(((rgb >> (16 - 8 * ch)) & 255) / 255.0f);
+        num += (got[ch] - 1) * (cell[ch] - 1), den += (cell[ch] - 1) * (cell[ch] - 1);
       }
+      double lambda = den > 0 ? std::clamp(num / den, 0.0, 1.0) : 1;
+      for (int ch = 0; ch < 3; ++ch)
+        EXPECT_NEAR(got[ch], lambda * cell[ch] + (1 - lambda), 0.10) << "cell " << id << " channel " << ch << ": not its colour";
     }
     for (int ch = 0; ch < 3; ++ch)
-      EXPECT_NEAR(r.img.At(x, y, ch), want[ch], 0.10) << "cell " << id << " channel " << ch << " at pixel " << x << "," << y;
+      EXPECT_NEAR(got[ch], want[ch], 0.10) << "cell " << id << " channel " << ch << " at pixel " << x << "," << y;
     ++checked;
   }
   EXPECT_GT(checked, 20);

@@ -77,6 +77,91 @@ Vec2 InwardNormal(Vec2 a, Vec2 b) {
 
 }  // namespace
 
+namespace {
+
+// Triangulates the ring between convex CCW polygons P and I (I inside P) by
+// merging their vertices in angular order around a point inside I. Each
+// bridge segment joins an outer vertex to an inner one without entering I:
+// the angular choice is checked and the other chain advanced when the new
+// bridge would cut into I.
+void TriangulateRing(const Polygon& P, const Polygon& I, double min_area, std::vector<CameFacet>& out) {
+  const size_t n = P.size(), m = I.size();
+  const Vec2 c = Centroid(I);
+  const double two_pi = 2 * M_PI;
+  const double t0 = std::atan2(P[0].y - c.y, P[0].x - c.x);
+  auto rel = [&](Vec2 v) {
+    double t = std::atan2(v.y - c.y, v.x - c.x) - t0;
+    while (t < 0) t += two_pi;
+    while (t >= two_pi) t -= two_pi;
+    return t;
+  };
+  // Outer angles from P[0]: increasing from 0 (star-shaped around c).
+  std::vector<double> ao(n + 1);
+  for (size_t k = 0; k < n; ++k) ao[k] = k == 0 ? 0 : rel(P[k]);
+  for (size_t k = 1; k < n; ++k) ao[k] = std::max(ao[k], ao[k - 1]);
+  ao[n] = two_pi;
+  // Inner chain from the last inner vertex at or before P[0]'s angle.
+  size_t b0 = 0;
+  double best = -1;
+  for (size_t k = 0; k < m; ++k) {
+    double t = rel(I[k]);
+    double back = t == 0 ? two_pi : t;  // largest angle below 2 pi, i.e. just before P[0]
+    if (back > best) best = back, b0 = k;
+  }
+  std::vector<double> ai(m + 1);
+  for (size_t q = 0; q <= m; ++q) {
+    double t = rel(I[(b0 + q) % m]);
+    if (q == 0) t = t == 0 ? 0 : t - two_pi;
+    else if (q == m) t = ai[0] + two_pi;
+    else if (t < ai[q - 1]) t += two_pi;
+    ai[q] = t;
+  }
+  auto inner = [&](size_t q) { return I[(b0 + q) % m]; };
+  // Segment O - inner(q) stays out of I's interior: O lies on or right of one
+  // of the two inner edge lines at that vertex.
+  auto bridge_ok = [&](Vec2 o, size_t q) {
+    Vec2 v = inner(q), nx = inner(q + 1), pv = inner(q + m - 1);
+    double scale = Length(nx - v) * Length(o - v) + Length(v - pv) * Length(o - v);
+    double tol = 1e-12 * scale;
+    return Cross(nx - v, o - v) <= tol || Cross(v - pv, o - v) <= tol;
+  };
+  size_t a = 0, q = 0;
+  while (a < n || q < m) {
+    bool outer_step;
+    if (a == n) outer_step = false;
+    else if (q == m) outer_step = true;
+    else {
+      outer_step = ao[a + 1] <= ai[q + 1];
+      if (outer_step && !bridge_ok(P[(a + 1) % n], q)) outer_step = false;
+      else if (!outer_step && !bridge_ok(P[a % n], q + 1)) outer_step = true;
+    }
+    CameFacet f;
+    if (outer_step) {
+      Vec2 p0 = P[a % n], p1 = P[(a + 1) % n], v = inner(q);
+      f.poly = {p0, p1, v};
+      f.ridge = 2;
+      f.inward = InwardNormal(p0, p1);
+      f.edge = static_cast<int>(a % n);
+      ++a;
+    } else {
+      Vec2 o = P[a % n], v0 = inner(q), v1 = inner(q + 1);
+      f.poly = {o, v1, v0};
+      f.ridge = 1;
+      f.inward = InwardNormal(v0, v1);
+      f.edge = -1;
+      ++q;
+    }
+    if (SignedArea(f.poly) <= min_area) continue;  // zero width (no lead there) or degenerate
+    // Ridge-to-flange distance across the facet, for its rounding normals.
+    f.width = 0;
+    for (size_t k = static_cast<size_t>(f.ridge); k < f.poly.size(); ++k)
+      f.width = std::max(f.width, std::fabs(Dot(f.inward, f.poly[k] - f.poly[0])));
+    out.push_back(std::move(f));
+  }
+}
+
+}  // namespace
+
 CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
   CameGeometry geo;
   geo.cells.resize(layout.cells.size());
@@ -84,6 +169,18 @@ CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
   const double border = face > 0 && params.border > 0 ? params.border : 0;
   const double eps = 1e-9 * Scale(layout);       // merge distance for inset vertices
   const double min_area = eps * Scale(layout);   // facets below this are dropped (zero width)
+  // The border came is a band of width B along the whole outline: it also
+  // cuts cells that come within B of the outline without touching it.
+  const Polygon& outline = layout.outline.polygon;
+  std::vector<std::pair<Vec2, double>> band;  // outward normal, offset of each outline edge's inner line
+  if (border > 0)
+    for (size_t k = 0; k < outline.size(); ++k) {
+      Vec2 a = outline[k], e = outline[(k + 1) % outline.size()] - a;
+      double len = Length(e);
+      if (len == 0) continue;
+      Vec2 nrm{e.y / len, -e.x / len};
+      band.push_back({nrm, Dot(nrm, a) - border});
+    }
   for (size_t id = 0; id < layout.cells.size(); ++id) {
     const Cell& c = layout.cells[id];
     CameCell& out = geo.cells[id];
@@ -91,47 +188,31 @@ CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
     const size_t n = P.size();
     std::vector<double> dist(n);
     for (size_t k = 0; k < n; ++k) dist[k] = c.edge_neighbors[k] == kBorder ? border : face / 2;
-    auto add = [&](CameFacet f) {
-      double a = SignedArea(f.poly);
-      if (a <= min_area) return;  // zero width (dist 0) or a degenerate corner
-      // Ridge-to-flange distance: the inner vertices' distance from the edge
-      // (dist for a trapezoid, more for a triangle whose inset edge vanished).
-      f.width = 0;
-      for (size_t q = 2; q < f.poly.size(); ++q) f.width = std::max(f.width, Dot(f.inward, f.poly[q] - f.poly[0]));
-      f.width = std::max(f.width, eps);
-      geo.lead_area += a;
-      out.facets.push_back(std::move(f));
-    };
     LabeledPolygon in = detail::InsetPerEdge(P, dist);
+    for (const auto& [nrm, off] : band) {
+      if (in.vertices.empty()) break;
+      ClipHalfPlane(in, nrm, off, -1, 0.0);
+    }
     MergeShortEdges(in, eps);
     if (in.vertices.size() < 3 || SignedArea(in.vertices) <= min_area) {
-      // All lead: fan from the centroid, which sits at flange height.
+      // All lead: a flat fan at ridge height from the centroid.
       Vec2 ctr = Centroid(P);
       for (size_t k = 0; k < n; ++k) {
-        Vec2 a = P[k], b = P[(k + 1) % n];
-        add({{a, b, ctr}, InwardNormal(a, b), std::max(dist[k], eps), static_cast<int>(k)});
+        CameFacet f;
+        f.poly = {P[k], P[(k + 1) % n], ctr};
+        f.ridge = 3;
+        f.inward = InwardNormal(P[k], P[(k + 1) % n]);
+        f.edge = static_cast<int>(k);
+        if (SignedArea(f.poly) > min_area) out.facets.push_back(std::move(f));
       }
-      continue;
+    } else {
+      out.inset = in.vertices;
+      geo.glass_area += SignedArea(out.inset);
+      TriangulateRing(P, out.inset, min_area, out.facets);
     }
-    out.inset = in.vertices;
-    geo.glass_area += SignedArea(out.inset);
-    const size_t m = in.vertices.size();
-    for (size_t i = 0; i < m; ++i) {
-      const size_t L = static_cast<size_t>(in.labels[i]);
-      const size_t i1 = (i + 1) % m;
-      const Vec2 vi = in.vertices[i], vi1 = in.vertices[i1];
-      Vec2 a = P[L], b = P[(L + 1) % n];
-      add({{a, b, vi1, vi}, InwardNormal(a, b), dist[L], static_cast<int>(L)});
-      // Edges whose inset vanished between inset edges i and i+1: fan to v_{i+1}.
-      const size_t L1 = static_cast<size_t>(in.labels[i1]);
-      for (size_t j = (L + 1) % n; j != L1; j = (j + 1) % n) {
-        Vec2 p = P[j], q = P[(j + 1) % n];
-        // (Also when dist[j] is 0: the edge is cut off by its neighbours' insets.)
-        add({{p, q, vi1}, InwardNormal(p, q), dist[j], static_cast<int>(j)});
-      }
-    }
+    for (const CameFacet& f : out.facets) geo.lead_area += SignedArea(f.poly);
+    geo.facet_count += out.facets.size();
   }
-  for (const auto& cc : geo.cells) geo.facet_count += cc.facets.size();
   return geo;
 }
 
@@ -201,37 +282,46 @@ std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CamePar
     const CameCell& cc = geo.cells[id];
     if (cc.facets.empty()) continue;
     for (const CameFacet& f : cc.facets) {
-      // Facet vertices: front and back; ridge (first two) and flange (rest).
+      // Front and back copies of the facet; ridge vertices first, then flange.
       // Rounding: the normal is vertical on the ridge and tilted twice the
       // facet's slope on the flange edge.
-      const double k = 2 * (zr - zf) / f.width;
-      const size_t nf = normal(k * f.inward.x, k * f.inward.y, -1), nb = normal(k * f.inward.x, k * f.inward.y, 1);
-      std::vector<size_t> front, back, nfront, nback;
-      for (size_t q = 0; q < f.poly.size(); ++q) {
-        bool ridge = q < 2;
-        front.push_back(vert(f.poly[q], ridge ? -zr : -zf));
-        back.push_back(vert(f.poly[q], ridge ? zr : zf));
-        nfront.push_back(ridge ? 0 : nf);
-        nback.push_back(ridge ? 1 : nb);
+      const bool flat = f.ridge >= 3 || !(f.width > 0);
+      const double k = flat ? 0 : 2 * (zr - zf) / f.width;
+      const size_t nf = flat ? 0 : normal(k * f.inward.x, k * f.inward.y, -1);
+      const size_t nb = flat ? 1 : normal(k * f.inward.x, k * f.inward.y, 1);
+      size_t front[3], back[3], nfront[3], nback[3];
+      for (size_t q = 0; q < 3; ++q) {
+        bool ridge = static_cast<int>(q) < f.ridge;
+        front[q] = vert(f.poly[q], ridge ? -zr : -zf);
+        back[q] = vert(f.poly[q], ridge ? zr : zf);
+        nfront[q] = ridge ? 0 : nf;
+        nback[q] = ridge ? 1 : nb;
       }
-      for (size_t q = 1; q + 1 < f.poly.size(); ++q) {
-        faces.push_back({{front[0], front[q], front[q + 1]}, {nfront[0], nfront[q], nfront[q + 1]}});
-        faces.push_back({{back[0], back[q + 1], back[q]}, {nback[0], nback[q + 1], nback[q]}});
-      }
-      // Flange wall down to the glass (inner side of a trapezoid: poly[3] -> poly[2]).
-      if (f.poly.size() == 4 && !cc.inset.empty()) {
-        const size_t w = normal(f.inward.x, f.inward.y, 0);
-        size_t a0 = front[3], a1 = front[2], b0 = back[3], b1 = back[2];
-        faces.push_back({{a0, a1, b1}, {w, w, w}});
-        faces.push_back({{a0, b1, b0}, {w, w, w}});
-      }
-      // Outline wall: the outside of the border came.
-      if (layout.cells[id].edge_neighbors[static_cast<size_t>(f.edge)] == kBorder) {
-        const size_t w = normal(-f.inward.x, -f.inward.y, 0);
-        size_t a0 = front[0], a1 = front[1], b0 = back[0], b1 = back[1];
-        faces.push_back({{a0, b1, a1}, {w, w, w}});
-        faces.push_back({{a0, b0, b1}, {w, w, w}});
-      }
+      faces.push_back({{front[0], front[1], front[2]}, {nfront[0], nfront[1], nfront[2]}});
+      faces.push_back({{back[0], back[2], back[1]}, {nback[0], nback[2], nback[1]}});
+    }
+    // Flange walls down to the glass, facing into the opening.
+    const Polygon& in = cc.inset;
+    for (size_t q = 0; q < in.size(); ++q) {
+      Vec2 v0 = in[q], v1 = in[(q + 1) % in.size()];
+      Vec2 nv = InwardNormal(v0, v1);
+      if (nv.x == 0 && nv.y == 0) continue;
+      const size_t w = normal(nv.x, nv.y, 0);
+      size_t a0 = vert(v0, -zf), a1 = vert(v1, -zf), b0 = vert(v0, zf), b1 = vert(v1, zf);
+      faces.push_back({{a0, a1, b1}, {w, w, w}});
+      faces.push_back({{a0, b1, b0}, {w, w, w}});
+    }
+    // Outline walls: the outside of the border came.
+    const Cell& c = layout.cells[id];
+    for (size_t e = 0; e < c.polygon.size(); ++e) {
+      if (c.edge_neighbors[e] != kBorder) continue;
+      Vec2 p0 = c.polygon[e], p1 = c.polygon[(e + 1) % c.polygon.size()];
+      Vec2 nv = InwardNormal(p0, p1);
+      if (nv.x == 0 && nv.y == 0) continue;
+      const size_t w = normal(-nv.x, -nv.y, 0);
+      size_t a0 = vert(p0, -zr), a1 = vert(p1, -zr), b0 = vert(p0, zr), b1 = vert(p1, zr);
+      faces.push_back({{a0, b1, a1}, {w, w, w}});
+      faces.push_back({{a0, b0, b1}, {w, w, w}});
     }
   }
   std::string s = "mesh2 {\n  vertex_vectors { " + std::to_string(verts.size()) + ",\n";

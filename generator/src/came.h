@@ -7,13 +7,14 @@
 // cells along the same lines), so joints are clean at every vertex - three-
 // way, four-way, at the border - with no gaps, overlaps or spikes.
 //
-// Each ring is split into planar facets, one per cell edge: the trapezoid
-// between the edge and the inset edge it produced, or, where the inset has
-// lost an edge (short edges, acute corners), a triangle from the edge to the
-// inset vertex. A facet's outer side lies on the cell edge (the came's ridge,
-// z = -depth/2 in front, +depth/2 behind) and its inner side on the flange
-// edge (lower by kFlangeDrop of the half depth), which gives the face a bevel;
-// mesh2 normals round it.
+// The border came is a band of width B along the whole outline, so it also
+// trims cells that come within B of the outline without touching it (the
+// same lead the image layers paint).
+//
+// Each ring is triangulated between the cell polygon (the came's ridge,
+// z = -depth/2 in front, +depth/2 behind) and the inset (the flange edge,
+// lower by kFlangeDrop of the half depth), which bevels the face; mesh2
+// normals round it. Cells too small for any glass are all lead, flat.
 //
 // Units: millimetres, window in the x-y plane, lower-left at the origin,
 // glass (a single surface) at z = 0 facing -z; polygons counter-clockwise.
@@ -46,12 +47,13 @@ struct CameParams {
 // Fraction of the half depth by which the face drops from ridge to flange edge.
 constexpr double kFlangeDrop = 0.45;
 
-// One planar facet of a cell's came face.
+// One planar facet (a triangle) of a cell's came face.
 struct CameFacet {
-  Polygon poly;     // CCW: first the 2 vertices on the cell edge, then 1 or 2 on the flange edge
-  Vec2 inward;      // unit normal of the cell edge, pointing into the cell
-  double width = 0; // ridge-to-flange distance (W/2 or B), mm
-  int edge = 0;     // cell edge index
+  Polygon poly;     // CCW; the first `ridge` vertices are at ridge height, the rest on the flange edge
+  int ridge = 2;    // 2: on a cell edge, 1: facing an inset edge, 3: a flat all-lead fan
+  Vec2 inward;      // unit normal of the edge the facet slopes from, pointing toward the glass
+  double width = 0; // ridge-to-flange distance across the facet, mm
+  int edge = -1;    // cell edge index the facet stands on, or -1
 };
 
 struct CameCell {
