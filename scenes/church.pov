@@ -129,9 +129,17 @@ plane { y, -0.02 texture { pigment { rgb <0.35, 0.42, 0.25> } } }
 #macro Window_Photons()
   #if (Photons) photons { target 1.0 refraction on reflection off collect off } #end
 #end
-object { NaveLancet transform T_Lancet Window_Photons() }
-object { NaveArch   transform T_Arch   Window_Photons() }
-object { ApseLancet transform T_Apse   Window_Photons() }
+// Draft renders without antialiasing, where sub-pixel came bars would
+// alias: the main draft view shows the glass only, whose texture carries
+// the lead layer (prefiltered coverage). Preview and final, and the test
+// close-ups, have the came geometry (NAME = glass + came).
+#declare Came_Geometry = (Quality > 0 | View > 0);
+#macro Window(Whole, Glass_Only)
+  #if (Came_Geometry) object { Whole } #else object { Glass_Only } #end
+#end
+object { Window(NaveLancet, NaveLancet_Glass) transform T_Lancet Window_Photons() }
+object { Window(NaveArch, NaveArch_Glass)     transform T_Arch   Window_Photons() }
+object { Window(ApseLancet, ApseLancet_Glass) transform T_Apse   Window_Photons() }
 
 // ---- Dusty air: visible coloured sun shafts (optional, Declare=Shafts=1;
 // slow: every ray marches through the nave's air).
