@@ -26,6 +26,7 @@ else
   win=2000x2400 cell=${CELLS:-50} size=${SIZE:-640x480}
 fi
 w=${size%x*} h=${size#*x}
+runs=${RUNS:-$([ -n "${QUICK:-}" ] && echo 1 || echo 3)}
 dir=$(mktemp -d /tmp/came_repr.XXXXXX)
 trap 'rm -rf "$dir"' EXIT
 
@@ -61,7 +62,7 @@ for repr in mesh2 meshes prism box; do
   # Best of RUNS renders (the machine may be shared): wall-clock parse and
   # trace as POV-Ray reports them, and CPU seconds (user + system).
   best_cpu="" parse="" trace="" rss=0
-  for ((r = 0; r < ${RUNS:-3}; ++r)); do
+  for ((r = 0; r < runs; ++r)); do
     (cd "$dir" && /usr/bin/time -v povray +Ibench.pov +Obench.png +W"$w" +H"$h" +A0.3 +AM1 -D +WT2 \
         +L/usr/share/povray-3.7/include) >"$dir/log" 2>&1 || { tail "$dir/log" >&2; exit 1; }
     p=$(sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$dir/log" | head -1)
@@ -78,4 +79,7 @@ for repr in mesh2 meshes prism box; do
   printf '| %s | %s | %s | %s | %d | %d | %s |\n' "$repr" "$parse" "$trace" "$best_cpu" $((rss / 1024)) "$kb" "$objects"
 done
 printf '\n%s cells, window %s mm, cell %s mm, render %s, +A0.3, 2 threads, best of %s runs, POV-Ray %s.\n' \
-  "$cells" "$win" "$cell" "$size" "${RUNS:-3}" "$(povray --version 2>&1 | sed -n 's/^POV-Ray \([0-9.a-z]*\).*/\1/p' | head -1)"
+  "$cells" "$win" "$cell" "$size" "$runs" "$(povray --version 2>&1 | sed -n 's/^POV-Ray \([0-9.a-z]*\).*/\1/p' | head -1)"
+printf 'Look: mesh2 (the default) has the bevelled face with rounding normals and\n'
+printf 'clean joints; meshes is the same split per cell; prism has clean joints but a\n'
+printf 'flat face; box (one per edge) overlaps at joints and pokes out of the outline.\n'
