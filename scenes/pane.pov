@@ -65,12 +65,12 @@ light_source {
 sky_sphere {
   pigment {
     gradient y
-    color_map { [0 rgb <1.25, 1.22, 1.15>] [0.4 rgb <1.05, 1.08, 1.15>] [1 rgb <0.75, 0.85, 1.05>] }
+    color_map { [0 rgb <1.9, 1.8, 1.6>] [0.35 rgb <1.6, 1.62, 1.7>] [1 rgb <1.1, 1.25, 1.6>] }
   }
 }
 // A dim fill from the room: gives the lead its soft highlight.
-light_source { <-1.2, 2.2, -2.5>, rgb 0.35 shadowless }
-light_source { <1.5, 1.2, -1.8>, rgb 0.22 }
+light_source { <-1.2, 2.2, -2.5>, rgb 0.22 shadowless }
+light_source { <1.6, 1.9, -1.4>, rgb 0.25 }
 
 camera {
   perspective
