@@ -117,10 +117,16 @@ OutputSet::OutputSet(const std::string& dir) : dir_(dir.empty() ? "." : dir) {
     // Probe by creating a file: access() says yes to root on read-only
     // file systems and pseudo-file systems.
     std::string probe = dir_ + "/.glassgen-tmp-" + std::to_string(getpid()) + "-probe";
+    Register(probe, probe);  // a signal now removes it too
     int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
-    if (fd < 0) throw OutputError("--out " + dir_ + ": directory is not writable: " + std::strerror(errno));
+    if (fd < 0) {
+      int err = errno;
+      Unregister(probe);
+      throw OutputError("--out " + dir_ + ": directory is not writable: " + std::strerror(err));
+    }
     close(fd);
     unlink(probe.c_str());
+    Unregister(probe);
   } catch (...) {
     RemoveCreatedDirs();
     throw;
