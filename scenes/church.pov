@@ -232,6 +232,13 @@ box { <-1.15, 1.3, Z_Apse - 1.65>, <1.15, 1.33, Z_Apse - 0.75>
 box { <-0.5, 0.55, Z_Apse - 1.66>, <0.5, 1.32, Z_Apse - 1.64>
   texture { pigment { rgb <0.45, 0.05, 0.06> } finish { diffuse 0.8 } } }
 
+// ---- Pews in the far half of the nave (left rows in the arch window's sun)
+#for (K, 0, 5)
+  // Facing the altar (+z).
+  object { CP_Pew(2.8) rotate y * 180 translate <-4.55 + 2.8, 0, 7.1 + K * 0.95> }
+  object { CP_Pew(2.8) rotate y * 180 translate < 1.75 + 2.8, 0, 7.1 + K * 0.95> }
+#end
+
 // ---- The table: marble frame and legs, a stained-glass top without lead
 #declare Table_C   = <0.2, 0, 2.6>;
 #declare Table_Top = 0.90;

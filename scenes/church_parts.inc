@@ -4,6 +4,7 @@
 //   CP_Stone, CP_Floor, CP_Marble, CP_Brass, CP_Iron   textures
 //   CP_Opening(Kind, W, H, D)      a window-shaped hole for a wall
 //   CP_Candle_Stand(H)             iron torchere with a lit candle at height H
+//   CP_Oak, CP_Pew(L)              dark oak, a pew of length L along x
 //   CP_Flame                       emissive flame (no shadow, no light)
 //
 // Window kinds use glassgen's outline definitions (generator/src/outline.cpp):
@@ -85,6 +86,19 @@
   finish { ambient 0.04 diffuse 0.5 specular 0.4 roughness 0.03 }
 }
 
+#declare CP_Oak = texture {
+  pigment {
+    wood turbulence 0.08 octaves 3
+    color_map {
+      [0.0 rgb <0.16, 0.08, 0.035>]
+      [0.6 rgb <0.22, 0.115, 0.05>]
+      [1.0 rgb <0.12, 0.06, 0.025>]
+    }
+    scale 0.03 rotate y * 90
+  }
+  finish { ambient 0.04 diffuse 0.6 specular 0.35 roughness 0.02 reflection 0.03 }
+}
+
 // ---- Openings
 // CP_Opening: the window-shaped hole through a wall, in window-local
 // coordinates (lower-left of the outline's bounding box at the origin,
@@ -117,6 +131,32 @@
 #end
 
 // ---- Props
+// CP_Pew: an oak pew from x = 0 to L, its seat front at z = 0, the back
+// towards +z (people face -z), standing on y = 0.
+// Input: L (length, > 0.5 m).
+// Output: an object.
+#macro CP_Pew(L)
+  #if (L <= 0.5) #error "CP_Pew: L must exceed 0.5 m" #end
+  union {
+    box { <0.04, 0.42, 0>, <L - 0.04, 0.46, 0.42> }                  // seat
+    box { <0.04, 0.50, 0.40>, <L - 0.04, 0.92, 0.44> rotate x * -8 translate <0, -0.02, 0.08> }  // back
+    box { <0.04, 0.08, 0.38>, <L - 0.04, 0.42, 0.40> }               // modesty board
+    #for (E, 0, 1)
+      // End panels with a rounded top.
+      union {
+        box { <0, 0, 0>, <0.04, 0.80, 0.52> }
+        intersection {
+          cylinder { <0, 0.80, 0.26>, <0.04, 0.80, 0.26>, 0.26 }
+          box { <-0.01, 0.80, 0>, <0.05, 1.1, 0.52> }
+        }
+        translate x * E * (L - 0.04)
+      }
+    #end
+    texture { CP_Oak }
+  }
+#end
+
+
 #declare CP_Flame = union {
   sphere { 0, 1 scale <0.012, 0.03, 0.012> translate y * 0.028
     texture { pigment { rgbt <1, 0.7, 0.3, 0.3> } finish { ambient 0 diffuse 0 emission <3.2, 1.9, 0.7> } } }
