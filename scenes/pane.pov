@@ -62,10 +62,16 @@ light_source {
     area_light 0.4 * x, 0.4 * y, 4, 4 adaptive 1 jitter circular orient
   #end
 }
+// The sky is bright only behind the wall (+z): the room side stays dark,
+// which matters when radiosity (final quality) gathers light from it.
+#declare Sky_Behind = pigment {
+  gradient y
+  color_map { [0 rgb <1.9, 1.8, 1.6>] [0.35 rgb <1.6, 1.62, 1.7>] [1 rgb <1.1, 1.25, 1.6>] }
+}
 sky_sphere {
   pigment {
-    gradient y
-    color_map { [0 rgb <1.9, 1.8, 1.6>] [0.35 rgb <1.6, 1.62, 1.7>] [1 rgb <1.1, 1.25, 1.6>] }
+    function { min(1, max(0, z * 4)) }
+    pigment_map { [0 rgb 0.004] [1 Sky_Behind] }
   }
 }
 // A dim fill from the room: gives the lead its soft highlight.

@@ -274,6 +274,10 @@ TEST(CameCommand, StylesAndRepresentations) {
   ShellResult bad = Shell(kWindow + " --formats inc --out " + d + " --came-repr sweep");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.out.find("glassgen: --came-repr: unknown representation 'sweep'"), std::string::npos) << bad.out;
+  ShellResult flat = Shell(kWindow + " --formats inc --out " + d + " --came-depth 0");
+  EXPECT_EQ(flat.code, 2);
+  EXPECT_NE(flat.out.find("glassgen: --came-depth: must be positive"), std::string::npos) << flat.out;
+  EXPECT_EQ(Shell(kWindow + " --formats inc --out " + d + " --came-depth 0 --came-style painted").code, 0);
   // Hidden from --help: it is for the representation benchmark only.
   EXPECT_EQ(Shell(std::string(GLASSGEN_BIN) + " window --help").out.find("--came-repr"), std::string::npos);
 }

@@ -448,8 +448,11 @@ void AddOptions(CLI::App& app) {
       ->group("");  // hidden: for re-running the representation comparison
 }
 
-void Check(const CoreOptions&) {
+void Check(const CoreOptions& o) {
   if (!ParseCameRepr(g_repr)) throw InputError("--came-repr: unknown representation '" + g_repr + "' (mesh2, meshes, prism, box)");
+  // A came of no depth would lie in the glass plane (coincident surfaces).
+  if (o.came_style == "geometry" && o.came > 0 && !(o.came_depth > 0))
+    throw InputError("--came-depth: must be positive with --came-style geometry (use --came-style painted for flat lead)");
 }
 
 std::string Fmt(double v) {
