@@ -21,7 +21,11 @@ inline int64_t FloorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + 
 inline double Fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
 
 inline double Grad(int64_t ix, int64_t iy, uint64_t key, double dx, double dy) {
-  auto h = HashLattice(ix, iy, key, 7);
+  // One pcg4d round: the key and the high index words are inputs, not offsets.
+  const uint64_t ux = static_cast<uint64_t>(ix), uy = static_cast<uint64_t>(iy);
+  auto h = Pcg4d(static_cast<uint32_t>(ux), static_cast<uint32_t>(uy), static_cast<uint32_t>(key),
+                 static_cast<uint32_t>(key >> 32) ^ static_cast<uint32_t>(ux >> 32) * 0x9E3779B9u ^
+                     static_cast<uint32_t>(uy >> 32) * 0x85EBCA6Bu);
   // Gradients on the unit circle from 8 bits: 256 directions.
   static const auto table = [] {
     std::array<std::array<double, 2>, 256> t{};

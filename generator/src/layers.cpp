@@ -172,9 +172,10 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
     Vec2 a[kMaxVerts], b[kMaxVerts];
     int m = static_cast<int>(std::min<size_t>(n, kMaxVerts / 2));
     std::copy(c.polygon.begin(), c.polygon.begin() + m, a);
+    g.edges.reserve(n);
     for (size_t k = 0; k < n; ++k) {
       const Vec2 p = c.polygon[k], q = c.polygon[(k + 1) % n];
-      const double len = Length(q - p);
+      const double len = std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
       if (!(len > 0)) continue;
       const double nx = -(q.y - p.y) / len, ny = (q.x - p.x) / len;  // inward (CCW)
       const int nb = k < c.edge_neighbors.size() ? c.edge_neighbors[k] : kBorder;
@@ -192,7 +193,7 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
       const Polygon& ol = layout.outline.polygon;
       for (size_t k = 0; k < ol.size() && m >= 3; ++k) {
         const Vec2 p = ol[k], q = ol[(k + 1) % ol.size()];
-        const double len = Length(q - p);
+        const double len = std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
         if (!(len > 0)) continue;
         const double nx = -(q.y - p.y) / len, ny = (q.x - p.x) / len;
         double dmin = 1e300;
@@ -205,8 +206,10 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
     }
     g.tex.reserve(n);
     for (Vec2 p : c.polygon) g.tex.push_back(to_tex(p));
-    if (m >= 3)
+    if (m >= 3) {
+      g.glass.reserve(static_cast<size_t>(m));
       for (int k = 0; k < m; ++k) g.glass.push_back(to_tex(a[k]));
+    }
     g.y0 = 1e300, g.y1 = -1e300;
     for (Vec2 p : g.tex) g.y0 = std::min(g.y0, p.y), g.y1 = std::max(g.y1, p.y);
   });
@@ -375,7 +378,9 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
 // ---- PNG output.
 namespace {
 
-void WritePng(const std::string& path, const OIIO::ImageSpec& spec, const void* data) {
+void WritePng(const std::string& path, OIIO::ImageSpec spec, const void* data) {
+  // zlib level 2: several times faster than the default 6, files ~10-20% larger.
+  spec.attribute("png:compressionLevel", 2);
   auto out = OIIO::ImageOutput::create("png");
   if (!out) throw OutputError(path + ": no PNG writer (" + OIIO::geterror() + ")");
   if (!out->open(path, spec) || !out->write_image(spec.format, data) || !out->close())
