@@ -636,12 +636,13 @@ TEST(PatternCli, SvgIsValidWithLayersAndPrintsAtOneToOne) {
 // texel more than one texel from a line the colour of the cell the id layer
 // names. The id layer is NAME_id.png when the image-layers stage is built in,
 // else our own rasterisation of the JSON polygons (texel centres).
-TEST(PatternCli, ColoursLayerMatchesTheIdLayer) {
-  std::string dir = TempDir("ids");
+void CheckColoursAgainstIds(bool want_png) {
+  std::string dir = TempDir(want_png ? "ids" : "ids-own");
   const double R = 1.5;  // texels per mm
   char extra[64];
   std::snprintf(extra, sizeof extra, " --px-per-mm %g", R);
-  bool have_png = Glassgen(std::string(kWindow) + " --out " + dir + " --formats png,svg,json" + extra, dir + ".log") == 0;
+  bool have_png = want_png &&
+                  Glassgen(std::string(kWindow) + " --out " + dir + " --formats png,svg,json" + extra, dir + ".log") == 0;
   if (!have_png) ASSERT_EQ(Glassgen(std::string(kWindow) + " --out " + dir + " --formats svg,json", dir + ".log"), 0)
       << Slurp(dir + ".log");
   auto j = nlohmann::json::parse(Slurp(dir + "/Pane.json"));
@@ -677,7 +678,7 @@ TEST(PatternCli, ColoursLayerMatchesTheIdLayer) {
             break;
           }
       }
-    std::printf("[ ids ] no id layer built in: rasterised the JSON polygons %dx%d\n", tw, th);
+    std::printf("[ ids ] own rasterisation of the JSON polygons %dx%d (texel centres)\n", tw, th);
   }
   // The colours layer alone.
   std::string svg = Slurp(dir + "/Pane.svg");
@@ -724,6 +725,9 @@ TEST(PatternCli, ColoursLayerMatchesTheIdLayer) {
   EXPECT_EQ(far_off, 0);
   std::system(("rm -rf '" + dir + "' '" + dir + ".log'").c_str());
 }
+
+TEST(PatternCli, ColoursLayerMatchesTheIdLayer) { CheckColoursAgainstIds(true); }
+TEST(PatternCli, ColoursLayerMatchesOwnRasterOfTheJson) { CheckColoursAgainstIds(false); }
 
 // Inkscape (optional: skipped when not installed) reads the layers at 1:1.
 TEST(PatternCli, InkscapeReadsTheLayersAtOneToOne) {
