@@ -359,14 +359,18 @@ TEST(PaneRender, NoCameStylesRenderWithoutWarnings) {
 }
 
 TEST(PaneRender, MakeSceneDraftThumbnail) {
-  // scenes/render.sh pane, as `make scene` runs it, at thumbnail size into
-  // this build directory.
-  std::string bin = GLASSGEN_BIN;
-  std::string build = bin.substr(0, bin.rfind("/bin/"));
+  // scenes/render.sh pane, as `make scene` runs it, at thumbnail size, into
+  // a scratch build directory (so `make test` leaves build/renders alone).
+  std::string build = TempDir("build");
+  Shell("mkdir -p " + build + "/bin && ln -s " GLASSGEN_BIN " " + build + "/bin/glassgen");
   ShellResult s = Shell("cd " GLASSGEN_SOURCE_DIR " && QUALITY=draft SIZE=96x72 BUILD=" + build + " scenes/render.sh pane");
   ASSERT_EQ(s.code, 0) << s.out;
   EXPECT_NE(s.out.find("render pane: 96x72 draft"), std::string::npos) << s.out;
   EXPECT_NE(s.out.find(", 0 warnings"), std::string::npos) << s.out;
+  // A second run reuses the generated window (same line, same binary).
+  ShellResult again = Shell("cd " GLASSGEN_SOURCE_DIR " && QUALITY=draft SIZE=96x72 BUILD=" + build + " scenes/render.sh pane");
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("generate Pane: up to date"), std::string::npos) << again.out;
   Image img = ReadPng(build + "/renders/pane.png", true);
   ASSERT_EQ(img.w, 96);
   ASSERT_EQ(img.h, 72);
