@@ -19,8 +19,9 @@ DEBIAN_PACKAGES := povray povray-includes libcgal-dev libgmp-dev libmpfr-dev lib
 # Cutting patterns: tests/pattern_test.cpp checks that Inkscape reads NAME.svg's layers.
 DEBIAN_PACKAGES += inkscape
 # Tiled and animated renders (scripts/render_tiles.sh, scripts/animate.sh):
-# GNU parallel, rsync for its --basefile/--return, sshd for the loopback ssh test.
-DEBIAN_PACKAGES += parallel rsync openssh-client openssh-server
+# GNU parallel, rsync for its --basefile/--return; sshd and Slurm (munge, slurmctld,
+# slurmd) for the tests that start a loopback sshd and a private one-node cluster.
+DEBIAN_PACKAGES += parallel rsync openssh-client openssh-server slurm-wlm
 
 .PHONY: all deps build test scene scenes bench fuzz clean
 all: build

@@ -32,6 +32,7 @@
 #   --out-dir DIR     where the sequence goes [BUILD/renders/SCENE_frames]
 #   --jobdir DIR      job folder [BUILD/frames/SCENE-WxH-N-Q]
 #   --build DIR       build folder [build]
+#   --wait           Slurm: wait for the job to end (sbatch --wait on its last step)
 #   --dry-run         prepare the job (and Slurm scripts) only
 #   --stage finish    assemble the frames of an existing --jobdir (what Slurm runs)
 #   -q                quiet
@@ -41,7 +42,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/tiles_lib.sh"
 
 SCENE="" QUALITY=${QUALITY:-preview} INI="" SIZE=${SIZE:-} FRAMES=${FRAMES:-24} CLOCK=0:1 FPS=12
 ENGINE=${ENGINE:-parallel} HOSTS=${HOSTS:-} SSH_CMD=${TILES_SSH:-} REMOTE_DIR="" JOBS="" THREADS=1 RETRIES=3
-POV="" ASSETS="" ASSETS_SET=0 POVOPTS="" OUTDIR="" JOBDIR="" BUILD=${BUILD:-build} DRY=0 STAGE="" TL_QUIET=0
+POV="" ASSETS="" ASSETS_SET=0 POVOPTS="" OUTDIR="" JOBDIR="" BUILD=${BUILD:-build} DRY=0 WAIT=0 STAGE="" TL_QUIET=0
 while [ $# -gt 0 ]; do
   opt=$1
   case $opt in
@@ -58,6 +59,7 @@ while [ $# -gt 0 ]; do
         --stage) STAGE=$val ;;
       esac ;;
     --dry-run) DRY=1; shift ;;
+    --wait) WAIT=1; shift ;;
     -q) TL_QUIET=1; shift ;;
     -h|--help) sed -n '2,/^set -u/p' "$0" | sed -e '$d' -e 's/^# \{0,1\}//'; exit 0 ;;
     -*) tl_die "$opt: unknown option (see --help)" ;;
@@ -181,7 +183,7 @@ if [ "$ENGINE" = slurm ]; then
     [ "$DRY" = 1 ] || tl_log "animate: (sbatch is not installed here, so nothing was submitted)"
     exit 0
   fi
-  "$JOBDIR/submit.sh" || tl_die "sbatch: submitting $JOBDIR/submit.sh failed" 4
+  WAIT=$( [ "$WAIT" = 1 ] && echo 1 ) "$JOBDIR/submit.sh" || tl_die "sbatch: $JOBDIR/submit.sh failed" 4
   exit 0
 fi
 if [ "$DRY" = 1 ]; then tl_log "animate: job ready, $ntodo of $FRAMES frames to render: $JOBDIR"; exit 0; fi

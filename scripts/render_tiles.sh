@@ -8,7 +8,8 @@
 #   scripts/render_tiles.sh [options] --pov FILE   any scene file
 #
 # Without radiosity the stitched image equals the single render pixel for
-# pixel. With radiosity (detected by a 2x2-pixel probe render), a pretrace
+# pixel (tile edges sit on POV-Ray's 32-pixel render block grid, which
+# anti-aliasing method 1 needs; jitter +J is random and never repeats). With radiosity (detected by a 2x2-pixel probe render), a pretrace
 # pass over the whole frame (no anti-aliasing) saves the samples with +RFO,
 # and every tile loads them with +RFI, so all tiles share one sample set.
 # Generated includes and image maps are made once (glassgen window for every
@@ -39,6 +40,7 @@
 #   --out FILE       stitched image [BUILD/renders/SCENE_tiled.png]
 #   --jobdir DIR     job folder [BUILD/tiles/SCENE-WxH-CxR-Q]
 #   --build DIR      build folder (bin/glassgen, bin/stitch) [build]
+#   --wait           Slurm: wait for the job to end (sbatch --wait on its last step)
 #   --dry-run        prepare the job folder (and Slurm script) but do not render
 #   --stage S        pretrace | stitch: one step of an existing --jobdir (Slurm jobs use this)
 #   -q               quiet
@@ -50,8 +52,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/tiles_lib.sh"
 
 # ---- options
 SCENE="" QUALITY=${QUALITY:-preview} INI="" SIZE=${SIZE:-} TILES=${TILES:-2x2} ENGINE=${ENGINE:-parallel}
-HOSTS=${HOSTS:-} SSH_CMD=${TILES_SSH:-} REMOTE_DIR="" JOBS="" THREADS=1 RETRIES=3 RADIOSITY=auto
-POV="" ASSETS="" ASSETS_SET=0 POVOPTS="" OUT="" JOBDIR="" BUILD=${BUILD:-build} DRY=0 STAGE="" TL_QUIET=0
+HOSTS=${HOSTS:-} SSH_CMD=${TILES_SSH:-} REMOTE_DIR="" JOBS="" THREADS=1 RETRIES=3 RADIOSITY=auto BLOCK=32
+POV="" ASSETS="" ASSETS_SET=0 POVOPTS="" OUT="" JOBDIR="" BUILD=${BUILD:-build} DRY=0 WAIT=0 STAGE="" TL_QUIET=0
 while [ $# -gt 0 ]; do
   opt=$1
   case $opt in
@@ -67,6 +69,7 @@ while [ $# -gt 0 ]; do
         --jobdir) JOBDIR=$val ;; --build) BUILD=$val ;; --stage) STAGE=$val ;;
       esac ;;
     --dry-run) DRY=1; shift ;;
+    --wait) WAIT=1; shift ;;
     -q) TL_QUIET=1; shift ;;
     -h|--help) sed -n '2,/^set -u/p' "$0" | sed -e '$d' -e 's/^# \{0,1\}//'; exit 0 ;;
     -*) tl_die "$opt: unknown option (see --help)" ;;
@@ -173,7 +176,8 @@ Library_Path=/usr/share/povray-3.7/include
 Display=Off
 Pause_When_Done=Off
 Output_File_Type=N
-Work_Threads=$THREADS"
+Work_Threads=$THREADS
+Render_Block_Size=$BLOCK"
 for s in $POVOPTS; do ini_text+=$'\n'"$s"; done
 tl_make_bundle "$JOBDIR" "$POV" "$ASSETS" "$ini_text" "radiosity=$RADIOSITY"
 [ "$TL_FRESH" = 1 ] && tl_log "render_tiles: new job folder $JOBDIR" || tl_log "render_tiles: reusing $JOBDIR"
@@ -191,13 +195,32 @@ fi
 RAD=$(cat "$JOBDIR/bundle/.radiosity")
 
 # ---- tiles: jobs.txt and the stitch manifest (tile r/c covers [x0,x1) x [y0,y1))
+# Tile edges sit on POV-Ray's render block grid (Render_Block_Size, pinned
+# in job.ini): anti-aliasing method 1 compares a pixel with its neighbours
+# inside its block, so tiles on the grid see the very blocks a single render
+# sees and give the same pixels. Images under BLOCK pixels per tile cannot
+# be aligned; their tiles may then differ at the edges with method 1.
+edge() {  # edge K N SIZE: the K-th of N edges along SIZE pixels
+  local k=$1 n=$2 size=$3 e
+  { [ "$ALIGNED" = 1 ] && [ "$k" -gt 0 ] && [ "$k" -lt "$n" ]; } || { echo $((k * size / n)); return; }
+  e=$(( (k * size / n + BLOCK / 2) / BLOCK * BLOCK ))
+  [ "$e" -gt "$size" ] && e=$size
+  echo "$e"
+}
+ALIGNED=1
+{ [ $((W / TC)) -ge "$BLOCK" ] && [ $((H / TR)) -ge "$BLOCK" ]; } || ALIGNED=0
+if [ "$ALIGNED" = 1 ]; then
+  for ((c = 1; c <= TC; c++)); do [ "$(edge $c $TC $W)" -gt "$(edge $((c - 1)) $TC $W)" ] || ALIGNED=0; done
+  for ((r = 1; r <= TR; r++)); do [ "$(edge $r $TR $H)" -gt "$(edge $((r - 1)) $TR $H)" ] || ALIGNED=0; done
+fi
+[ "$ALIGNED" = 1 ] || tl_log "render_tiles: warning: tiles under $BLOCK pixels are not aligned to POV-Ray's block grid; with antialiasing method 1 tile edges may differ from a single render"
 rfi=""; [ "$RAD" = on ] && rfi=" +RFI +RFradiosity.rca"
 { echo "# stitch manifest: written by scripts/render_tiles.sh"; echo "size $W $H"; } > "$JOBDIR/manifest.txt"
 : > "$JOBDIR/jobs.txt"
 for ((r = 0; r < TR; r++)); do
-  y0=$((r * H / TR)) y1=$(((r + 1) * H / TR))
+  y0=$(edge $r $TR $H) y1=$(edge $((r + 1)) $TR $H)
   for ((c = 0; c < TC; c++)); do
-    x0=$((c * W / TC)) x1=$(((c + 1) * W / TC))
+    x0=$(edge $c $TC $W) x1=$(edge $((c + 1)) $TC $W)
     name=$(printf 'r%0*dc%0*d' "${#TR}" "$r" "${#TC}" "$c")
     echo "$name +SC$((x0 + 1)) +EC$x1 +SR$((y0 + 1)) +ER$y1$rfi" >> "$JOBDIR/jobs.txt"
     echo "tile $name out/$name.png $x0 $y0 $x1 $y1" >> "$JOBDIR/manifest.txt"
@@ -220,7 +243,7 @@ if [ "$ENGINE" = slurm ]; then
     [ "$DRY" = 1 ] || tl_log "render_tiles: (sbatch is not installed here, so nothing was submitted)"
     exit 0
   fi
-  "$JOBDIR/submit.sh" || tl_die "sbatch: submitting $JOBDIR/submit.sh failed" 4
+  WAIT=$( [ "$WAIT" = 1 ] && echo 1 ) "$JOBDIR/submit.sh" || tl_die "sbatch: $JOBDIR/submit.sh failed" 4
   exit 0
 fi
 

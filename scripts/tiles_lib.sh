@@ -198,7 +198,8 @@ tl_slurm_job() {
       echo 'arr=$(sbatch --parsable $dep --array=0-'"$((ntodo - 1))${maxpar:+%$maxpar}"' ./slurm_job.sh task)'
       echo 'dep="--dependency=afterany:$arr"  # the last step runs, and names anything missing'
     fi
-    echo 'fin=$(sbatch --parsable $dep --job-name=glassgen-'"$scene"'-finish ./slurm_job.sh finish)'
+    echo '# WAIT=1: block until the last step has ended, and exit with its status'
+    echo 'fin=$(sbatch --parsable ${WAIT:+--wait} $dep --job-name=glassgen-'"$scene"'-finish ./slurm_job.sh finish)'
     echo 'echo "submitted: ${pre:+pretrace $pre, }array ${arr:-none}, finish $fin -> '"$out"'"'
   } > "$jobdir/submit.sh" && chmod +x "$jobdir/submit.sh" || tl_die "$jobdir/submit.sh: cannot write" 3
 }

@@ -68,6 +68,21 @@ std::string ReadText(const std::string& path) {
 
 bool Exists(const std::string& path) { return access(path.c_str(), F_OK) == 0; }
 
+// A TCP port free on the loopback interface right now.
+int FreeLoopbackPort() {
+  int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  int port = 0;
+  if (bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+      getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) == 0)
+    port = ntohs(a.sin_port);
+  close(s);
+  return port;
+}
+
 struct Image {
   int w = 0, h = 0, nc = 0;
   std::string format;
@@ -154,7 +169,13 @@ class TilesTest : public ::testing::Test {
     WriteMap(assets + "/tiles_map.png");
     // The test's own ini, so the scripts' defaults (presets) do not matter.
     ini = dir + "/test.ini";
-    std::ofstream(ini) << "; tiles_test\nAntialias=On\nAntialias_Threshold=0.3\nSampling_Method=2\nQuality=9\n";
+    WriteIni(1);
+  }
+  // Anti-aliasing as the presets do it: method 1 (the preview preset's,
+  // which compares neighbouring pixels) or 2 (adaptive, the final preset's).
+  void WriteIni(int method) {
+    std::ofstream(ini) << "; tiles_test\nAntialias=On\nAntialias_Threshold=0.3\nSampling_Method=" << method
+                       << "\nQuality=9\n";
   }
   void TearDown() override {
     if (!HasFailure()) {
@@ -204,7 +225,7 @@ class TilesTest : public ::testing::Test {
 // ---- exact tiling without radiosity
 
 TEST_F(TilesTest, TwoByTwoThroughParallelEqualsSingleRender) {
-  const int w = 99, h = 73;  // odd: the tiles are 49/50 x 36/37 pixels
+  const int w = 99, h = 73;  // odd: tiles of 64/35 x 32/41 pixels (edges on the 32-pixel block grid)
   Image ref = Single(w, h, "", "single.png");
   ASSERT_EQ(ref.w, w);
   Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 99x73 --tiles 2x2");
@@ -251,14 +272,14 @@ TEST_F(TilesTest, TwoByTwoThroughParallelEqualsSingleRender) {
 }
 
 TEST_F(TilesTest, ReRunKeepsFinishedTilesAndRendersOnlyMissingOnes) {
-  ASSERT_EQ(Tiles(dir + "/job", dir + "/a.png", "--size 64x48 --tiles 2x2").code, 0);
+  ASSERT_EQ(Tiles(dir + "/job", dir + "/a.png", "--size 64x64 --tiles 2x2").code, 0);
   struct stat before{};
   ASSERT_EQ(stat((dir + "/job/out/r0c0.png").c_str(), &before), 0);
-  Result again = Tiles(dir + "/job", dir + "/b.png", "--size 64x48 --tiles 2x2");
+  Result again = Tiles(dir + "/job", dir + "/b.png", "--size 64x64 --tiles 2x2");
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_NE(again.output.find("all 4 tiles already rendered"), std::string::npos) << again.output;
   ASSERT_EQ(std::remove((dir + "/job/out/r1c1.png").c_str()), 0);
-  Result third = Tiles(dir + "/job", dir + "/c.png", "--size 64x48 --tiles 2x2");
+  Result third = Tiles(dir + "/job", dir + "/c.png", "--size 64x64 --tiles 2x2");
   ASSERT_EQ(third.code, 0) << third.output;
   EXPECT_NE(third.output.find("1 of 4 tiles"), std::string::npos) << third.output;
   struct stat after{};
@@ -268,7 +289,7 @@ TEST_F(TilesTest, ReRunKeepsFinishedTilesAndRendersOnlyMissingOnes) {
   EXPECT_EQ(ReadText(dir + "/job/out/r0c0.attempts"), "1\n");
   EXPECT_TRUE(ReadImage(dir + "/a.png").bytes == ReadImage(dir + "/c.png").bytes);
   // A changed setting is a new job: everything is rendered again.
-  Result changed = Tiles(dir + "/job", dir + "/d.png", "--size 64x48 --tiles 2x2 --povray-opts +A0.1");
+  Result changed = Tiles(dir + "/job", dir + "/d.png", "--size 64x64 --tiles 2x2 --povray-opts +A0.1");
   ASSERT_EQ(changed.code, 0) << changed.output;
   EXPECT_NE(changed.output.find("4 of 4 tiles"), std::string::npos) << changed.output;
 }
@@ -276,8 +297,9 @@ TEST_F(TilesTest, ReRunKeepsFinishedTilesAndRendersOnlyMissingOnes) {
 // ---- failures
 
 TEST_F(TilesTest, KilledTileIsRetriedByParallel) {
-  Image ref = Single(64, 48, "", "single.png");
-  Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x48 --tiles 2x2 --retries 3",
+  WriteIni(2);
+  Image ref = Single(64, 64, "", "single.png");
+  Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x64 --tiles 2x2 --retries 3",
                 "GLASSGEN_TILES_KILL=r0c1");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(Exists(dir + "/job/out/r0c1.faults")) << "the test hook did not kill the tile";
@@ -292,14 +314,14 @@ TEST_F(TilesTest, KilledTileIsRetriedByParallel) {
 
 TEST_F(TilesTest, TileThatStaysFailedFailsTheStitchNamingIt) {
   // One attempt only: the killed tile is not retried, the stitch must refuse.
-  Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x48 --tiles 2x2 --retries 1",
+  Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x64 --tiles 2x2 --retries 1",
                 "GLASSGEN_TILES_KILL=r1c0");
   EXPECT_EQ(r.code, 4) << r.output;
   EXPECT_NE(r.output.find("glassgen: stitch: missing tile(s): r1c0 ("), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("r0c0 ("), std::string::npos) << r.output;
   EXPECT_FALSE(Exists(dir + "/tiled.png")) << "no output on failure";
   // The stitch tool alone, on the finished job with two tiles removed.
-  ASSERT_EQ(Tiles(dir + "/job", dir + "/tiled.png", "--size 64x48 --tiles 2x2").code, 0);
+  ASSERT_EQ(Tiles(dir + "/job", dir + "/tiled.png", "--size 64x64 --tiles 2x2").code, 0);
   ASSERT_EQ(std::remove((dir + "/job/out/r0c1.png").c_str()), 0);
   ASSERT_EQ(std::remove((dir + "/job/out/r1c1.png").c_str()), 0);
   Result s = Shell(Q(kBinDir + "/stitch") + " --manifest " + Q(dir + "/job/manifest.txt") + " -o " +
@@ -363,21 +385,6 @@ class SshTilesTest : public TilesTest {
   pid_t sshd = 0;
   std::string cfg;
 
-  static int FreePort() {
-    int s = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t len = sizeof a;
-    if (bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
-        getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
-      close(s);
-      return 0;
-    }
-    close(s);
-    return ntohs(a.sin_port);
-  }
-
   void TearDown() override {
     if (!cfg.empty()) Shell("ssh -F " + Q(cfg) + " -O exit glassgen-loopback");
     if (sshd > 0) kill(sshd, SIGTERM);
@@ -388,7 +395,7 @@ class SshTilesTest : public TilesTest {
 TEST_F(SshTilesTest, TilesOverSshToLocalhostEqualSingleRender) {
   if (!Exists("/usr/sbin/sshd")) GTEST_SKIP() << "sshd is not installed (apt-get install openssh-server): ssh run skipped";
   if (Shell("command -v rsync").code != 0) GTEST_SKIP() << "rsync is not installed: parallel --basefile needs it";
-  int port = FreePort();
+  int port = FreeLoopbackPort();
   ASSERT_GT(port, 0);
   std::string s = dir + "/ssh";
   ASSERT_EQ(mkdir(s.c_str(), 0700), 0);
@@ -429,9 +436,9 @@ TEST_F(SshTilesTest, TilesOverSshToLocalhostEqualSingleRender) {
 // ---- Slurm: the generated scripts (no Slurm on this machine)
 
 TEST_F(TilesTest, SlurmJobScriptsRenderEveryTileAndChainTheSteps) {
-  Image ref = Single(64, 48, "", "single.png");
+  Image ref = Single(64, 64, "", "single.png");
   std::string job = dir + "/job";
-  Result r = Tiles(job, dir + "/tiled.png", "--size 64x48 --tiles 2x2 --engine slurm --jobs 3 --retries 4 --dry-run");
+  Result r = Tiles(job, dir + "/tiled.png", "--size 64x64 --tiles 2x2 --engine slurm --jobs 3 --retries 4 --dry-run");
   ASSERT_EQ(r.code, 0) << r.output;
   std::string script = ReadText(job + "/slurm_job.sh");
   for (const char* want : {"#SBATCH --requeue", "#SBATCH --cpus-per-task=1", "#SBATCH --chdir=", "scontrol requeue",
@@ -468,11 +475,66 @@ TEST_F(TilesTest, SlurmJobScriptsRenderEveryTileAndChainTheSteps) {
 
   // With radiosity the pretrace comes first and the array waits for it.
   Result rad = Tiles(dir + "/radjob", dir + "/rad.png",
-                  "--size 64x48 --tiles 2x2 --engine slurm --dry-run --povray-opts Declare=Radiosity=1");
+                  "--size 64x64 --tiles 2x2 --engine slurm --dry-run --povray-opts Declare=Radiosity=1");
   ASSERT_EQ(rad.code, 0) << rad.output;
   std::string rsub = ReadText(dir + "/radjob/submit.sh");
   EXPECT_NE(rsub.find("./slurm_job.sh pretrace"), std::string::npos) << rsub;
   EXPECT_NE(rsub.find("dep=\"--dependency=afterok:$pre\""), std::string::npos) << rsub;
+}
+
+// ---- Slurm for real: a private single-node cluster (munged, slurmctld,
+// slurmd on loopback ports), when Slurm is installed.
+
+class SlurmClusterTest : public TilesTest {
+ protected:
+  std::string conf, sd;
+  void TearDown() override {
+    for (const char* pidfile : {"/slurmd.pid", "/slurmctld.pid", "/munge/munged.pid"}) {
+      int pid = std::atoi(ReadText(sd + pidfile).c_str());
+      if (pid > 0) kill(pid, SIGTERM);
+    }
+    TilesTest::TearDown();
+  }
+};
+
+TEST_F(SlurmClusterTest, SlurmArrayOnALocalClusterEqualsSingleRender) {
+  for (const char* b : {"/usr/sbin/slurmctld", "/usr/sbin/slurmd", "/usr/sbin/munged", "/usr/bin/sbatch"})
+    if (!Exists(b)) GTEST_SKIP() << b << " is not installed (apt-get install slurm-wlm): real Slurm run skipped";
+  if (!Exists("/etc/munge/munge.key")) GTEST_SKIP() << "no /etc/munge/munge.key: real Slurm run skipped";
+  sd = dir + "/slurm";
+  ASSERT_EQ(Shell("mkdir -p " + Q(sd + "/state") + " " + Q(sd + "/spool") + " " + Q(sd + "/munge")).code, 0);
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  std::string node = std::string(host).substr(0, std::string(host).find('.'));
+  int ctl = FreeLoopbackPort(), slurmd = FreeLoopbackPort();
+  conf = sd + "/slurm.conf";
+  std::ofstream(conf) << "ClusterName=glassgentest\nSlurmctldHost=" << node << "(127.0.0.1)\nSlurmctldPort=" << ctl
+                      << "\nSlurmdPort=" << slurmd << "\nAuthType=auth/munge\nAuthInfo=socket=" << sd
+                      << "/munge/munge.sock\nCredType=cred/munge\nSlurmUser=root\nSlurmdUser=root\n"
+                      << "StateSaveLocation=" << sd << "/state\nSlurmdSpoolDir=" << sd << "/spool\n"
+                      << "SlurmctldPidFile=" << sd << "/slurmctld.pid\nSlurmdPidFile=" << sd << "/slurmd.pid\n"
+                      << "SlurmctldLogFile=" << sd << "/slurmctld.log\nSlurmdLogFile=" << sd << "/slurmd.log\n"
+                      << "ProctrackType=proctrack/linuxproc\nTaskPlugin=task/none\n"
+                      << "JobAcctGatherType=jobacct_gather/none\nAccountingStorageType=accounting_storage/none\n"
+                      << "SchedulerType=sched/builtin\nSelectType=select/cons_tres\nSelectTypeParameters=CR_CPU\n"
+                      << "ReturnToService=2\nMpiDefault=none\nNodeName=" << node
+                      << " NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN\nPartitionName=test Nodes=" << node
+                      << " Default=YES MaxTime=INFINITE State=UP\n";
+  std::string env = "SLURM_CONF=" + Q(conf);
+  Result up = Shell("/usr/sbin/munged --socket=" + Q(sd + "/munge/munge.sock") + " --pid-file=" +
+                    Q(sd + "/munge/munged.pid") + " --log-file=" + Q(sd + "/munge/munged.log") + " --seed-file=" +
+                    Q(sd + "/munge/seed") + " --key-file=/etc/munge/munge.key --force && " + env +
+                    " /usr/sbin/slurmctld -c && " + env + " /usr/sbin/slurmd && for i in $(seq 100); do " + env +
+                    " sinfo -h -o %T 2>/dev/null | grep -q idle && exit 0; sleep 0.2; done; exit 1");
+  if (up.code != 0)
+    GTEST_SKIP() << "the private Slurm cluster did not come up: " << up.output << ReadText(sd + "/slurmctld.log");
+
+  Image ref = Single(64, 64, "", "single.png");
+  Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x64 --tiles 2x2 --engine slurm --wait", env);
+  ASSERT_EQ(r.code, 0) << r.output << ReadText(sd + "/slurmctld.log");
+  EXPECT_NE(r.output.find("submitted: array"), std::string::npos) << r.output;
+  EXPECT_TRUE(ReadImage(dir + "/tiled.png").bytes == ref.bytes);
+  EXPECT_EQ(ReadText(dir + "/job/out/r1c1.attempts"), "1\n");
 }
 
 // ---- animation
