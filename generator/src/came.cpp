@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <tuple>
+#include <unordered_map>
 
 #include <CLI/CLI.hpp>
 
@@ -255,7 +255,9 @@ struct Num {
 };
 
 void Tri(std::string& s, size_t a, size_t b, size_t c) {
-  s += '<' + std::to_string(a) + ',' + std::to_string(b) + ',' + std::to_string(c) + ">,\n";
+  char buf[80];
+  int len = std::snprintf(buf, sizeof buf, "<%zu,%zu,%zu>,\n", a, b, c);
+  s.append(buf, static_cast<size_t>(len));
 }
 
 // One mesh2 of the facets of cells [first, last).
@@ -267,7 +269,13 @@ std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CamePar
   struct Face { size_t v[3], n[3]; };
   std::vector<Face> faces;
   // Vertices are shared between facets (and cells) when bit-identical.
-  std::map<std::tuple<double, double, double>, size_t> index;
+  struct KeyHash {
+    size_t operator()(const std::tuple<double, double, double>& k) const {
+      std::hash<double> h;
+      return h(std::get<0>(k)) * 0x9E3779B97F4A7C15ull ^ h(std::get<1>(k)) * 0xC2B2AE3D27D4EB4Full ^ h(std::get<2>(k));
+    }
+  };
+  std::unordered_map<std::tuple<double, double, double>, size_t, KeyHash> index;
   auto vert = [&](Vec2 q, double z) {
     auto [it, fresh] = index.emplace(std::make_tuple(q.x, q.y, z), verts.size());
     if (fresh) verts.push_back({q.x, q.y, z});
