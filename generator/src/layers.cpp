@@ -363,7 +363,9 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
           const double w = o.look.clouding * (2 * T - 1) * (2 * T - 1);
           // Composite with clear (white) glass, then pull extremes toward the even mix.
           const double mm = (1 - w) * m + w * half;
-          for (int k = 0; k < 3; ++k) col[k] = col[k] + mm * (1 - col[k]);
+          // The filter layer blends toward clear glass in POV-Ray as well, so
+          // the colour takes half the mix (whole would whiten twice).
+          for (int k = 0; k < 3; ++k) col[k] = col[k] + 0.5 * mm * (1 - col[k]);
           rho *= 1 - mm;
         }
         L.filter[t] = static_cast<float>(rho);
@@ -454,7 +456,7 @@ namespace {
 
 struct RawLayerOptions {
   std::string px_per_mm, max_screen_px = "1024", max_image_mb = "1024", border_falloff = "0", blend = "10";
-  std::string amount = "0.3", scale = "30", octaves = "4", clouding = "0.5", glass_seed = "0";
+  std::string amount = "0.25", scale = "30", octaves = "4", clouding = "0.5", glass_seed = "0";
 };
 RawLayerOptions& Raw() {
   static RawLayerOptions r;

@@ -16,7 +16,10 @@
 //           Areas are clipped polygons, analytic up to rounding (< 1e-6).
 //           With --border-falloff F > 0 the lead is instead a linear ramp of
 //           the exact signed distance over F at the texel centre.
-//   filter  pigment density (1 full pigment, 0 clear glass) after the glass look
+//   filter  pigment density (1 full pigment, 0 clear glass) after the glass look:
+//           density * (1 - m), m the turbulence mix in [0, amount]
+//   color   (below) takes half the mix toward white: POV-Ray's pigment_map
+//           blends toward clear glass by the filter layer too
 //   color   linear-light colour after the glass look, stored as sRGB bytes
 // With came 0 (or --came-style none) there is no cell lead; colours blend
 // across edges over --blend mm (the seed's table top): each texel mixes its
@@ -36,7 +39,7 @@ namespace glassgen {
 // The seed's glass look: turbulence composites pigment with clear glass,
 // clouding pulls extreme mixes toward the even mix. amount 0: flat glass.
 struct GlassLook {
-  double amount = 0.3;    // 0..1: most clear glass mixed in
+  double amount = 0.25;   // 0..1: most clear glass mixed in
   double scale = 30;      // mm: wavelength of the coarsest octave
   int octaves = 4;
   double clouding = 0.5;  // 0..1
