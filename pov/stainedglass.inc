@@ -11,7 +11,7 @@
 //   SG_N_Cathedral, SG_N_Seedy, SG_N_Hammered   surface normals (mm scale)
 //   SG_I_Glass                          interior for solid (closed) glass
 //   SG_T_Lead                           lead came: dull, slightly patinated metal
-//   SG_Textured(Tex, Nrm)               a pane texture with a glass surface normal
+//   SG_Surface(Outline, Nrm)            a clear skin with a glass surface normal
 //   SG_Place(Obj, W, H, Units, Rot, Pos)   place a window: scale, rotate, move
 //   SG_Place_Metres(Obj, W, H, Pos)     the same, upright, mm -> metres
 //   SG_Backlight(W, H, Dist, Lum)       an emissive panel behind a window
@@ -71,12 +71,24 @@
   finish { ambient 0 diffuse 0.55 specular 0.28 roughness 0.06 metallic 0.5 brilliance 1.2 }
 }
 
-// SG_Textured(Tex, Nrm)
-// Input:  Tex, a pane texture (e.g. NAME_Texture); Nrm, a normal (SG_N_*).
-// Output: the texture with that surface normal. Refraction is faked by the
-//         normal only: the pane is one surface.
-#macro SG_Textured(Tex, Nrm)
-  texture { Tex normal { Nrm } }
+// SG_Surface(Outline, Nrm)
+// Input:  Outline, the window's untextured outline (NAME_Outline, mm);
+//         Nrm, a glass surface normal (SG_N_*), in millimetres.
+// Output: a clear, glossy skin 1 mm in front of the glass that carries
+//         the normal: the cathedral, seedy or hammered surface shows in the
+//         highlights and reflections while the colour (NAME_Texture, which
+//         is patterned and cannot take a normal itself) is untouched. Union
+//         it with the window; it casts no shadow.
+#macro SG_Surface(Outline, Nrm)
+  object { Outline
+    texture {
+      pigment { rgbt 1 }
+      normal { Nrm }
+      finish { ambient 0 diffuse 0 specular 0.7 roughness 0.002 }  // highlights only: reflection rays would cost 2x
+    }
+    translate -1 * z  // far enough for POV-Ray not to skip the glass behind it (in metres too)
+    no_shadow
+  }
 #end
 
 // SG_Place(Obj, W, H, Units, Rot, Pos)

@@ -258,7 +258,8 @@ TEST(CameCommand, StylesAndRepresentations) {
     EXPECT_NE(inc.find("#declare Tw_Came =\n" + std::string(repr == std::string("mesh2") ? "mesh2" : "union")), std::string::npos) << repr;
     EXPECT_NE(inc.find("#declare Tw_Has_Came = true;"), std::string::npos);
     EXPECT_NE(inc.find("#declare Tw_Came_Depth = 6;"), std::string::npos);
-    EXPECT_NE(inc.find("#declare Tw_Glass = polygon {"), std::string::npos);
+    EXPECT_NE(inc.find("#declare Tw_Outline = polygon {"), std::string::npos);
+    EXPECT_NE(inc.find("#declare Tw_Glass = object { Tw_Outline texture { Tw_Texture } }"), std::string::npos);
     EXPECT_NE(inc.find("#declare Tw = union { object { Tw_Glass } object { Tw_Came } }"), std::string::npos);
   }
   for (const char* style : {"--came-style painted", "--came-style none", "--came 0"}) {

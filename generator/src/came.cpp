@@ -526,20 +526,22 @@ void Run(RunContext& ctx) {
   const Polygon& outline = ctx.layout.outline.polygon;
   std::string g;
   g += "// The glass: one polygon at z = 0 (a single surface filters once; a box would\n";
-  g += "// filter twice). Without image layers it is plain clear glass.\n";
+  g += "// filter twice). Without image layers it is plain clear glass. " + n + "_Outline is\n";
+  g += "// the same polygon untextured (e.g. for SG_Surface in stainedglass.inc).\n";
   g += "#ifndef(" + n + "_Texture)\n";
   g += "  #declare " + n + "_Texture = texture { pigment { rgbf <0.96, 0.97, 0.96, 0.92> }\n";
   g += "    finish { ambient 0 diffuse 0.05 specular 0.5 roughness 0.005 reflection 0.04 } }\n";
   g += "#end\n";
-  g += "#declare " + n + "_Glass = polygon { " + std::to_string(outline.size() + 1) + ",\n  ";
+  g += "#declare " + n + "_Outline = polygon { " + std::to_string(outline.size() + 1) + ",\n  ";
   for (size_t k = 0; k <= outline.size(); ++k) {
     Vec2 v = outline[k % outline.size()];
     num.Vec(g, v.x, v.y, 0);
     g += k == outline.size() ? "\n" : (k % 6 == 5 ? ",\n  " : ", ");
   }
-  g += "  texture { " + n + "_Texture }\n}\n";
+  g += "}\n";
+  g += "#declare " + n + "_Glass = object { " + n + "_Outline texture { " + n + "_Texture } }\n";
   g += "#declare " + n + " = union { object { " + n + "_Glass } object { " + n + "_Came } }\n";
-  ctx.inc_sections.push_back({40, n + "_Glass, " + n, g});
+  ctx.inc_sections.push_back({40, n + "_Outline, " + n + "_Glass, " + n, g});
 }
 
 }  // namespace
