@@ -9,9 +9,10 @@
 #
 # Without radiosity the stitched image equals the single render pixel for
 # pixel (tile edges sit on POV-Ray's 32-pixel render block grid, which
-# anti-aliasing method 1 needs; jitter +J is random and never repeats). With radiosity (detected by a 2x2-pixel probe render), a pretrace
-# pass over the whole frame (no anti-aliasing) saves the samples with +RFO,
-# and every tile loads them with +RFI, so all tiles share one sample set.
+# anti-aliasing method 1 needs; jitter +J is random and never repeats).
+# With radiosity (detected by a 2x2-pixel probe render), a pretrace pass
+# over the whole frame (no anti-aliasing) saves the samples with +RFO, and
+# every tile loads them with +RFI, so all tiles share one sample set.
 # Generated includes and image maps are made once (glassgen window for every
 # line of scenes/SCENE.windows, sized for the whole image) and shipped with
 # the job: copied into the job folder, sent to ssh hosts once as a parallel
@@ -33,7 +34,8 @@
 #   --jobs N         tiles at a time per host [one per core]
 #   --threads N      POV-Ray threads per tile (+WT) [1]
 #   --retries N      attempts per tile [3]
-#   --radiosity M    auto | on | off: pretrace pass with +RFO/+RFI [auto]
+#   --radiosity M    auto | on | off: shared pretrace pass (+RFO/+RFI); off: each
+#                    tile runs its own pretrace (seams) [auto]
 #   --pov FILE       scene file instead of scenes/SCENE.pov
 #   --assets DIR     folder of includes/images to ship [generated for SCENE; FILE's folder with --pov]
 #   --povray-opts S  extra POV-Ray switches, space separated (e.g. "+A0.3 +AM2")
