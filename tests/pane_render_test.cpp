@@ -358,6 +358,49 @@ TEST(PaneRender, NoCameStylesRenderWithoutWarnings) {
   }
 }
 
+TEST(PaneRender, StainedglassIncParsesEverything) {
+  // Every declaration and macro of pov/stainedglass.inc, placed and lit:
+  // POV-Ray exits 0 without warnings, and the placed window is where
+  // SG_Place_Metres puts it (bottom centre at the given point).
+  Rendered w = RenderWindow("lib", "--came-repr mesh2");
+  ASSERT_EQ(w.code, 0) << w.log;
+  std::ofstream pov(w.dir + "/lib.pov");
+  pov << "#version 3.7;\n"
+         "global_settings { assumed_gamma 1.0 }\n"
+         "#include \"stainedglass.inc\"\n"
+         "#include \"Tp.inc\"\n"
+         "#declare W = union { object { Tp } SG_Surface(Tp_Outline, SG_N_Seedy) }\n"
+         "object { SG_Place_Metres(W, Tp_Width, Tp_Height, <0, 0.2, 0>) }\n"
+         "object { SG_Place(Tp, Tp_Width, Tp_Height, 0.001, <0, 30, 0>, <0.6, 0.1, 0.3>) }\n"
+         "box { <-0.1, 0, -0.01>, <0.1, 0.1, 0.01> texture { pigment { rgbf <0.6, 0.8, 1, 0.9> }\n"
+         "  normal { SG_N_Hammered scale 0.001 } finish { SG_F_Cathedral } } interior { SG_I_Glass } translate <-0.5, 0.5, 0> }\n"
+         "sphere { <-0.5, 0.2, 0>, 0.05 texture { SG_T_Lead } }\n"
+         "polygon { 4, <-1, 0>, <1, 0>, <1, 0.1>, <-1, 0> pigment { rgbf 1 } finish { SG_F_Glass } normal { SG_N_Cathedral scale 0.001 } translate -0.2 * z }\n"
+         "object { SG_Backlight(3, 2, 2, 1.2) translate <0, 0.5, 0> }\n"
+         "light_source { <1, 2, -3> rgb 1 }\n"
+         "camera { location <0, 0.4, -1.2> look_at <0, 0.35, 0> }\n";
+  pov.close();
+  ShellResult p = Shell("cd " + w.dir + " && povray +Ilib.pov +Olib.png -A -D +W64 +H48 +FN +L" GLASSGEN_SOURCE_DIR
+                        "/pov +L/usr/share/povray-3.7/include");
+  ASSERT_EQ(p.code, 0) << p.out;
+  EXPECT_EQ(Warnings(p.out), "");
+  Image img = ReadPng(w.dir + "/lib.png", true);
+  ASSERT_EQ(img.w, 64);
+  // The window, centred at x = 0 from 0.2 m to 0.5 m up, fills the middle
+  // column against the bright backlight: lead-dark pixels appear there.
+  int dark = 0;
+  for (int y = 0; y < img.h; ++y)
+    for (int x = 28; x < 36; ++x) dark += std::max({img.At(x, y, 0), img.At(x, y, 1), img.At(x, y, 2)}) < 0.05f;
+  EXPECT_GT(dark, 4);
+  // Bad arguments are reported by the macro's name.
+  std::ofstream bad2(w.dir + "/bad2.pov");
+  bad2 << "#version 3.7;\n#include \"stainedglass.inc\"\n#declare S = sphere { 0, 1 }\nobject { SG_Place(S, 0, 1, 1, 0, 0) }\n";
+  bad2.close();
+  ShellResult b = Shell("cd " + w.dir + " && povray +Ibad2.pov -D +W8 +H8 -F +L" GLASSGEN_SOURCE_DIR "/pov");
+  EXPECT_NE(b.code, 0);
+  EXPECT_NE(b.out.find("SG_Place: W, H and Units must be positive"), std::string::npos) << b.out;
+}
+
 TEST(PaneRender, MakeSceneDraftThumbnail) {
   // scenes/render.sh pane, as `make scene` runs it, at thumbnail size, into
   // a scratch build directory (so `make test` leaves build/renders alone).
