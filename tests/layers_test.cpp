@@ -105,15 +105,18 @@ TEST(Layers, IdEqualsPointInPolygonAtEveryTexelCentre) {
   }
 }
 
-// Reference lead: every point within came/2 of an interior edge segment or
-// within border_came of the outline (or outside it), 16 x 16 samples a texel.
+// Reference lead: every point within came/2 of a cell edge segment, within
+// border_came of the outline, or outside it; 16 x 16 samples a texel.
 TEST(Layers, LeadCoverageMatchesSupersampledReference) {
-  LayerOptions o;
-  o.came = 3.2, o.border_came = 5;
   double worst = 0, sum = 0;
   size_t n = 0;
-  for (const Window& w : kWindows) {
-    SCOPED_TRACE(w.name);
+  // Every window with a border came, and the rose without one (the outline
+  // itself is then the lead's edge).
+  for (int pass = 0; pass < 5; ++pass) {
+    const Window& w = kWindows[pass < 4 ? pass : 2];
+    LayerOptions o;
+    o.came = 3.2, o.border_came = pass < 4 ? 5 : 0;
+    SCOPED_TRACE(std::string(w.name) + " border " + std::to_string(o.border_came));
     Layout layout = MakeLayout(w);
     Layers L = RasterizeLayers(layout, {}, {}, SizeFor(layout, w.ppm), o, LayerMask{false});
     struct Seg { Vec2 a, b; bool border; };
@@ -127,7 +130,7 @@ TEST(Layers, LeadCoverageMatchesSupersampledReference) {
     for (size_t k = 0; k < layout.outline.polygon.size(); ++k)
       segs.push_back({layout.outline.polygon[k], layout.outline.polygon[(k + 1) % layout.outline.polygon.size()], true});
     Grid g(layout.outline.width, layout.outline.height, 4);
-    const double reach = std::max(o.came / 2, o.border_came);
+    const double reach = std::max(o.came / 2, o.border_came);  // outline: max of the two
     for (size_t k = 0; k < segs.size(); ++k) {
       const Seg& s = segs[k];
       g.Add(static_cast<int>(k), std::min(s.a.x, s.b.x) - reach, std::min(s.a.y, s.b.y) - reach,
@@ -147,11 +150,15 @@ TEST(Layers, LeadCoverageMatchesSupersampledReference) {
             for (int k : g.At(p)) {
               if (lead) break;
               const Seg& s = segs[static_cast<size_t>(k)];
-              lead = SegmentDistance(p, s.a, s.b) < (s.border ? o.border_came : o.came / 2);
+              lead = SegmentDistance(p, s.a, s.b) < (s.border ? std::max(o.border_came, o.came / 2) : o.came / 2);
             }
             hits += lead;
           }
         const double err = std::fabs(L.lead[static_cast<size_t>(r) * L.width + c] - hits / 256.0);
+        if (err > 1.0 / 16)
+          ADD_FAILURE() << w.name << " texel " << c << "," << r << " (of " << L.width << "x" << L.height << "): lead "
+                        << L.lead[static_cast<size_t>(r) * L.width + c] << ", reference " << hits / 256.0 << ", id "
+                        << L.id[static_cast<size_t>(r) * L.width + c];
         worst = std::max(worst, err);
         sum += err;
         ++n;
@@ -311,11 +318,12 @@ TEST(Layers, CameZeroBlendsColoursSmoothly) {
           max_jump = std::max(max_jump, std::fabs(SrgbToLinear(L.color[3 * t + k] / 255.0) - SrgbToLinear(L.color[3 * t + 3 + k] / 255.0)));
     }
   EXPECT_EQ(far_ok, far);
-  // Largest step (linear light) between adjacent texels: a 10 mm blend over 20
-  // texels spreads any colour difference (at most 1) over ~10-20 steps (the
-  // normalised weights are steeper near vertices); hard borders step by ~1.
+  // Largest step (linear light) between adjacent texels. Each weight changes
+  // by at most texel / blend = 0.05 per texel; normalised over >= 0.5 total
+  // weight with up to 3 cells near a vertex the colour moves by at most
+  // 3 * 0.05 / 0.5 = 0.3 per texel. Hard borders step by ~1.
   std::printf("came 0, blend 10 mm: largest linear step between adjacent texels %.3f\n", max_jump);
-  EXPECT_LT(max_jump, 0.25);
+  EXPECT_LE(max_jump, 0.3);
   // The same window without blending steps by far more at cell borders.
   o.blend = 0;
   Layers hard = RasterizeLayers(layout, cc.colors, cc.densities, SizeFor(layout, w.ppm), o);

@@ -153,14 +153,19 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
   const double sx = layout.outline.width / W, sy = Hmm / H;  // mm per texel
   const size_t nt = static_cast<size_t>(W) * H;
   L.id.assign(nt, -1);
-  L.lead.assign(nt, 1.0f);
-  std::vector<double> glass(nt, 0.0);
+  // The lead layer first accumulates the glass area of each texel, then
+  // becomes 1 - glass in the per-texel pass.
+  L.lead.assign(nt, 0.0f);
+  float* glass = L.lead.data();
   if (mask.color) {
     L.filter.assign(nt, 0.0f);
     L.color.assign(nt * 3, 0);
   }
   const bool lead = o.came > 0;
   const size_t nc = layout.cells.size();
+  // Half-widths: interior edges came / 2; the outline max(border_came, came / 2)
+  // (its edges are cell edges too). With rb >= ri the half-plane glass is exact.
+  const double ri = lead ? 0.5 * o.came : 0.0, rb = std::max(o.border_came, ri);
 
   // Per-cell geometry.
   std::vector<CellGeom> geom(nc);
@@ -179,7 +184,7 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
       if (!(len > 0)) continue;
       const double nx = -(q.y - p.y) / len, ny = (q.x - p.x) / len;  // inward (CCW)
       const int nb = k < c.edge_neighbors.size() ? c.edge_neighbors[k] : kBorder;
-      const double r = nb == kBorder ? o.border_came : (lead ? 0.5 * o.came : 0.0);
+      const double r = nb == kBorder ? rb : ri;
       g.edges.push_back({nx, ny, -(nx * p.x + ny * p.y), r, nb});
       // Glass: d >= r  <=>  -n.x <= -(n.p) - r... written as a x + b y <= c.
       if (r > 0 && m >= 3) {
@@ -189,7 +194,7 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
     }
     // The border came covers every point within border_came of the outline,
     // also in cells that do not touch it: clip by the outline lines in reach.
-    if (o.border_came > 0 && m >= 3) {
+    if (rb > 0 && m >= 3) {
       const Polygon& ol = layout.outline.polygon;
       for (size_t k = 0; k < ol.size() && m >= 3; ++k) {
         const Vec2 p = ol[k], q = ol[(k + 1) % ol.size()];
@@ -198,9 +203,9 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
         const double nx = -(q.y - p.y) / len, ny = (q.x - p.x) / len;
         double dmin = 1e300;
         for (Vec2 v : c.polygon) dmin = std::min(dmin, nx * (v.x - p.x) + ny * (v.y - p.y));
-        if (dmin >= o.border_came) continue;
-        g.outline.push_back({nx, ny, -(nx * p.x + ny * p.y), o.border_came, kBorder});
-        m = ClipLe(a, m, b, -nx, -ny, -(nx * p.x + ny * p.y) - o.border_came);
+        if (dmin >= rb) continue;
+        g.outline.push_back({nx, ny, -(nx * p.x + ny * p.y), rb, kBorder});
+        m = ClipLe(a, m, b, -nx, -ny, -(nx * p.x + ny * p.y) - rb);
         std::copy(b, b + m, a);
       }
     }
@@ -282,7 +287,7 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
           f1 = static_cast<int>(std::floor(std::min(ra_, rb_)));
           if (f1 < f0) f0 = f1 = 0;
         }
-        double* grow = &glass[static_cast<size_t>(r) * W];
+        float* grow = &glass[static_cast<size_t>(r) * W];
         const int ca = std::max(0, static_cast<int>(std::floor(qx0))), cb = std::min(W, static_cast<int>(std::ceil(qx1)));
         auto left_area = [&](double x) {  // area of the strip polygon left of x
           int k = ClipLe(qb, m, qc, 1, 0, x);
@@ -293,14 +298,14 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
           double prev = from <= qx0 ? 0.0 : left_area(from);
           for (int c = from; c < to; ++c) {
             double next = c + 1 >= qx1 ? total : left_area(c + 1);
-            grow[c] += next - prev;
+            grow[c] += static_cast<float>(next - prev);
             prev = next;
           }
         };
         if (f1 > f0) {
           const int fa = std::max(ca, f0), fb = std::min(cb, f1);
           partial(ca, fa);
-          for (int c = fa; c < fb; ++c) grow[c] += 1.0;
+          for (int c = fa; c < fb; ++c) grow[c] += 1.0f;
           partial(std::max(fa, fb), cb);
         } else {
           partial(ca, cb);
@@ -312,7 +317,10 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
       for (int c = 0; c < W; ++c) {
         const size_t t = static_cast<size_t>(r) * W + c;
         const int id = L.id[t];
-        if (id < 0) continue;  // outside: lead 1, clear, black
+        if (id < 0) {  // centre outside the outline: clear, black; lead by coverage
+          L.lead[t] = o.border_falloff > 0 ? 1.0f : std::clamp(1.0f - glass[t], 0.0f, 1.0f);
+          continue;
+        }
         const CellGeom& g = geom[static_cast<size_t>(id)];
         const double x = (c + 0.5) * sx, y = Hmm - (r + 0.5) * sy;
         if (o.border_falloff > 0) {
@@ -321,7 +329,7 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
           for (const EdgeLine& e : g.outline) s = std::min(s, e.nx * x + e.ny * y + e.c - e.r);
           L.lead[t] = static_cast<float>(std::clamp(0.5 - s / o.border_falloff, 0.0, 1.0));
         } else {
-          L.lead[t] = static_cast<float>(std::clamp(1.0 - glass[t], 0.0, 1.0));
+          L.lead[t] = std::clamp(1.0f - glass[t], 0.0f, 1.0f);
         }
         if (!mask.color) continue;
         double col[3] = {lin[static_cast<size_t>(id)][0], lin[static_cast<size_t>(id)][1], lin[static_cast<size_t>(id)][2]};

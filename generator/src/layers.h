@@ -9,10 +9,12 @@
 //   lead    exact box-filtered coverage of the lead: 1 minus the area of the
 //           texel covered by the cells' glass, where a cell's glass is the
 //           cell minus the points within came / 2 of its shared edges and
-//           within border_came of the outline: an intersection of half-planes
-//           (inside a convex cell the distance to the nearest edge is the
-//           distance to the nearest edge line), so the lead is exactly the
-//           points within came / 2 of an edge, one width everywhere.
+//           within max(border_came, came / 2) of the outline (outline edges
+//           are cell edges too): an intersection of half-planes. Inside a
+//           convex cell the nearest edge line's foot lies on its segment, and
+//           the outline's half-width is the larger, so this is exactly the
+//           points within came / 2 of an edge segment plus the border band:
+//           one width everywhere, also next to vertices.
 //           Areas are clipped polygons, analytic up to rounding (< 1e-6).
 //           With --border-falloff F > 0 the lead is instead a linear ramp of
 //           the exact signed distance over F at the texel centre.
