@@ -197,6 +197,40 @@ TEST(Came, BorderCameIsABandAlongTheOutline) {
   EXPECT_GT(trimmed, 0) << "fixture should have cells near the border that do not touch it";
 }
 
+TEST(Came, StressPerCellAreasAndOrientation) {
+  // Many small windows: every outline, jitter 0..1, came from hairline to
+  // wider than the cells. Per cell, the facets are CCW triangles whose areas
+  // sum to the cell minus its glass (with positive orientation this means
+  // they tile the ring), and the glass lies inside the cell.
+  const OutlineKind kinds[] = {OutlineKind::Rect, OutlineKind::Arch, OutlineKind::Lancet, OutlineKind::Rose};
+  int windows = 0;
+  for (uint64_t seed = 1; seed <= 48; ++seed) {
+    OutlineKind kind = kinds[seed % 4];
+    double w = 120 + 37 * (seed % 5), h = kind == OutlineKind::Rose ? w : w * (1.5 + 0.25 * (seed % 3));
+    Lattice l;
+    l.cell_w = 18 + 5 * (seed % 4), l.cell_h = l.cell_w * (seed % 3 == 0 ? 1.4 : 1), l.jitter = (seed % 5) / 4.0, l.seed = seed;
+    Layout layout = ComputeCells(MakeOutline(kind, w, h, 0.05), l);
+    CameParams p{0.5 + 2.5 * (seed % 6), (seed % 7 == 0) ? 0 : 3 + 2.0 * (seed % 5), 6};
+    CameGeometry geo = BuildCame(layout, p);
+    ++windows;
+    for (size_t id = 0; id < layout.cells.size(); ++id) {
+      const Cell& c = layout.cells[id];
+      const CameCell& cc = geo.cells[id];
+      double lead = 0;
+      for (const CameFacet& f : cc.facets) {
+        ASSERT_EQ(f.poly.size(), 3u);
+        double a = SignedArea(f.poly);
+        EXPECT_GT(a, 0) << "seed " << seed << " cell " << id;
+        lead += a;
+      }
+      double glass = cc.inset.empty() ? 0 : SignedArea(cc.inset);
+      EXPECT_NEAR(lead + glass, c.area, 1e-9 * c.area + 1e-9) << "seed " << seed << " cell " << id;
+      for (Vec2 v : cc.inset) EXPECT_TRUE(ContainsConvex(c.polygon, v, 1e-9)) << "seed " << seed << " cell " << id;
+    }
+  }
+  EXPECT_EQ(windows, 48);
+}
+
 TEST(Came, InsetPerEdgeLabelsEdges) {
   Polygon sq = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
   LabeledPolygon in = detail::InsetPerEdge(sq, {1, 2, 3, 4});

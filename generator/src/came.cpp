@@ -168,7 +168,7 @@ CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
   const double face = params.face > 0 ? params.face : 0;
   const double border = face > 0 && params.border > 0 ? params.border : 0;
   const double eps = 1e-9 * Scale(layout);       // merge distance for inset vertices
-  const double min_area = eps * Scale(layout);   // facets below this are dropped (zero width)
+  const double min_area = 1e-3 * eps * Scale(layout);  // facets below this are dropped (zero width)
   // The border came is a band of width B along the whole outline: it also
   // cuts cells that come within B of the outline without touching it.
   const Polygon& outline = layout.outline.polygon;
