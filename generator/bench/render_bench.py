@@ -191,7 +191,9 @@ def sections(A, H, run, timed, povray, glassgen_run, table, gnuplot, write_dat, 
                                   others[4][3] / max(1e-3, default[0][3])))
         s += ".\n\n"
     s += ("With k large the error stops falling: what is left is the antialiasing difference (+A0.3 against "
-          "the reference's 16 samples per pixel), not the map.\n\n")
+          "the reference's 16 samples per pixel), not the map. When *cell differs* equals *class differs*, every "
+          "changed pixel changed between lead and glass: cell borders lie under the lead, so a pixel cannot "
+          "change cell without crossing it.\n\n")
     s += "![map resolution](%s) ![classes](%s)\n\n" % tuple(plots)
     # ------------------------------------------------------------ section 3
     s += section_quality(A, H, run, povray, glassgen_run, table, gnuplot, write_dat, say, args, name, work, pov)

@@ -33,7 +33,10 @@ def run(cmd, timeout=900, env=None, cwd=None, check=True):
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=e, cwd=cwd)
     dt = time.monotonic() - t0
     if check and p.returncode != 0:
-        raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd[:3]), p.returncode, p.stderr.strip()[-800:]))
+        errs = [l for l in p.stderr.splitlines() if re.search(r"rror|Parse Error|line \d+", l)
+                and "user configuration" not in l]
+        raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd[:6]), p.returncode,
+                                                "\n".join(errs[:8]) or p.stderr.strip()[-800:]))
     return p.returncode, p.stdout, p.stderr, dt
 
 
@@ -134,9 +137,14 @@ def machine():
         _, pv, _, _ = run(["povray", "--version"], timeout=10, check=False)
     except Exception:
         pv = ""
-    m = re.search(r"POV-Ray (\S+)", pv or "")
+    try:
+        _, pv, pe, _ = run(["povray", "--version"], timeout=10, check=False)
+        pv = (pv or "") + (pe or "")
+    except Exception:
+        pv = ""
+    m = re.search(r"POV-Ray,? [Vv]ersion (\S+)|POV-Ray (\d\S+)", pv)
     return {"model": model, "cores": cores, "mem_gb": mem, "load": load, "rev": rev,
-            "povray": m.group(1) if m else "?"}
+            "povray": (m.group(1) or m.group(2)) if m else "?"}
 
 
 # ---------------------------------------------------------------- 1. cells
@@ -177,6 +185,10 @@ def section_cells(H):
         t1, t2 = rows[(s, "glassgen-3x3", 1)], rows[(s, "glassgen-3x3", 2)]
         dat.append([g1[0], g1[2], g2[2], c[2], t1[2], t2[2]])
     H["cells"] = table(head, body)
+    H["exp_bench"] = fit_exponent([rows[(s, "glassgen", 1)][0] for s in sizes],
+                                  [rows[(s, "glassgen", 1)][0] / rows[(s, "glassgen", 1)][2] for s in sizes])
+    H["exp_cgal"] = fit_exponent([rows[(s, "cgal", 1)][0] for s in sizes],
+                                 [rows[(s, "cgal", 1)][0] / rows[(s, "cgal", 1)][2] for s in sizes])
     write_dat("cells.dat", ["cells", "glassgen1", "glassgen2", "cgal", "g3x3_1", "g3x3_2"], dat)
     plot = gnuplot(
         "set logscale xy\nset autoscale xfix\nset offsets graph 0.05, graph 0.05, 0, 0\nset xlabel 'cells'\nset ylabel 'cells per second'\n"
@@ -196,7 +208,9 @@ def section_cells(H):
           "does not skew them; 2-thread rates are wall time. The last column compares the two cell sets and "
           "every neighbour set by lattice index.\n\n"
           % ("1" if ARGS.quick else "3"))
-    s += H["cells"] + "\n![throughput](%s)\n\n" % plot
+    s += H["cells"] + ("\nExponent of CPU time against cells (%s to %s): glassgen **%.3f**, CGAL %.3f.\n"
+                       % (fmt_n(sizes[0]), fmt_n(sizes[-1]), H["exp_bench"], H["exp_cgal"]))
+    s += "\n![throughput](%s)\n\n" % plot
     s += "The same runs by wall time (load average %.1f now):\n\n" % os.getloadavg()[0]
     s += table(head[:6], wall_rows) + "\n"
     s += "### The 3x3-neighbour variant (`NeighborSearch::ThreeByThree`): fast but wrong\n\n"
@@ -264,8 +278,10 @@ def section_scaling(H):
     exp_mem = fit_exponent([res[("none", n)][0] for n in big], [res[("none", n)][4] for n in big])
     bigj = [n for n in sizes_json if n >= 1e4]
     exp_json = fit_exponent([res[("json", n)][0] for n in bigj], [res[("json", n)][2] for n in bigj])
-    exp_cpu = fit_exponent([res[("none", n)][0] for n in big], [res[("none", n)][6] for n in big])
-    exp_cpu_json = fit_exponent([res[("json", n)][0] for n in bigj], [res[("json", n)][6] for n in bigj])
+    # Process CPU minus the start-up (the smallest run's CPU), so fixed costs do not flatten the fit.
+    base = res[("none", sizes_none[0])][6]
+    exp_cpu = fit_exponent([res[("none", n)][0] for n in big], [res[("none", n)][6] - base for n in big])
+    exp_cpu_json = fit_exponent([res[("json", n)][0] for n in bigj], [res[("json", n)][6] - base for n in bigj])
 
     def marginal(fmt, sizes):
         a, b = res[(fmt, sizes[-2])], res[(fmt, sizes[-1])]
@@ -279,6 +295,9 @@ def section_scaling(H):
     exp_tex = float("nan")
     if "--px-per-mm" in helptext:
         ppms = [0.25, 0.5, 1] if ARGS.quick else [0.5, 1, 2, 4, 8]
+        os.makedirs(work, exist_ok=True)
+        glassgen_run(["--size", "600x900", "--cell", "50", "--formats", "none", "--threads", "1"], work)
+        cpu0 = LAST_CPU[0]  # the same window without layers
         for r in ppms:
             os.makedirs(work, exist_ok=True)
             cells, t_cells, t_total, wall, rss = glassgen_run(
@@ -290,7 +309,7 @@ def section_scaling(H):
             shutil.rmtree(work, ignore_errors=True)
             tex_rows.append(["%g" % r, "%.3g" % texels, "%.3f" % (t_total - t_cells), "%.2f" % cpu, "%.0f" % rss,
                              "%.1f" % size_mb, "%.1f" % (cpu * 1e9 / texels)])
-            tex_dat.append([texels, cpu, rss])
+            tex_dat.append([texels, max(1e-3, cpu - cpu0), rss])
         big = tex_dat[-3:]  # the three largest: start-up costs fade
         exp_tex = fit_exponent([d[0] for d in big], [d[1] for d in big])
     H["exp_tex"] = exp_tex
@@ -312,7 +331,8 @@ def section_scaling(H):
           "peak RSS / cells.\n\n")
     s += table(["formats", "target", "cells", "cells s", "total s", "wall s", "CPU s", "peak RSS MB", "bytes/cell",
                 "files MB"], rows)
-    s += ("\nFitted exponents (log-log least squares, sizes >= 1e4): cells time **%.3f**, process CPU time %.3f, "
+    s += ("\nFitted exponents (log-log least squares, sizes >= 1e4): cells time **%.3f**, process CPU time %.3f "
+          "(minus the 1e3 run's start-up CPU), "
           "peak memory %.3f (--formats none); with json: total time **%.3f**, process CPU time %.3f. Aim: 1.0 "
           "within 0.05. Marginal memory per cell (between the two largest sizes): %.0f bytes (none), %.0f bytes "
           "(json). *CPU s* (user + sys of the whole command, 1 thread) is the robust figure on a shared machine.\n\n"
@@ -321,7 +341,8 @@ def section_scaling(H):
     if tex_rows:
         s += ("### Texels: image layers of a 600 x 900 mm window (--formats png)\n\n" +
               table(["px/mm", "texels", "layer s", "CPU s", "peak RSS MB", "PNG MB", "CPU ns/texel"], tex_rows) +
-              "\nFitted exponent of the command's CPU time against texels (the three largest): **%.3f**. *layer s* "
+              "\nFitted exponent of the layers' CPU time (the command's minus the same window's with --formats none) "
+              "against texels (the three largest): **%.3f**. *layer s* "
               "is the command's total minus its cells time (wall: colours, layers and the other stages); *CPU s* "
               "is the whole command's user + sys time, 1 thread.\n\n" % exp_tex)
     else:
@@ -502,10 +523,14 @@ def main():
     head += "## Headline (README-ready)\n\n"
     headline = "Cells per second, %s (`make bench`):\n\n" % mname
     headline += H.get("cells", "cells: not measured\n")
+    headline += ("\n1 thread: cells per second of CPU time; 2 threads: wall time (load average %.0f at the start, "
+                 "so 2-thread figures understate). Ratio = glassgen / CGAL.\n" % M["load"])
     extra = []
     if "mem" in H:
         extra.append("Peak memory per cell: %.0f bytes with `--formats none`, %.0f bytes with json (marginal, "
                      "up to %s / %s cells)." % H["mem"])
+    if "exp_bench" in H:
+        extra.append("Exponent of cells CPU time against cells: glassgen %.3f, CGAL %.3f." % (H["exp_bench"], H["exp_cgal"]))
     if "exp" in H:
         extra.append("Scaling exponent of time against cells: %.3f (cells), %.3f (whole command, CPU), %.3f (with json)%s."
                      % (H["exp"][0], H["exp"][2], H["exp"][1],
@@ -521,8 +546,10 @@ def main():
         if to:
             t += "; trace time %.2fx ours" % (tc[1] / to[1])
         extra.append(t + ".")
-    if "render" in H:
-        extra.append(H["render"])
+    if "render_default" in H:
+        rmse, cls, cell, trace = H["render_default"]
+        extra.append("Pane scene, --max-screen-px default (2 texels per screen pixel): RMSE %.4f to a 16-texel, "
+                     "16-sample reference; %.2f%% of window pixels change lead/glass class or cell." % (rmse, 100 * cell))
     headline += "\n" + "\n".join("- " + e for e in extra) + "\n"
     if "cells_plot" in H:
         headline += "\n![cells per second](%s)\n" % H["cells_plot"]
