@@ -56,6 +56,31 @@ scenes: build
 bench: build
 	@QUICK=$(QUICK) BUILD=$(BUILD) generator/bench/run.sh
 
+# Fuzzing: make fuzz [FUZZ_SECONDS=60] [FUZZ_TARGETS="options cells"]. Each
+# libFuzzer target (generator/fuzz/fuzz_*.cpp, clang + ASan + UBSan) runs for
+# FUZZ_SECONDS from the committed seed corpus; new inputs go to
+# build-fuzz/corpus/TARGET, crashes to build-fuzz/crashes/ (copy one into
+# generator/fuzz/regressions/TARGET/ so the test suite keeps it).
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= options palette layout cells
+FUZZ_PACKAGES := clang libclang-rt-14-dev
+fuzz: deps
+	@missing=""; for p in $(FUZZ_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then echo "make fuzz: installing$$missing"; SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; fi
+	@[ -f build-fuzz/build.ninja ] || cmake -S generator/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++
+	cmake --build build-fuzz -j $(JOBS)
+	@mkdir -p build-fuzz/crashes; status=0; \
+	for t in $(FUZZ_TARGETS); do mkdir -p build-fuzz/corpus/$$t; \
+	  echo "make fuzz: fuzz_$$t for $(FUZZ_SECONDS) s"; \
+	  ASAN_OPTIONS=detect_leaks=0 build-fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=4096 \
+	    -max_len=4096 -print_final_stats=1 -artifact_prefix=build-fuzz/crashes/$$t- \
+	    build-fuzz/corpus/$$t generator/fuzz/corpus/$$t generator/fuzz/regressions/$$t \
+	    > build-fuzz/fuzz_$$t.log 2>&1 || { status=1; echo "make fuzz: fuzz_$$t FOUND A PROBLEM: build-fuzz/fuzz_$$t.log"; \
+	    grep -E "fuzz_$$t:|ERROR|SUMMARY|Test unit written" build-fuzz/fuzz_$$t.log | head -5; }; \
+	  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" build-fuzz/fuzz_$$t.log | tr '\n' ' '; echo; \
+	done; exit $$status
+
 # Tiled render: make render-tiles SCENE=church QUALITY=final SIZE=6000x4000 TILES=4x4
 #   [HOSTS=host1,host2] [ENGINE=slurm]; options in scripts/render_tiles.sh --help.
 TILES   ?= 2x2

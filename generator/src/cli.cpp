@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cells.h"
+#include "cli.h"
 #include "layout_json.h"
 #include "pipeline.h"
 #include "util/error.h"
@@ -55,6 +56,9 @@ void CheckName(const std::string& name) {
   (void)kReserved;
 }
 
+// When set (DryRun), messages go here instead of stderr.
+thread_local std::string* g_capture = nullptr;
+
 // One line on stderr whatever the user typed: control characters in echoed
 // values are escaped.
 void PrintError(const std::string& what) {
@@ -65,7 +69,8 @@ void PrintError(const std::string& what) {
     else line += static_cast<char>(c);
   }
   line += '\n';
-  std::fputs(line.c_str(), stderr);
+  if (g_capture) *g_capture += line;
+  else std::fputs(line.c_str(), stderr);
 }
 
 std::string Approx2(double v) {
@@ -345,11 +350,16 @@ int RunWindow(CoreOptions& o, long long max_memory_mb) {
 
 }  // namespace
 
-int Main(int argc, char** argv) {
+namespace {
+
+// The command; with `dry_run` it parses and checks everything that is
+// checked before computing (budgets, stage checks, the outline) and stops.
+int RunCommand(int argc, char** argv, bool dry_run, CoreOptions* parsed) {
   CLI::App app{"glassgen " GLASSGEN_VERSION ": stained-glass patterns for POV-Ray and for cutting"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "glassgen " GLASSGEN_VERSION);
-  app.footer("Exit codes: 0 success, 1 verify disagreement, 2 bad arguments or input, 3 output cannot be written.");
+  app.footer("Exit codes: 0 success, 1 verify disagreement, 2 bad arguments or input, 3 output cannot be written, "
+             "4 internal error.");
 
   CoreOptions o;
   RawCore raw;
@@ -391,19 +401,32 @@ int Main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return dry_run ? 0 : app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return dry_run ? 0 : app.exit(e);
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return dry_run ? 0 : app.exit(e);
   } catch (const CLI::ParseError& e) {
     PrintError(e.what());
     return static_cast<int>(ExitCode::BadInput);
   }
   try {
-    if (*ver) return RunVerify(va);
+    if (*ver) {
+      if (!dry_run) return RunVerify(va);
+      double tol = ParseDouble("--tol", va.tol);
+      if (!(tol >= 0)) throw InputError("--tol: must be non-negative");
+      if (ParseInt("--max-cells", va.max_cells) <= 0) throw InputError("--max-cells: must be positive");
+      return 0;
+    }
     FinishCore(raw, o);
-    return RunWindow(o, raw.max_memory_mb);
+    if (!dry_run) return RunWindow(o, raw.max_memory_mb);
+    CheckBudgets(o, raw.max_memory_mb);
+    CheckCameFitsCells(o);
+    for (const Stage& st : Stages())
+      if (st.check) st.check(o);
+    (void)MakeOutline(o.outline, o.width, o.height, o.tolerance);
+    if (parsed) *parsed = o;
+    return 0;
   } catch (const InputError& e) {
     PrintError(e.what());
     return static_cast<int>(ExitCode::BadInput);
@@ -419,5 +442,24 @@ int Main(int argc, char** argv) {
     return static_cast<int>(ExitCode::Internal);
   }
 }
+
+}  // namespace
+
+int Main(int argc, char** argv) { return RunCommand(argc, argv, false, nullptr); }
+
+namespace detail {
+int DryRun(const std::vector<std::string>& args, std::string* messages, CoreOptions* parsed) {
+  std::vector<std::string> copy = {"glassgen"};
+  copy.insert(copy.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::string sink;
+  g_capture = messages ? messages : &sink;
+  int code = RunCommand(static_cast<int>(copy.size()), argv.data(), true, parsed);
+  g_capture = nullptr;
+  return code;
+}
+}  // namespace detail
 
 }  // namespace glassgen

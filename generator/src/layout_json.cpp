@@ -76,9 +76,13 @@ Layout ReadLayoutJson(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open layout file");
   std::stringstream ss;
   ss << in.rdbuf();
+  return ParseLayoutJson(ss.str(), path);
+}
+
+Layout ParseLayoutJson(const std::string& text, const std::string& path) {
   Layout layout;
   try {
-    auto j = nlohmann::json::parse(ss.str());
+    auto j = nlohmann::json::parse(text);
     if (j.at("format").get<std::string>() != "glassgen-layout")
       throw InputError(path + ": not a glassgen layout (format is not \"glassgen-layout\")");
     if (j.at("version").get<int>() != 1)

@@ -25,5 +25,7 @@ std::string LayoutToJson(const Layout& layout, const LayoutJsonExtras& extras = 
 
 // Reads a layout file. Throws InputError naming the file on malformed input.
 Layout ReadLayoutJson(const std::string& path);
+// The same from the file's text; `source` names it in errors.
+Layout ParseLayoutJson(const std::string& text, const std::string& source);
 
 }  // namespace glassgen

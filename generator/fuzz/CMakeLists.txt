@@ -1,0 +1,41 @@
+# libFuzzer targets (make fuzz): the whole library built with clang, ASan and
+# UBSan and coverage instrumentation, one binary per fuzz_*.cpp. A separate
+# project so the ordinary build never needs clang:
+#   cmake -S generator/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++
+cmake_minimum_required(VERSION 3.20)
+project(glassgen_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "the fuzz targets need clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+get_filename_component(ROOT ${CMAKE_SOURCE_DIR}/../.. ABSOLUTE)
+file(STRINGS ${ROOT}/CMakeLists.txt version_line REGEX "project\\(glassgen VERSION")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" GLASSGEN_VERSION "${version_line}")
+
+find_package(Threads REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/generator/src/*.cpp ${ROOT}/generator/src/util/*.cpp)
+add_library(glassgen_fuzz_lib OBJECT ${LIB_SOURCES})
+target_include_directories(glassgen_fuzz_lib PUBLIC ${ROOT}/generator/src)
+target_compile_definitions(glassgen_fuzz_lib PUBLIC GLASSGEN_VERSION="${GLASSGEN_VERSION}")
+target_compile_options(glassgen_fuzz_lib PUBLIC ${SAN} -fsanitize=fuzzer-no-link)
+target_link_libraries(glassgen_fuzz_lib PUBLIC CGAL::CGAL PkgConfig::OIIO nlohmann_json::nlohmann_json
+                      CLI11::CLI11 Threads::Threads)
+
+file(GLOB TARGETS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fuzz_*.cpp)
+foreach(src ${TARGETS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE glassgen_fuzz_lib)
+  target_link_options(${name} PRIVATE ${SAN} -fsanitize=fuzzer)
+endforeach()
