@@ -1,6 +1,7 @@
 // The colour stage: UDN uniformity (Kolmogorov-Smirnov), neighbour relation,
 // seeds that change colours, distinct neighbours, palettes, image colours.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -240,7 +241,7 @@ TEST(Colors, ImageMeanColourPerCell) {
       else if (x < w / 2) p[0] = 220, p[1] = 10, p[2] = 10;
       else p[0] = 10, p[1] = 10, p[2] = 220;
     }
-  const std::string path = testing::TempDir() + "colors_test_image.png";
+  const std::string path = testing::TempDir() + "colors_test_image_" + std::to_string(getpid()) + ".png";
   auto out = OIIO::ImageOutput::create(path);
   ASSERT_TRUE(out && out->open(path, OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8)));
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()) && out->close());
@@ -271,7 +272,7 @@ TEST(Colors, ImageMeanColourPerCell) {
 }
 
 TEST(Colors, JsonHasValueAndColorPerCell) {
-  const std::string dir = testing::TempDir() + "colors_json";
+  const std::string dir = testing::TempDir() + "colors_json_" + std::to_string(getpid());
   const std::string cmd = std::string(GLASSGEN_BIN) + " window -q --name Cj --size 200x150 --cell 30 --out " + dir +
                           " --formats json --colors hash --color-seed 4";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;

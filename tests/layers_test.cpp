@@ -1,6 +1,7 @@
 // Image layers: exact ids, lead coverage against a supersampled reference,
 // even lead width, came 0 blending, glass look, thread independence, files.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -380,7 +381,7 @@ std::string Slurp(const std::string& path) {
 }
 
 TEST(LayersCli, WritesFourLayersJsonAndInclude) {
-  const std::string dir = testing::TempDir() + "layers_cli";
+  const std::string dir = testing::TempDir() + "layers_cli_" + std::to_string(getpid());
   auto run = [&](const std::string& extra) {
     std::string cmd = std::string(GLASSGEN_BIN) + " window -q --name Lc --outline arch --size 240x360 --cell 30 --out " +
                       dir + " --formats json,png,inc --max-screen-px 150 " + extra;

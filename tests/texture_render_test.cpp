@@ -2,6 +2,7 @@
 // the generated NAME.inc and layers shows each cell's colour at its centroid
 // and lead on the cell edges.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -34,7 +35,7 @@ double InsideDistance(const Polygon& poly, Vec2 p) {
 }
 
 TEST(TextureRender, BacklitPaneShowsCellColoursAndLead) {
-  const std::string dir = testing::TempDir() + "texture_render";
+  const std::string dir = testing::TempDir() + "texture_render_" + std::to_string(getpid());
   std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
   // 120 x 90 mm, rendered at 2 px/mm; flat glass (no glass look) so the
   // expected colour follows from the cell colour and density alone.
