@@ -395,11 +395,13 @@ class SshTilesTest : public TilesTest {
 TEST_F(SshTilesTest, TilesOverSshToLocalhostEqualSingleRender) {
   if (!Exists("/usr/sbin/sshd")) GTEST_SKIP() << "sshd is not installed (apt-get install openssh-server): ssh run skipped";
   if (Shell("command -v rsync").code != 0) GTEST_SKIP() << "rsync is not installed: parallel --basefile needs it";
+  if (geteuid() != 0 && !Exists("/run/sshd"))
+    GTEST_SKIP() << "sshd needs /run/sshd, which only root can create: ssh run skipped";
   int port = FreeLoopbackPort();
   ASSERT_GT(port, 0);
   std::string s = dir + "/ssh";
   ASSERT_EQ(mkdir(s.c_str(), 0700), 0);
-  Result keys = Shell("mkdir -p -m 0755 /run/sshd && ssh-keygen -q -t ed25519 -N '' -f " + Q(s + "/host_key") +
+  Result keys = Shell("{ [ -d /run/sshd ] || mkdir -p -m 0755 /run/sshd; } && ssh-keygen -q -t ed25519 -N '' -f " + Q(s + "/host_key") +
                    " && ssh-keygen -q -t ed25519 -N '' -f " + Q(s + "/user_key") + " && cp " +
                    Q(s + "/user_key.pub") + " " + Q(s + "/authorized_keys"));
   ASSERT_EQ(keys.code, 0) << keys.output;
@@ -501,6 +503,7 @@ TEST_F(SlurmClusterTest, SlurmArrayOnALocalClusterEqualsSingleRender) {
   for (const char* b : {"/usr/sbin/slurmctld", "/usr/sbin/slurmd", "/usr/sbin/munged", "/usr/bin/sbatch"})
     if (!Exists(b)) GTEST_SKIP() << b << " is not installed (apt-get install slurm-wlm): real Slurm run skipped";
   if (!Exists("/etc/munge/munge.key")) GTEST_SKIP() << "no /etc/munge/munge.key: real Slurm run skipped";
+  if (geteuid() != 0) GTEST_SKIP() << "the private Slurm cluster runs its daemons as root: real Slurm run skipped";
   sd = dir + "/slurm";
   ASSERT_EQ(Shell("mkdir -p " + Q(sd + "/state") + " " + Q(sd + "/spool") + " " + Q(sd + "/munge")).code, 0);
   char host[256] = {0};
