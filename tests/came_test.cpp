@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cctype>
+#include <ostream>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -141,7 +143,15 @@ TEST_P(CameTiling, FacesAndInsetsTileTheWindow) {
   EXPECT_EQ(overlaps, 0) << "of " << samples << " samples";
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, CameTiling, ::testing::ValuesIn(kFixtures));
+void PrintTo(const Fixture& f, std::ostream* os) { *os << f.name; }
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, CameTiling, ::testing::ValuesIn(kFixtures),
+                         [](const ::testing::TestParamInfo<Fixture>& info) {
+                           std::string s;
+                           for (const char* c = info.param.name; *c && *c != ' '; ++c)
+                             s += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
+                           return s + "_" + std::to_string(info.index);
+                         });
 
 TEST(Came, FourWayJointsOfAGridAreSquare) {
   // Jitter 0: every interior vertex is a 4-way cross. A square cell away
