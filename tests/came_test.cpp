@@ -36,7 +36,8 @@ const Fixture kFixtures[] = {
     {"lancet (acute corners)", OutlineKind::Lancet, 400, 1200, 40, 0.9, 5, {6.35, 12.7, 6}},
     {"rose", OutlineKind::Rose, 700, 700, 60, 1, 7, {5, 10, 5}},
     {"wide came (all-lead cells)", OutlineKind::Rect, 300, 300, 15, 1, 9, {12, 12.7, 6}},
-    {"no border came", OutlineKind::Rect, 300, 200, 40, 1, 4, {6.35, 0, 6}},
+    {"no border came (outline keeps half a came)", OutlineKind::Rect, 300, 200, 40, 1, 4, {6.35, 0, 6}},
+    {"thin border came", OutlineKind::Arch, 300, 500, 40, 1, 6, {8, 2, 6}},
 };
 
 Layout Make(const Fixture& f) {
@@ -74,7 +75,7 @@ TEST_P(CameTiling, FacesAndInsetsTileTheWindow) {
   };
   const double tol = 1e-7 * std::max(f.w, f.h);
   const Polygon& outline = layout.outline.polygon;
-  const double band = f.came.face > 0 ? f.came.border : 0;
+  const double band = f.came.face > 0 ? std::max(f.came.border, f.came.face / 2) : 0;
   auto to_outline = [&](Vec2 v) {
     double d = 1e300;
     for (size_t k = 0; k < outline.size(); ++k) d = std::min(d, LeftDistance(outline[k], outline[(k + 1) % outline.size()], v));

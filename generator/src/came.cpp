@@ -166,7 +166,9 @@ CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
   CameGeometry geo;
   geo.cells.resize(layout.cells.size());
   const double face = params.face > 0 ? params.face : 0;
-  const double border = face > 0 && params.border > 0 ? params.border : 0;
+  // The outline carries at least half a came (every piece is leaded all
+  // round), as the image layers' lead does: max(border_came, came / 2).
+  const double border = face > 0 ? std::max(params.border, face / 2) : 0;
   const double eps = 1e-9 * Scale(layout);       // merge distance for inset vertices
   const double min_area = 1e-3 * eps * Scale(layout);  // facets below this are dropped (zero width)
   // The border came is a band of width B along the whole outline: it also
@@ -378,7 +380,7 @@ std::string PrismSdl(const Layout& layout, const CameGeometry& geo, const CamePa
 }
 
 std::string BoxSdl(const Layout& layout, const CameParams& p, const Num& num, size_t& objects) {
-  const double zr = p.depth / 2, w = p.face, b = p.face > 0 ? p.border : 0;
+  const double zr = p.depth / 2, w = p.face, b = p.face > 0 ? std::max(p.border, p.face / 2) : 0;
   std::string s;
   for (size_t id = 0; id < layout.cells.size(); ++id) {
     const Cell& c = layout.cells[id];

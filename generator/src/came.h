@@ -2,7 +2,7 @@
 //
 // Contract: the came face of each cell is the ring between its polygon and
 // the polygon inset by W/2 on edges shared with a neighbour (W = --came) and
-// by B on edges on the window outline (B = --border-came). The rings of all
+// by B on edges on the window outline (B = max(--border-came, W/2)). The rings of all
 // cells and the inset pieces tile the window exactly (both are cut from the
 // cells along the same lines), so joints are clean at every vertex - three-
 // way, four-way, at the border - with no gaps, overlaps or spikes.
