@@ -92,20 +92,6 @@ struct SrgbLut {
   uint8_t operator()(double c) const { return t[static_cast<int>(std::clamp(c, 0.0, 1.0) * 4096 + 0.5)]; }
 };
 
-double Turbulence(double x, double y, const GlassLook& g) {
-  double sum = 0, amp = 1, norm = 0, f = 1 / g.scale;
-  for (int o = 0; o < g.octaves; ++o) {
-    const double X = x * f, Y = y * f;
-    const double fx = std::floor(X), fy = std::floor(Y);
-    sum += amp * std::fabs(GradientNoise(static_cast<int64_t>(fx), static_cast<int64_t>(fy), X - fx, Y - fy,
-                                         g.seed + static_cast<uint64_t>(o) * 0x9E3779B97F4A7C15ull));
-    norm += amp;
-    amp *= 0.5, f *= 2;
-  }
-  // |noise| has mean ~0.25 here: scale so an even mix (0.5) is typical.
-  return std::min(1.0, 2.0 * sum / norm);
-}
-
 template <class F>
 void ParallelFor(int n, int threads, F&& fn) {
   threads = std::max(1, std::min(threads, n));
@@ -229,21 +215,43 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
     for (int b = b0; b <= b1; ++b) bands[static_cast<size_t>(b)].push_back(static_cast<int>(id));
   }
 
-  // Glass-look turbulence on a grid fine enough for the finest octave.
+  // Glass-look turbulence: each octave's |noise| on its own grid, points a
+  // fifth of its wavelength apart (at least one texel), bilinearly interpolated.
   const bool look = mask.color && o.look.amount > 0 && o.look.octaves > 0;
-  int gstep = 1, gw = 0, gh = 0;
-  std::vector<float> turb;
+  struct OctaveGrid { int step = 1, gw = 0, gh = 0; double weight = 0; std::vector<float> v; };
+  std::vector<OctaveGrid> octaves;
   if (look) {
-    const double finest_px = o.look.scale / std::ldexp(1.0, o.look.octaves - 1) / std::max(sx, sy);
-    gstep = std::max(1, static_cast<int>(finest_px / 6));
-    gw = (W - 1) / gstep + 2, gh = (H - 1) / gstep + 2;
-    turb.resize(static_cast<size_t>(gw) * gh);
-    ParallelFor(gh, o.threads, [&](int j) {
-      for (int i = 0; i < gw; ++i)
-        turb[static_cast<size_t>(j) * gw + i] =
-            static_cast<float>(Turbulence((i * gstep + 0.5) * sx, Hmm - (j * gstep + 0.5) * sy, o.look));
-    });
+    double amp = 1, norm = 0, f = 1 / o.look.scale;
+    for (int oc = 0; oc < o.look.octaves; ++oc) norm += std::ldexp(1.0, -oc);
+    for (int oc = 0; oc < o.look.octaves; ++oc, amp *= 0.5, f *= 2) {
+      OctaveGrid g;
+      const double wavelength_px = 1 / f / std::max(sx, sy);
+      g.step = std::max(1, static_cast<int>(wavelength_px / 5));
+      g.gw = (W - 1) / g.step + 2, g.gh = (H - 1) / g.step + 2;
+      g.weight = 2 * amp / norm;  // |noise| has mean ~0.25: an even mix (0.5) is typical
+      g.v.resize(static_cast<size_t>(g.gw) * g.gh);
+      const uint64_t key = o.look.seed + static_cast<uint64_t>(oc) * 0x9E3779B97F4A7C15ull;
+      ParallelFor(g.gh, o.threads, [&](int j) {
+        for (int i = 0; i < g.gw; ++i) {
+          const double X = (i * g.step + 0.5) * sx * f, Y = (Hmm - (j * g.step + 0.5) * sy) * f;
+          const double fx = std::floor(X), fy = std::floor(Y);
+          g.v[static_cast<size_t>(j) * g.gw + i] = static_cast<float>(
+              std::fabs(GradientNoise(static_cast<int64_t>(fx), static_cast<int64_t>(fy), X - fx, Y - fy, key)));
+        }
+      });
+      octaves.push_back(std::move(g));
+    }
   }
+  auto turbulence = [&](int c, int r) {
+    double T = 0;
+    for (const OctaveGrid& g : octaves) {
+      const int gi = c / g.step, gj = r / g.step;
+      const double fx = static_cast<double>(c - gi * g.step) / g.step, fy = static_cast<double>(r - gj * g.step) / g.step;
+      const float* t0 = &g.v[static_cast<size_t>(gj) * g.gw + gi];
+      T += g.weight * ((1 - fy) * ((1 - fx) * t0[0] + fx * t0[1]) + fy * ((1 - fx) * t0[g.gw] + fx * t0[g.gw + 1]));
+    }
+    return std::min(1.0, T);
+  };
 
   // Linear colours per cell.
   std::vector<std::array<double, 3>> lin(nc, {0.5, 0.5, 0.5});
@@ -363,10 +371,7 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
           }
         }
         if (look) {
-          const int gi = c / gstep, gj = r / gstep;
-          const double fx = static_cast<double>(c - gi * gstep) / gstep, fy = static_cast<double>(r - gj * gstep) / gstep;
-          const float* t0 = &turb[static_cast<size_t>(gj) * gw + gi];
-          const double T = (1 - fy) * ((1 - fx) * t0[0] + fx * t0[1]) + fy * ((1 - fx) * t0[gw] + fx * t0[gw + 1]);
+          const double T = turbulence(c, r);
           const double m = o.look.amount * T, half = 0.5 * o.look.amount;
           const double w = o.look.clouding * (2 * T - 1) * (2 * T - 1);
           // Composite with clear (white) glass, then pull extremes toward the even mix.
