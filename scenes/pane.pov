@@ -69,7 +69,7 @@ light_source {
 // which matters when radiosity (final quality) gathers light from it.
 #declare Sky_Behind = pigment {
   gradient y
-  color_map { [0 rgb <1.9, 1.8, 1.6>] [0.35 rgb <1.6, 1.62, 1.7>] [1 rgb <1.1, 1.25, 1.6>] }
+  color_map { [0 rgb <1.25, 1.18, 1.05>] [0.35 rgb <1.1, 1.12, 1.18>] [1 rgb <0.8, 0.9, 1.15>] }
 }
 sky_sphere {
   pigment {
@@ -83,8 +83,8 @@ light_source { <1.6, 1.9, -1.4>, rgb 0.25 }
 
 camera {
   perspective
-  location <-0.28, Sill + Win_H * 0.72, -1.45>
-  look_at <0, Sill + Win_H * 0.46, Glass_Z>
+  location <0.0, Sill + Win_H * 0.55, -1.6>
+  look_at <0, Sill + Win_H * 0.47, Glass_Z>
   right x * image_width / image_height
-  angle 38
+  angle 31
 }
