@@ -100,7 +100,7 @@ def sections(A, H, run, timed, povray, glassgen_run, table, gnuplot, write_dat, 
     rw, rh = (160, 120) if A.quick else (640, 480)
     P = max(1, round(frac * rw))
     ks = [0.5, 2, 8] if A.quick else [0.5, 1, 2, 4, 8]
-    interps = [0, 2] if A.quick else [0, 2, 3, 4]
+    interps = [0] if A.quick else [0, 2, 3, 4]
     iname = {0: "none", 2: "2 bilinear", 3: "3 bicubic", 4: "4 normalized"}
     say("bench: map resolution: pane %dx%d, k = %s texels/px, interpolate %s" % (rw, rh, ks, interps))
     common = ["+W%d" % rw, "+H%d" % rh, "+WT2", "Declare=Quality=0"]
@@ -235,7 +235,7 @@ def section_quality(A, H, run, povray, glassgen_run, table, gnuplot, write_dat, 
     aa = [("-A", []), ("+A0.3 +AM1", ["+A0.3", "+AM1"]), ("+A0.1 +AM2 +R2", ["+A0.1", "+AM2", "+R2"]),
           ("+A0.02 +AM2 +R3", ["+A0.02", "+AM2", "+R3"])]
     if A.quick:
-        aa = aa[:2]
+        aa = aa[:1]
     for label, flags in aa:
         out = "aa%d.png" % len(dat)
         extra = [ini("final")] + (["-A"] if flags == [] else ["+A"] + flags)
@@ -243,7 +243,7 @@ def section_quality(A, H, run, povray, glassgen_run, table, gnuplot, write_dat, 
     shutil.copy(os.path.join(d, "final.png"), os.path.join(A.out, "pane_final_small.png"))
     shutil.copy(os.path.join(d, "draft.png"), os.path.join(A.out, "pane_draft_small.png"))
     path = write_dat("quality.dat", ["n", "time", "rmse"], [[r[0], r[1], max(r[2], 1e-5)] for r in dat])
-    plot = gnuplot("set logscale x\nset xlabel 'RMSE against the final-quality render'\nset ylabel 'parse + trace, s'\n"
+    plot = gnuplot("set logscale x\nset xlabel 'RMSE against the final-quality render (0 drawn at 1e-5)'\nset ylabel 'parse + trace, s'\n"
                    "set title 'Quality presets and antialiasing (%dx%d): time against error'\nset key off\n"
                    "plot '%s' u 3:2 w p pt 7 ps 1.5, '' u 3:2:(sprintf('%%d', $1)) w labels offset 1,0.7\n" % (rw, rh, path),
                    "quality")
