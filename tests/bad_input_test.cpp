@@ -7,12 +7,13 @@
 //
 // Rows for options of other stages (colours, layers, came, patterns) say
 // which option they need; they are skipped, saying so, when the binary does
-// not have it (`glassgen window --help`).
+// not have it.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -228,8 +229,18 @@ const std::vector<Row>& Rows() {
       {"negative resolution", W({"--formats", "png", "--px-per-mm", "-1"}), kBadInput, {"--px-per-mm"},
        "--px-per-mm"},
       {"NaN resolution", W({"--formats", "png", "--px-per-mm", "nan"}), kBadInput, {"--px-per-mm"}, "--px-per-mm"},
-      {"image over its memory budget", W({"--formats", "png", "--px-per-mm", "1000"}), kBadInput, {"--"},
-       "--px-per-mm"},
+      {"image over its memory budget", W({"--formats", "png", "--px-per-mm", "1000"}), kBadInput,
+       {"--px-per-mm", "MB", "--max-image-mb"}, "--px-per-mm"},
+      {"zero image memory budget", W({"--formats", "png", "--max-image-mb", "0"}), kBadInput, {"--max-image-mb", "positive"},
+       "--max-image-mb"},
+      {"negative lead falloff", W({"--border-falloff", "-1"}), kBadInput, {"--border-falloff"}, "--border-falloff"},
+      {"NaN blend", W({"--came", "0", "--blend", "nan"}), kBadInput, {"--blend", "finite"}, "--blend"},
+      {"glass amount above 1", W({"--glass-amount", "2"}), kBadInput, {"--glass-amount"}, "--glass-amount"},
+      {"zero glass scale", W({"--glass-scale", "0"}), kBadInput, {"--glass-scale", "positive"}, "--glass-scale"},
+      {"negative glass clouding", W({"--glass-clouding", "-1"}), kBadInput, {"--glass-clouding"}, "--glass-clouding"},
+      {"negative glass seed", W({"--glass-seed", "-1"}), kBadInput, {"--glass-seed"}, "--glass-seed"},
+      {"distinct neighbours with an image", W({"--colors", "image:$D/notimage.png", "--distinct-neighbors"}), kBadInput,
+       {"--distinct-neighbors"}, "--distinct-neighbors"},
       {"glass octaves out of range", W({"--formats", "png", "--glass-octaves", "99"}), kBadInput,
        {"--glass-octaves"}, "--glass-octaves"},
       // Came geometry.
@@ -239,6 +250,10 @@ const std::vector<Row>& Rows() {
       {"unknown paper", W({"--formats", "svg", "--print", "a0x"}), kBadInput, {"--print", "a0x"}, "--print"},
       {"unknown small-piece mode", W({"--fix-small", "glue"}), kBadInput, {"--fix-small", "glue"}, "--fix-small"},
       {"negative minimum piece", W({"--min-piece", "-5"}), kBadInput, {"--min-piece"}, "--min-piece"},
+      {"negative minimum width", W({"--min-width", "-1"}), kBadInput, {"--min-width"}, "--min-width"},
+      {"minimum angle above 180", W({"--min-angle", "200"}), kBadInput, {"--min-angle", "180"}, "--min-angle"},
+      {"minimum edge not a number", W({"--min-edge", "x"}), kBadInput, {"--min-edge", "not a number"}, "--min-edge"},
+      {"negative glass waste", W({"--glass-waste", "-1"}), kBadInput, {"--glass-waste"}, "--glass-waste"},
       {"NaN glass waste", W({"--glass-waste", "nan"}), kBadInput, {"--glass-waste"}, "--glass-waste"},
   };
   return rows;
@@ -251,21 +266,23 @@ std::string Substitute(std::string s, const std::string& d, const std::string& r
   return s;
 }
 
-const std::string& WindowHelp() {
-  static const std::string help = [] {
-    std::string cap = glassgen_test::MakeTempDir("help");
-    auto r = glassgen_test::Run({"window", "--help"}, cap, cap);
-    glassgen_test::RemoveTree(cap);
-    return r.out;
-  }();
-  return help;
+// Whether `glassgen window` has an option (hidden ones included): CLI11
+// answers an unknown one with "... not expected".
+bool HasOption(const std::string& option) {
+  static std::map<std::string, bool> cache;
+  auto it = cache.find(option);
+  if (it != cache.end()) return it->second;
+  std::string cap = glassgen_test::MakeTempDir("help");
+  auto r = glassgen_test::Run({"window", option}, cap, cap);
+  glassgen_test::RemoveTree(cap);
+  return cache[option] = r.err.find("not expected") == std::string::npos;
 }
 
 class BadInput : public ::testing::TestWithParam<Row> {};
 
 TEST_P(BadInput, OneLineNoFilesTouched) {
   const Row& row = GetParam();
-  if (row.needs && WindowHelp().find(std::string(row.needs) + " ") == std::string::npos)
+  if (row.needs && !HasOption(row.needs))
     GTEST_SKIP() << "glassgen has no " << row.needs << " option (yet)";
   const std::string d = glassgen_test::MakeTempDir("bad");
   const std::string cap = glassgen_test::MakeTempDir("badcap");
