@@ -474,14 +474,15 @@ std::string Fmt(double v) {
 void Run(RunContext& ctx) {
   const CoreOptions& o = ctx.core;
   const std::string& n = o.name;
-  const bool geometry = o.came_style == "geometry" && o.came > 0;
+  // Model only what is written: the geometry goes into NAME.inc alone.
+  const bool geometry = o.came_style == "geometry" && o.came > 0 && ctx.WantsFormat("inc");
   const CameRepr repr = *ParseCameRepr(g_repr);
   CameParams params{o.came, o.border_came, o.came_depth};
   CameGeometry geo;
   std::string object;
   if (geometry) {
     geo = BuildCame(ctx.layout, params);
-    if (ctx.WantsFormat("inc")) object = CameObjectSdl(ctx.layout, geo, params, repr, n);
+    object = CameObjectSdl(ctx.layout, geo, params, repr, n);
   }
   const bool has = !object.empty();
   if (geometry) {

@@ -333,7 +333,8 @@ int RunWindow(CoreOptions& o, long long max_memory_mb) {
                (o.formats.count("json") ? "; listed in " + o.name + ".json as covered_by_came)" : ")"));
   }
   for (const Stage& st : Stages()) {
-    if (!st.run) continue;
+    // --formats none computes the cells only (benchmarks): no stage runs.
+    if (!st.run || o.formats.empty()) continue;
     st.run(ctx);
   }
   if (out) out->Commit();
