@@ -108,10 +108,21 @@ t0=$(now)
 log="$out/$scene.log"
 tmp="$scene.render.png"
 threads=$(nproc 2>/dev/null || echo 2)
+render() {
+  (cd "$out" && povray "$ini" "+I$pov" "+O$tmp" +W"$width" +H"$height" \
+    "+L$repo/pov" "+L$repo/scenes" +L/usr/share/povray-3.7/include -D +WT"$threads")
+}
 set +e
-(cd "$out" && povray "$ini" "+I$pov" "+O$tmp" +W"$width" +H"$height" \
-  "+L$repo/pov" "+L$repo/scenes" +L/usr/share/povray-3.7/include -D +WT"$threads") >"$log" 2>&1
-rc=$?
+# POV-Ray's own progress shows on a terminal (or with VERBOSE=1); the log
+# keeps everything for the warning count and the timings either way.
+if [ -t 2 ] || [ -n "${VERBOSE:-}" ]; then
+  echo "render $scene: POV-Ray ${width}x${height} $quality (log $log)" >&2
+  render 2>&1 | tee "$log" >&2
+  rc=${PIPESTATUS[0]}
+else
+  render >"$log" 2>&1
+  rc=$?
+fi
 set -e
 if [ $rc -ne 0 ] || [ ! -s "$out/$tmp" ]; then
   grep -E 'Error|error|Warning' "$log" | grep -v 'user configuration' >&2 || tail -20 "$log" >&2
