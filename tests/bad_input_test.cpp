@@ -26,6 +26,27 @@ using glassgen_test::WriteAll;
 
 constexpr int kBadInput = 2, kOutputFailed = 3;
 
+// A PNG of just a signature and an IHDR claiming 100000 x 100000 RGB pixels:
+// it must be refused from its header, before anything is allocated.
+std::string HugePngHeader() {
+  auto be32 = [](uint32_t v) {
+    return std::string{char(v >> 24), char(v >> 16 & 255), char(v >> 8 & 255), char(v & 255)};
+  };
+  // A chunk: length, type + data, CRC-32 of type + data (PNG's polynomial).
+  auto chunk = [&](const std::string& type_and_data) {
+    uint32_t crc = 0xFFFFFFFFu;
+    for (unsigned char c : type_and_data) {
+      crc ^= c;
+      for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    return be32(static_cast<uint32_t>(type_and_data.size() - 4)) + type_and_data + be32(crc ^ 0xFFFFFFFFu);
+  };
+  const std::string zlib_empty("\x78\x9c\x03\x00\x00\x00\x00\x01", 8);
+  return std::string("\x89PNG\r\n\x1a\n", 8) +
+         chunk("IHDR" + be32(100000) + be32(100000) + std::string{8, 2, 0, 0, 0}) + chunk("IDAT" + zlib_empty) +
+         chunk("IEND");
+}
+
 // Files every row's temp directory starts with. $D is the temp directory,
 // $OUT the output folder in it.
 void Populate(const std::string& d) {
@@ -38,6 +59,7 @@ void Populate(const std::string& d) {
   mkdir((d + "/adir").c_str(), 0755);
   WriteAll(d + "/notimage.png", "this is text, not a PNG\n");
   WriteAll(d + "/empty.png", "");
+  WriteAll(d + "/huge.png", HugePngHeader());
   WriteAll(d + "/notjson.json", "this is not json\n");
   WriteAll(d + "/truncated.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"window\": {\"outl");
   WriteAll(d + "/wrongformat.json", "{\"format\": \"something-else\", \"version\": 1}\n");
@@ -208,6 +230,8 @@ const std::vector<Row>& Rows() {
       {"image that is text", W({"--colors", "image:$D/notimage.png"}), kBadInput, {"--colors", "notimage.png"},
        "--colors"},
       {"empty image file", W({"--colors", "image:$D/empty.png"}), kBadInput, {"--colors", "empty.png"}, "--colors"},
+      {"image whose header claims 100000x100000", W({"--colors", "image:$D/huge.png"}), kBadInput,
+       {"--colors", "huge.png", "megapixels"}, "--colors"},
       {"image that is a directory", W({"--colors", "image:$D/adir"}), kBadInput, {"--colors", "adir"}, "--colors"},
       {"unknown palette", W({"--palette", "$D/nosuchpalette"}), kBadInput, {"--palette", "nosuchpalette"},
        "--palette"},

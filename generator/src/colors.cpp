@@ -301,6 +301,13 @@ void Check(const CoreOptions& core) {
   if (o.source == ColorSource::Image) {
     auto in = OIIO::ImageInput::open(o.image_path);
     if (!in) throw InputError("--colors: image:" + o.image_path + ": cannot open (" + OIIO::geterror() + ")");
+    // The header's size, before anything is allocated: colours are means over
+    // cells, so a picture beyond 256 megapixels adds nothing but memory.
+    const OIIO::ImageSpec& spec = in->spec();
+    const double megapixels = static_cast<double>(spec.width) * spec.height / 1e6;
+    if (megapixels > 256)
+      throw InputError("--colors: image:" + o.image_path + ": " + std::to_string(spec.width) + "x" +
+                       std::to_string(spec.height) + " is over 256 megapixels; scale it down first");
   }
 }
 
