@@ -3,6 +3,8 @@
 // stage writes what --came-style and --came-repr ask for.
 #include <gtest/gtest.h>
 
+#include "test_shell.h"
+
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -264,33 +266,7 @@ TEST(Came, ReprNamesRoundTrip) {
 
 // ---- The command.
 
-struct ShellResult {
-  int code;
-  std::string out;
-};
-
-ShellResult Shell(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::string s;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) s.append(buf, n);
-  int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, s};
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string TempDir(const std::string& tag) {
-  std::string d = ::testing::TempDir() + "came_test_" + tag + "_" + std::to_string(getpid());
-  Shell("rm -rf '" + d + "' && mkdir -p '" + d + "'");
-  return d;
-}
+std::string TempDir(const std::string& tag) { return ScratchDir("came_test_" + tag); }
 
 const std::string kWindow = std::string(GLASSGEN_BIN) + " window --name Tw --size 300x400 --cell 50 --seed 3 -q";
 

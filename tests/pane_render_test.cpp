@@ -11,6 +11,8 @@
 // 0.06 (the lead is unlit in this render: only its reflection could show).
 #include <gtest/gtest.h>
 
+#include "test_shell.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,33 +32,7 @@
 namespace glassgen {
 namespace {
 
-struct ShellResult {
-  int code;
-  std::string out;
-};
-
-ShellResult Shell(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::string s;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) s.append(buf, n);
-  int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, s};
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string TempDir(const std::string& tag) {
-  std::string d = ::testing::TempDir() + "pane_render_" + tag + "_" + std::to_string(getpid());
-  Shell("rm -rf '" + d + "' && mkdir -p '" + d + "'");
-  return d;
-}
+std::string TempDir(const std::string& tag) { return ScratchDir("pane_render_" + tag); }
 
 // POV-Ray warnings, ignoring the banner's "Warning Stream" line and Debian's
 // missing user configuration notice.
