@@ -28,7 +28,6 @@ case "$build" in /*) ;; *) build="$repo/$build" ;; esac
 bin="$build/bin/glassgen"
 ini="$repo/scenes/quality/$quality.ini"
 pov="$repo/scenes/$scene.pov"
-windows="$repo/scenes/$scene.windows"
 out="$build/scenes/$scene"
 renders="$build/renders"
 
@@ -47,60 +46,16 @@ else
   width=$(sed -n 's/^Width=\([0-9]*\).*/\1/p' "$ini")
   height=$(sed -n 's/^Height=\([0-9]*\).*/\1/p' "$ini")
 fi
-max_px=$(( width > height ? width : height ))
 
 now() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
 
 mkdir -p "$out/.stamps" "$renders"
 
-# Image layers need the image-layers stage (--max-screen-px); without it the
-# windows are plain glass with came.
-if "$bin" window --help 2>/dev/null | grep -q -- '--max-screen-px'; then
-  formats=png,inc,json layers=1
-else
-  formats=inc,json layers=0
-  echo "render.sh: this glassgen has no image layers; windows get plain glass" >&2
-fi
-bin_sum=$(sha256sum "$bin" | cut -d' ' -f1)
-
-if [ -f "$windows" ]; then
-  n=0
-  while IFS= read -r raw || [ -n "$raw" ]; do
-    line=${raw%%#*}
-    read -r -a args <<<"$line" || true
-    [ ${#args[@]} -gt 0 ] || continue
-    n=$((n + 1))
-    # --max-screen-px-frac F (ours) and the window's own resolution options.
-    pass=() px=$max_px own=0 name="window$n"
-    for ((k = 0; k < ${#args[@]}; ++k)); do
-      a=${args[k]}
-      case "$a" in
-        --max-screen-px-frac)
-          f=${args[k + 1]:-}
-          [[ "$f" =~ ^[0-9]*\.?[0-9]+$ ]] || die "$windows: line $n: --max-screen-px-frac needs a number"
-          px=$(awk -v f="$f" -v w="$width" 'BEGIN { p = int(f * w + 0.5); print (p < 1 ? 1 : p) }')
-          k=$((k + 1)); continue ;;
-        --max-screen-px|--max-screen-px=*|--px-per-mm|--px-per-mm=*) own=1 ;;
-        --name) name=${args[k + 1]:-$name} ;;
-      esac
-      pass+=("$a")
-    done
-    extra=()
-    [ "$layers" = 1 ] && [ "$own" = 0 ] && extra=(--max-screen-px "$px")
-    cmd=("$bin" window "${pass[@]}" --out "$out" --formats "$formats" "${extra[@]}")
-    key=$(printf '%s\n' "$bin_sum" "${cmd[@]:1}" | sha256sum | cut -d' ' -f1)
-    stamp="$out/.stamps/$name"
-    if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$key" ] && [ -f "$out/$name.inc" ]; then
-      echo "generate $name: up to date"
-      continue
-    fi
-    t0=$(now)
-    "${cmd[@]}" -q || die "$windows: line $n: glassgen failed: ${cmd[*]}"
-    echo "$key" >"$stamp"
-    echo "generate $name: ${pass[*]} ${extra[*]} ($(elapsed "$t0") s)"
-  done <"$windows"
-fi
+# The windows: one implementation of the .windows rules (above), shared with
+# the tiled and animated renders (scripts/render_tiles.sh, animate.sh).
+source "$repo/scripts/tiles_lib.sh"
+tl_generate_assets "$scene" "$width" "$height" "$out" "$bin"
 
 # Render in the output folder; POV-Ray deletes an existing output at start,
 # so it renders to a temp name that is moved into place on success.
