@@ -105,18 +105,7 @@ if [ -n "$STAGE" ]; then
 fi
 
 # ---- check the settings
-[ -n "$SCENE$POV" ] || tl_die "SCENE: give a scene name (scenes/SCENE.pov) or --pov FILE"
-if [ -n "$POV" ]; then
-  [ -f "$POV" ] || tl_die "--pov: $POV: no such file"
-  POV=$(cd "$(dirname "$POV")" && pwd)/$(basename "$POV")
-  [ -n "$SCENE" ] || SCENE=$(basename "$POV" .pov)
-  [ "$ASSETS_SET" = 1 ] || ASSETS=$(dirname "$POV")
-else
-  POV="$TL_REPO/scenes/$SCENE.pov"
-  [ -f "$POV" ] || tl_die "SCENE: scenes/$SCENE.pov does not exist"
-fi
-[[ $SCENE =~ ^[A-Za-z0-9_.-]+$ ]] || tl_die "SCENE: '$SCENE' may contain only letters, digits, '_', '-', '.'"
-case $QUALITY in draft|preview|final) ;; *) tl_die "QUALITY: '$QUALITY' must be draft, preview or final" ;; esac
+tl_check_scene
 [[ $FRAMES =~ ^[1-9][0-9]*$ ]] && [ "$FRAMES" -le 10000 ] || tl_die "FRAMES: '$FRAMES' must be 1 to 10000"
 [[ $CLOCK =~ ^(-?[0-9]*\.?[0-9]+):(-?[0-9]*\.?[0-9]+)$ ]] || tl_die "--clock: '$CLOCK' must be A:B, e.g. 0:1"
 C0=${BASH_REMATCH[1]} C1=${BASH_REMATCH[2]}

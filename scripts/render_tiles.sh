@@ -110,18 +110,7 @@ if [ -n "$STAGE" ]; then
 fi
 
 # ---- check the settings
-[ -n "$SCENE$POV" ] || tl_die "SCENE: give a scene name (scenes/SCENE.pov) or --pov FILE"
-if [ -n "$POV" ]; then
-  [ -f "$POV" ] || tl_die "--pov: $POV: no such file"
-  POV=$(cd "$(dirname "$POV")" && pwd)/$(basename "$POV")
-  [ -n "$SCENE" ] || SCENE=$(basename "$POV" .pov)
-  [ "$ASSETS_SET" = 1 ] || ASSETS=$(dirname "$POV")
-else
-  POV="$TL_REPO/scenes/$SCENE.pov"
-  [ -f "$POV" ] || tl_die "SCENE: scenes/$SCENE.pov does not exist"
-fi
-[[ $SCENE =~ ^[A-Za-z0-9_.-]+$ ]] || tl_die "SCENE: '$SCENE' may contain only letters, digits, '_', '-', '.'"
-case $QUALITY in draft|preview|final) ;; *) tl_die "QUALITY: '$QUALITY' must be draft, preview or final" ;; esac
+tl_check_scene
 [[ $TILES =~ ^([0-9]+)x([0-9]+)$ ]] || tl_die "TILES: '$TILES' must be CxR, e.g. 4x4"
 TC=${BASH_REMATCH[1]} TR=${BASH_REMATCH[2]}
 [ "$TC" -ge 1 ] && [ "$TR" -ge 1 ] || tl_die "TILES: '$TILES' needs at least one column and one row"

@@ -50,6 +50,23 @@ tl_ini_size() {
     END { if (w != "" && h != "") print w, h }' "$1"
 }
 
+# tl_check_scene: checks and completes the globals SCENE, POV, ASSETS
+# (unless ASSETS_SET=1) and QUALITY that render_tiles.sh and animate.sh take.
+tl_check_scene() {
+  [ -n "$SCENE$POV" ] || tl_die "SCENE: give a scene name (scenes/SCENE.pov) or --pov FILE"
+  if [ -n "$POV" ]; then
+    [ -f "$POV" ] || tl_die "--pov: $POV: no such file"
+    POV=$(cd "$(dirname "$POV")" && pwd)/$(basename "$POV")
+    [ -n "$SCENE" ] || SCENE=$(basename "$POV" .pov)
+    [ "$ASSETS_SET" = 1 ] || ASSETS=$(dirname "$POV")
+  else
+    POV="$TL_REPO/scenes/$SCENE.pov"
+    [ -f "$POV" ] || tl_die "SCENE: scenes/$SCENE.pov does not exist"
+  fi
+  [[ $SCENE =~ ^[A-Za-z0-9_.-]+$ ]] || tl_die "SCENE: '$SCENE' may contain only letters, digits, '_', '-', '.'"
+  case $QUALITY in draft|preview|final) ;; *) tl_die "QUALITY: '$QUALITY' must be draft, preview or final" ;; esac
+}
+
 # tl_generate_assets SCENE W H DEST BIN: runs every `glassgen window` line of
 # scenes/SCENE.windows once into DEST, as scenes/render.sh does for a single
 # render (same line syntax: arguments split on blanks, # comments): with
