@@ -16,6 +16,13 @@ if(GLASSGEN_SANITIZE)
   add_link_options(-fsanitize=${GLASSGEN_SANITIZE})
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# CI builds with GLASSGEN_WERROR=ON: a warning fails the build.
+option(GLASSGEN_WERROR "treat warnings as errors" OFF)
+if(GLASSGEN_WERROR)
+  add_compile_options(-Werror)
+endif()
+# Tests need GoogleTest; the tool alone (make scene) does not.
+option(GLASSGEN_BUILD_TESTS "build the GoogleTest suite" ON)
 
 find_package(Threads REQUIRED)
 find_package(CGAL REQUIRED)
@@ -25,12 +32,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
 # The library: every module of the pipeline, linked by the command, tests and benchmarks.
-file(GLOB GLASSGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/generator/src/*.cpp
-     ${CMAKE_SOURCE_DIR}/generator/src/util/*.cpp)
+file(GLOB GLASSGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/generator/src/*/*.cpp)
 # OBJECT: every module is linked, so stages that register themselves are kept.
 add_library(glassgen_lib OBJECT ${GLASSGEN_SOURCES})
 target_include_directories(glassgen_lib PUBLIC ${CMAKE_SOURCE_DIR}/generator/src)
@@ -46,6 +51,8 @@ add_executable(stitch ${CMAKE_SOURCE_DIR}/generator/tools/stitch.cpp)
 target_link_libraries(stitch PRIVATE PkgConfig::OIIO)
 
 # Tests: every tests/*_test.cpp is one GoogleTest binary registered with ctest.
+if(GLASSGEN_BUILD_TESTS)
+find_package(GTest REQUIRED)
 enable_testing()
 include(GoogleTest)
 file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
@@ -62,6 +69,7 @@ endforeach()
 # tiles_test runs bin/stitch through scripts/render_tiles.sh.
 if(TARGET tiles_test)
   add_dependencies(tiles_test stitch)
+endif()
 endif()
 
 # Benchmarks: generator/bench/*.cpp, each a Google Benchmark binary.

@@ -7,7 +7,7 @@
 //   CP_Oak, CP_Pew(L)              dark oak, a pew of length L along x
 //   CP_Flame                       emissive flame (no shadow, no light)
 //
-// Window kinds use glassgen's outline definitions (generator/src/outline.cpp):
+// Window kinds use glassgen's outline definitions (generator/src/geom/outline.cpp):
 // arch = rectangle plus a semicircle of radius W/2; lancet = equilateral
 // pointed arch (arcs of radius W centred on the opposite springing points,
 // apex W*sqrt(3)/2 above the springing line).

@@ -16,8 +16,8 @@
 #include <sstream>
 #include <string>
 
-#include "came.h"
-#include "cells.h"
+#include "came/came.h"
+#include "cells/cells.h"
 
 namespace glassgen {
 namespace {

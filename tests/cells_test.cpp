@@ -5,9 +5,9 @@
 #include <map>
 #include <set>
 
-#include "cells.h"
-#include "predicates.h"
-#include "verify.h"
+#include "cells/cells.h"
+#include "geom/predicates.h"
+#include "cells/verify.h"
 
 namespace glassgen {
 namespace {

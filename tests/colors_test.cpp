@@ -12,8 +12,8 @@
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
-#include "colors.h"
-#include "palette.h"
+#include "color/colors.h"
+#include "color/palette.h"
 #include "util/error.h"
 
 namespace glassgen {

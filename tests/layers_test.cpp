@@ -12,9 +12,9 @@
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
-#include "colors.h"
-#include "palette.h"
-#include "layers.h"
+#include "color/colors.h"
+#include "color/palette.h"
+#include "raster/layers.h"
 #include "util/error.h"
 
 namespace glassgen {

@@ -26,8 +26,8 @@
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
-#include "came.h"
-#include "layout_json.h"
+#include "came/came.h"
+#include "layout/layout_json.h"
 
 namespace glassgen {
 namespace {

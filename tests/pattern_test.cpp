@@ -21,12 +21,12 @@
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
-#include "bom.h"
-#include "cells.h"
-#include "cuttability.h"
-#include "pattern_dxf.h"
-#include "pattern_svg.h"
-#include "pieces.h"
+#include "pattern/bom.h"
+#include "cells/cells.h"
+#include "pattern/cuttability.h"
+#include "pattern/dxf.h"
+#include "pattern/svg.h"
+#include "pattern/pieces.h"
 
 namespace glassgen {
 namespace {

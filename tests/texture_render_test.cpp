@@ -12,8 +12,8 @@
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
-#include "geometry.h"
-#include "palette.h"
+#include "geom/geometry.h"
+#include "color/palette.h"
 
 namespace glassgen {
 namespace {

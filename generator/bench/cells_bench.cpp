@@ -33,9 +33,9 @@
 #include <thread>
 #include <vector>
 
-#include "cells.h"
-#include "outline.h"
-#include "verify.h"
+#include "cells/cells.h"
+#include "geom/outline.h"
+#include "cells/verify.h"
 
 namespace glassgen {
 namespace detail {

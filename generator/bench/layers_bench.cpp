@@ -20,9 +20,9 @@
 #include <string>
 #include <unistd.h>
 
-#include "cells.h"
-#include "colors.h"
-#include "layers.h"
+#include "cells/cells.h"
+#include "color/colors.h"
+#include "raster/layers.h"
 
 namespace glassgen {
 namespace {

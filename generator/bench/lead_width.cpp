@@ -29,8 +29,8 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "geometry.h"
-#include "layout_json.h"
+#include "geom/geometry.h"
+#include "layout/layout_json.h"
 #include "util/error.h"
 
 namespace glassgen {

@@ -24,7 +24,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
 set(SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/generator/src/*.cpp ${ROOT}/generator/src/util/*.cpp)
+file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/generator/src/*/*.cpp)
 add_library(glassgen_fuzz_lib OBJECT ${LIB_SOURCES})
 target_include_directories(glassgen_fuzz_lib PUBLIC ${ROOT}/generator/src)
 target_compile_definitions(glassgen_fuzz_lib PUBLIC GLASSGEN_VERSION="${GLASSGEN_VERSION}")

@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "cells.h"
-#include "cli.h"
-#include "layout_json.h"
-#include "outline.h"
-#include "palette.h"
+#include "cells/cells.h"
+#include "app/cli.h"
+#include "layout/layout_json.h"
+#include "geom/outline.h"
+#include "color/palette.h"
 #include "util/error.h"
-#include "verify.h"
+#include "cells/verify.h"
 
 namespace glassgen {
 namespace fuzz {

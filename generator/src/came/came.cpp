@@ -1,0 +1,554 @@
+// Came geometry (order 30: NAME_Came, NAME_Came_Depth) and the window object
+// (order 40: NAME_Glass, NAME). See came.h for the contract.
+#include "came/came.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <tuple>
+#include <unordered_map>
+
+#include <CLI/CLI.hpp>
+
+#include "app/pipeline.h"
+#include "util/error.h"
+
+namespace glassgen {
+
+std::optional<CameRepr> ParseCameRepr(const std::string& s) {
+  if (s == "mesh2") return CameRepr::Mesh2;
+  if (s == "meshes") return CameRepr::Meshes;
+  if (s == "prism") return CameRepr::Prism;
+  if (s == "box") return CameRepr::Box;
+  return std::nullopt;
+}
+
+std::string ToString(CameRepr r) {
+  switch (r) {
+    case CameRepr::Mesh2: return "mesh2";
+    case CameRepr::Meshes: return "meshes";
+    case CameRepr::Prism: return "prism";
+    case CameRepr::Box: return "box";
+  }
+  return "?";
+}
+
+namespace detail {
+
+LabeledPolygon InsetPerEdge(const Polygon& poly, const std::vector<double>& dist) {
+  LabeledPolygon work;
+  work.vertices = poly;
+  const size_t n = poly.size();
+  for (size_t k = 0; k < n; ++k) work.labels.push_back(static_cast<long long>(k));
+  for (size_t k = 0; k < n && !work.vertices.empty(); ++k) {
+    if (!(dist[k] > 0)) continue;  // edge stays where it is, keeping label k
+    Vec2 a = poly[k], b = poly[(k + 1) % n];
+    Vec2 e = b - a;
+    double len = Length(e);
+    if (len == 0) continue;
+    Vec2 outward{e.y / len, -e.x / len};
+    ClipHalfPlane(work, outward, Dot(outward, a) - dist[k], static_cast<long long>(k), 0.0);
+  }
+  return work;
+}
+
+}  // namespace detail
+
+namespace {
+
+double Scale(const Layout& layout) { return std::max(layout.outline.width, layout.outline.height); }
+
+Vec2 Centroid(const Polygon& p) {
+  double a = 0, cx = 0, cy = 0;
+  for (size_t k = 0; k < p.size(); ++k) {
+    Vec2 u = p[k], v = p[(k + 1) % p.size()];
+    double c = Cross(u, v);
+    a += c, cx += (u.x + v.x) * c, cy += (u.y + v.y) * c;
+  }
+  if (a == 0) return p.empty() ? Vec2{} : p[0];
+  return {cx / (3 * a), cy / (3 * a)};
+}
+
+Vec2 InwardNormal(Vec2 a, Vec2 b) {
+  Vec2 e = b - a;
+  double len = Length(e);
+  return len > 0 ? Vec2{-e.y / len, e.x / len} : Vec2{0, 0};
+}
+
+}  // namespace
+
+namespace {
+
+// Triangulates the ring between convex CCW polygons P and I (I inside P) by
+// merging their vertices in angular order around a point inside I. Each
+// bridge segment joins an outer vertex to an inner one without entering I:
+// the angular choice is checked and the other chain advanced when the new
+// bridge would cut into I.
+void TriangulateRing(const Polygon& P, const Polygon& I, double min_area, std::vector<CameFacet>& out) {
+  const size_t n = P.size(), m = I.size();
+  const Vec2 c = Centroid(I);
+  const double two_pi = 2 * M_PI;
+  const double t0 = std::atan2(P[0].y - c.y, P[0].x - c.x);
+  auto rel = [&](Vec2 v) {
+    double t = std::atan2(v.y - c.y, v.x - c.x) - t0;
+    while (t < 0) t += two_pi;
+    while (t >= two_pi) t -= two_pi;
+    return t;
+  };
+  // Outer angles from P[0]: increasing from 0 (star-shaped around c).
+  std::vector<double> ao(n + 1);
+  for (size_t k = 0; k < n; ++k) ao[k] = k == 0 ? 0 : rel(P[k]);
+  for (size_t k = 1; k < n; ++k) ao[k] = std::max(ao[k], ao[k - 1]);
+  ao[n] = two_pi;
+  // Inner chain from the last inner vertex at or before P[0]'s angle.
+  size_t b0 = 0;
+  double best = -1;
+  for (size_t k = 0; k < m; ++k) {
+    double t = rel(I[k]);
+    double back = t == 0 ? two_pi : t;  // largest angle below 2 pi, i.e. just before P[0]
+    if (back > best) best = back, b0 = k;
+  }
+  std::vector<double> ai(m + 1);
+  for (size_t q = 0; q <= m; ++q) {
+    double t = rel(I[(b0 + q) % m]);
+    if (q == 0) t = t == 0 ? 0 : t - two_pi;
+    else if (q == m) t = ai[0] + two_pi;
+    else if (t < ai[q - 1]) t += two_pi;
+    ai[q] = t;
+  }
+  auto inner = [&](size_t q) { return I[(b0 + q) % m]; };
+  // Segment O - inner(q) stays out of I's interior: O lies on or right of one
+  // of the two inner edge lines at that vertex.
+  auto bridge_ok = [&](Vec2 o, size_t q) {
+    Vec2 v = inner(q), nx = inner(q + 1), pv = inner(q + m - 1);
+    double scale = Length(nx - v) * Length(o - v) + Length(v - pv) * Length(o - v);
+    double tol = 1e-12 * scale;
+    return Cross(nx - v, o - v) <= tol || Cross(v - pv, o - v) <= tol;
+  };
+  size_t a = 0, q = 0;
+  while (a < n || q < m) {
+    bool outer_step;
+    if (a == n) outer_step = false;
+    else if (q == m) outer_step = true;
+    else {
+      outer_step = ao[a + 1] <= ai[q + 1];
+      if (outer_step && !bridge_ok(P[(a + 1) % n], q)) outer_step = false;
+      else if (!outer_step && !bridge_ok(P[a % n], q + 1)) outer_step = true;
+    }
+    CameFacet f;
+    if (outer_step) {
+      Vec2 p0 = P[a % n], p1 = P[(a + 1) % n], v = inner(q);
+      f.poly = {p0, p1, v};
+      f.ridge = 2;
+      f.inward = InwardNormal(p0, p1);
+      f.edge = static_cast<int>(a % n);
+      ++a;
+    } else {
+      Vec2 o = P[a % n], v0 = inner(q), v1 = inner(q + 1);
+      f.poly = {o, v1, v0};
+      f.ridge = 1;
+      f.inward = InwardNormal(v0, v1);
+      f.edge = -1;
+      ++q;
+    }
+    if (SignedArea(f.poly) <= min_area) continue;  // zero width (no lead there) or degenerate
+    // Ridge-to-flange distance across the facet, for its rounding normals.
+    f.width = 0;
+    for (size_t k = static_cast<size_t>(f.ridge); k < f.poly.size(); ++k)
+      f.width = std::max(f.width, std::fabs(Dot(f.inward, f.poly[k] - f.poly[0])));
+    out.push_back(std::move(f));
+  }
+}
+
+}  // namespace
+
+CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
+  CameGeometry geo;
+  geo.cells.resize(layout.cells.size());
+  const double face = params.face > 0 ? params.face : 0;
+  // The outline carries at least half a came (every piece is leaded all
+  // round), as the image layers' lead does: max(border_came, came / 2).
+  const double border = face > 0 ? std::max(params.border, face / 2) : 0;
+  const double eps = 1e-9 * Scale(layout);       // merge distance for inset vertices
+  const double min_area = 1e-3 * eps * Scale(layout);  // facets below this are dropped (zero width)
+  // The border came is a band of width B along the whole outline: it also
+  // cuts cells that come within B of the outline without touching it.
+  const Polygon& outline = layout.outline.polygon;
+  std::vector<std::pair<Vec2, double>> band;  // outward normal, offset of each outline edge's inner line
+  if (border > 0)
+    for (size_t k = 0; k < outline.size(); ++k) {
+      Vec2 a = outline[k], e = outline[(k + 1) % outline.size()] - a;
+      double len = Length(e);
+      if (len == 0) continue;
+      Vec2 nrm{e.y / len, -e.x / len};
+      band.push_back({nrm, Dot(nrm, a) - border});
+    }
+  for (size_t id = 0; id < layout.cells.size(); ++id) {
+    const Cell& c = layout.cells[id];
+    CameCell& out = geo.cells[id];
+    const Polygon& P = c.polygon;
+    const size_t n = P.size();
+    std::vector<double> dist(n);
+    for (size_t k = 0; k < n; ++k) dist[k] = c.edge_neighbors[k] == kBorder ? border : face / 2;
+    LabeledPolygon in = detail::InsetPerEdge(P, dist);
+    for (const auto& [nrm, off] : band) {
+      if (in.vertices.empty()) break;
+      ClipHalfPlane(in, nrm, off, -1, 0.0);
+    }
+    MergeShortEdges(in, eps);
+    if (in.vertices.size() < 3 || SignedArea(in.vertices) <= min_area) {
+      // All lead: a flat fan at ridge height from the centroid.
+      Vec2 ctr = Centroid(P);
+      for (size_t k = 0; k < n; ++k) {
+        CameFacet f;
+        f.poly = {P[k], P[(k + 1) % n], ctr};
+        f.ridge = 3;
+        f.inward = InwardNormal(P[k], P[(k + 1) % n]);
+        f.edge = static_cast<int>(k);
+        if (SignedArea(f.poly) > min_area) out.facets.push_back(std::move(f));
+      }
+    } else {
+      out.inset = in.vertices;
+      geo.glass_area += SignedArea(out.inset);
+      TriangulateRing(P, out.inset, min_area, out.facets);
+    }
+    for (const CameFacet& f : out.facets) geo.lead_area += SignedArea(f.poly);
+    geo.facet_count += out.facets.size();
+  }
+  return geo;
+}
+
+// ---- SDL writers
+
+namespace {
+
+// Fixed-point writer with a resolution tied to the window's size.
+struct Num {
+  int decimals;
+  explicit Num(const Layout& layout) {
+    double step = 1e-6 * std::max(1e-300, std::min(layout.lattice.cell_w, layout.lattice.cell_h));
+    decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step))), 2, 12);
+  }
+  void Put(std::string& s, double v) const {
+    char buf[64];
+    int len = std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    // Trim trailing zeros (and a bare point) to keep the include small.
+    while (len > 1 && buf[len - 1] == '0') --len;
+    if (len > 1 && buf[len - 1] == '.') --len;
+    if (len == 2 && buf[0] == '-' && buf[1] == '0') buf[0] = '0', len = 1;
+    s.append(buf, static_cast<size_t>(len));
+  }
+  void Vec(std::string& s, double x, double y, double z) const {
+    s += '<';
+    Put(s, x);
+    s += ',';
+    Put(s, y);
+    s += ',';
+    Put(s, z);
+    s += '>';
+  }
+  void Uv(std::string& s, Vec2 p) const {
+    s += '<';
+    Put(s, p.x);
+    s += ',';
+    Put(s, p.y);
+    s += '>';
+  }
+};
+
+void Tri(std::string& s, size_t a, size_t b, size_t c) {
+  char buf[80];
+  int len = std::snprintf(buf, sizeof buf, "<%zu,%zu,%zu>,\n", a, b, c);
+  s.append(buf, static_cast<size_t>(len));
+}
+
+// One mesh2 of the facets of cells [first, last).
+std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const Num& num,
+                    size_t first, size_t last) {
+  const double zr = p.depth / 2, zf = zr * (1 - kFlangeDrop);
+  struct V3 { double x, y, z; };
+  std::vector<V3> verts, normals = {{0, 0, -1}, {0, 0, 1}};
+  struct Face { size_t v[3], n[3]; };
+  std::vector<Face> faces;
+  // Vertices are shared between facets (and cells) when bit-identical.
+  struct KeyHash {
+    size_t operator()(const std::tuple<double, double, double>& k) const {
+      std::hash<double> h;
+      return h(std::get<0>(k)) * 0x9E3779B97F4A7C15ull ^ h(std::get<1>(k)) * 0xC2B2AE3D27D4EB4Full ^ h(std::get<2>(k));
+    }
+  };
+  std::unordered_map<std::tuple<double, double, double>, size_t, KeyHash> index;
+  auto vert = [&](Vec2 q, double z) {
+    auto [it, fresh] = index.emplace(std::make_tuple(q.x, q.y, z), verts.size());
+    if (fresh) verts.push_back({q.x, q.y, z});
+    return it->second;
+  };
+  auto normal = [&](double x, double y, double z) {
+    double l = std::sqrt(x * x + y * y + z * z);
+    normals.push_back({x / l, y / l, z / l});
+    return normals.size() - 1;
+  };
+  for (size_t id = first; id < last; ++id) {
+    const CameCell& cc = geo.cells[id];
+    if (cc.facets.empty()) continue;
+    for (const CameFacet& f : cc.facets) {
+      // Front and back copies of the facet; ridge vertices first, then flange.
+      // Rounding: the normal is vertical on the ridge and tilted twice the
+      // facet's slope on the flange edge.
+      const bool flat = f.ridge >= 3 || !(f.width > 0);
+      const double k = flat ? 0 : 2 * (zr - zf) / f.width;
+      const size_t nf = flat ? 0 : normal(k * f.inward.x, k * f.inward.y, -1);
+      const size_t nb = flat ? 1 : normal(k * f.inward.x, k * f.inward.y, 1);
+      size_t front[3], back[3], nfront[3], nback[3];
+      for (size_t q = 0; q < 3; ++q) {
+        bool ridge = static_cast<int>(q) < f.ridge;
+        front[q] = vert(f.poly[q], ridge ? -zr : -zf);
+        back[q] = vert(f.poly[q], ridge ? zr : zf);
+        nfront[q] = ridge ? 0 : nf;
+        nback[q] = ridge ? 1 : nb;
+      }
+      faces.push_back({{front[0], front[1], front[2]}, {nfront[0], nfront[1], nfront[2]}});
+      faces.push_back({{back[0], back[2], back[1]}, {nback[0], nback[2], nback[1]}});
+    }
+    // Flange walls down to the glass, facing into the opening.
+    const Polygon& in = cc.inset;
+    for (size_t q = 0; q < in.size(); ++q) {
+      Vec2 v0 = in[q], v1 = in[(q + 1) % in.size()];
+      Vec2 nv = InwardNormal(v0, v1);
+      if (nv.x == 0 && nv.y == 0) continue;
+      const size_t w = normal(nv.x, nv.y, 0);
+      size_t a0 = vert(v0, -zf), a1 = vert(v1, -zf), b0 = vert(v0, zf), b1 = vert(v1, zf);
+      faces.push_back({{a0, a1, b1}, {w, w, w}});
+      faces.push_back({{a0, b1, b0}, {w, w, w}});
+    }
+    // Outline walls: the outside of the border came.
+    const Cell& c = layout.cells[id];
+    for (size_t e = 0; e < c.polygon.size(); ++e) {
+      if (c.edge_neighbors[e] != kBorder) continue;
+      Vec2 p0 = c.polygon[e], p1 = c.polygon[(e + 1) % c.polygon.size()];
+      Vec2 nv = InwardNormal(p0, p1);
+      if (nv.x == 0 && nv.y == 0) continue;
+      const size_t w = normal(-nv.x, -nv.y, 0);
+      size_t a0 = vert(p0, -zr), a1 = vert(p1, -zr), b0 = vert(p0, zr), b1 = vert(p1, zr);
+      faces.push_back({{a0, b1, a1}, {w, w, w}});
+      faces.push_back({{a0, b0, b1}, {w, w, w}});
+    }
+  }
+  std::string s = "mesh2 {\n  vertex_vectors { " + std::to_string(verts.size()) + ",\n";
+  for (const V3& v : verts) {
+    num.Vec(s, v.x, v.y, v.z);
+    s += ",\n";
+  }
+  s += "  }\n  normal_vectors { " + std::to_string(normals.size()) + ",\n";
+  for (const V3& v : normals) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "<%.6f,%.6f,%.6f>,\n", v.x, v.y, v.z);
+    s += buf;
+  }
+  s += "  }\n  face_indices { " + std::to_string(faces.size()) + ",\n";
+  for (const Face& f : faces) Tri(s, f.v[0], f.v[1], f.v[2]);
+  s += "  }\n  normal_indices { " + std::to_string(faces.size()) + ",\n";
+  for (const Face& f : faces) Tri(s, f.n[0], f.n[1], f.n[2]);
+  s += "  }\n";
+  return s;
+}
+
+std::string PrismSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const Num& num, size_t& objects) {
+  const double zr = p.depth / 2;
+  std::string s;
+  for (size_t id = 0; id < geo.cells.size(); ++id) {
+    const CameCell& cc = geo.cells[id];
+    if (cc.facets.empty()) continue;
+    const Polygon& clean = layout.cells[id].polygon;
+    const size_t count = clean.size() + 1 + (cc.inset.empty() ? 0 : cc.inset.size() + 1);
+    s += "  prism { linear_sweep linear_spline ";
+    num.Put(s, -zr);
+    s += ", ";
+    num.Put(s, zr);
+    s += ", " + std::to_string(count) + ",\n   ";
+    for (Vec2 v : clean) num.Uv(s, v), s += ',';
+    num.Uv(s, clean[0]);
+    if (!cc.inset.empty()) {
+      s += ",\n   ";
+      for (Vec2 v : cc.inset) num.Uv(s, v), s += ',';
+      num.Uv(s, cc.inset[0]);
+    }
+    s += "\n    rotate -90*x }\n";
+    ++objects;
+  }
+  return s;
+}
+
+std::string BoxSdl(const Layout& layout, const CameParams& p, const Num& num, size_t& objects) {
+  const double zr = p.depth / 2, w = p.face, b = p.face > 0 ? std::max(p.border, p.face / 2) : 0;
+  std::string s;
+  for (size_t id = 0; id < layout.cells.size(); ++id) {
+    const Cell& c = layout.cells[id];
+    const size_t n = c.polygon.size();
+    for (size_t k = 0; k < n; ++k) {
+      const int nb = c.edge_neighbors[k];
+      if (nb != kBorder && nb < static_cast<int>(id)) continue;  // each shared edge once
+      Vec2 a = c.polygon[k], e = c.polygon[(k + 1) % n] - a;
+      double len = Length(e);
+      if (len == 0) continue;
+      double cs = e.x / len, sn = e.y / len, y0, y1, x0 = 0, x1 = len;
+      if (nb == kBorder) {
+        if (!(b > 0)) continue;
+        y0 = 0, y1 = b;
+      } else {
+        if (!(w > 0)) continue;
+        y0 = -w / 2, y1 = w / 2;
+        // Extend into joints, not past the outline.
+        if (c.edge_neighbors[(k + n - 1) % n] != kBorder) x0 = -w / 2;
+        if (c.edge_neighbors[(k + 1) % n] != kBorder) x1 = len + w / 2;
+      }
+      s += "  box { ";
+      num.Vec(s, x0, y0, -zr);
+      s += ", ";
+      num.Vec(s, x1, y1, zr);
+      s += " matrix <";
+      num.Put(s, cs), s += ',', num.Put(s, sn), s += ",0,";
+      num.Put(s, -sn), s += ',', num.Put(s, cs), s += ",0,0,0,1,";
+      num.Put(s, a.x), s += ',', num.Put(s, a.y), s += ",0> }\n";
+      ++objects;
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string CameObjectSdl(const Layout& layout, const CameGeometry& geo, const CameParams& params, CameRepr repr,
+                          const std::string& name) {
+  const Num num(layout);
+  const std::string tex = "  texture { " + name + "_Came_Texture }\n";
+  if (repr == CameRepr::Mesh2) {
+    if (geo.facet_count == 0) return "";
+    return MeshSdl(layout, geo, params, num, 0, geo.cells.size()) + tex + "}\n";
+  }
+  if (repr == CameRepr::Meshes) {
+    std::string body;
+    size_t objects = 0;
+    for (size_t id = 0; id < geo.cells.size(); ++id) {
+      if (geo.cells[id].facets.empty()) continue;
+      body += MeshSdl(layout, geo, params, num, id, id + 1) + "}\n";
+      ++objects;
+    }
+    if (objects == 0) return "";
+    return (objects == 1 ? "object {\n" : "union {\n") + body + tex + "}\n";
+  }
+  size_t objects = 0;
+  std::string body = repr == CameRepr::Prism ? PrismSdl(layout, geo, params, num, objects) : BoxSdl(layout, params, num, objects);
+  if (objects == 0) return "";
+  if (objects == 1) return "object {\n" + body + tex + "}\n";
+  return "union {\n" + body + tex + "}\n";
+}
+
+// ---- The stage
+
+namespace {
+
+std::string g_repr = "mesh2";
+
+void AddOptions(CLI::App& app) {
+  app.add_option("--came-repr", g_repr,
+                 "advanced: POV-Ray representation of the came (mesh2, meshes, prism, box); see generator/bench/came_repr.sh")
+      ->type_name("REPR")
+      ->capture_default_str()
+      ->group("");  // hidden: for re-running the representation comparison
+}
+
+void Check(const CoreOptions& o) {
+  if (!ParseCameRepr(g_repr)) throw InputError("--came-repr: unknown representation '" + g_repr + "' (mesh2, meshes, prism, box)");
+  // A came of no depth would lie in the glass plane (coincident surfaces).
+  if (o.came_style == "geometry" && o.came > 0 && !(o.came_depth > 0))
+    throw InputError("--came-depth: must be positive with --came-style geometry (use --came-style painted for flat lead)");
+}
+
+std::string Fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+void Run(RunContext& ctx) {
+  const CoreOptions& o = ctx.core;
+  const std::string& n = o.name;
+  // Model only what is written: the geometry goes into NAME.inc alone.
+  const bool geometry = o.came_style == "geometry" && o.came > 0 && ctx.WantsFormat("inc");
+  const CameRepr repr = *ParseCameRepr(g_repr);
+  CameParams params{o.came, o.border_came, o.came_depth};
+  CameGeometry geo;
+  std::string object;
+  if (geometry) {
+    geo = BuildCame(ctx.layout, params);
+    object = CameObjectSdl(ctx.layout, geo, params, repr, n);
+  }
+  const bool has = !object.empty();
+  if (geometry) {
+    ctx.summary.push_back("came " + ToString(repr) + " " + std::to_string(geo.facet_count) + " facets");
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "{\"style\": \"%s\", \"repr\": \"%s\", \"face\": %.17g, \"border\": %.17g, \"depth\": %.17g, "
+                  "\"facets\": %zu, \"lead_area\": %.17g, \"glass_area\": %.17g}",
+                  o.came_style.c_str(), ToString(repr).c_str(), o.came, o.border_came, o.came_depth, geo.facet_count,
+                  geo.lead_area, geo.glass_area);
+    ctx.json.top_level.emplace_back("came", buf);
+  } else {
+    ctx.json.top_level.emplace_back("came", "{\"style\": \"" + o.came_style + "\", \"face\": " + Fmt(o.came) + "}");
+  }
+  if (!ctx.WantsFormat("inc")) return;
+
+  // Order 30: the came.
+  std::string s;
+  s += "// Lead came (--came-style " + o.came_style + ", face " + Fmt(o.came) + " mm, border " + Fmt(o.border_came) +
+       " mm, depth " + Fmt(o.came_depth) + " mm).\n";
+  s += "// The face is the ring between each cell and its inset by half the face width\n";
+  s += "// (by the border width on the outline); ridge at z = -/+ " + n + "_Came_Depth / 2.\n";
+  s += "#declare " + n + "_Came_Depth = " + Fmt(o.came_depth) + ";\n";
+  s += "#declare " + n + "_Has_Came = " + (has ? "true" : "false") + ";\n";
+  s += "#ifndef(" + n + "_Came_Texture)\n";
+  s += "  #ifdef(SG_T_Lead)\n";
+  s += "    #declare " + n + "_Came_Texture = texture { SG_T_Lead }\n";
+  s += "  #else\n";
+  s += "    #declare " + n + "_Came_Texture = texture { pigment { rgb <0.035, 0.036, 0.04> }\n";
+  s += "      finish { diffuse 0.5 specular 0.35 roughness 0.02 metallic 0.6 } }\n";
+  s += "  #end\n#end\n";
+  if (has) {
+    s += "#declare " + n + "_Came =\n" + object;
+  } else {
+    s += "// No came geometry: " +
+         std::string(o.came_style != "geometry" ? "--came-style " + o.came_style : "--came 0") +
+         " (an invisible, empty-safe placeholder).\n";
+    s += "#declare " + n + "_Came = box { <0, 0, 0>, <0, 0, 0> no_image no_shadow no_reflection no_radiosity }\n";
+  }
+  ctx.inc_sections.push_back({30, n + "_Came_Depth, " + n + "_Has_Came, " + n + "_Came_Texture, " + n + "_Came", s});
+
+  // Order 40: the pane (one surface, so the colour filters once) and the window.
+  const Num num(ctx.layout);
+  const Polygon& outline = ctx.layout.outline.polygon;
+  std::string g;
+  g += "// The glass: one polygon at z = 0 (a single surface filters once; a box would\n";
+  g += "// filter twice). Without image layers it is plain clear glass. " + n + "_Outline is\n";
+  g += "// the same polygon untextured (e.g. for SG_Surface in stainedglass.inc).\n";
+  g += "#ifndef(" + n + "_Texture)\n";
+  g += "  #declare " + n + "_Texture = texture { pigment { rgbf <0.96, 0.97, 0.96, 0.92> }\n";
+  g += "    finish { ambient 0 diffuse 0.05 specular 0.5 roughness 0.005 reflection 0.04 } }\n";
+  g += "#end\n";
+  g += "#declare " + n + "_Outline = polygon { " + std::to_string(outline.size() + 1) + ",\n  ";
+  for (size_t k = 0; k <= outline.size(); ++k) {
+    Vec2 v = outline[k % outline.size()];
+    num.Vec(g, v.x, v.y, 0);
+    g += k == outline.size() ? "\n" : (k % 6 == 5 ? ",\n  " : ", ");
+  }
+  g += "}\n";
+  g += "#declare " + n + "_Glass = object { " + n + "_Outline texture { " + n + "_Texture } }\n";
+  g += "#declare " + n + " = union { object { " + n + "_Glass } object { " + n + "_Came } }\n";
+  ctx.inc_sections.push_back({40, n + "_Outline, " + n + "_Glass, " + n, g});
+}
+
+}  // namespace
+
+GLASSGEN_REGISTER_STAGE(Stage{"came", 30, AddOptions, Check, Run, {}});
+
+}  // namespace glassgen

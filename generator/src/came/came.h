@@ -1,0 +1,85 @@
+// Lead came as geometry (stage order 30) and the window object (order 40).
+//
+// Contract: the came face of each cell is the ring between its polygon and
+// the polygon inset by W/2 on edges shared with a neighbour (W = --came) and
+// by B on edges on the window outline (B = max(--border-came, W/2)). The rings of all
+// cells and the inset pieces tile the window exactly (both are cut from the
+// cells along the same lines), so joints are clean at every vertex - three-
+// way, four-way, at the border - with no gaps, overlaps or spikes.
+//
+// The border came is a band of width B along the whole outline, so it also
+// trims cells that come within B of the outline without touching it (the
+// same lead the image layers paint).
+//
+// Each ring is triangulated between the cell polygon (the came's ridge,
+// z = -depth/2 in front, +depth/2 behind) and the inset (the flange edge,
+// lower by kFlangeDrop of the half depth), which bevels the face; mesh2
+// normals round it. Cells too small for any glass are all lead, flat.
+//
+// Units: millimetres, window in the x-y plane, lower-left at the origin,
+// glass (a single surface) at z = 0 facing -z; polygons counter-clockwise.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cells/cells.h"
+#include "geom/geometry.h"
+
+namespace glassgen {
+
+// How NAME_Came is written to NAME.inc (hidden option --came-repr).
+enum class CameRepr {
+  Mesh2,  // one mesh2 of bevelled facets with rounding normals (default: see came_repr.sh)
+  Meshes, // the same, one mesh2 per cell
+  Prism,  // one flat-faced prism per cell (outer polygon minus inset)
+  Box     // one box per edge, extended at joints (baseline; overlaps and spikes)
+};
+std::optional<CameRepr> ParseCameRepr(const std::string& s);
+std::string ToString(CameRepr r);
+
+struct CameParams {
+  double face = 6.35;     // H-came face width W, mm
+  double border = 12.7;   // border came face width B, mm
+  double depth = 6.0;     // overall depth, mm (front ridge at -depth/2, back at +depth/2)
+};
+
+// Fraction of the half depth by which the face drops from ridge to flange edge.
+constexpr double kFlangeDrop = 0.45;
+
+// One planar facet (a triangle) of a cell's came face.
+struct CameFacet {
+  Polygon poly;     // CCW; the first `ridge` vertices are at ridge height, the rest on the flange edge
+  int ridge = 2;    // 2: on a cell edge, 1: facing an inset edge, 3: a flat all-lead fan
+  Vec2 inward;      // unit normal of the edge the facet slopes from, pointing toward the glass
+  double width = 0; // ridge-to-flange distance across the facet, mm
+  int edge = -1;    // cell edge index the facet stands on, or -1
+};
+
+struct CameCell {
+  Polygon inset;                   // the visible glass (empty when the cell is all lead)
+  std::vector<CameFacet> facets;   // tile polygon minus inset
+};
+
+struct CameGeometry {
+  std::vector<CameCell> cells;  // by cell id
+  double lead_area = 0;         // sum of facet areas, mm^2
+  double glass_area = 0;        // sum of inset areas, mm^2
+  size_t facet_count = 0;
+};
+
+// The came face of every cell. Deterministic, single-threaded.
+CameGeometry BuildCame(const Layout& layout, const CameParams& params);
+
+// The NAME_Came object (POV-Ray SDL, no trailing newline issues), for tests
+// and for the stage. `name` prefixes identifiers.
+std::string CameObjectSdl(const Layout& layout, const CameGeometry& geo, const CameParams& params,
+                          CameRepr repr, const std::string& name);
+
+namespace detail {
+// Polygon inset by a distance per edge (convex CCW in/out); labels[k] of the
+// result is the input edge whose moved line produced result edge k.
+LabeledPolygon InsetPerEdge(const Polygon& poly, const std::vector<double>& dist);
+}  // namespace detail
+
+}  // namespace glassgen

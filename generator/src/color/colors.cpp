@@ -1,0 +1,334 @@
+// The colour stage: UDN / hash / image colours through a palette (colors.h).
+#include "color/colors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <CLI/CLI.hpp>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "app/pipeline.h"
+#include "util/error.h"
+#include "util/hash.h"
+#include "util/parse.h"
+
+namespace glassgen {
+namespace detail {
+
+inline int64_t FloorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+inline double Fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
+
+inline double Grad(int64_t ix, int64_t iy, uint64_t key, double dx, double dy) {
+  // One pcg4d round: the key and the high index words are inputs, not offsets.
+  const uint64_t ux = static_cast<uint64_t>(ix), uy = static_cast<uint64_t>(iy);
+  auto h = Pcg4d(static_cast<uint32_t>(ux), static_cast<uint32_t>(uy), static_cast<uint32_t>(key),
+                 static_cast<uint32_t>(key >> 32) ^ static_cast<uint32_t>(ux >> 32) * 0x9E3779B9u ^
+                     static_cast<uint32_t>(uy >> 32) * 0x85EBCA6Bu);
+  // Gradients on the unit circle from 8 bits: 256 directions.
+  static const auto table = [] {
+    std::array<std::array<double, 2>, 256> t{};
+    for (int k = 0; k < 256; ++k) t[k] = {std::cos(k * (2 * M_PI / 256)), std::sin(k * (2 * M_PI / 256))};
+    return t;
+  }();
+  const auto& g = table[h[0] >> 24];
+  return g[0] * dx + g[1] * dy;
+}
+
+// Two octaves at lattice periods 3 and 1 (amplitudes 1, 0.5), integer parts split exactly.
+double UdnRaw(int64_t I, int64_t J, double u, double v, uint64_t key) {
+  double n = 0, amp = 1;
+  for (int64_t period : {3, 1}) {
+    int64_t ci = FloorDiv(I, period), cj = FloorDiv(J, period);
+    double fx = (static_cast<double>(I - ci * period) + u) / period;
+    double fy = (static_cast<double>(J - cj * period) + v) / period;
+    n += amp * GradientNoise(ci, cj, fx, fy, key ^ (static_cast<uint64_t>(period) * 0x9E3779B97F4A7C15ull));
+    amp = 0.5;
+  }
+  return n;
+}
+
+// Sorted samples of UdnRaw at random positions: its distribution, measured.
+const std::vector<double>& UdnTable() {
+  static const std::vector<double> table = [] {
+    const int k = 1 << 17;
+    std::vector<double> t(k);
+    for (int s = 0; s < k; ++s) {
+      auto h = HashLattice(s, 0x7ab1e, 0x5eedULL, 11);
+      int64_t I = static_cast<int64_t>(h[0] >> 12) - (1 << 19), J = static_cast<int64_t>(h[1] >> 12) - (1 << 19);
+      t[static_cast<size_t>(s)] = UdnRaw(I, J, UnitFromBits(h[2]), UnitFromBits(h[3]), 0x5eedULL + static_cast<uint64_t>(s % 64));
+    }
+    std::sort(t.begin(), t.end());
+    return t;
+  }();
+  return table;
+}
+
+double Luminance(uint32_t srgb) {
+  double c[3];
+  UnpackLinear(srgb, c);
+  return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+}
+
+// Mean linear colour of `path` over each cell's pixel centres.
+std::vector<uint32_t> ImageColors(const Layout& layout, const std::string& path) {
+  OIIO::ImageBuf src(path);
+  if (!src.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+    throw InputError("--colors: image:" + path + ": cannot read (" + src.geterror() + ")");
+  const OIIO::ImageSpec& spec = src.spec();
+  const int w = spec.width, h = spec.height, nch = spec.nchannels;
+  if (w <= 0 || h <= 0 || nch < 1) throw InputError("--colors: image:" + path + ": empty image");
+  std::vector<float> px(static_cast<size_t>(w) * h * nch);
+  src.get_pixels(OIIO::ROI(spec.x, spec.x + w, spec.y, spec.y + h, 0, 1, 0, nch), OIIO::TypeDesc::FLOAT, px.data());
+  // 8-bit formats are sRGB-encoded unless tagged linear.
+  std::string cs = spec.get_string_attribute("oiio:ColorSpace", "sRGB");
+  const bool linear = cs == "Linear" || cs == "linear";
+  auto lin = [&](float c) { return linear ? static_cast<double>(c) : SrgbToLinear(std::clamp<double>(c, 0, 1)); };
+  auto sample = [&](int x, int y, double out[3]) {
+    const float* p = &px[(static_cast<size_t>(y) * w + x) * nch];
+    for (int k = 0; k < 3; ++k) out[k] = lin(p[nch >= 3 ? k : 0]);
+  };
+  const double W = layout.outline.width, H = layout.outline.height;
+  std::vector<uint32_t> colors(layout.cells.size());
+  for (size_t id = 0; id < layout.cells.size(); ++id) {
+    const Polygon& poly = layout.cells[id].polygon;
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, cx = 0, cy = 0;
+    for (Vec2 v : poly) {
+      x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+      cx += v.x / poly.size(), cy += v.y / poly.size();
+    }
+    // Pixel (px, py) centre is at x = (px + 0.5) W / w, y = H - (py + 0.5) H / h.
+    int px0 = std::max(0, static_cast<int>(std::floor(x0 / W * w - 0.5))), px1 = std::min(w - 1, static_cast<int>(std::ceil(x1 / W * w)));
+    int py0 = std::max(0, static_cast<int>(std::floor((H - y1) / H * h - 0.5))), py1 = std::min(h - 1, static_cast<int>(std::ceil((H - y0) / H * h)));
+    double sum[3] = {0, 0, 0}, s[3];
+    long n = 0;
+    for (int py = py0; py <= py1; ++py)
+      for (int qx = px0; qx <= px1; ++qx) {
+        Vec2 p{(qx + 0.5) * W / w, H - (py + 0.5) * H / h};
+        if (!ContainsConvex(poly, p)) continue;
+        sample(qx, py, s);
+        for (int k = 0; k < 3; ++k) sum[k] += s[k];
+        ++n;
+      }
+    if (n == 0) {
+      int qx = std::clamp(static_cast<int>(cx / W * w), 0, w - 1), py = std::clamp(static_cast<int>((H - cy) / H * h), 0, h - 1);
+      sample(qx, py, sum);
+      n = 1;
+    }
+    colors[id] = PackSrgb(sum[0] / n, sum[1] / n, sum[2] / n);
+  }
+  return colors;
+}
+
+// Smallest-last order: planar graphs have degeneracy <= 5, so greedy colouring
+// in the reverse of this order needs at most 6 bands.
+std::vector<int> SmallestLastOrder(const Layout& layout) {
+  const size_t n = layout.cells.size();
+  std::vector<int> deg(n);
+  std::set<std::pair<int, int>> queue;
+  for (size_t k = 0; k < n; ++k) {
+    deg[k] = static_cast<int>(layout.cells[k].neighbors.size());
+    queue.insert({deg[k], static_cast<int>(k)});
+  }
+  std::vector<char> removed(n, 0);
+  std::vector<int> order;
+  order.reserve(n);
+  while (!queue.empty()) {
+    auto [d, v] = *queue.begin();
+    queue.erase(queue.begin());
+    removed[static_cast<size_t>(v)] = 1;
+    order.push_back(v);
+    for (int u : layout.cells[static_cast<size_t>(v)].neighbors) {
+      if (removed[static_cast<size_t>(u)]) continue;
+      queue.erase({deg[static_cast<size_t>(u)], u});
+      queue.insert({--deg[static_cast<size_t>(u)], u});
+    }
+  }
+  std::reverse(order.begin(), order.end());
+  return order;
+}
+
+}  // namespace detail
+
+uint64_t ColorKey(uint64_t seed, uint64_t color_seed, uint32_t stream) {
+  auto h = HashLattice(static_cast<int64_t>(seed), static_cast<int64_t>(color_seed), 0xC0105EEDull, stream);
+  return (static_cast<uint64_t>(h[0]) << 32) | h[1];
+}
+
+double GradientNoise(int64_t ix, int64_t iy, double fx, double fy, uint64_t key) {
+  const double g00 = detail::Grad(ix, iy, key, fx, fy), g10 = detail::Grad(ix + 1, iy, key, fx - 1, fy);
+  const double g01 = detail::Grad(ix, iy + 1, key, fx, fy - 1), g11 = detail::Grad(ix + 1, iy + 1, key, fx - 1, fy - 1);
+  const double sx = detail::Fade(fx), sy = detail::Fade(fy);
+  const double a = g00 + sx * (g10 - g00), b = g01 + sx * (g11 - g01);
+  return (a + sy * (b - a)) * 1.41421356237;
+}
+
+double UdnValue(int64_t I, int64_t J, double u, double v, uint64_t key) {
+  const auto& t = detail::UdnTable();
+  const double x = detail::UdnRaw(I, J, u, v, key);
+  auto it = std::lower_bound(t.begin(), t.end(), x);
+  const double k = static_cast<double>(t.size());
+  double r;
+  if (it == t.begin()) r = 0;
+  else if (it == t.end()) r = k;
+  else {
+    const double hi = *it, lo = *(it - 1);
+    r = static_cast<double>(it - t.begin()) - 1 + (hi > lo ? (x - lo) / (hi - lo) : 0.5) + 0.5;
+  }
+  return std::clamp(r / k, 0.0, 1.0 - 1.0 / 16777216.0);
+}
+
+CellColors ComputeColors(const Layout& layout, const ColorOptions& o) {
+  const size_t n = layout.cells.size();
+  CellColors out;
+  out.values.resize(n);
+  out.colors.resize(n);
+  out.densities.resize(n);
+  out.codes.resize(n);
+  const Palette pal = LoadPalette("--palette", o.palette);
+  const Lattice& l = layout.lattice;
+  const uint64_t key = ColorKey(o.seed, o.color_seed, 1);
+  if (o.source == ColorSource::Image) {
+    auto colors = detail::ImageColors(layout, o.image_path);
+    for (size_t id = 0; id < n; ++id) {
+      out.colors[id] = colors[id];
+      out.values[id] = std::min(detail::Luminance(colors[id]), 1.0 - 1.0 / 16777216.0);
+      const PaletteEntry& e = pal.entries[static_cast<size_t>(NearestEntry(pal, colors[id]))];
+      out.codes[id] = e.code;
+      out.densities[id] = e.density;
+    }
+    return out;
+  }
+  for (size_t id = 0; id < n; ++id) {
+    const Cell& c = layout.cells[id];
+    const int64_t I = l.origin_i + c.i, J = l.origin_j + c.j;
+    if (o.source == ColorSource::Udn) {
+      Vec2 off = l.SiteOffset(c.i, c.j);
+      out.values[id] = UdnValue(I, J, off.x, off.y, key);
+    } else {
+      out.values[id] = UnitFromBits(HashLattice(I, J, key, 2)[0]);
+    }
+  }
+  const int bands = static_cast<int>(pal.entries.size());
+  if (o.distinct_neighbors) {
+    // Shift a cell's value by whole bands until no coloured neighbour shares its band.
+    std::vector<int> band(n, -1);
+    for (int v : detail::SmallestLastOrder(layout)) {
+      const size_t id = static_cast<size_t>(v);
+      const int b0 = std::min(bands - 1, static_cast<int>(out.values[id] * bands));
+      int chosen = -1;
+      for (int k = 0; k < bands && chosen < 0; ++k) {
+        int b = (b0 + k) % bands;
+        bool used = false;
+        for (int u : layout.cells[id].neighbors) used = used || band[static_cast<size_t>(u)] == b;
+        if (!used) chosen = k;
+      }
+      if (chosen < 0)
+        throw InputError("--distinct-neighbors: cell " + std::to_string(id) + " has neighbours in all " +
+                         std::to_string(bands) + " entries of palette '" + o.palette + "' (6 entries always suffice)");
+      double nv = out.values[id] + static_cast<double>(chosen) / bands;
+      if (nv >= 1) nv -= 1;
+      out.values[id] = std::clamp(nv, 0.0, 1.0 - 1.0 / 16777216.0);
+      band[id] = std::min(bands - 1, static_cast<int>(out.values[id] * bands));
+      // Rounding can move a shifted value across a band edge: fix the band explicitly.
+      if (band[id] != (b0 + chosen) % bands) {
+        int want = (b0 + chosen) % bands;
+        out.values[id] = (want + 0.5) / bands;
+        band[id] = want;
+      }
+    }
+  }
+  for (size_t id = 0; id < n; ++id) {
+    PaletteColor pc = PaletteLookup(pal, out.values[id]);
+    out.colors[id] = pc.srgb;
+    out.densities[id] = pc.density;
+    out.codes[id] = pal.entries[static_cast<size_t>(pc.entry)].code;
+  }
+  return out;
+}
+
+// ---- Pipeline stage (order 10).
+namespace {
+
+struct RawColorOptions {
+  std::string colors = "udn", palette = "medieval", color_seed = "0";
+  bool distinct = false;
+};
+RawColorOptions& Raw() {
+  static RawColorOptions r;
+  return r;
+}
+
+ColorOptions Parse(const CoreOptions& core) {
+  const RawColorOptions& r = Raw();
+  ColorOptions o;
+  if (r.colors == "udn") o.source = ColorSource::Udn;
+  else if (r.colors == "hash") o.source = ColorSource::Hash;
+  else if (r.colors.rfind("image:", 0) == 0 && r.colors.size() > 6) {
+    o.source = ColorSource::Image;
+    o.image_path = r.colors.substr(6);
+  } else {
+    throw InputError("--colors: unknown source '" + r.colors + "' (udn, hash, image:PATH)");
+  }
+  o.palette = r.palette;
+  o.distinct_neighbors = r.distinct;
+  int64_t cs = ParseInt("--color-seed", r.color_seed);
+  if (cs < 0) throw InputError("--color-seed: must be a non-negative integer");
+  o.color_seed = static_cast<uint64_t>(cs);
+  o.seed = core.seed;
+  if (o.distinct_neighbors && o.source == ColorSource::Image)
+    throw InputError("--distinct-neighbors: cannot be combined with --colors image:PATH (colours come from the picture)");
+  return o;
+}
+
+void AddOptions(CLI::App& app) {
+  RawColorOptions& r = Raw();
+  app.add_option("--colors", r.colors, "cell colours: udn (related neighbours, uniform values), hash, image:PATH")
+      ->type_name("SOURCE")->capture_default_str();
+  std::string names;
+  for (const auto& n : PaletteNames()) names += (names.empty() ? "" : ", ") + n;
+  app.add_option("--palette", r.palette, "glass palette: " + names + ", or a palette file (see palette.h)")
+      ->type_name("NAME|FILE")->capture_default_str();
+  app.add_option("--color-seed", r.color_seed, "changes the colours only (sites stay)")->type_name("N")->capture_default_str();
+  app.add_flag("--distinct-neighbors", r.distinct, "no two neighbouring cells share a palette entry");
+}
+
+void Check(const CoreOptions& core) {
+  ColorOptions o = Parse(core);
+  Palette p = LoadPalette("--palette", o.palette);
+  (void)p;
+  if (o.source == ColorSource::Image) {
+    auto in = OIIO::ImageInput::open(o.image_path);
+    if (!in) throw InputError("--colors: image:" + o.image_path + ": cannot open (" + OIIO::geterror() + ")");
+    // The header's size, before anything is allocated: colours are means over
+    // cells, so a picture beyond 256 megapixels adds nothing but memory.
+    const OIIO::ImageSpec& spec = in->spec();
+    const double megapixels = static_cast<double>(spec.width) * spec.height / 1e6;
+    if (megapixels > 256)
+      throw InputError("--colors: image:" + o.image_path + ": " + std::to_string(spec.width) + "x" +
+                       std::to_string(spec.height) + " is over 256 megapixels; scale it down first");
+  }
+}
+
+void Run(RunContext& ctx) {
+  CellColors c = ComputeColors(ctx.layout, Parse(ctx.core));
+  ctx.values = std::move(c.values);
+  ctx.colors = std::move(c.colors);
+  ctx.color_codes = std::move(c.codes);
+  ctx.densities = std::move(c.densities);
+  auto prev = ctx.json.per_cell;
+  const RunContext* cp = &ctx;
+  ctx.json.per_cell = [prev, cp](int id, JsonWriter& w) {
+    if (prev) prev(id, w);
+    const size_t k = static_cast<size_t>(id);
+    w.Key("value").Number(cp->values[k]).Key("color").String(HexColor(cp->colors[k]));
+    w.Key("code").String(cp->color_codes[k]).Key("density").Number(cp->densities[k]);
+  };
+}
+
+}  // namespace
+
+GLASSGEN_REGISTER_STAGE(Stage{"colors", 10, AddOptions, Check, Run, {}});
+
+}  // namespace glassgen

@@ -1,0 +1,153 @@
+#include "geom/geometry.h"
+
+#include <algorithm>
+
+namespace glassgen {
+
+double SignedArea(const Polygon& poly) {
+  double a = 0;
+  const size_t n = poly.size();
+  for (size_t k = 0; k < n; ++k) a += Cross(poly[k], poly[(k + 1) % n]);
+  return 0.5 * a;
+}
+
+bool IsConvexCcw(const Polygon& poly, double eps) {
+  const size_t n = poly.size();
+  if (n < 3) return false;
+  for (size_t k = 0; k < n; ++k) {
+    Vec2 a = poly[k], b = poly[(k + 1) % n], c = poly[(k + 2) % n];
+    double scale = Length(b - a) * Length(c - b);
+    if (Cross(b - a, c - b) < -eps * scale) return false;
+  }
+  return SignedArea(poly) > 0;
+}
+
+bool ContainsConvex(const Polygon& poly, Vec2 p, double eps) {
+  const size_t n = poly.size();
+  for (size_t k = 0; k < n; ++k) {
+    Vec2 a = poly[k], b = poly[(k + 1) % n];
+    if (Cross(b - a, p - a) < -eps * Length(b - a)) return false;
+  }
+  return true;
+}
+
+void ClipHalfPlane(LabeledPolygon& poly, Vec2 n, double c, long long label, double eps) {
+  const size_t m = poly.vertices.size();
+  if (m == 0) return;
+  // Side values; |s| <= eps counts as on the line.
+  thread_local std::vector<double> side;
+  side.resize(m);
+  bool any_out = false, any_in = false;
+  for (size_t k = 0; k < m; ++k) {
+    double s = Dot(n, poly.vertices[k]) - c;
+    if (std::fabs(s) <= eps) s = 0;
+    side[k] = s;
+    any_out |= s > 0;
+    any_in |= s < 0;
+  }
+  if (!any_out) return;
+  if (!any_in) {
+    poly.vertices.clear();
+    poly.labels.clear();
+    return;
+  }
+  LabeledPolygon out;
+  out.vertices.reserve(m + 1);
+  out.labels.reserve(m + 1);
+  for (size_t k = 0; k < m; ++k) {
+    const size_t k1 = (k + 1) % m;
+    const Vec2 a = poly.vertices[k], b = poly.vertices[k1];
+    const double sa = side[k], sb = side[k1];
+    if (sa <= 0) {
+      out.vertices.push_back(a);
+      // Edge a->b leaves the half-plane: it keeps its label up to the crossing,
+      // and from there the clip line runs.
+      out.labels.push_back(sb > 0 && sa == 0 ? label : poly.labels[k]);
+    }
+    if ((sa < 0 && sb > 0) || (sa > 0 && sb < 0)) {
+      const double t = sa / (sa - sb);
+      out.vertices.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+      out.labels.push_back(sa < 0 ? label : poly.labels[k]);
+    }
+  }
+  // A vertex on the line followed by an outside run: its outgoing label was
+  // set to the clip label above. Drop exact duplicates.
+  LabeledPolygon clean;
+  for (size_t k = 0; k < out.vertices.size(); ++k) {
+    if (!clean.vertices.empty() && clean.vertices.back() == out.vertices[k]) {
+      clean.labels.back() = out.labels[k];
+      continue;
+    }
+    clean.vertices.push_back(out.vertices[k]);
+    clean.labels.push_back(out.labels[k]);
+  }
+  while (clean.vertices.size() > 1 && clean.vertices.front() == clean.vertices.back()) {
+    clean.vertices.pop_back();
+    clean.labels.pop_back();
+  }
+  if (clean.vertices.size() < 3) {
+    clean.vertices.clear();
+    clean.labels.clear();
+  }
+  poly = std::move(clean);
+}
+
+void ClipConvex(LabeledPolygon& poly, const Polygon& clip, long long border_label_base, double eps) {
+  const size_t n = clip.size();
+  for (size_t k = 0; k < n && !poly.vertices.empty(); ++k) {
+    Vec2 a = clip[k], b = clip[(k + 1) % n];
+    Vec2 d = b - a;
+    double len = Length(d);
+    Vec2 normal{d.y / len, -d.x / len};  // outward for a CCW clip polygon
+    ClipHalfPlane(poly, normal, Dot(normal, a), border_label_base - static_cast<long long>(k), eps);
+  }
+}
+
+void MergeShortEdges(LabeledPolygon& poly, double eps) {
+  const size_t n = poly.vertices.size();
+  if (n < 3) return;
+  const double eps2 = eps * eps;
+  auto close = [&](Vec2 a, Vec2 b) { Vec2 d = a - b; return Dot(d, d) < eps2; };
+  bool any = false;
+  for (size_t k = 0; k < n && !any; ++k) any = close(poly.vertices[k], poly.vertices[(k + 1) % n]);
+  if (!any) return;
+  // Start at a vertex that begins a long edge's successor run, so runs do not wrap.
+  size_t start = 0;
+  while (start < n && close(poly.vertices[(start + n - 1) % n], poly.vertices[start])) ++start;
+  if (start == n) {  // everything within eps: a point
+    poly.vertices.clear();
+    poly.labels.clear();
+    return;
+  }
+  LabeledPolygon out;
+  for (size_t t = 0; t < n; ++t) {
+    size_t k = (start + t) % n;
+    if (!out.vertices.empty() && close(out.vertices.back(), poly.vertices[k])) {
+      out.labels.back() = poly.labels[k];  // the merged vertex takes the outgoing edge
+      continue;
+    }
+    out.vertices.push_back(poly.vertices[k]);
+    out.labels.push_back(poly.labels[k]);
+  }
+  if (out.vertices.size() < 3) out.vertices.clear(), out.labels.clear();
+  poly = std::move(out);
+}
+
+Polygon InsetConvex(const Polygon& poly, double d) {
+  LabeledPolygon work;
+  // Start from the polygon itself and clip by each edge moved inward by d.
+  work.vertices = poly;
+  work.labels.assign(poly.size(), 0);
+  const size_t n = poly.size();
+  for (size_t k = 0; k < n && !work.vertices.empty(); ++k) {
+    Vec2 a = poly[k], b = poly[(k + 1) % n];
+    Vec2 e = b - a;
+    double len = Length(e);
+    if (len == 0) continue;
+    Vec2 normal{e.y / len, -e.x / len};
+    ClipHalfPlane(work, normal, Dot(normal, a) - d, 0, 0.0);
+  }
+  return work.vertices;
+}
+
+}  // namespace glassgen

@@ -1,0 +1,57 @@
+#include "geom/predicates.h"
+
+#include <atomic>
+#include <cfloat>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+namespace glassgen {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+std::atomic<long long> g_fallbacks{0};
+
+constexpr double kEps = DBL_EPSILON / 2;  // unit roundoff
+constexpr double kIccErrBoundA = (10.0 + 96.0 * kEps) * kEps;
+constexpr double kCcwErrBoundA = (3.0 + 16.0 * kEps) * kEps;
+
+int Sign(double v) { return (v > 0) - (v < 0); }
+
+}  // namespace
+
+long long ExactFallbackCount() { return g_fallbacks.load(std::memory_order_relaxed); }
+
+int InCircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double adx = a.x - d.x, ady = a.y - d.y;
+  const double bdx = b.x - d.x, bdy = b.y - d.y;
+  const double cdx = c.x - d.x, cdy = c.y - d.y;
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double alift = adx * adx + ady * ady;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+  const double bound = kIccErrBoundA * permanent;
+  if (det > bound || -det > bound) return Sign(det);
+  g_fallbacks.fetch_add(1, std::memory_order_relaxed);
+  auto side = CGAL::side_of_oriented_circle(K::Point_2(a.x, a.y), K::Point_2(b.x, b.y),
+                                            K::Point_2(c.x, c.y), K::Point_2(d.x, d.y));
+  return side == CGAL::ON_POSITIVE_SIDE ? 1 : side == CGAL::ON_NEGATIVE_SIDE ? -1 : 0;
+}
+
+int Orient(Vec2 a, Vec2 b, Vec2 c) {
+  const double detleft = (a.x - c.x) * (b.y - c.y);
+  const double detright = (a.y - c.y) * (b.x - c.x);
+  const double det = detleft - detright;
+  const double bound = kCcwErrBoundA * (std::fabs(detleft) + std::fabs(detright));
+  if (det > bound || -det > bound) return Sign(det);
+  g_fallbacks.fetch_add(1, std::memory_order_relaxed);
+  auto o = CGAL::orientation(K::Point_2(a.x, a.y), K::Point_2(b.x, b.y), K::Point_2(c.x, c.y));
+  return o == CGAL::LEFT_TURN ? 1 : o == CGAL::RIGHT_TURN ? -1 : 0;
+}
+
+}  // namespace glassgen

@@ -1,0 +1,116 @@
+#include "pattern/bom.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "util/json_writer.h"
+
+namespace glassgen {
+
+bool CodeLess(const std::string& a, const std::string& b) {
+  auto split = [](const std::string& s) {
+    size_t k = s.size();
+    while (k > 0 && std::isdigit(static_cast<unsigned char>(s[k - 1]))) --k;
+    long long n = k < s.size() && s.size() - k < 18 ? std::stoll(s.substr(k)) : -1;
+    return std::make_pair(s.substr(0, k), n);
+  };
+  auto pa = split(a), pb = split(b);
+  if (pa != pb) return pa < pb;
+  return a < b;
+}
+
+
+Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std::string>& codes,
+               const std::vector<uint32_t>& colors, double inner_face, double border_face, double waste) {
+  Bom b;
+  b.waste = waste;
+  b.inner_came_face = inner_face;
+  b.border_came_face = border_face;
+  std::map<std::string, BomGlass, bool (*)(const std::string&, const std::string&)> by_code(CodeLess);
+  for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
+    if (set.pieces[pi].covered) continue;
+    BomGlass& g = by_code[codes[pi]];
+    if (g.pieces == 0) g.code = codes[pi], g.color = colors[pi];
+    ++g.pieces;
+    g.area_mm2 += set.pieces[pi].cut_area;
+    b.glass_area_mm2 += set.pieces[pi].cut_area;
+  }
+  for (auto& [code, g] : by_code) b.glass.push_back(g);
+  b.pieces = static_cast<int>(set.order.size());
+  double inner = 0;
+  for (const LeadEdge& l : set.lead) inner += Length(l.b - l.a);
+  const Polygon& out = layout.outline.polygon;
+  double perimeter = 0;
+  for (size_t k = 0; k < out.size(); ++k) perimeter += Length(out[(k + 1) % out.size()] - out[k]);
+  b.inner_came_m = inner * 1e-3;
+  b.border_came_m = border_face > 0 ? perimeter * 1e-3 : 0;
+  b.inner_lengths = static_cast<int>(std::ceil(b.inner_came_m / kSixFeetM - 1e-12));
+  b.border_lengths = static_cast<int>(std::ceil(b.border_came_m / kSixFeetM - 1e-12));
+  // Joints: every lead-network vertex that an interior edge reaches, plus sharp outline corners.
+  std::vector<char> used(set.vertices.size(), 0);
+  for (const LeadEdge& l : set.lead) used[static_cast<size_t>(l.va)] = used[static_cast<size_t>(l.vb)] = 1;
+  detail::VertexWelder weld(1e-6 * std::max(1.0, std::max(layout.outline.width, layout.outline.height)));
+  for (size_t v = 0; v < set.vertices.size(); ++v)
+    if (used[v]) weld.Id(set.vertices[v]);
+  const size_t n_lead = weld.points().size();
+  const double cos15 = std::cos(15 * M_PI / 180);
+  for (size_t k = 0; k < out.size(); ++k) {
+    Vec2 u = out[k] - out[(k + out.size() - 1) % out.size()], w = out[(k + 1) % out.size()] - out[k];
+    if (Dot(u, w) < cos15 * Length(u) * Length(w)) weld.Id(out[k]);
+  }
+  b.joints = static_cast<int>(weld.points().size());
+  (void)n_lead;
+  return b;
+}
+
+namespace {
+std::string Hex(uint32_t c) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%06x", c & 0xFFFFFFu);
+  return buf;
+}
+std::string F(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+}  // namespace
+
+std::string BomToCsv(const Bom& b) {
+  std::string s = "section,item,color,pieces,area_m2,waste_factor,order_area_m2,length_m,lengths_6ft,count\n";
+  for (const BomGlass& g : b.glass)
+    s += "glass," + g.code + "," + Hex(g.color) + "," + std::to_string(g.pieces) + "," +
+         F("%.6f", g.area_mm2 * 1e-6) + "," + F("%.2f", b.waste) + "," +
+         F("%.6f", g.area_mm2 * 1e-6 * (1 + b.waste)) + ",,,\n";
+  s += "glass,total,," + std::to_string(b.pieces) + "," + F("%.6f", b.glass_area_mm2 * 1e-6) + "," +
+       F("%.2f", b.waste) + "," + F("%.6f", b.glass_area_mm2 * 1e-6 * (1 + b.waste)) + ",,,\n";
+  s += "came,inner H came " + F("%g", b.inner_came_face) + " mm,,,,,," + F("%.3f", b.inner_came_m) + "," +
+       std::to_string(b.inner_lengths) + ",\n";
+  s += "came,border came " + F("%g", b.border_came_face) + " mm,,,,,," + F("%.3f", b.border_came_m) + "," +
+       std::to_string(b.border_lengths) + ",\n";
+  s += "solder,joints,,,,,,,," + std::to_string(b.joints) + "\n";
+  s += "pieces,total,,,,,,,," + std::to_string(b.pieces) + "\n";
+  return s;
+}
+
+std::string BomToJson(const Bom& b) {
+  JsonWriter w;
+  w.Raw("{").Key("glass", false).Raw("[");
+  for (size_t k = 0; k < b.glass.size(); ++k) {
+    const BomGlass& g = b.glass[k];
+    w.Raw(k ? ", {" : "{").Key("code", false).String(g.code).Key("color").String(Hex(g.color));
+    w.Key("pieces").Int(g.pieces).Key("area_m2").Number(g.area_mm2 * 1e-6);
+    w.Key("order_area_m2").Number(g.area_mm2 * 1e-6 * (1 + b.waste)).Raw("}");
+  }
+  w.Raw("]").Key("waste_factor").Number(b.waste).Key("glass_area_m2").Number(b.glass_area_mm2 * 1e-6);
+  w.Key("came").Raw("{").Key("inner", false).Raw("{").Key("face_mm", false).Number(b.inner_came_face);
+  w.Key("length_m").Number(b.inner_came_m).Key("lengths_6ft").Int(b.inner_lengths).Raw("}");
+  w.Key("border").Raw("{").Key("face_mm", false).Number(b.border_came_face);
+  w.Key("length_m").Number(b.border_came_m).Key("lengths_6ft").Int(b.border_lengths).Raw("}}");
+  w.Key("solder_joints").Int(b.joints).Key("pieces").Int(b.pieces).Raw("}");
+  return std::move(w.str());
+}
+
+}  // namespace glassgen

@@ -1,0 +1,55 @@
+// Bill of materials: glass area per colour code (from the cut templates),
+// came length by kind, solder joints and piece count.
+//
+// Contract: areas in m^2 (mm^2 inside), lengths in metres.
+//   - glass area = sum of the cut templates' areas of that code; the order
+//     area multiplies by (1 + waste) (default 0.25: offcuts of convex pieces
+//     nested on sheets run 20-30%).
+//   - inner H came = PieceSet::lead (interior edges, each once, clipped to
+//     the border came's heart line, where they end under the border came).
+//   - pieces: those with glass (covered cells, all under lead, are left out).
+//   - border came = the outline's perimeter (its outer edge: mitred corners).
+//   - 6 ft lengths = ceil(metres / 1.8288) per kind, whole sticks.
+//   - solder joints = lead-network vertices (junctions, and where lines meet
+//     the border) plus outline corners that turn by more than 15 degrees.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pattern/pieces.h"
+
+namespace glassgen {
+
+struct BomGlass {
+  std::string code;
+  uint32_t color = 0x808080;  // sRGB
+  int pieces = 0;
+  double area_mm2 = 0;
+};
+
+struct Bom {
+  std::vector<BomGlass> glass;  // by code, natural order (G2 before G10)
+  int pieces = 0;
+  double glass_area_mm2 = 0;
+  double waste = 0.25;
+  double inner_came_face = 0, border_came_face = 0;  // mm
+  double inner_came_m = 0, border_came_m = 0;
+  int inner_lengths = 0, border_lengths = 0;  // 6 ft sticks
+  int joints = 0;
+};
+
+constexpr double kSixFeetM = 1.8288;
+
+// codes/colors are per piece (PieceSet order).
+Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std::string>& codes,
+               const std::vector<uint32_t>& colors, double inner_came_face, double border_came_face, double waste);
+
+std::string BomToCsv(const Bom& bom);
+std::string BomToJson(const Bom& bom);  // raw JSON object for NAME.json "bom"
+
+// Natural order of colour codes: letters, then the number ("G2" < "G10").
+bool CodeLess(const std::string& a, const std::string& b);
+
+
+}  // namespace glassgen

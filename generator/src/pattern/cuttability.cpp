@@ -1,0 +1,150 @@
+#include "pattern/cuttability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace glassgen {
+
+std::string CutFlagNames(unsigned flags) {
+  static const char* kNames[] = {"small", "narrow", "acute", "short-edge"};
+  std::string s;
+  for (unsigned b = 0; b < 4; ++b)
+    if (flags & (1u << b)) s += (s.empty() ? "" : ",") + std::string(kNames[b]);
+  return s;
+}
+
+namespace detail {
+
+double CaliperWidth(const Polygon& p) {
+  const size_t n = p.size();
+  if (n < 3) return 0;
+  double best = std::numeric_limits<double>::infinity();
+  // For a convex polygon the least width has one side flush with an edge.
+  for (size_t k = 0; k < n; ++k) {
+    Vec2 a = p[k], e = p[(k + 1) % n] - a;
+    double len = Length(e);
+    if (len == 0) continue;
+    double far = 0;
+    for (Vec2 v : p) far = std::max(far, Cross(e, v - a) / len);
+    best = std::min(best, far);
+  }
+  return std::isfinite(best) ? best : 0;
+}
+
+double MinInteriorAngle(const Polygon& p) {
+  const size_t n = p.size();
+  if (n < 3) return 180;
+  double best = 180;
+  for (size_t k = 0; k < n; ++k) {
+    Vec2 u = p[(k + n - 1) % n] - p[k], w = p[(k + 1) % n] - p[k];
+    if (Length(u) == 0 || Length(w) == 0) continue;
+    double ang = std::atan2(std::fabs(Cross(u, w)), Dot(u, w)) * 180 / M_PI;
+    best = std::min(best, ang);
+  }
+  return best;
+}
+
+}  // namespace detail
+
+CutReport CheckCuttability(const PieceSet& set, const CutOptions& o) {
+  CutReport r;
+  r.options = o;
+  r.pieces.resize(set.pieces.size());
+  for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
+    const Piece& p = set.pieces[pi];
+    PieceCut& c = r.pieces[pi];
+    if (p.covered) continue;  // no glass to cut
+    c.width = detail::CaliperWidth(p.cut);
+    c.min_angle = detail::MinInteriorAngle(p.cut);
+    if (p.cut_area < o.min_piece) c.flags |= kCutSmall;
+    if (c.width < o.min_width) c.flags |= kCutNarrow;
+    if (c.min_angle < o.min_angle) c.flags |= kCutAcute;
+  }
+  for (size_t e = 0; e < set.lead.size(); ++e) {
+    const LeadEdge& l = set.lead[e];
+    if (Length(l.b - l.a) < o.min_edge) {
+      r.short_edges.push_back(static_cast<int>(e));
+      r.pieces[static_cast<size_t>(l.piece_a)].flags |= kCutShortEdge;
+      r.pieces[static_cast<size_t>(l.piece_b)].flags |= kCutShortEdge;
+    }
+  }
+  for (const PieceCut& c : r.pieces) {
+    r.small += (c.flags & kCutSmall) != 0;
+    r.narrow += (c.flags & kCutNarrow) != 0;
+    r.acute += (c.flags & kCutAcute) != 0;
+  }
+  // Hinges: follow straight continuations through every joint.
+  std::vector<std::vector<int>> at(set.vertices.size());
+  for (size_t e = 0; e < set.lead.size(); ++e) {
+    at[static_cast<size_t>(set.lead[e].va)].push_back(static_cast<int>(e));
+    at[static_cast<size_t>(set.lead[e].vb)].push_back(static_cast<int>(e));
+  }
+  const double cos_tol = std::cos(o.hinge_degrees * M_PI / 180);
+  double min_side = std::numeric_limits<double>::infinity();
+  {
+    double x0 = min_side, x1 = -min_side, y0 = min_side, y1 = -min_side;
+    for (Vec2 v : set.inner_outline) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+    min_side = set.inner_outline.empty() ? 0 : std::min(x1 - x0, y1 - y0);
+  }
+  std::vector<char> used(set.lead.size(), 0);
+  auto dir_from = [&](int e, int v) {  // unit direction of edge e leaving vertex v
+    const LeadEdge& l = set.lead[static_cast<size_t>(e)];
+    Vec2 d = l.va == v ? l.b - l.a : l.a - l.b;
+    return (1.0 / Length(d)) * d;
+  };
+  auto other = [&](int e, int v) {
+    const LeadEdge& l = set.lead[static_cast<size_t>(e)];
+    return l.va == v ? l.vb : l.va;
+  };
+  // Walks from vertex v leaving along edge e; returns the edges and the last vertex.
+  auto walk = [&](int e, int v, std::vector<int>& chain) {
+    for (;;) {
+      used[static_cast<size_t>(e)] = 1;
+      chain.push_back(e);
+      Vec2 d = dir_from(e, v);
+      int w = other(e, v);
+      int next = -1;
+      double best = cos_tol;
+      for (int f : at[static_cast<size_t>(w)]) {
+        if (f == e || used[static_cast<size_t>(f)]) continue;
+        double c = Dot(d, dir_from(f, w));
+        if (c >= best) best = c, next = f;
+      }
+      if (next < 0) return w;
+      e = next, v = w;
+    }
+  };
+  for (size_t e0 = 0; e0 < set.lead.size(); ++e0) {
+    if (used[e0]) continue;
+    const LeadEdge& l = set.lead[e0];
+    std::vector<int> fwd, back;
+    int end_b = walk(static_cast<int>(e0), l.va, fwd);
+    used[e0] = 0;  // let the backward walk start through it
+    int end_a = walk(static_cast<int>(e0), l.vb, back);
+    const Vec2 pa = set.vertices[static_cast<size_t>(end_a)], pb = set.vertices[static_cast<size_t>(end_b)];
+    if (set.on_border[static_cast<size_t>(end_a)] && set.on_border[static_cast<size_t>(end_b)] &&
+        Length(pb - pa) >= o.hinge_fraction * min_side) {
+      Hinge h;
+      for (size_t k = back.size(); k-- > 1;) h.lead_edges.push_back(back[k]);
+      h.lead_edges.insert(h.lead_edges.end(), fwd.begin(), fwd.end());
+      h.a = set.vertices[static_cast<size_t>(end_a)];
+      h.b = set.vertices[static_cast<size_t>(end_b)];
+      r.hinges.push_back(std::move(h));
+    }
+  }
+  return r;
+}
+
+std::string CutReport::Summary() const {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "cuttability: %d small (< %g mm2), %d narrow (< %g mm), %d acute (< %g deg), %zu short edges "
+                "(< %g mm), %zu hinges",
+                small, options.min_piece, narrow, options.min_width, acute, options.min_angle, short_edges.size(),
+                options.min_edge, hinges.size());
+  return buf;
+}
+
+}  // namespace glassgen

@@ -1,0 +1,324 @@
+#include "pattern/pieces.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "util/error.h"
+
+namespace glassgen {
+
+Vec2 Centroid(const Polygon& poly) {
+  double a = 0, cx = 0, cy = 0;
+  const size_t n = poly.size();
+  for (size_t k = 0; k < n; ++k) {
+    Vec2 p = poly[k], q = poly[(k + 1) % n];
+    double c = Cross(p, q);
+    a += c;
+    cx += (p.x + q.x) * c;
+    cy += (p.y + q.y) * c;
+  }
+  if (std::fabs(a) > 1e-300 && n >= 3) return {cx / (3 * a), cy / (3 * a)};
+  Vec2 m;
+  for (Vec2 p : poly) m = m + p;
+  return n ? (1.0 / static_cast<double>(n)) * m : m;
+}
+
+Polygon InsetPiece(const Polygon& poly, const std::vector<double>& dist, const Polygon& outline,
+                   double outline_dist) {
+  LabeledPolygon work;
+  work.vertices = poly;
+  work.labels.assign(poly.size(), 0);
+  auto clip = [&](Vec2 a, Vec2 b, double d) {
+    Vec2 e = b - a;
+    double len = Length(e);
+    if (len == 0 || work.vertices.empty()) return;
+    Vec2 normal{e.y / len, -e.x / len};  // outward for CCW
+    ClipHalfPlane(work, normal, Dot(normal, a) - d, 0, 0.0);
+  };
+  const size_t n = poly.size();
+  for (size_t k = 0; k < n; ++k) clip(poly[k], poly[(k + 1) % n], dist[k]);
+  const size_t m = outline.size();
+  for (size_t k = 0; k < m; ++k) clip(outline[k], outline[(k + 1) % m], outline_dist);
+  // A border edge and its outline edge are one line clipped twice: drop the
+  // near-duplicate and straight vertices that leaves (cutters want no extra nodes).
+  Polygon& p = work.vertices;
+  double scale = 0;
+  for (Vec2 v : p) scale = std::max(scale, std::max(std::fabs(v.x), std::fabs(v.y)));
+  const double eps = 1e-12 * std::max(1.0, scale);
+  for (bool changed = true; changed && p.size() >= 3;) {
+    changed = false;
+    for (size_t k = 0; k < p.size() && p.size() >= 3; ++k) {
+      Vec2 prev = p[(k + p.size() - 1) % p.size()], cur = p[k], next = p[(k + 1) % p.size()];
+      Vec2 u = cur - prev, w = next - cur;
+      bool dup = Length(u) <= eps;
+      bool straight = !dup && Length(w) > eps && std::fabs(Cross(u, w)) <= 1e-12 * Length(u) * Length(w) && Dot(u, w) > 0;
+      if (dup || straight) {
+        p.erase(p.begin() + static_cast<std::ptrdiff_t>(k));
+        changed = true;
+        break;
+      }
+    }
+  }
+  if (p.size() < 3 || !(SignedArea(p) > 0)) p.clear();
+  return p;
+}
+
+bool ClipSegmentConvex(Vec2& a, Vec2& b, const Polygon& poly) {
+  double t0 = 0, t1 = 1;
+  const Vec2 a0 = a, d = b - a;
+  for (size_t k = 0; k < poly.size(); ++k) {
+    Vec2 p = poly[k], e = poly[(k + 1) % poly.size()] - p;
+    // Inside is to the left of each edge: Cross(e, x - p) >= 0.
+    double num = Cross(e, a0 - p), den = Cross(e, d);
+    if (den == 0) {
+      if (num < 0) return false;
+      continue;
+    }
+    double t = -num / den;
+    if (den > 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 >= t1) return false;
+  }
+  if (t0 > 0) a = a0 + t0 * d;
+  if (t1 < 1) b = a0 + t1 * d;
+  return true;
+}
+
+namespace detail {
+
+int VertexWelder::Id(Vec2 p) {
+  const int64_t kx = static_cast<int64_t>(std::floor(p.x / eps_));
+  const int64_t ky = static_cast<int64_t>(std::floor(p.y / eps_));
+  auto key = [](int64_t x, int64_t y) {
+    return static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ (static_cast<uint64_t>(y) + 0x632BE59BD9B4E019ull);
+  };
+  for (int64_t dx = -1; dx <= 1; ++dx)
+    for (int64_t dy = -1; dy <= 1; ++dy) {
+      auto it = buckets_.find(key(kx + dx, ky + dy));
+      if (it == buckets_.end()) continue;
+      for (int id : it->second)
+        if (Length(points_[static_cast<size_t>(id)] - p) < eps_) return id;
+    }
+  int id = static_cast<int>(points_.size());
+  points_.push_back(p);
+  buckets_[key(kx, ky)].push_back(id);
+  return id;
+}
+
+std::vector<int> NumberingPath(const std::vector<std::vector<int>>& adjacency, const std::vector<Vec2>& pos,
+                               Vec2 centre) {
+  const int n = static_cast<int>(adjacency.size());
+  std::vector<int> order;
+  order.reserve(static_cast<size_t>(n));
+  if (n == 0) return order;
+  std::vector<char> visited(static_cast<size_t>(n), 0);
+  std::vector<int> free_degree(static_cast<size_t>(n));
+  for (int v = 0; v < n; ++v) free_degree[static_cast<size_t>(v)] = static_cast<int>(adjacency[static_cast<size_t>(v)].size());
+  auto far = [&](int v) { return Length(pos[static_cast<size_t>(v)] - centre); };
+  // Start top-left (as a page is read): largest y - x.
+  int cur = 0;
+  for (int v = 1; v < n; ++v) {
+    Vec2 a = pos[static_cast<size_t>(v)], b = pos[static_cast<size_t>(cur)];
+    if (a.y - a.x > b.y - b.x) cur = v;
+  }
+  for (;;) {
+    visited[static_cast<size_t>(cur)] = 1;
+    order.push_back(cur);
+    for (int w : adjacency[static_cast<size_t>(cur)]) --free_degree[static_cast<size_t>(w)];
+    if (static_cast<int>(order.size()) == n) break;
+    int best = -1;
+    for (int w : adjacency[static_cast<size_t>(cur)]) {
+      if (visited[static_cast<size_t>(w)]) continue;
+      if (best < 0) { best = w; continue; }
+      int dw = free_degree[static_cast<size_t>(w)], db = free_degree[static_cast<size_t>(best)];
+      // Warnsdorff: fewest onward moves; ties go to the rim (keeps the rest connected), then id.
+      if (dw < db || (dw == db && (far(w) > far(best) + 1e-9 || (std::fabs(far(w) - far(best)) <= 1e-9 && w < best))))
+        best = w;
+    }
+    if (best < 0) {  // stuck: jump to the nearest unvisited piece
+      double bd = std::numeric_limits<double>::infinity();
+      for (int w = 0; w < n; ++w) {
+        if (visited[static_cast<size_t>(w)]) continue;
+        double d = Length(pos[static_cast<size_t>(w)] - pos[static_cast<size_t>(cur)]);
+        if (d < bd) bd = d, best = w;
+      }
+    }
+    cur = best;
+  }
+  return order;
+}
+
+}  // namespace detail
+
+namespace {
+
+std::vector<double> EdgeInsets(const Piece& p, double half_heart, double allowance) {
+  std::vector<double> d(p.edge_neighbors.size());
+  for (size_t k = 0; k < d.size(); ++k) d[k] = p.edge_neighbors[k] == kBorder ? allowance : half_heart;
+  return d;
+}
+
+// Union of single-cell piece p and piece q across their one shared edge, or
+// false when they share not exactly one edge or the union is not convex.
+bool ConvexUnion(const Piece& p, const Piece& q, const std::vector<int>& piece_of_cell, int qi, Polygon& poly,
+                 std::vector<int>& labels) {
+  const size_t np = p.polygon.size(), nq = q.polygon.size();
+  int k = -1, shared = 0;
+  for (size_t e = 0; e < np; ++e) {
+    int c = p.edge_neighbors[e];
+    if (c != kBorder && piece_of_cell[static_cast<size_t>(c)] == qi) k = static_cast<int>(e), ++shared;
+  }
+  if (shared != 1) return false;
+  int m = -1, back = 0;
+  for (size_t e = 0; e < nq; ++e)
+    if (q.edge_neighbors[e] == p.cells[0]) m = static_cast<int>(e), ++back;
+  if (back != 1) return false;
+  poly.clear();
+  labels.clear();
+  for (size_t t = 0; t < np; ++t) {
+    size_t v = (static_cast<size_t>(k) + 1 + t) % np;
+    poly.push_back(p.polygon[v]);
+    if (t + 1 < np) labels.push_back(p.edge_neighbors[v]);
+  }
+  for (size_t t = 0; t + 2 < nq; ++t) poly.push_back(q.polygon[(static_cast<size_t>(m) + 2 + t) % nq]);
+  for (size_t t = 0; t + 1 < nq; ++t) labels.push_back(q.edge_neighbors[(static_cast<size_t>(m) + 1 + t) % nq]);
+  return IsConvexCcw(poly, 1e-9);
+}
+
+}  // namespace
+
+PieceSet BuildPieces(const Layout& layout, const PieceOptions& o) {
+  PieceSet set;
+  const double half = 0.5 * o.heart;
+  set.border_allowance = 0.5 * (o.border_came + o.heart);
+  set.inner_outline = o.border_came > 0 ? InsetConvex(layout.outline.polygon, 0.5 * o.border_came)
+                                        : layout.outline.polygon;
+  const size_t nc = layout.cells.size();
+  std::vector<Piece> pieces(nc);
+  std::vector<int> piece_of_cell(nc);
+  auto recut = [&](Piece& p) {
+    p.cut = InsetPiece(p.polygon, EdgeInsets(p, half, set.border_allowance), layout.outline.polygon,
+                       set.border_allowance);
+    p.cut_area = p.cut.size() >= 3 ? SignedArea(p.cut) : 0;
+  };
+  for (size_t c = 0; c < nc; ++c) {
+    const Cell& cell = layout.cells[c];
+    Piece& p = pieces[c];
+    p.cells = {static_cast<int>(c)};
+    p.polygon = cell.polygon;
+    p.edge_neighbors = cell.edge_neighbors;
+    if (p.edge_neighbors.size() != p.polygon.size()) p.edge_neighbors.assign(p.polygon.size(), kBorder);
+    piece_of_cell[c] = static_cast<int>(c);
+    recut(p);
+  }
+  // --fix-small merge: small single cells into a neighbour, longest shared edge first.
+  std::vector<char> alive(nc, 1);
+  if (o.merge_small) {
+    for (size_t c = 0; c < nc; ++c) {
+      Piece& p = pieces[c];
+      // Cells all under lead have no glass to save: leave them.
+      if (!alive[c] || p.cells.size() != 1 || p.cut.size() < 3 || p.cut_area >= o.min_piece) continue;
+      std::vector<std::pair<double, int>> cand;
+      for (size_t e = 0; e < p.polygon.size(); ++e) {
+        int nb = p.edge_neighbors[e];
+        if (nb == kBorder) continue;
+        cand.push_back({-Length(p.polygon[(e + 1) % p.polygon.size()] - p.polygon[e]), nb});
+      }
+      std::sort(cand.begin(), cand.end());
+      for (const auto& [neg_len, nb] : cand) {
+        int qi = piece_of_cell[static_cast<size_t>(nb)];
+        Piece& q = pieces[static_cast<size_t>(qi)];
+        Polygon u;
+        std::vector<int> labels;
+        if (!ConvexUnion(p, q, piece_of_cell, qi, u, labels)) continue;
+        double before = p.cut_area;
+        q.polygon = std::move(u);
+        q.edge_neighbors = std::move(labels);
+        q.cells.push_back(p.cells[0]);
+        piece_of_cell[c] = qi;
+        alive[c] = 0;
+        recut(q);
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "cell %zu (cut %.1f mm2) merged into cell %d (now %.1f mm2)", c, before,
+                      q.cells[0], q.cut_area);
+        set.changes.push_back(buf);
+        break;
+      }
+    }
+  }
+  // Compact the surviving pieces.
+  std::vector<int> new_index(nc, -1);
+  for (size_t c = 0; c < nc; ++c)
+    if (alive[c]) {
+      new_index[c] = static_cast<int>(set.pieces.size());
+      set.pieces.push_back(std::move(pieces[c]));
+    }
+  set.piece_of_cell.resize(nc);
+  for (size_t c = 0; c < nc; ++c) set.piece_of_cell[c] = new_index[static_cast<size_t>(piece_of_cell[c])];
+
+  for (Piece& p : set.pieces) p.covered = p.cut.size() < 3;
+
+  // Lead network: each shared edge once (from the lower piece index), clipped
+  // to the border came's heart line, with welded vertices.
+  const double scale = std::max(layout.outline.width, layout.outline.height);
+  const double eps = std::max(1e-12, 1e-9 * scale);
+  detail::VertexWelder weld(eps);
+  std::vector<std::vector<int>> adj(set.pieces.size());
+  for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
+    const Piece& p = set.pieces[pi];
+    const size_t n = p.polygon.size();
+    for (size_t e = 0; e < n; ++e) {
+      int nb = p.edge_neighbors[e];
+      if (nb == kBorder) continue;
+      int qi = set.piece_of_cell[static_cast<size_t>(nb)];
+      GLASSGEN_CHECK(qi != static_cast<int>(pi));
+      if (!p.covered && !set.pieces[static_cast<size_t>(qi)].covered) adj[pi].push_back(qi);
+      if (static_cast<int>(pi) > qi) continue;
+      Vec2 a = p.polygon[e], b = p.polygon[(e + 1) % n];
+      if (!ClipSegmentConvex(a, b, set.inner_outline) || Length(b - a) <= eps) continue;
+      set.lead.push_back({a, b, weld.Id(a), weld.Id(b), static_cast<int>(pi), qi});
+    }
+  }
+  set.vertices = weld.points();
+  set.on_border.assign(set.vertices.size(), false);
+  const Polygon& in = set.inner_outline;
+  for (size_t v = 0; v < set.vertices.size(); ++v) {
+    double d = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < in.size(); ++k) {
+      Vec2 a = in[k], e = in[(k + 1) % in.size()] - a;
+      double len = Length(e);
+      if (len > 0) d = std::min(d, std::fabs(Cross(e, set.vertices[v] - a)) / len);
+    }
+    set.on_border[v] = d <= 1e3 * eps;
+  }
+  // Numbering over the pieces that have glass.
+  std::vector<int> live;
+  std::vector<int> live_index(set.pieces.size(), -1);
+  for (size_t pi = 0; pi < set.pieces.size(); ++pi)
+    if (!set.pieces[pi].covered) live_index[pi] = static_cast<int>(live.size()), live.push_back(static_cast<int>(pi));
+  std::vector<std::vector<int>> live_adj(live.size());
+  std::vector<Vec2> pos(live.size());
+  for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
+    auto& nb = adj[pi];
+    std::sort(nb.begin(), nb.end());
+    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+    set.pieces[pi].neighbors = nb;
+    if (live_index[pi] < 0) continue;
+    for (int q : nb) live_adj[static_cast<size_t>(live_index[pi])].push_back(live_index[static_cast<size_t>(q)]);
+    pos[static_cast<size_t>(live_index[pi])] = Centroid(set.pieces[pi].cut);
+  }
+  for (int v : detail::NumberingPath(live_adj, pos, Centroid(layout.outline.polygon)))
+    set.order.push_back(live[static_cast<size_t>(v)]);
+  for (size_t k = 0; k < set.order.size(); ++k) {
+    set.pieces[static_cast<size_t>(set.order[k])].number = static_cast<int>(k) + 1;
+    if (k > 0) {
+      const auto& nb = adj[static_cast<size_t>(set.order[k - 1])];
+      if (std::binary_search(nb.begin(), nb.end(), set.order[k])) ++set.neighbor_steps;
+    }
+  }
+  return set;
+}
+
+}  // namespace glassgen

@@ -1,0 +1,101 @@
+// Cut pieces of a window: the lead network (each shared edge once), the
+// glass templates (cells inset by half the heart, border pieces also kept
+// clear of the border came) and the numbering path through them.
+//
+// Contract: millimetres, y up, window lower-left at the origin, polygons
+// counter-clockwise without a repeated closing vertex (as in cells.h).
+//   - A piece is one cell, or with MergeSmall a small cell merged into a
+//     neighbour when the union stays convex (the lead between them is dropped).
+//   - piece.cut = { x in piece.polygon : dist(x, line of interior edge k) >= heart/2
+//                   for every interior edge, and dist(x, line of outline edge e)
+//                   >= border_allowance for every outline edge }.
+//     border_allowance = (border_came + heart) / 2: the pattern's outer edge
+//     is the outside of the border came, whose heart is centred border_came/2
+//     in, and the glass stops at that heart (glasscraft: 12 mm lead, 2 mm heart
+//     -> 7 mm). The cut may be empty (a piece entirely under lead).
+//   - Numbers are 1..N, a permutation; consecutive numbers are neighbours
+//     wherever the greedy path (Warnsdorff's rule) finds one.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "cells/cells.h"
+
+namespace glassgen {
+
+struct PieceOptions {
+  double heart = 1.6;         // mm, gap between pieces
+  double border_came = 12.7;  // mm, border came face width (0: none)
+  bool merge_small = false;   // --fix-small merge
+  double min_piece = 0;       // mm^2, cut area below which a piece is merged (with merge_small)
+};
+
+struct Piece {
+  std::vector<int> cells;            // layout cell ids, cells[0] names the piece
+  Polygon polygon;                   // the cell (or convex union), mm, CCW
+  std::vector<int> edge_neighbors;   // per edge: neighbouring CELL id or kBorder
+  Polygon cut;                       // the glass template, may be empty
+  double cut_area = 0;               // mm^2
+  std::vector<int> neighbors;        // piece indices sharing lead, sorted (covered ones left out)
+  int number = 0;                    // 1..N along the numbering path; 0 when covered
+  bool covered = false;              // the cut is empty: all under lead, no glass, no number
+};
+
+// One stretch of lead between two pieces (each shared edge once), clipped
+// to the border came's heart line, where it ends under the border came.
+struct LeadEdge {
+  Vec2 a, b;        // the clipped cell edge, mm
+  int va = 0, vb = 0;  // welded vertex ids
+  int piece_a = 0, piece_b = 0;
+};
+
+struct PieceSet {
+  std::vector<Piece> pieces;        // in cell order of their first cell
+  std::vector<int> piece_of_cell;   // cell id -> piece index
+  std::vector<LeadEdge> lead;       // interior lead, each shared edge once
+  std::vector<Vec2> vertices;       // welded lead-network vertices
+  std::vector<bool> on_border;      // vertex lies on inner_outline (meets the border came)
+  Polygon inner_outline;            // outline inset by border_came / 2 (the border heart's centre line)
+  double border_allowance = 0;      // mm
+  std::vector<std::string> changes; // what MergeSmall did, one line each
+  std::vector<int> order;           // uncovered piece indices in numbering order (order[n-1] has number n)
+  int neighbor_steps = 0;           // consecutive pairs along `order` that are neighbours
+};
+
+PieceSet BuildPieces(const Layout& layout, const PieceOptions& options);
+
+// Convex polygon clipped by inward-shifted half-planes: edge k of `poly`
+// moved in by dist[k], then every edge of `outline` moved in by outline_dist.
+Polygon InsetPiece(const Polygon& poly, const std::vector<double>& dist, const Polygon& outline,
+                   double outline_dist);
+
+// Clips segment a-b to a convex CCW polygon; false when nothing is left.
+bool ClipSegmentConvex(Vec2& a, Vec2& b, const Polygon& convex);
+
+// Centroid of a polygon (vertex mean when degenerate).
+Vec2 Centroid(const Polygon& poly);
+
+namespace detail {
+// Welds points closer than `eps` into one id (grid hash, 3x3 lookup).
+class VertexWelder {
+ public:
+  explicit VertexWelder(double eps) : eps_(eps) {}
+  int Id(Vec2 p);
+  const std::vector<Vec2>& points() const { return points_; }
+
+ private:
+  double eps_;
+  std::vector<Vec2> points_;
+  std::unordered_map<uint64_t, std::vector<int>> buckets_;
+};
+
+// Greedy path through a graph: Warnsdorff's rule (fewest unvisited
+// neighbours first, ties to the vertex farther from `centre`), jumping to the
+// nearest unvisited vertex when stuck. Returns the visiting order.
+std::vector<int> NumberingPath(const std::vector<std::vector<int>>& adjacency, const std::vector<Vec2>& pos,
+                               Vec2 centre);
+}  // namespace detail
+
+}  // namespace glassgen

@@ -1,0 +1,335 @@
+#include "pattern/svg.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace glassgen {
+namespace {
+
+// ---- Number formatting
+std::string Exact(double v) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v == 0 ? 0.0 : v);
+  return std::string(buf, r.ptr);
+}
+std::string Fix(double v, int digits = 3) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  std::string s = buf;
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+std::string Hex(uint32_t c) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%06x", c & 0xFFFFFFu);
+  return buf;
+}
+std::string Escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '&') o += "&amp;";
+    else if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+// ---- Layout of the sheet
+struct Sheet {
+  double W, H;          // window bounding box, mm
+  double width, height; // canvas (window + legend)
+  int legend_cols = 1, legend_rows = 0;
+};
+constexpr double kLegendRow = 7, kLegendCol = 62, kLegendHead = 26;
+
+Sheet MakeSheet(const PatternDoc& d) {
+  Sheet s;
+  s.W = d.layout->outline.width, s.H = d.layout->outline.height;
+  s.width = std::max(s.W, kLegendCol + 10);
+  s.legend_cols = std::max(1, static_cast<int>((s.width - 10) / kLegendCol));
+  const int n = static_cast<int>(d.bom->glass.size());
+  s.legend_rows = (n + s.legend_cols - 1) / s.legend_cols;
+  s.height = s.H + kLegendHead + kLegendRow * s.legend_rows + 6;
+  return s;
+}
+
+struct Flip {
+  double H;
+  std::string P(Vec2 p, bool exact = false) const {
+    return exact ? Exact(p.x) + "," + Exact(H - p.y) : Fix(p.x) + "," + Fix(H - p.y);
+  }
+};
+
+std::string PathD(const Polygon& poly, const Flip& f, bool exact) {
+  std::string d;
+  for (size_t k = 0; k < poly.size(); ++k) d += (k ? " L" : "M") + f.P(poly[k], exact);
+  return d + " Z";
+}
+
+// Where labels and marks of piece pi go, and how large its text may be.
+Vec2 LabelPoint(const Piece& p) { return Centroid(p.cut.size() >= 3 ? p.cut : p.polygon); }
+double LabelSize(const PieceCut& c) { return std::clamp(c.width * 0.28, 1.2, 7.0); }
+
+// Elements of one layer with their boxes (SVG coordinates), so print pages
+// carry only what they show.
+struct Box {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  Box& Grow(double x, double y, double r = 0) {
+    x0 = std::min(x0, x - r), y0 = std::min(y0, y - r), x1 = std::max(x1, x + r), y1 = std::max(y1, y + r);
+    return *this;
+  }
+  bool Meets(const Box& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
+};
+struct Body {
+  std::vector<std::pair<Box, std::string>> items;
+  void Add(const Box& box, std::string text) { items.push_back({box, std::move(text)}); }
+  std::string All() const {
+    std::string s;
+    for (const auto& it : items) s += it.second;
+    return s;
+  }
+  std::string In(const Box& view) const {
+    std::string s;
+    for (const auto& it : items)
+      if (it.first.Meets(view)) s += it.second;
+    return s;
+  }
+};
+struct Bodies {
+  Body colours, cartoon, cut, labels, legend, warnings;
+};
+
+Bodies MakeBodies(const PatternDoc& d, const Sheet& s) {
+  const PieceSet& set = *d.set;
+  const Flip f{s.H};
+  Bodies b;
+  auto box_of = [&](const Polygon& poly, double r) {
+    Box bx;
+    for (Vec2 v : poly) bx.Grow(v.x, s.H - v.y, r);
+    return bx;
+  };
+  auto text_box = [&](double x, double y, double fs, size_t chars) {
+    Box bx;
+    return bx.Grow(x - 0.4 * fs * static_cast<double>(chars), y - fs).Grow(x + 0.4 * fs * static_cast<double>(chars), y + 0.3 * fs);
+  };
+  Box everything;
+  everything.Grow(0, 0).Grow(s.width, s.height);
+  // colours: every cell of the piece, with the piece's colour.
+  for (size_t pi = 0; pi < set.pieces.size(); ++pi)
+    for (int c : set.pieces[pi].cells) {
+      const Polygon& poly = d.layout->cells[static_cast<size_t>(c)].polygon;
+      b.colours.Add(box_of(poly, 0), "<path fill=\"" + Hex(d.colors[pi]) + "\" d=\"" + PathD(poly, f, false) + "\"/>\n");
+    }
+  // cartoon: one element per lead edge (style on the layer), the border heart line and the outer edge.
+  for (const LeadEdge& l : set.lead)
+    b.cartoon.Add(box_of({l.a, l.b}, d.heart), "<path d=\"M" + f.P(l.a) + " L" + f.P(l.b) + "\"/>\n");
+  b.cartoon.Add(everything, "<path stroke-linejoin=\"round\" d=\"" + PathD(set.inner_outline, f, false) + "\"/>\n");
+  b.cartoon.Add(everything, "<path stroke-width=\"0.25\" d=\"" + PathD(d.layout->outline.polygon, f, false) + "\"/>\n");
+  // cut
+  for (size_t k = 0; k < set.order.size(); ++k) {
+    const Piece& p = set.pieces[static_cast<size_t>(set.order[k])];
+    if (p.cut.size() < 3) continue;
+    b.cut.Add(box_of(p.cut, 0.1), "<path id=\"cut-" + std::to_string(p.number) + "\" d=\"" + PathD(p.cut, f, true) + "\"/>\n");
+  }
+  // labels
+  for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
+    const Piece& p = set.pieces[pi];
+    if (p.covered) continue;
+    double fs = LabelSize(d.report->pieces[pi]);
+    Vec2 at = LabelPoint(p);
+    const std::string num = std::to_string(p.number);
+    Box bx = text_box(at.x, s.H - at.y, fs, std::max(num.size(), d.codes[pi].size()));
+    bx.Grow(at.x, s.H - at.y + 1.2 * fs);
+    b.labels.Add(bx, "<text x=\"" + Fix(at.x) + "\" y=\"" + Fix(s.H - at.y - 0.05 * fs) + "\" font-size=\"" + Fix(fs, 2) +
+                         "\" font-weight=\"bold\">" + num + "</text><text x=\"" + Fix(at.x) + "\" y=\"" +
+                         Fix(s.H - at.y + 0.85 * fs) + "\" font-size=\"" + Fix(0.75 * fs, 2) + "\">" +
+                         Escape(d.codes[pi]) + "</text>\n");
+  }
+  // legend
+  const Bom& bom = *d.bom;
+  double y = s.H + 8;
+  Box legend_box;
+  legend_box.Grow(0, s.H).Grow(s.width, s.height);
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "%s: %d pieces, glass %.4f m2 (order %.4f m2 with %.0f%% waste); lead %.2f m inner H "
+                "(%d x 6 ft), %.2f m border (%d x 6 ft); %d solder joints",
+                d.name.c_str(), bom.pieces, bom.glass_area_mm2 * 1e-6, bom.glass_area_mm2 * 1e-6 * (1 + bom.waste),
+                bom.waste * 100, bom.inner_came_m, bom.inner_lengths, bom.border_came_m, bom.border_lengths,
+                bom.joints);
+  b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y) + "\" font-size=\"4\" font-weight=\"bold\">" + Escape(d.name) +
+                               " cutting pattern, 1:1 (millimetres)</text>\n");
+  b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y + 6) + "\" font-size=\"2.8\">" + Escape(buf) + "</text>\n");
+  b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y + 11) + "\" font-size=\"2.8\">" + Escape(d.report->Summary()) +
+                               "; heart " + Fix(d.heart) + " mm, border came " + Fix(d.border_came) + " mm</text>\n");
+  double y0 = s.H + kLegendHead - 4;
+  for (size_t k = 0; k < bom.glass.size(); ++k) {
+    const BomGlass& g = bom.glass[k];
+    int col = static_cast<int>(k) / std::max(1, s.legend_rows), row = static_cast<int>(k) % std::max(1, s.legend_rows);
+    double x = 5 + col * kLegendCol, yy = y0 + row * kLegendRow;
+    std::snprintf(buf, sizeof buf, "%s: %d pcs, %.4f m2", g.code.c_str(), g.pieces, g.area_mm2 * 1e-6);
+    Box bx;
+    bx.Grow(x, yy).Grow(x + kLegendCol, yy + kLegendRow);
+    b.legend.Add(bx, "<rect x=\"" + Fix(x) + "\" y=\"" + Fix(yy) + "\" width=\"8\" height=\"5\" fill=\"" + Hex(g.color) +
+                         "\" stroke=\"#000000\" stroke-width=\"0.2\"/><text x=\"" + Fix(x + 10) + "\" y=\"" + Fix(yy + 4) +
+                         "\" font-size=\"3.2\">" + Escape(buf) + "</text>\n");
+  }
+  // warnings
+  for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
+    const PieceCut& c = d.report->pieces[pi];
+    unsigned flags = c.flags & ~static_cast<unsigned>(kCutShortEdge);
+    if (!flags || set.pieces[pi].covered) continue;
+    Vec2 at = LabelPoint(set.pieces[pi]);
+    double r = std::clamp(c.width * 0.45, 2.0, 12.0);
+    const std::string names = CutFlagNames(flags);
+    Box bx;
+    bx.Grow(at.x, s.H - at.y, r + 1);
+    bx = text_box(at.x, s.H - at.y - r - 0.6, 2, names.size()).Grow(at.x, s.H - at.y, r + 1);
+    b.warnings.Add(bx, "<circle cx=\"" + Fix(at.x) + "\" cy=\"" + Fix(s.H - at.y) + "\" r=\"" + Fix(r) +
+                           "\" fill=\"none\" stroke=\"#ff8c00\" stroke-width=\"0.6\"><title>piece " +
+                           std::to_string(set.pieces[pi].number) + ": " + names + "</title></circle><text x=\"" +
+                           Fix(at.x) + "\" y=\"" + Fix(s.H - at.y - r - 0.6) + "\" font-size=\"2\" fill=\"#ff8c00\">" +
+                           names + "</text>\n");
+  }
+  for (int e : d.report->short_edges) {
+    const LeadEdge& l = set.lead[static_cast<size_t>(e)];
+    Vec2 m = 0.5 * (l.a + l.b);
+    Box bx;
+    bx.Grow(m.x, s.H - m.y, 4);
+    b.warnings.Add(bx, "<circle cx=\"" + Fix(m.x) + "\" cy=\"" + Fix(s.H - m.y) +
+                           "\" r=\"3\" fill=\"none\" stroke=\"#c000c0\" stroke-width=\"0.6\"><title>short lead edge " +
+                           Fix(Length(l.b - l.a), 2) + " mm (near-crossing)</title></circle>\n");
+  }
+  for (const Hinge& h : d.report->hinges)
+    b.warnings.Add(box_of({h.a, h.b}, 1),
+                   "<path fill=\"none\" stroke=\"#c000c0\" stroke-width=\"1\" stroke-dasharray=\"6 4\" d=\"M" + f.P(h.a) +
+                       " L" + f.P(h.b) + "\"><title>hinge: straight lead from border to border</title></path>\n");
+  return b;
+}
+
+const char* kHead =
+    "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
+    "<svg xmlns=\"http://www.w3.org/2000/svg\" "
+    "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" "
+    "xmlns:sodipodi=\"http://sodipodi.sourceforge.net/DTD/sodipodi-0.dtd\" version=\"1.1\" ";
+// Tells Inkscape the document is in millimetres.
+const char* kNamedView = "<sodipodi:namedview id=\"namedview\" inkscape:document-units=\"mm\"/>\n";
+
+std::string Layer(const std::string& id, const std::string& label, const std::string& attrs, const std::string& body) {
+  return "<g inkscape:groupmode=\"layer\" id=\"" + id + "\" inkscape:label=\"" + label + "\"" + attrs + ">\n" +
+         body + "</g>\n";
+}
+
+std::string kCartoonStyle(const PatternDoc& d) {
+  return " fill=\"none\" stroke=\"#000000\" stroke-width=\"" + Fix(d.heart) + "\" stroke-linecap=\"round\"";
+}
+const char* kCutStyle = " fill=\"none\" stroke=\"#ff0000\" stroke-width=\"0.025\"";
+const char* kTextStyle = " font-family=\"sans-serif\" text-anchor=\"middle\" fill=\"#000000\"";
+const char* kLegendStyle = " font-family=\"sans-serif\" fill=\"#000000\"";
+
+}  // namespace
+
+std::string PatternSvg(const PatternDoc& d) {
+  const Sheet s = MakeSheet(d);
+  const Bodies b = MakeBodies(d, s);
+  std::string o = kHead;
+  o += "width=\"" + Fix(s.width, 4) + "mm\" height=\"" + Fix(s.height, 4) + "mm\" viewBox=\"0 0 " + Fix(s.width, 4) +
+       " " + Fix(s.height, 4) + "\">\n";
+  o += kNamedView;
+  o += "<title>" + Escape(d.name) + " cutting pattern (glassgen " GLASSGEN_VERSION ")</title>\n";
+  o += Layer("colours", "colours", " shape-rendering=\"crispEdges\"", b.colours.All());
+  o += Layer("cartoon", "cartoon", kCartoonStyle(d), b.cartoon.All());
+  o += Layer("cut", "cut", kCutStyle, b.cut.All());
+  o += Layer("labels", "labels", kTextStyle, b.labels.All());
+  o += Layer("legend", "legend", kLegendStyle, b.legend.All());
+  o += Layer("warnings", "warnings", kTextStyle, b.warnings.All());
+  o += "</svg>\n";
+  return o;
+}
+
+const Paper* FindPaper(const std::string& name) {
+  static const Paper kPapers[] = {{"a4", 210, 297}, {"letter", 215.9, 279.4}};
+  for (const Paper& p : kPapers)
+    if (name == p.name) return &p;
+  return nullptr;
+}
+
+std::vector<std::string> PrintPages(const PatternDoc& d, const Paper& paper) {
+  const Sheet s = MakeSheet(d);
+  const Bodies b = MakeBodies(d, s);
+  const double pw = paper.width - 2 * kPageMargin, ph = paper.height - 2 * kPageMargin;
+  const double sx = pw - kPageOverlap, sy = ph - kPageOverlap;
+  const int cols = std::max(1, static_cast<int>(std::ceil((s.width - kPageOverlap) / sx - 1e-9)));
+  const int rows = std::max(1, static_cast<int>(std::ceil((s.height - kPageOverlap) / sy - 1e-9)));
+  const int total = rows * cols;
+  std::vector<std::string> pages;
+  auto cross = [](double x, double y) {
+    return "<circle cx=\"" + Fix(x) + "\" cy=\"" + Fix(y) + "\" r=\"3\"/><path d=\"M" + Fix(x - 6) + "," + Fix(y) +
+           " L" + Fix(x + 6) + "," + Fix(y) + " M" + Fix(x) + "," + Fix(y - 6) + " L" + Fix(x) + "," + Fix(y + 6) +
+           "\"/>\n";
+  };
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const int number = r * cols + c + 1;
+      const double x0 = c * sx, y0 = r * sy;  // pattern coordinates of the page's printable corner
+      std::string o = kHead;
+      o += "width=\"" + Fix(paper.width, 4) + "mm\" height=\"" + Fix(paper.height, 4) + "mm\" viewBox=\"0 0 " +
+           Fix(paper.width, 4) + " " + Fix(paper.height, 4) + "\">\n";
+      o += kNamedView;
+      o += "<defs><clipPath id=\"area\"><rect x=\"" + Fix(kPageMargin) + "\" y=\"" + Fix(kPageMargin) +
+           "\" width=\"" + Fix(pw) + "\" height=\"" + Fix(ph) + "\"/></clipPath></defs>\n";
+      const std::string shift = "<g transform=\"translate(" + Fix(kPageMargin - x0, 4) + "," +
+                                Fix(kPageMargin - y0, 4) + ")\">\n";
+      auto clipped = [&](const std::string& body) { return shift + body + "</g>\n"; };
+      const std::string clip = " clip-path=\"url(#area)\"";
+      Box view;
+      view.Grow(x0, y0).Grow(x0 + pw, y0 + ph);
+      o += Layer("cartoon", "cartoon", clip + kCartoonStyle(d), clipped(b.cartoon.In(view)));
+      o += Layer("cut", "cut", clip + kCutStyle, clipped(b.cut.In(view)));
+      o += Layer("labels", "labels", clip + kTextStyle, clipped(b.labels.In(view)));
+      o += Layer("legend", "legend", clip + kLegendStyle, clipped(b.legend.In(view)));
+      o += Layer("warnings", "warnings", clip + kTextStyle, clipped(b.warnings.In(view)));
+      // Registration marks at the centre of each overlap band this page shares.
+      std::string marks;
+      const double half = 0.5 * kPageOverlap;
+      const double ys[] = {y0 + 20, y0 + 0.5 * ph, y0 + ph - 20}, xs[] = {x0 + 20, x0 + 0.5 * pw, x0 + pw - 20};
+      for (int band : {c, c + 1})
+        if (band > 0 && band < cols)
+          for (double yy : ys) marks += cross(band * sx + half, yy);
+      for (int band : {r, r + 1})
+        if (band > 0 && band < rows)
+          for (double xx : xs) marks += cross(xx, band * sy + half);
+      o += Layer("registration", "registration", clip + " fill=\"none\" stroke=\"#0000ff\" stroke-width=\"0.2\"",
+                 clipped(marks));
+      // Page furniture in page coordinates: overlap edges, test square, page number.
+      std::string page;
+      page += "<rect x=\"" + Fix(kPageMargin) + "\" y=\"" + Fix(kPageMargin) + "\" width=\"" + Fix(pw) +
+              "\" height=\"" + Fix(ph) + "\" fill=\"none\" stroke=\"#808080\" stroke-width=\"0.2\"/>\n";
+      const double qx = paper.width - kPageMargin - 55, qy = paper.height - kPageMargin - 55;
+      page += "<rect id=\"test-square\" x=\"" + Fix(qx) + "\" y=\"" + Fix(qy) +
+              "\" width=\"50\" height=\"50\" fill=\"none\" stroke=\"#0000ff\" stroke-width=\"0.3\"/>\n";
+      page += "<text x=\"" + Fix(qx + 25) + "\" y=\"" + Fix(qy + 27) +
+              "\" font-size=\"4\" text-anchor=\"middle\" fill=\"#0000ff\">50 mm</text>\n";
+      char buf[300];
+      std::snprintf(buf, sizeof buf,
+                    "%s page %02d of %d (row %d, column %d), 1:1: the blue square must measure 50 mm; overlap %g mm, "
+                    "align the blue marks",
+                    d.name.c_str(), number, total, r + 1, c + 1, kPageOverlap);
+      page += "<text x=\"" + Fix(kPageMargin) + "\" y=\"" + Fix(kPageMargin - 3) + "\" font-size=\"3.2\">" +
+              Escape(buf) + "</text>\n";
+      o += Layer("page", "page", " font-family=\"sans-serif\" fill=\"#000000\"", page);
+      o += "</svg>\n";
+      pages.push_back(std::move(o));
+    }
+  return pages;
+}
+
+}  // namespace glassgen

@@ -1,0 +1,573 @@
+// Image layers: scanline rasterisation of the exact cells, analytic lead
+// coverage, the glass look, PNG output with OpenImageIO (layers.h).
+#include "raster/layers.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <OpenImageIO/imageio.h>
+
+#include "color/colors.h"
+#include "color/palette.h"
+#include "app/pipeline.h"
+#include "util/error.h"
+#include "util/parse.h"
+
+namespace glassgen {
+namespace detail {
+
+constexpr int kMaxVerts = 96;  // clipped cell: <= 12-ish edges + 4 clip edges, with room
+
+// Clips convex `in` (n vertices) to a*x + b*y <= c; returns the vertex count.
+inline int ClipLe(const Vec2* in, int n, Vec2* out, double a, double b, double c) {
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const Vec2 p = in[k], q = in[(k + 1) % n];
+    const double dp = a * p.x + b * p.y - c, dq = a * q.x + b * q.y - c;
+    if (dp <= 0) out[m++] = p;
+    if ((dp < 0 && dq > 0) || (dp > 0 && dq < 0)) {
+      const double t = dp / (dp - dq);
+      out[m++] = {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
+    }
+    if (m >= kMaxVerts - 1) break;
+  }
+  return m;
+}
+
+inline double AbsArea(const Vec2* v, int n) {
+  double s = 0;
+  for (int k = 0; k < n; ++k) s += Cross(v[k], v[(k + 1) % n]);
+  return std::fabs(0.5 * s);
+}
+
+double ClippedArea(const Polygon& poly, double x0, double y0, double x1, double y1) {
+  Vec2 a[kMaxVerts], b[kMaxVerts];
+  int n = static_cast<int>(std::min<size_t>(poly.size(), kMaxVerts / 2));
+  std::copy(poly.begin(), poly.begin() + n, a);
+  n = ClipLe(a, n, b, -1, 0, -x0);
+  n = ClipLe(b, n, a, 1, 0, x1);
+  n = ClipLe(a, n, b, 0, -1, -y0);
+  n = ClipLe(b, n, a, 0, 1, y1);
+  return n >= 3 ? AbsArea(a, n) : 0;
+}
+
+// x-extent of a convex polygon on the line y = Y; false when it misses.
+inline bool SpanAt(const Polygon& p, double Y, double& xl, double& xr) {
+  xl = 1e300, xr = -1e300;
+  const size_t n = p.size();
+  for (size_t k = 0; k < n; ++k) {
+    const Vec2 a = p[k], b = p[(k + 1) % n];
+    if ((a.y <= Y && Y <= b.y) || (b.y <= Y && Y <= a.y)) {
+      if (a.y == b.y) {
+        xl = std::min({xl, a.x, b.x}), xr = std::max({xr, a.x, b.x});
+      } else {
+        const double x = a.x + (Y - a.y) * (b.x - a.x) / (b.y - a.y);
+        xl = std::min(xl, x), xr = std::max(xr, x);
+      }
+    }
+  }
+  return xl <= xr;
+}
+
+struct EdgeLine { double nx, ny, c, r; int nb; };  // inside distance d = nx x + ny y + c (mm)
+
+struct CellGeom {
+  Polygon tex;    // polygon, texel coordinates (y down)
+  Polygon glass;  // inset glass polygon, texel coordinates (may be empty)
+  std::vector<EdgeLine> edges;
+  std::vector<EdgeLine> outline;  // outline lines within border_came of the cell
+  double y0 = 0, y1 = 0;  // texel rows spanned by tex
+};
+
+// Linear [0, 1] to sRGB byte through a table (4096 steps; <= 0.5 byte off).
+struct SrgbLut {
+  uint8_t t[4097];
+  SrgbLut() {
+    for (int k = 0; k <= 4096; ++k) t[k] = static_cast<uint8_t>(std::lround(LinearToSrgb(k / 4096.0) * 255));
+  }
+  uint8_t operator()(double c) const { return t[static_cast<int>(std::clamp(c, 0.0, 1.0) * 4096 + 0.5)]; }
+};
+
+template <class F>
+void ParallelFor(int n, int threads, F&& fn) {
+  threads = std::max(1, std::min(threads, n));
+  if (threads == 1) {
+    for (int k = 0; k < n; ++k) fn(k);
+    return;
+  }
+  std::atomic<int> next{0};
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (int k; (k = next.fetch_add(1)) < n;) fn(k);
+    });
+  for (auto& th : pool) th.join();
+}
+
+}  // namespace detail
+
+LayerSize ChooseLayerSize(double w, double h, double px_per_mm, int max_screen_px, double max_mb) {
+  LayerSize s;
+  const char* flag = px_per_mm > 0 ? "--px-per-mm" : "--max-screen-px";
+  s.px_per_mm = px_per_mm > 0 ? px_per_mm : 2.0 * max_screen_px / std::max(w, h);
+  const double W = std::max(1.0, std::round(w * s.px_per_mm)), H = std::max(1.0, std::round(h * s.px_per_mm));
+  const double mb = W * H * kBytesPerTexel / (1024.0 * 1024.0);
+  if (W > 65535 || H > 65535 || mb > max_mb) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "%s: a %.0f x %.0f texel map needs %.0f MB (limit %.0f MB, max 65535 texels a side); "
+                  "lower %s or raise --max-image-mb",
+                  flag, W, H, mb, max_mb, flag);
+    throw InputError(buf);
+  }
+  s.width = static_cast<int>(W), s.height = static_cast<int>(H);
+  return s;
+}
+
+Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors,
+                       const std::vector<double>& densities, const LayerSize& size,
+                       const LayerOptions& o, LayerMask mask) {
+  using namespace detail;
+  Layers L;
+  L.width = size.width, L.height = size.height, L.px_per_mm = size.px_per_mm;
+  const int W = L.width, H = L.height;
+  const double Hmm = layout.outline.height;
+  const double sx = layout.outline.width / W, sy = Hmm / H;  // mm per texel
+  const size_t nt = static_cast<size_t>(W) * H;
+  L.id.assign(nt, -1);
+  // The lead layer first accumulates the glass area of each texel, then
+  // becomes 1 - glass in the per-texel pass.
+  L.lead.assign(nt, 0.0f);
+  float* glass = L.lead.data();
+  if (mask.color) {
+    L.filter.assign(nt, 0.0f);
+    L.color.assign(nt * 3, 0);
+  }
+  const bool lead = o.came > 0;
+  const size_t nc = layout.cells.size();
+  // Half-widths: interior edges came / 2; the outline max(border_came, came / 2)
+  // (its edges are cell edges too). With rb >= ri the half-plane glass is exact.
+  const double ri = lead ? 0.5 * o.came : 0.0, rb = std::max(o.border_came, ri);
+
+  // Per-cell geometry.
+  std::vector<CellGeom> geom(nc);
+  auto to_tex = [&](Vec2 p) { return Vec2{p.x / sx, (Hmm - p.y) / sy}; };
+  ParallelFor(static_cast<int>(nc), o.threads, [&](int id) {
+    const Cell& c = layout.cells[static_cast<size_t>(id)];
+    CellGeom& g = geom[static_cast<size_t>(id)];
+    const size_t n = c.polygon.size();
+    Vec2 a[kMaxVerts], b[kMaxVerts];
+    int m = static_cast<int>(std::min<size_t>(n, kMaxVerts / 2));
+    std::copy(c.polygon.begin(), c.polygon.begin() + m, a);
+    g.edges.reserve(n);
+    for (size_t k = 0; k < n; ++k) {
+      const Vec2 p = c.polygon[k], q = c.polygon[(k + 1) % n];
+      const double len = std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
+      if (!(len > 0)) continue;
+      const double nx = -(q.y - p.y) / len, ny = (q.x - p.x) / len;  // inward (CCW)
+      const int nb = k < c.edge_neighbors.size() ? c.edge_neighbors[k] : kBorder;
+      const double r = nb == kBorder ? rb : ri;
+      g.edges.push_back({nx, ny, -(nx * p.x + ny * p.y), r, nb});
+      // Glass: d >= r  <=>  -n.x <= -(n.p) - r... written as a x + b y <= c.
+      if (r > 0 && m >= 3) {
+        m = ClipLe(a, m, b, -nx, -ny, -(nx * p.x + ny * p.y) - r);
+        std::copy(b, b + m, a);
+      }
+    }
+    // The border came covers every point within border_came of the outline,
+    // also in cells that do not touch it: clip by the outline lines in reach.
+    if (rb > 0 && m >= 3) {
+      const Polygon& ol = layout.outline.polygon;
+      for (size_t k = 0; k < ol.size() && m >= 3; ++k) {
+        const Vec2 p = ol[k], q = ol[(k + 1) % ol.size()];
+        const double len = std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
+        if (!(len > 0)) continue;
+        const double nx = -(q.y - p.y) / len, ny = (q.x - p.x) / len;
+        double dmin = 1e300;
+        for (Vec2 v : c.polygon) dmin = std::min(dmin, nx * (v.x - p.x) + ny * (v.y - p.y));
+        if (dmin >= rb) continue;
+        g.outline.push_back({nx, ny, -(nx * p.x + ny * p.y), rb, kBorder});
+        m = ClipLe(a, m, b, -nx, -ny, -(nx * p.x + ny * p.y) - rb);
+        std::copy(b, b + m, a);
+      }
+    }
+    g.tex.reserve(n);
+    for (Vec2 p : c.polygon) g.tex.push_back(to_tex(p));
+    if (m >= 3) {
+      g.glass.reserve(static_cast<size_t>(m));
+      for (int k = 0; k < m; ++k) g.glass.push_back(to_tex(a[k]));
+    }
+    g.y0 = 1e300, g.y1 = -1e300;
+    for (Vec2 p : g.tex) g.y0 = std::min(g.y0, p.y), g.y1 = std::max(g.y1, p.y);
+  });
+
+  // Cells by band of rows, in id order.
+  const int kBand = 32;
+  const int nbands = (H + kBand - 1) / kBand;
+  std::vector<std::vector<int>> bands(static_cast<size_t>(nbands));
+  for (size_t id = 0; id < nc; ++id) {
+    int b0 = std::clamp(static_cast<int>(std::floor(geom[id].y0)) / kBand, 0, nbands - 1);
+    int b1 = std::clamp(static_cast<int>(std::ceil(geom[id].y1)) / kBand, 0, nbands - 1);
+    for (int b = b0; b <= b1; ++b) bands[static_cast<size_t>(b)].push_back(static_cast<int>(id));
+  }
+
+  // Glass-look turbulence: each octave's |noise| on its own grid, points a
+  // fifth of its wavelength apart (at least one texel), bilinearly interpolated.
+  const bool look = mask.color && o.look.amount > 0 && o.look.octaves > 0;
+  struct OctaveGrid { int step = 1, gw = 0, gh = 0; double weight = 0; std::vector<float> v; };
+  std::vector<OctaveGrid> octaves;
+  if (look) {
+    double amp = 1, norm = 0, f = 1 / o.look.scale;
+    for (int oc = 0; oc < o.look.octaves; ++oc) norm += std::ldexp(1.0, -oc);
+    for (int oc = 0; oc < o.look.octaves; ++oc, amp *= 0.5, f *= 2) {
+      OctaveGrid g;
+      const double wavelength_px = 1 / f / std::max(sx, sy);
+      g.step = std::max(1, static_cast<int>(wavelength_px / 5));
+      g.gw = (W - 1) / g.step + 2, g.gh = (H - 1) / g.step + 2;
+      g.weight = 2 * amp / norm;  // |noise| has mean ~0.25: an even mix (0.5) is typical
+      g.v.resize(static_cast<size_t>(g.gw) * g.gh);
+      const uint64_t key = o.look.seed + static_cast<uint64_t>(oc) * 0x9E3779B97F4A7C15ull;
+      ParallelFor(g.gh, o.threads, [&](int j) {
+        for (int i = 0; i < g.gw; ++i) {
+          const double X = (i * g.step + 0.5) * sx * f, Y = (Hmm - (j * g.step + 0.5) * sy) * f;
+          const double fx = std::floor(X), fy = std::floor(Y);
+          g.v[static_cast<size_t>(j) * g.gw + i] = static_cast<float>(
+              std::fabs(GradientNoise(static_cast<int64_t>(fx), static_cast<int64_t>(fy), X - fx, Y - fy, key)));
+        }
+      });
+      octaves.push_back(std::move(g));
+    }
+  }
+  auto turbulence = [&](int c, int r) {
+    double T = 0;
+    for (const OctaveGrid& g : octaves) {
+      const int gi = c / g.step, gj = r / g.step;
+      const double fx = static_cast<double>(c - gi * g.step) / g.step, fy = static_cast<double>(r - gj * g.step) / g.step;
+      const float* t0 = &g.v[static_cast<size_t>(gj) * g.gw + gi];
+      T += g.weight * ((1 - fy) * ((1 - fx) * t0[0] + fx * t0[1]) + fy * ((1 - fx) * t0[g.gw] + fx * t0[g.gw + 1]));
+    }
+    return std::min(1.0, T);
+  };
+
+  // Linear colours per cell.
+  std::vector<std::array<double, 3>> lin(nc, {0.5, 0.5, 0.5});
+  std::vector<double> dens(nc, 1.0);
+  for (size_t id = 0; id < nc; ++id) {
+    if (id < colors.size()) UnpackLinear(colors[id], lin[id].data());
+    if (id < densities.size()) dens[id] = densities[id];
+  }
+  static const SrgbLut lut;
+
+  ParallelFor(nbands, o.threads, [&](int band) {
+    const int r0 = band * kBand, r1 = std::min(H, r0 + kBand);
+    Vec2 qa[kMaxVerts], qb[kMaxVerts], qc[kMaxVerts];
+    for (int id : bands[static_cast<size_t>(band)]) {
+      const CellGeom& g = geom[static_cast<size_t>(id)];
+      // Id: texel centres inside the polygon.
+      const int ra = std::max(r0, static_cast<int>(std::ceil(g.y0 - 0.5))), rb = std::min(r1 - 1, static_cast<int>(std::floor(g.y1 - 0.5)));
+      for (int r = ra; r <= rb; ++r) {
+        double xl, xr;
+        if (!SpanAt(g.tex, r + 0.5, xl, xr)) continue;
+        const int c0 = std::max(0, static_cast<int>(std::ceil(xl - 0.5))), c1 = std::min(W - 1, static_cast<int>(std::floor(xr - 0.5)));
+        int32_t* row = &L.id[static_cast<size_t>(r) * W];
+        for (int c = c0; c <= c1; ++c) row[c] = id;
+      }
+      // Glass area per texel, exact: strips of the glass polygon.
+      if (g.glass.size() < 3) continue;
+      double gy0 = 1e300, gy1 = -1e300;
+      for (Vec2 p : g.glass) gy0 = std::min(gy0, p.y), gy1 = std::max(gy1, p.y);
+      const int sa = std::max(r0, static_cast<int>(std::floor(gy0))), sb = std::min(r1 - 1, static_cast<int>(std::ceil(gy1)) - 1);
+      const int ng = static_cast<int>(g.glass.size());
+      for (int r = sa; r <= sb; ++r) {
+        int m = ClipLe(g.glass.data(), ng, qa, 0, -1, -r);
+        m = ClipLe(qa, m, qb, 0, 1, r + 1);
+        if (m < 3) continue;
+        double qx0 = 1e300, qx1 = -1e300;
+        for (int k = 0; k < m; ++k) qx0 = std::min(qx0, qb[k].x), qx1 = std::max(qx1, qb[k].x);
+        int f0 = 0, f1 = 0;  // fully covered columns [f0, f1)
+        double la, lb, ra_, rb_;
+        if (r >= gy0 && r + 1 <= gy1 && SpanAt(g.glass, r, la, ra_) && SpanAt(g.glass, r + 1, lb, rb_)) {
+          f0 = static_cast<int>(std::ceil(std::max(la, lb)));
+          f1 = static_cast<int>(std::floor(std::min(ra_, rb_)));
+          if (f1 < f0) f0 = f1 = 0;
+        }
+        float* grow = &glass[static_cast<size_t>(r) * W];
+        const int ca = std::max(0, static_cast<int>(std::floor(qx0))), cb = std::min(W, static_cast<int>(std::ceil(qx1)));
+        auto left_area = [&](double x) {  // area of the strip polygon left of x
+          int k = ClipLe(qb, m, qc, 1, 0, x);
+          return k >= 3 ? AbsArea(qc, k) : 0.0;
+        };
+        const double total = AbsArea(qb, m);
+        auto partial = [&](int from, int to) {
+          double prev = from <= qx0 ? 0.0 : left_area(from);
+          for (int c = from; c < to; ++c) {
+            double next = c + 1 >= qx1 ? total : left_area(c + 1);
+            grow[c] += static_cast<float>(next - prev);
+            prev = next;
+          }
+        };
+        if (f1 > f0) {
+          const int fa = std::max(ca, f0), fb = std::min(cb, f1);
+          partial(ca, fa);
+          for (int c = fa; c < fb; ++c) grow[c] += 1.0f;
+          partial(std::max(fa, fb), cb);
+        } else {
+          partial(ca, cb);
+        }
+      }
+    }
+    // Per texel: lead, blend, glass look, colour.
+    for (int r = r0; r < r1; ++r) {
+      for (int c = 0; c < W; ++c) {
+        const size_t t = static_cast<size_t>(r) * W + c;
+        const int id = L.id[t];
+        if (id < 0) {  // centre outside the outline: clear, black; lead by coverage
+          L.lead[t] = o.border_falloff > 0 ? 1.0f : std::clamp(1.0f - glass[t], 0.0f, 1.0f);
+          continue;
+        }
+        const CellGeom& g = geom[static_cast<size_t>(id)];
+        const double x = (c + 0.5) * sx, y = Hmm - (r + 0.5) * sy;
+        if (o.border_falloff > 0) {
+          double s = 1e300;
+          for (const EdgeLine& e : g.edges) s = std::min(s, e.nx * x + e.ny * y + e.c - e.r);
+          for (const EdgeLine& e : g.outline) s = std::min(s, e.nx * x + e.ny * y + e.c - e.r);
+          L.lead[t] = static_cast<float>(std::clamp(0.5 - s / o.border_falloff, 0.0, 1.0));
+        } else {
+          L.lead[t] = std::clamp(1.0f - glass[t], 0.0f, 1.0f);
+        }
+        if (!mask.color) continue;
+        double col[3] = {lin[static_cast<size_t>(id)][0], lin[static_cast<size_t>(id)][1], lin[static_cast<size_t>(id)][2]};
+        double rho = dens[static_cast<size_t>(id)];
+        if (!lead && o.blend > 0) {
+          // Partition of unity over the cell and its neighbours: weight
+          // clamp(0.5 + s / blend) of the signed distance s into each cell,
+          // normalised. Continuous everywhere (distances are), 50/50 on an edge.
+          double s_own = 1e300;
+          for (const EdgeLine& e : g.edges) s_own = std::min(s_own, e.nx * x + e.ny * y + e.c);
+          if (s_own < 0.5 * o.blend) {
+            const double w_own = std::min(1.0, 0.5 + s_own / o.blend);
+            double acc[3] = {w_own * col[0], w_own * col[1], w_own * col[2]}, acc_rho = w_own * rho, wsum = w_own;
+            for (int nb : layout.cells[static_cast<size_t>(id)].neighbors) {
+              const Polygon& q = layout.cells[static_cast<size_t>(nb)].polygon;
+              double d2 = 1e300;
+              for (size_t k = 0; k < q.size(); ++k) {
+                const Vec2 a = q[k], ab = q[(k + 1) % q.size()] - a;
+                const double t = std::clamp(((x - a.x) * ab.x + (y - a.y) * ab.y) / Dot(ab, ab), 0.0, 1.0);
+                const double dx = x - a.x - t * ab.x, dy = y - a.y - t * ab.y;
+                d2 = std::min(d2, dx * dx + dy * dy);
+              }
+              const double w = 0.5 - std::sqrt(d2) / o.blend;
+              if (w <= 0) continue;
+              for (int k = 0; k < 3; ++k) acc[k] += w * lin[static_cast<size_t>(nb)][k];
+              acc_rho += w * dens[static_cast<size_t>(nb)];
+              wsum += w;
+            }
+            for (int k = 0; k < 3; ++k) col[k] = acc[k] / wsum;
+            rho = acc_rho / wsum;
+          }
+        }
+        if (look) {
+          const double T = turbulence(c, r);
+          const double m = o.look.amount * T, half = 0.5 * o.look.amount;
+          const double w = o.look.clouding * (2 * T - 1) * (2 * T - 1);
+          // Composite with clear (white) glass, then pull extremes toward the even mix.
+          const double mm = (1 - w) * m + w * half;
+          // The filter layer blends toward clear glass in POV-Ray as well, so
+          // the colour takes half the mix (whole would whiten twice).
+          for (int k = 0; k < 3; ++k) col[k] = col[k] + 0.5 * mm * (1 - col[k]);
+          rho *= 1 - mm;
+        }
+        L.filter[t] = static_cast<float>(rho);
+        uint8_t* px = &L.color[t * 3];
+        px[0] = lut(col[0]), px[1] = lut(col[1]), px[2] = lut(col[2]);
+      }
+    }
+  });
+  return L;
+}
+
+// ---- PNG output.
+namespace {
+
+void WritePng(const std::string& path, OIIO::ImageSpec spec, const void* data) {
+  // zlib level 2: several times faster than the default 6, files ~10-20% larger.
+  spec.attribute("png:compressionLevel", 2);
+  auto out = OIIO::ImageOutput::create("png");
+  if (!out) throw OutputError(path + ": no PNG writer (" + OIIO::geterror() + ")");
+  if (!out->open(path, spec) || !out->write_image(spec.format, data) || !out->close())
+    throw OutputError(path + ": cannot write PNG (" + out->geterror() + ")");
+}
+
+}  // namespace
+
+void WriteColorPng(const Layers& l, const std::string& path) {
+  OIIO::ImageSpec spec(l.width, l.height, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  WritePng(path, spec, l.color.data());
+}
+
+void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path) {
+  std::vector<uint8_t> px(layer.size());
+  for (size_t k = 0; k < layer.size(); ++k) px[k] = static_cast<uint8_t>(std::lround(std::clamp(layer[k], 0.0f, 1.0f) * 255));
+  OIIO::ImageSpec spec(l.width, l.height, 1, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", "Linear");  // gAMA 1.0: data, not colour
+  WritePng(path, spec, px.data());
+}
+
+void WriteIdPng(const Layers& l, const std::string& path) {
+  std::vector<uint16_t> px(l.id.size());
+  for (size_t k = 0; k < l.id.size(); ++k) px[k] = static_cast<uint16_t>(l.id[k] + 1);
+  OIIO::ImageSpec spec(l.width, l.height, 1, OIIO::TypeDesc::UINT16);
+  spec.attribute("oiio:ColorSpace", "Linear");
+  WritePng(path, spec, px.data());
+}
+
+// ---- NAME.inc section.
+std::string TextureInc(const std::string& n, const LayerSize& size, bool with_images) {
+  std::string s;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "#declare %s_Px_Per_Mm = %.17g;\n", n.c_str(), size.px_per_mm);
+  s += buf;
+  s += "// The seed's plastic model: little diffuse (the glass is lit through), a\n"
+       "// sharp highlight and a faint reflection.\n";
+  s += "#declare " + n + "_Finish = finish { ambient 0 emission 0 diffuse 0.1 specular 0.6 roughness 0.004 reflection { 0.04 } }\n";
+  s += "#declare " + n + "_Lead_Finish = finish { ambient 0 emission 0 diffuse 0.5 specular 0.15 roughness 0.05 metallic }\n";
+  s += "#declare " + n + "_Lead_Color = rgb <0.025, 0.025, 0.028>;\n";
+  s += "#declare " + n + "_Clear_Color = rgbf <1, 1, 1, 0.96>;  // clear glass (filter layer 0)\n";
+  if (!with_images) {
+    s += "// No image layers were written (--formats without png): plain glass.\n";
+    s += "#declare " + n + "_Pigment = pigment { rgbf <0.8, 0.8, 0.8, 0.95> }\n";
+    s += "#declare " + n + "_Texture = texture { pigment { " + n + "_Pigment } finish { " + n + "_Finish } }\n";
+    return s;
+  }
+  const std::string col = n + "_color.png", fil = n + "_filter.png", lea = n + "_lead.png";
+  s += "// Image layers (found in the working directory or the library path):\n";
+  s += "// " + col + " (sRGB colour), " + fil + " (pigment density, linear), " + lea + " (lead coverage, linear).\n";
+  s += "// Each covers <0,0>-<1,1> (planar, once) and is scaled to the window below.\n";
+  s += "#declare " + n + "_Color_Pigment = pigment { image_map { png \"" + col + "\" gamma srgb map_type 0 once filter all 1 } }\n";
+  s += "#declare " + n + "_Glass_Pigment = pigment {\n  image_pattern { png \"" + fil + "\" gamma 1.0 map_type 0 once }\n"
+       "  pigment_map { [0 " + n + "_Clear_Color] [1 " + n + "_Color_Pigment] }\n}\n";
+  std::snprintf(buf, sizeof buf, "  scale <%s_Width, %s_Height, 1>\n", n.c_str(), n.c_str());
+  const std::string scale = buf;
+  const std::string lead_pattern = "  image_pattern { png \"" + lea + "\" gamma 1.0 map_type 0 once }\n";
+  s += "// Colour and filter per texel, lead dark; x in [0, " + n + "_Width], y in [0, " + n + "_Height].\n";
+  s += "#declare " + n + "_Pigment = pigment {\n" + lead_pattern + "  pigment_map { [0 " + n + "_Glass_Pigment] [1 " + n +
+       "_Lead_Color] }\n" + scale + "}\n";
+  s += "// For a single-surface pane: glass finish on the glass, lead finish on the lead.\n";
+  s += "#declare " + n + "_Texture = texture {\n" + lead_pattern + "  texture_map {\n    [0 pigment { " + n +
+       "_Glass_Pigment } finish { " + n + "_Finish }]\n    [1 pigment { " + n + "_Lead_Color } finish { " + n +
+       "_Lead_Finish }]\n  }\n" + scale + "}\n";
+  return s;
+}
+
+// ---- Pipeline stage (order 20).
+namespace {
+
+struct RawLayerOptions {
+  std::string px_per_mm, max_screen_px = "1024", max_image_mb = "1024", border_falloff = "0", blend = "10";
+  std::string amount = "0.25", scale = "30", octaves = "4", clouding = "0.5", glass_seed = "0";
+};
+RawLayerOptions& Raw() {
+  static RawLayerOptions r;
+  return r;
+}
+
+struct Parsed {
+  LayerOptions opt;
+  double px_per_mm = 0, max_mb = 0;
+  int max_screen_px = 0;
+};
+
+Parsed ParseLayers(const CoreOptions& core) {
+  const RawLayerOptions& r = Raw();
+  Parsed p;
+  if (!r.px_per_mm.empty()) {
+    p.px_per_mm = ParseDouble("--px-per-mm", r.px_per_mm);
+    CheckPositive("--px-per-mm", p.px_per_mm, 1000);
+  }
+  int64_t msp = ParseInt("--max-screen-px", r.max_screen_px);
+  if (msp <= 0 || msp > 1000000) throw InputError("--max-screen-px: must be in [1, 1000000]");
+  p.max_screen_px = static_cast<int>(msp);
+  p.max_mb = ParseDouble("--max-image-mb", r.max_image_mb);
+  CheckPositive("--max-image-mb", p.max_mb, 1e7);
+  LayerOptions& o = p.opt;
+  o.came = core.came_style == "none" ? 0 : core.came;
+  o.border_came = core.came_style == "none" ? 0 : core.border_came;
+  o.border_falloff = ParseDouble("--border-falloff", r.border_falloff);
+  CheckRange("--border-falloff", o.border_falloff, 0, 1000);
+  o.blend = ParseDouble("--blend", r.blend);
+  CheckRange("--blend", o.blend, 0, 1000);
+  o.look.amount = ParseDouble("--glass-amount", r.amount);
+  CheckRange("--glass-amount", o.look.amount, 0, 1);
+  o.look.scale = ParseDouble("--glass-scale", r.scale);
+  CheckPositive("--glass-scale", o.look.scale, 1e6);
+  int64_t oct = ParseInt("--glass-octaves", r.octaves);
+  if (oct < 0 || oct > 12) throw InputError("--glass-octaves: must be in [0, 12]");
+  o.look.octaves = static_cast<int>(oct);
+  o.look.clouding = ParseDouble("--glass-clouding", r.clouding);
+  CheckRange("--glass-clouding", o.look.clouding, 0, 1);
+  int64_t gs = ParseInt("--glass-seed", r.glass_seed);
+  if (gs < 0) throw InputError("--glass-seed: must be a non-negative integer");
+  o.look.seed = ColorKey(core.seed, static_cast<uint64_t>(gs), 3);
+  o.threads = core.threads > 0 ? core.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return p;
+}
+
+void AddOptions(CLI::App& app) {
+  RawLayerOptions& r = Raw();
+  app.add_option("--px-per-mm", r.px_per_mm, "image-layer resolution, texels per mm (overrides --max-screen-px)")->type_name("R");
+  app.add_option("--max-screen-px", r.max_screen_px,
+                 "largest on-screen size of the window in pixels: maps get 2 texels per pixel over the larger side")
+      ->type_name("N")->capture_default_str();
+  app.add_option("--max-image-mb", r.max_image_mb, "refuse image layers needing more working memory than this")->type_name("MB")->capture_default_str();
+  app.add_option("--border-falloff", r.border_falloff, "lead edge blend width, mm (0: exact antialiased edge)")->type_name("MM")->capture_default_str();
+  app.add_option("--blend", r.blend, "with --came 0: colour blend width across cell edges, mm")->type_name("MM")->capture_default_str();
+  app.add_option("--glass-amount", r.amount, "glass look: most clear glass mixed into the pigment, 0 (flat) to 1")->type_name("A")->capture_default_str();
+  app.add_option("--glass-scale", r.scale, "glass look: turbulence scale, mm")->type_name("MM")->capture_default_str();
+  app.add_option("--glass-octaves", r.octaves, "glass look: turbulence octaves")->type_name("N")->capture_default_str();
+  app.add_option("--glass-clouding", r.clouding, "glass look: pull of extreme mixes toward the even mix, 0 to 1")->type_name("C")->capture_default_str();
+  app.add_option("--glass-seed", r.glass_seed, "glass look: noise seed (with --seed)")->type_name("N")->capture_default_str();
+}
+
+void Check(const CoreOptions& core) {
+  Parsed p = ParseLayers(core);
+  if (core.formats.count("png")) ChooseLayerSize(core.width, core.height, p.px_per_mm, p.max_screen_px, p.max_mb);
+}
+
+void Run(RunContext& ctx) {
+  const bool png = ctx.WantsFormat("png"), inc = ctx.WantsFormat("inc");
+  if (!png && !inc) return;
+  Parsed p = ParseLayers(ctx.core);
+  const std::string& n = ctx.core.name;
+  LayerSize size = ChooseLayerSize(ctx.layout.outline.width, ctx.layout.outline.height, p.px_per_mm, p.max_screen_px, p.max_mb);
+  if (png) {
+    if (ctx.layout.cells.size() > 65534)
+      throw InputError("--formats: png: the 16-bit id layer holds at most 65534 cells (this window has " +
+                       std::to_string(ctx.layout.cells.size()) + "); raise --cell or drop png");
+    Layers L = RasterizeLayers(ctx.layout, ctx.colors, ctx.densities, size, p.opt);
+    WriteColorPng(L, ctx.out->Stage(n + "_color.png"));
+    WriteGreyPng(L, L.filter, ctx.out->Stage(n + "_filter.png"));
+    WriteGreyPng(L, L.lead, ctx.out->Stage(n + "_lead.png"));
+    WriteIdPng(L, ctx.out->Stage(n + "_id.png"));
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "{\"color\": \"%s_color.png\", \"filter\": \"%s_filter.png\", \"lead\": \"%s_lead.png\", "
+                  "\"id\": \"%s_id.png\", \"px_per_mm\": %.17g, \"width\": %d, \"height\": %d}",
+                  n.c_str(), n.c_str(), n.c_str(), n.c_str(), size.px_per_mm, size.width, size.height);
+    ctx.json.top_level.push_back({"images", buf});
+    ctx.summary.push_back("png " + std::to_string(size.width) + "x" + std::to_string(size.height));
+  }
+  if (inc)
+    ctx.inc_sections.push_back({20, n + "_Pigment, " + n + "_Finish, " + n + "_Texture (image layers)",
+                                TextureInc(n, size, png)});
+}
+
+}  // namespace
+
+GLASSGEN_REGISTER_STAGE(Stage{"layers", 20, AddOptions, Check, Run, {"png", "inc"}});
+
+}  // namespace glassgen
