@@ -323,7 +323,7 @@ int RunWindow(CoreOptions& o, long long max_memory_mb) {
   const std::vector<int> under_came = PiecesUnderCame(o, layout);
   CheckPiecesUnderCame(o, layout, under_came);
   const auto t_cells = std::chrono::steady_clock::now();
-  RunContext ctx{o, layout, out.get(), {}, {}, {}, {}, {}, {}};
+  RunContext ctx{o, layout, out.get(), {}, {}, {}, {}, {}, {}, {}};
   if (!under_came.empty()) {
     std::string ids = "[" + IdList(under_came, under_came.size()) + "]";
     ctx.json.top_level.push_back({"covered_by_came", ids});
