@@ -48,7 +48,14 @@ void ClipConvex(LabeledPolygon& poly, const Polygon& clip, long long border_labe
 // accuracy carry no geometry: glassgen and its CGAL check both apply this.
 void MergeShortEdges(LabeledPolygon& poly, double eps);
 
+// Drops vertices between two edges with the same label (a clip line that
+// grazed a vertex can split one edge in two; it is still one edge).
+void MergeSameLabelRuns(LabeledPolygon& poly);
+
 // Polygon inset by distance d (convex CCW in, convex CCW out; may be empty).
 Polygon InsetConvex(const Polygon& poly, double d);
+
+// Clips segment a-b to a convex CCW polygon (Liang-Barsky); false when nothing is left.
+bool ClipSegmentConvex(Vec2& a, Vec2& b, const Polygon& convex);
 
 }  // namespace glassgen

@@ -65,27 +65,6 @@ Polygon InsetPiece(const Polygon& poly, const std::vector<double>& dist, const P
   return p;
 }
 
-bool ClipSegmentConvex(Vec2& a, Vec2& b, const Polygon& poly) {
-  double t0 = 0, t1 = 1;
-  const Vec2 a0 = a, d = b - a;
-  for (size_t k = 0; k < poly.size(); ++k) {
-    Vec2 p = poly[k], e = poly[(k + 1) % poly.size()] - p;
-    // Inside is to the left of each edge: Cross(e, x - p) >= 0.
-    double num = Cross(e, a0 - p), den = Cross(e, d);
-    if (den == 0) {
-      if (num < 0) return false;
-      continue;
-    }
-    double t = -num / den;
-    if (den > 0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
-    if (t0 >= t1) return false;
-  }
-  if (t0 > 0) a = a0 + t0 * d;
-  if (t1 < 1) b = a0 + t1 * d;
-  return true;
-}
-
 namespace detail {
 
 int VertexWelder::Id(Vec2 p) {

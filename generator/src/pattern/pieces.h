@@ -71,9 +71,6 @@ PieceSet BuildPieces(const Layout& layout, const PieceOptions& options);
 Polygon InsetPiece(const Polygon& poly, const std::vector<double>& dist, const Polygon& outline,
                    double outline_dist);
 
-// Clips segment a-b to a convex CCW polygon; false when nothing is left.
-bool ClipSegmentConvex(Vec2& a, Vec2& b, const Polygon& convex);
-
 // Centroid of a polygon (vertex mean when degenerate).
 Vec2 Centroid(const Polygon& poly);
 

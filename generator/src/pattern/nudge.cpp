@@ -1,0 +1,173 @@
+#include "pattern/nudge.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cells/delaunay.h"
+#include "pattern/pieces.h"
+
+namespace glassgen {
+namespace {
+
+constexpr double kMargin = 1.05;  // aim a little past each limit
+
+// Site c's cell among the candidates, clipped to the outline; labels: the
+// site across each edge, or -1 - e for outline edge e.
+LabeledPolygon NearCell(const Outline& outline, const std::vector<Vec2>& sites, int c, const std::vector<int>& cand) {
+  LabeledPolygon poly;
+  const Vec2 p = sites[size_t(c)];
+  for (Vec2 v : outline.polygon) poly.vertices.push_back(v - p);
+  for (size_t e = 0; e < outline.polygon.size(); ++e) poly.labels.push_back(-1 - static_cast<long long>(e));
+  for (int j : cand) {
+    if (j == c) continue;
+    const Vec2 n = sites[size_t(j)] - p;
+    ClipHalfPlane(poly, n, 0.5 * Dot(n, n), j, 0);
+  }
+  for (Vec2& v : poly.vertices) v = v + p;
+  // A bisector through a vertex leaves a zero-length edge: not lead.
+  MergeShortEdges(poly, 1e-9 * std::max(1.0, outline.width + outline.height));
+  MergeSameLabelRuns(poly);
+  return poly;
+}
+
+double Shortfall(double value, double limit) {
+  return limit > 0 && value < kMargin * limit ? 1 - value / (kMargin * limit) : 0;
+}
+
+// The violation of one cell: its glass template and its lead edges.
+double CellViolation(const LabeledPolygon& cell, const Polygon& inner, const Outline& outline, const NudgeOptions& o) {
+  if (cell.vertices.size() < 3) return 3;  // a vanished cell: as bad as it gets
+  std::vector<double> dist(cell.vertices.size());
+  for (size_t e = 0; e < dist.size(); ++e) dist[e] = cell.labels[e] >= 0 ? o.heart / 2 : 0;
+  const Polygon cut = InsetPiece(cell.vertices, dist, outline.polygon, (o.border_came + o.heart) / 2);
+  const double area = cut.size() >= 3 ? SignedArea(cut) : 0;
+  double v = Shortfall(area, o.cut.min_piece) + Shortfall(detail::CaliperWidth(cut), o.cut.min_width);
+  if (cut.size() >= 3) v += Shortfall(detail::MinInteriorAngle(cut), o.cut.min_angle);
+  const size_t n = cell.vertices.size();
+  for (size_t e = 0; e < n; ++e) {
+    if (cell.labels[e] < 0) continue;
+    Vec2 a = cell.vertices[e], b = cell.vertices[(e + 1) % n];
+    const double full = Length(b - a);
+    if (!ClipSegmentConvex(a, b, inner)) continue;
+    const double len = Length(b - a);
+    const double s = Shortfall(len, o.cut.min_edge);
+    // An edge the border came shortens may also vanish under it.
+    v += 0.5 * (len < full * (1 - 1e-9) ? std::min(s, len / (kMargin * o.cut.min_edge)) : s);
+  }
+  return v;
+}
+
+// Candidates for the cells of `near`: their 2-ring in the Delaunay graph.
+std::vector<int> TwoRing(const SiteDelaunay& dt, const std::vector<int>& near) {
+  std::vector<int> out(near);
+  for (int c : near)
+    for (const int* q = dt.NeighborsBegin(c); q != dt.NeighborsEnd(c); ++q) {
+      out.push_back(*q);
+      for (const int* r = dt.NeighborsBegin(*q); r != dt.NeighborsEnd(*q); ++r) out.push_back(*r);
+    }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+double Violation(const Outline& outline, const Polygon& inner, const std::vector<Vec2>& sites,
+                 const std::vector<int>& cells, const std::vector<int>& cand, const NudgeOptions& o) {
+  double v = 0;
+  for (int c : cells) v += CellViolation(NearCell(outline, sites, c, cand), inner, outline, o);
+  return v;
+}
+
+Polygon InnerOutline(const Outline& outline, const NudgeOptions& o) {
+  Polygon inner = o.border_came > 0 ? InsetConvex(outline.polygon, o.border_came / 2) : outline.polygon;
+  return inner.size() >= 3 ? inner : outline.polygon;
+}
+
+// One least-norm step on the sites `movable` for the neighbourhood `cells`.
+bool Step(const Outline& outline, const Polygon& inner, const Polygon& keep_in, std::vector<Vec2>& sites,
+          const std::vector<int>& cells, const std::vector<int>& movable, const std::vector<int>& cand,
+          double scale, const NudgeOptions& o) {
+  const double v0 = Violation(outline, inner, sites, cells, cand, o);
+  if (v0 <= 0) return false;
+  const double h = 1e-4 * scale;
+  std::vector<Vec2> g(movable.size());
+  double g2 = 0;
+  for (size_t m = 0; m < movable.size(); ++m) {
+    Vec2& s = sites[size_t(movable[m])];
+    const Vec2 keep = s;
+    s.x += h;
+    g[m].x = (Violation(outline, inner, sites, cells, cand, o) - v0) / h;
+    s = keep;
+    s.y += h;
+    g[m].y = (Violation(outline, inner, sites, cells, cand, o) - v0) / h;
+    s = keep;
+    g2 += Dot(g[m], g[m]);
+  }
+  if (!(g2 > 0)) return false;
+  // Least-norm step to V = 0, at most a fifth of the spacing for any site.
+  double t = v0 / g2, longest = 0;
+  for (const Vec2& d : g) longest = std::max(longest, t * Length(d));
+  if (longest > 0.2 * scale) t *= 0.2 * scale / longest;
+  const std::vector<Vec2> before = sites;
+  for (int half = 0; half < 6; ++half, t *= 0.5) {
+    for (size_t m = 0; m < movable.size(); ++m) {
+      Vec2 p = before[size_t(movable[m])] - t * g[m];
+      sites[size_t(movable[m])] = ContainsConvex(keep_in, p) ? p : before[size_t(movable[m])];
+    }
+    if (Violation(outline, inner, sites, cells, cand, o) < v0) return true;
+  }
+  sites = before;
+  return false;
+}
+
+// Moves site k by `dist` straight away from its nearest Delaunay neighbour.
+void Escape(const SiteDelaunay& dt, int k, double dist, const Polygon& keep_in, std::vector<Vec2>& sites) {
+  const Vec2 p = sites[size_t(k)];
+  int best = -1;
+  for (const int* q = dt.NeighborsBegin(k); q != dt.NeighborsEnd(k); ++q)
+    if (best < 0 || Length(sites[size_t(*q)] - p) < Length(sites[size_t(best)] - p)) best = *q;
+  if (best < 0) return;
+  const Vec2 d = p - sites[size_t(best)];
+  const double l = Length(d);
+  if (!(l > 0)) return;
+  const Vec2 to = p + (dist / l) * d;
+  if (ContainsConvex(keep_in, to)) sites[size_t(k)] = to;
+}
+
+}  // namespace
+
+double LocalViolation(const Outline& outline, const std::vector<Vec2>& sites, int k, const std::vector<int>& near,
+                      const NudgeOptions& o) {
+  return CellViolation(NearCell(outline, sites, k, near), InnerOutline(outline, o), outline, o);
+}
+
+NudgeResult NudgeSites(const Outline& outline, std::vector<Vec2>& sites, const NudgeOptions& o,
+                       const std::function<std::vector<int>(const std::vector<Vec2>&)>& flagged) {
+  NudgeResult r;
+  if (sites.empty()) return r;
+  const std::vector<Vec2> start = sites;
+  const Polygon inner = InnerOutline(outline, o);
+  const double scale = std::sqrt(outline.Area() / static_cast<double>(sites.size()));
+  // Sites stay a hair inside the outline (a cell needs its site inside).
+  Polygon keep_in = InsetConvex(outline.polygon, 1e-3 * scale);
+  if (keep_in.size() < 3) keep_in = outline.polygon;
+  for (r.rounds = 1;; ++r.rounds) {
+    const std::vector<int> bad = flagged(sites);
+    r.flagged_left = bad.size();
+    if (bad.empty() || r.rounds >= o.max_rounds) break;
+    const SiteDelaunay dt(sites, outline.polygon);
+    for (int k : bad) {
+      std::vector<int> cells{k};
+      for (const int* q = dt.NeighborsBegin(k); q != dt.NeighborsEnd(k); ++q) cells.push_back(*q);
+      const std::vector<int> cand = TwoRing(dt, cells);
+      int steps = 0;
+      while (steps < 4 && Step(outline, inner, keep_in, sites, cells, cells, cand, scale, o)) ++steps;
+      r.moves += steps;
+      // Stuck on a plateau (e.g. a vanished cell): step away from the nearest site.
+      if (steps == 0 && Violation(outline, inner, sites, cells, cand, o) > 0) Escape(dt, k, 0.25 * scale, keep_in, sites);
+    }
+  }
+  for (size_t k = 0; k < sites.size(); ++k) r.max_shift = std::max(r.max_shift, Length(sites[k] - start[k]));
+  return r;
+}
+
+}  // namespace glassgen

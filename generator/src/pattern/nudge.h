@@ -1,0 +1,48 @@
+// Cuttable by construction: moves Voronoi sites, each as little as it can,
+// until their pieces pass the cuttability checks (cuttability.h). Used for
+// photo layouts (photo/), open to any site set (e.g. --fix-small nudge).
+//
+// Method: the caller's exact check (cells, pieces, CheckCuttability) names
+// the flagged sites; for each, a local violation
+//   V = sum over the site's cell and its neighbours' cells of
+//       max(0, 1 - cut area / (1.05 min_piece)) + max(0, 1 - width / (1.05 min_width))
+//     + max(0, 1 - min angle / (1.05 min_angle))
+//     + per interior lead edge shorter than 1.05 min_edge: its shortfall / min_edge
+//       (an edge the border came cuts may instead vanish under it)
+// is recomputed from local cells (half-planes of the 2-ring of Delaunay
+// neighbours, clipped to the outline, inset like the glass templates), and
+// the site and its neighbours take the least-norm Gauss-Newton step that
+// drives V to zero (forward-difference gradient), halved until V drops.
+// Rounds repeat until the exact check passes or max_rounds is reached.
+#pragma once
+#include <functional>
+#include <vector>
+
+#include "geom/outline.h"
+#include "pattern/cuttability.h"
+
+namespace glassgen {
+
+struct NudgeOptions {
+  CutOptions cut;
+  double heart = 1.6;         // mm
+  double border_came = 12.7;  // mm
+  int max_rounds = 40;
+};
+
+struct NudgeResult {
+  int rounds = 0;          // exact checks made
+  int moves = 0;           // local steps taken
+  double max_shift = 0;    // mm, largest distance a site moved in total
+  size_t flagged_left = 0; // sites the last exact check flagged
+};
+
+// `flagged(sites)` runs the exact check and returns the flagged site indices.
+NudgeResult NudgeSites(const Outline& outline, std::vector<Vec2>& sites, const NudgeOptions& options,
+                       const std::function<std::vector<int>(const std::vector<Vec2>&)>& flagged);
+
+// The local violation of site k's neighbourhood (exposed for tests).
+double LocalViolation(const Outline& outline, const std::vector<Vec2>& sites, int k, const std::vector<int>& near,
+                      const NudgeOptions& options);
+
+}  // namespace glassgen
