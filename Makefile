@@ -18,6 +18,12 @@ DEBIAN_PACKAGES := povray povray-includes libcgal-dev libgmp-dev libmpfr-dev lib
   python3 python3-numpy libxml2-utils pkg-config
 # Cutting patterns: tests/pattern_test.cpp checks that Inkscape reads NAME.svg's layers.
 DEBIAN_PACKAGES += inkscape
+# DXF: tests/dxf_test.cpp reads NAME.dxf back with ezdxf, Debian's (0.18) and
+# 1.4 from PyPI in $(BUILD)/venv (the venv needs python3-venv).
+DEBIAN_PACKAGES += python3-ezdxf python3-venv
+EZDXF_PYPI := ezdxf==1.4.*
+# Print PDF (NAME_pattern.pdf): cairo; tests measure it with pdfinfo/pdftoppm.
+DEBIAN_PACKAGES += libcairo2-dev poppler-utils
 # Tiled and animated renders (scripts/render_tiles.sh, scripts/animate.sh):
 # GNU parallel, rsync for its --basefile/--return; sshd and Slurm (munge, slurmctld,
 # slurmd) for the tests that start a loopback sshd and a private one-node cluster.
@@ -43,7 +49,13 @@ $(BUILD)/build.ninja: CMakeLists.txt | deps
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+# ezdxf 1.4 for tests/dxf_test.cpp (pip is a no-op when it is already there).
+$(BUILD)/venv/.ezdxf: Makefile | deps
+	/usr/bin/python3 -m venv $(BUILD)/venv
+	$(BUILD)/venv/bin/pip install -q --disable-pip-version-check '$(EZDXF_PYPI)'
+	touch $@
+
+test: build $(BUILD)/venv/.ezdxf
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 scene: build

@@ -24,10 +24,12 @@ namespace {
 struct PatternArgs {
   std::string min_piece = "200", min_width = "12", min_angle = "30", min_edge = "auto";
   std::string fix_small = "none", print, waste = "0.25";
+  std::string dxf_version = "2000", dxf_layers = "cut";
   // Parsed in Check.
   CutOptions cut;
   bool merge = false;
   double waste_factor = 0.25;
+  DxfOptions dxf;
 };
 PatternArgs& Args() {
   static PatternArgs a;
@@ -48,6 +50,10 @@ void AddOptions(CLI::App& app) {
       ->type_name("merge|none")->capture_default_str();
   app.add_option("--print", a.print, "also write the 1:1 pattern tiled over pages NAME_page_NN.svg")
       ->type_name("a4|letter");
+  app.add_option("--dxf-version", a.dxf_version, "NAME.dxf as AutoCAD 2000 (LWPOLYLINE) or R12 (POLYLINE, old lasers and routers)")
+      ->type_name("2000|r12")->capture_default_str();
+  app.add_option("--dxf-layers", a.dxf_layers, "cut: every template on layer CUT; glass: one layer CUT_<code> per glass code")
+      ->type_name("cut|glass")->capture_default_str();
   app.add_option("--glass-waste", a.waste, "waste factor added to glass areas in the bill of materials")
       ->type_name("F")->capture_default_str();
 }
@@ -71,6 +77,12 @@ void Check(const CoreOptions& core) {
   a.merge = a.fix_small == "merge";
   if (!a.print.empty() && !FindPaper(a.print))
     throw InputError("--print: unknown paper '" + a.print + "' (a4, letter)");
+  auto version = ParseDxfVersion(a.dxf_version);
+  if (!version) throw InputError("--dxf-version: unknown version '" + a.dxf_version + "' (2000, r12)");
+  auto layers = ParseDxfLayers(a.dxf_layers);
+  if (!layers) throw InputError("--dxf-layers: unknown choice '" + a.dxf_layers + "' (cut, glass)");
+  a.dxf.version = *version;
+  a.dxf.layers = *layers;
   a.waste_factor = ParseDouble("--glass-waste", a.waste);
   CheckRange("--glass-waste", a.waste_factor, 0, 10);
 }
@@ -111,7 +123,12 @@ void Run(RunContext& ctx) {
   const std::string& n = core.name;
   if (svg) ctx.out->WriteFile(n + ".svg", PatternSvg(doc));
   if (svg || bom_csv) ctx.out->WriteFile(n + "_bom.csv", BomToCsv(*bom));
-  if (dxf) ctx.out->WriteFile(n + ".dxf", PatternDxf(*set));
+  if (dxf) {
+    DxfOptions dxf_options = a.dxf;
+    dxf_options.codes = codes;
+    dxf_options.title = "glassgen " GLASSGEN_VERSION ": " + core.command_line;
+    ctx.out->WriteFile(n + ".dxf", PatternDxf(*set, dxf_options));
+  }
   int page_count = 0;
   if (print) {
     auto pages = PrintPages(doc, *FindPaper(a.print));

@@ -1,0 +1,149 @@
+// NAME.dxf through real readers (issue 15): ezdxf's readfile + audit() with
+// 0 errors, 0 fixes and no reader warnings, for R2000 and R12, with the cut
+// layer and with one layer per glass code; the polylines read back bitwise
+// equal to the templates in NAME.json, closed, in numbering order, and the
+// numbers as TEXT on NUMBERS. Readers: Debian's python3-ezdxf (0.18) and
+// ezdxf 1.4 from PyPI in build/venv (`make test` installs it).
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glassgen_run.h"
+
+namespace {
+
+using glassgen_test::ReadAll;
+using Poly = std::vector<std::vector<double>>;
+
+bool Exists(const std::string& p) {
+  struct stat st;
+  return stat(p.c_str(), &st) == 0;
+}
+
+std::string BuildDir() {
+  std::string bin = GLASSGEN_BIN;  // BUILD/bin/glassgen
+  return bin.substr(0, bin.rfind("/bin/"));
+}
+
+// Pythons with ezdxf: Debian's, and the venv's when `make test` made it.
+std::vector<std::string> Readers() {
+  std::vector<std::string> r = {"/usr/bin/python3"};
+  const std::string venv = BuildDir() + "/venv/bin/python";
+  if (Exists(venv)) r.push_back(venv);
+  return r;
+}
+
+// Runs `python script args...`; stdout (and stderr) into *out, returns the exit status.
+int Python(const std::string& python, const std::vector<std::string>& args, std::string* out) {
+  std::string cmd = "'" + python + "'";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return -1;
+  char buf[65536];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out->append(buf, n);
+  const int status = pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct Case {
+  const char* version;  // --dxf-version
+  const char* layers;   // --dxf-layers
+};
+
+class DxfReaders : public ::testing::TestWithParam<Case> {};
+
+TEST_P(DxfReaders, AuditCleanAndPolygonsReadBack) {
+  const Case c = GetParam();
+  const std::string dir = glassgen_test::MakeTempDir("dxf");
+  ASSERT_FALSE(dir.empty());
+  auto run = glassgen_test::Run({"window", "--name", "Pane", "--size", "300x400", "--cell", "40",
+                                 "--jitter", "1", "--seed", "4", "--came-style", "none", "--formats", "dxf,json",
+                                 "--dxf-version", c.version, "--dxf-layers", c.layers},
+                                dir, dir, 60);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto layout = nlohmann::json::parse(ReadAll(dir + "/Pane.json"));
+  // Expected: cut templates per layer in numbering order, and all numbers.
+  std::map<int, std::pair<std::string, Poly>> by_number;
+  for (const auto& cell : layout["cells"]) {
+    if (!cell.contains("cut") || cell["piece"].get<int>() == 0) continue;
+    const std::string layer = std::string(c.layers) == "glass" ? "CUT_" + cell["code"].get<std::string>() : "CUT";
+    by_number[cell["piece"].get<int>()] = {layer, cell["cut"].get<Poly>()};
+  }
+  ASSERT_GT(by_number.size(), 50u);
+  std::map<std::string, std::vector<Poly>> expected;
+  for (const auto& [n, lp] : by_number) expected[lp.first].push_back(lp.second);
+  if (std::string(c.layers) == "glass") {
+    EXPECT_GT(expected.size(), 2u) << "one layer per glass code";
+  }
+
+  for (const std::string& py : Readers()) {
+    SCOPED_TRACE(py);
+    std::string out;
+    ASSERT_EQ(Python(py, {std::string(GLASSGEN_SOURCE_DIR) + "/tests/tools/dxf_audit.py", dir + "/Pane.dxf"}, &out), 0)
+        << out;
+    auto j = nlohmann::json::parse(out);
+    SCOPED_TRACE("ezdxf " + j["ezdxf"].get<std::string>());
+    const bool r12 = std::string(c.version) == "r12";
+    EXPECT_EQ(j["version"], r12 ? "AC1009" : "AC1015");
+    if (r12) {
+      EXPECT_TRUE(j["insunits"].is_null());
+    } else {
+      EXPECT_EQ(j["insunits"], 4);
+    }
+    EXPECT_EQ(j["errors"].size(), 0u) << j["errors"].dump();
+    EXPECT_EQ(j["fixes"].size(), 0u) << j["fixes"].dump();
+    EXPECT_EQ(j["warnings"].size(), 0u) << j["warnings"].dump();
+    for (const auto& [layer, polys] : expected) {
+      SCOPED_TRACE(layer);
+      ASSERT_TRUE(j["layers"].contains(layer));
+      EXPECT_NE(j["layer_table"].dump().find("\"" + layer + "\""), std::string::npos);
+      const auto& got = j["layers"][layer];
+      EXPECT_EQ(got["open"], 0);
+      ASSERT_EQ(got["polylines"].size(), polys.size());
+      for (size_t k = 0; k < polys.size(); ++k)  // shortest round-trip both ways: bitwise equal
+        EXPECT_EQ(got["polylines"][k].get<Poly>(), polys[k]) << "polyline " << k;
+    }
+    // Nothing else is cut: every polyline is on a cut layer we expect.
+    for (auto it = j["layers"].begin(); it != j["layers"].end(); ++it)
+      if (!it.value()["polylines"].empty()) {
+        EXPECT_TRUE(expected.count(it.key())) << it.key();
+      }
+    ASSERT_TRUE(j["layers"].contains("NUMBERS"));
+    EXPECT_EQ(j["layers"]["NUMBERS"]["texts"].size(), by_number.size());
+    EXPECT_EQ(j["layers"]["NUMBERS"]["texts"][0], "1");
+  }
+  if (Readers().size() < 2) GTEST_SKIP() << "ezdxf 1.4 not in " << BuildDir() << "/venv (make test installs it)";
+  glassgen_test::RemoveTree(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Versions, DxfReaders,
+                         ::testing::Values(Case{"2000", "cut"}, Case{"2000", "glass"}, Case{"r12", "cut"},
+                                           Case{"r12", "glass"}),
+                         [](const auto& info) {
+                           return std::string(info.param.version == std::string("r12") ? "R12" : "R2000") + "_" +
+                                  info.param.layers;
+                         });
+
+TEST(DxfCli, UnknownVersionOrLayersIsBadInput) {
+  const std::string dir = glassgen_test::MakeTempDir("dxf-bad");
+  for (auto [flag, value] : {std::pair{"--dxf-version", "14"}, std::pair{"--dxf-layers", "colour"}}) {
+    auto r = glassgen_test::Run({"window", "--formats", "dxf", "--out", dir + "/o", flag, value}, dir,
+                                dir, 60);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find(std::string("glassgen: ") + flag + ": "), std::string::npos) << r.err;
+    EXPECT_FALSE(Exists(dir + "/o/Window.dxf"));
+  }
+  glassgen_test::RemoveTree(dir);
+}
+
+}  // namespace
