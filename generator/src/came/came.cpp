@@ -485,18 +485,21 @@ void Run(RunContext& ctx) {
     object = CameObjectSdl(ctx.layout, geo, params, repr, n);
   }
   const bool has = !object.empty();
+  // NAME.json "came": the dimensions whatever --formats asks; the model's
+  // figures (facets, areas) only when NAME.inc has the model.
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "{\"style\": \"%s\", \"repr\": \"%s\", \"face\": %.17g, \"heart\": %.17g, \"border\": %.17g, "
+                "\"depth\": %.17g",
+                o.came_style.c_str(), ToString(repr).c_str(), o.came, o.heart, o.border_came, o.came_depth);
+  std::string json = buf;
   if (geometry) {
     ctx.summary.push_back("came " + ToString(repr) + " " + std::to_string(geo.facet_count) + " facets");
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "{\"style\": \"%s\", \"repr\": \"%s\", \"face\": %.17g, \"border\": %.17g, \"depth\": %.17g, "
-                  "\"facets\": %zu, \"lead_area\": %.17g, \"glass_area\": %.17g}",
-                  o.came_style.c_str(), ToString(repr).c_str(), o.came, o.border_came, o.came_depth, geo.facet_count,
+    std::snprintf(buf, sizeof buf, ", \"facets\": %zu, \"lead_area\": %.17g, \"glass_area\": %.17g", geo.facet_count,
                   geo.lead_area, geo.glass_area);
-    ctx.json.top_level.emplace_back("came", buf);
-  } else {
-    ctx.json.top_level.emplace_back("came", "{\"style\": \"" + o.came_style + "\", \"face\": " + Fmt(o.came) + "}");
+    json += buf;
   }
+  ctx.json.top_level.emplace_back("came", json + "}");
   if (!ctx.WantsFormat("inc")) return;
 
   // Order 30: the came.

@@ -40,7 +40,7 @@ struct DxfOptions {
   DxfVersion version = DxfVersion::R2000;
   DxfLayers layers = DxfLayers::Cut;
   std::vector<std::string> codes;  // glass code per piece (PieceSet order); needed for Glass
-  std::string title;               // the 999 comment line (e.g. the command line)
+  std::string title;               // the 999 comment line
 };
 
 std::string PatternDxf(const PieceSet& set, const DxfOptions& options = {});

@@ -126,7 +126,8 @@ void Run(RunContext& ctx) {
   if (dxf) {
     DxfOptions dxf_options = a.dxf;
     dxf_options.codes = codes;
-    dxf_options.title = "glassgen " GLASSGEN_VERSION ": " + core.command_line;
+    // Not the command line: it names --out, and the bytes must not depend on where they go.
+    dxf_options.title = "glassgen " GLASSGEN_VERSION ": " + n + " cutting templates, millimetres";
     ctx.out->WriteFile(n + ".dxf", PatternDxf(*set, dxf_options));
   }
   int page_count = 0;
