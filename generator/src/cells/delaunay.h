@@ -26,7 +26,7 @@ class SiteDelaunay {
 
   size_t size() const { return sites_.size(); }
   const std::vector<Vec2>& sites() const { return sites_; }
-  // Delaunay neighbours of site i among the real sites (CSR, counter-clockwise).
+  // Delaunay neighbours of site i among the real sites (CSR, ascending).
   const int* NeighborsBegin(int i) const { return &adj_[static_cast<size_t>(off_[static_cast<size_t>(i)])]; }
   const int* NeighborsEnd(int i) const { return &adj_[static_cast<size_t>(off_[static_cast<size_t>(i) + 1])]; }
 
