@@ -34,17 +34,12 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(benchmark QUIET)
 
-# The library: every module of the pipeline, linked by the command, tests and benchmarks.
-file(GLOB GLASSGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/generator/src/*/*.cpp)
-# OBJECT: every module is linked, so stages that register themselves are kept.
-add_library(glassgen_lib OBJECT ${GLASSGEN_SOURCES})
-target_include_directories(glassgen_lib PUBLIC ${CMAKE_SOURCE_DIR}/generator/src)
-target_compile_definitions(glassgen_lib PUBLIC GLASSGEN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(glassgen_lib PUBLIC CGAL::CGAL PkgConfig::OIIO
-                      nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+# The libraries, one per folder of generator/src (generator/src/CMakeLists.txt).
+set(GLASSGEN_VERSION ${PROJECT_VERSION})
+add_subdirectory(generator/src)
 
 add_executable(glassgen ${CMAKE_SOURCE_DIR}/generator/cmd/glassgen.cpp)
-target_link_libraries(glassgen PRIVATE glassgen_lib)
+target_link_libraries(glassgen PRIVATE glassgen_app)
 
 # stitch: assembles tiled renders (scripts/render_tiles.sh); OpenImageIO only.
 add_executable(stitch ${CMAKE_SOURCE_DIR}/generator/tools/stitch.cpp)
@@ -56,10 +51,25 @@ find_package(GTest REQUIRED)
 enable_testing()
 include(GoogleTest)
 file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
+# What a unit test links: its folder's library (and what it reads files
+# with). Tests not listed (the black-box ones run bin/glassgen) get the
+# whole pipeline.
+set(cells_test_LIBS glassgen_cells)
+set(came_test_LIBS glassgen_came)
+set(colors_test_LIBS glassgen_color PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(layers_test_LIBS glassgen_raster PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(pattern_test_LIBS glassgen_pattern PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(pane_render_test_LIBS glassgen_came glassgen_layout PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(texture_render_test_LIBS glassgen_color PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(fuzz_regression_test_LIBS glassgen_app)
+set(reentrant_test_LIBS glassgen_app)
 foreach(src ${GLASSGEN_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE glassgen_lib GTest::gtest GTest::gtest_main)
+  if(NOT DEFINED ${name}_LIBS)
+    set(${name}_LIBS glassgen_app PkgConfig::OIIO nlohmann_json::nlohmann_json)
+  endif()
+  target_link_libraries(${name} PRIVATE ${${name}_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     GLASSGEN_BIN="$<TARGET_FILE:glassgen>"
     GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -78,6 +88,6 @@ if(benchmark_FOUND)
   foreach(src ${GLASSGEN_BENCHES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE glassgen_lib benchmark::benchmark)
+    target_link_libraries(${name} PRIVATE glassgen_app PkgConfig::OIIO benchmark::benchmark)
   endforeach()
 endif()

@@ -1,4 +1,4 @@
-// glassgen: the command. All logic is in the library (pipeline.h).
-#include "app/pipeline.h"
+// glassgen: the command. All logic is in the library (app/cli.h).
+#include "app/cli.h"
 
 int main(int argc, char** argv) { return glassgen::Main(argc, argv); }

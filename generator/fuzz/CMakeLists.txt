@@ -1,4 +1,4 @@
-# libFuzzer targets (make fuzz): the whole library built with clang, ASan and
+# libFuzzer targets (make fuzz): the libraries built with clang, ASan and
 # UBSan and coverage instrumentation, one binary per fuzz_*.cpp. A separate
 # project so the ordinary build never needs clang:
 #   cmake -S generator/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++
@@ -23,19 +23,23 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# Every library of generator/src (its CMakeLists.txt) instrumented; each
+# target links the folder it fuzzes.
 set(SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/generator/src/*/*.cpp)
-add_library(glassgen_fuzz_lib OBJECT ${LIB_SOURCES})
-target_include_directories(glassgen_fuzz_lib PUBLIC ${ROOT}/generator/src)
-target_compile_definitions(glassgen_fuzz_lib PUBLIC GLASSGEN_VERSION="${GLASSGEN_VERSION}")
-target_compile_options(glassgen_fuzz_lib PUBLIC ${SAN} -fsanitize=fuzzer-no-link)
-target_link_libraries(glassgen_fuzz_lib PUBLIC CGAL::CGAL PkgConfig::OIIO nlohmann_json::nlohmann_json
-                      CLI11::CLI11 Threads::Threads)
+add_compile_options(${SAN} -fsanitize=fuzzer-no-link)
+add_subdirectory(${ROOT}/generator/src ${CMAKE_BINARY_DIR}/src)
 
+set(fuzz_options_LIBS glassgen_app)
+set(fuzz_palette_LIBS glassgen_color)
+set(fuzz_layout_LIBS glassgen_layout)
+set(fuzz_cells_LIBS glassgen_cells)
 file(GLOB TARGETS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fuzz_*.cpp)
 foreach(src ${TARGETS})
   get_filename_component(name ${src} NAME_WE)
+  if(NOT DEFINED ${name}_LIBS)
+    set(${name}_LIBS glassgen_app)
+  endif()
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE glassgen_fuzz_lib)
+  target_link_libraries(${name} PRIVATE ${${name}_LIBS})
   target_link_options(${name} PRIVATE ${SAN} -fsanitize=fuzzer)
 endforeach()

@@ -43,8 +43,9 @@ inline bool OneLine(const std::string& m) {
 }  // namespace detail
 
 // ---- Options: NUL-separated arguments (without the program name).
-inline std::string CheckOptions(const uint8_t* data, size_t size) {
-  std::vector<std::string> args(1);
+// False when the arguments name files the option target leaves alone.
+inline bool OptionArgs(const uint8_t* data, size_t size, std::vector<std::string>& args) {
+  args.assign(1, "");
   for (size_t k = 0; k < size && args.size() <= 32; ++k) {
     if (data[k] == 0) args.emplace_back();
     else if (args.back().size() < 256) args.back() += static_cast<char>(data[k]);
@@ -54,18 +55,25 @@ inline std::string CheckOptions(const uint8_t* data, size_t size) {
   for (const auto& a : args)
     if (a.find("image:") != std::string::npos || a.find("/dev") != std::string::npos ||
         a.find("/proc") != std::string::npos || a.find("/sys") != std::string::npos)
-      return "";
+      return false;
+  return true;
+}
+
+inline std::string CheckOptions(const uint8_t* data, size_t size) {
+  std::vector<std::string> args;
+  if (!OptionArgs(data, size, args)) return "";
   std::string messages;
-  CoreOptions o;
+  WindowOptions parsed;
   int code;
   try {
-    code = glassgen::detail::DryRun(args, &messages, &o);
+    code = glassgen::detail::DryRun(args, &messages, &parsed);
   } catch (const std::exception& e) {
     return std::string("exception escaped DryRun: ") + e.what();
   }
   if (code == 2) return detail::OneLine(messages) ? "" : "exit 2 without exactly one 'glassgen: ' line: " + messages;
   if (code != 0) return "exit code " + std::to_string(code) + ": " + messages;
   if (!messages.empty()) return "exit 0 with messages: " + messages;
+  const CoreOptions& o = parsed.core;
   if (!(o.width > 0 && o.width <= 1e7 && o.height > 0 && o.height <= 1e7)) return "accepted a bad --size";
   if (!(o.cell_w > 0 && o.cell_w <= 1e7 && o.cell_h > 0 && o.cell_h <= 1e7)) return "accepted a bad --cell";
   if (!(o.jitter >= 0 && o.jitter <= 1)) return "accepted a bad --jitter";

@@ -1,21 +1,31 @@
-// The command line without running it: what `glassgen ARGS` would answer
-// before computing anything. For the option fuzzer and tests; the command
-// itself is Main (pipeline.h).
+// The command line: `glassgen window` and `glassgen verify`.
+//
+// RunCommand is the whole command in-process: it owns everything it parses,
+// so it can be called any number of times with any arguments and answers as
+// a fresh process would (exit code, stdout, stderr, files).
 #pragma once
+#include <iosfwd>
 #include <string>
 #include <vector>
 
-#include "app/pipeline.h"
+#include "app/options.h"
 
 namespace glassgen {
+
+// `args` without the program name; returns the exit code (README: Exit codes).
+int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+// main(): RunCommand on argv, std::cout and std::cerr.
+int Main(int argc, char** argv);
+
 namespace detail {
 
-// Parses `args` (without the program name) and runs every check made
-// before computing: options, budgets, stage checks, the outline. Returns the
-// exit code the command would give at that point (0 when it would go on to
-// compute); messages (one line each) are appended to `messages` instead of
-// stderr; `parsed` receives the window options when the code is 0.
-int DryRun(const std::vector<std::string>& args, std::string* messages, CoreOptions* parsed = nullptr);
+// The command line without running it: what `glassgen ARGS` would answer
+// before computing anything (options, budgets, stage checks, the outline).
+// Returns that exit code (0 when it would go on to compute); messages (one
+// line each) are appended to `messages`; `parsed` receives the window
+// options when the code is 0. For the option fuzzer and tests.
+int DryRun(const std::vector<std::string>& args, std::string* messages, WindowOptions* parsed = nullptr);
 
 }  // namespace detail
 }  // namespace glassgen

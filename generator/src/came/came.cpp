@@ -1,5 +1,5 @@
-// Came geometry (order 30: NAME_Came, NAME_Came_Depth) and the window object
-// (order 40: NAME_Glass, NAME). See came.h for the contract.
+// Came geometry (NAME_Came, NAME_Came_Depth) and the window object
+// (NAME_Glass, NAME). See came.h for the contract.
 #include "came/came.h"
 
 #include <algorithm>
@@ -8,9 +8,6 @@
 #include <tuple>
 #include <unordered_map>
 
-#include <CLI/CLI.hpp>
-
-#include "app/pipeline.h"
 #include "util/error.h"
 
 namespace glassgen {
@@ -444,26 +441,9 @@ std::string CameObjectSdl(const Layout& layout, const CameGeometry& geo, const C
   return "union {\n" + body + tex + "}\n";
 }
 
-// ---- The stage
+// ---- NAME.inc sections and NAME.json's "came"
 
 namespace {
-
-std::string g_repr = "mesh2";
-
-void AddOptions(CLI::App& app) {
-  app.add_option("--came-repr", g_repr,
-                 "advanced: POV-Ray representation of the came (mesh2, meshes, prism, box); see generator/bench/came_repr.sh")
-      ->type_name("REPR")
-      ->capture_default_str()
-      ->group("");  // hidden: for re-running the representation comparison
-}
-
-void Check(const CoreOptions& o) {
-  if (!ParseCameRepr(g_repr)) throw InputError("--came-repr: unknown representation '" + g_repr + "' (mesh2, meshes, prism, box)");
-  // A came of no depth would lie in the glass plane (coincident surfaces).
-  if (o.came_style == "geometry" && o.came > 0 && !(o.came_depth > 0))
-    throw InputError("--came-depth: must be positive with --came-style geometry (use --came-style painted for flat lead)");
-}
 
 std::string Fmt(double v) {
   char buf[64];
@@ -471,41 +451,29 @@ std::string Fmt(double v) {
   return buf;
 }
 
-void Run(RunContext& ctx) {
-  const CoreOptions& o = ctx.core;
-  const std::string& n = o.name;
-  // Model only what is written: the geometry goes into NAME.inc alone.
-  const bool geometry = o.came_style == "geometry" && o.came > 0 && ctx.WantsFormat("inc");
-  const CameRepr repr = *ParseCameRepr(g_repr);
-  CameParams params{o.came, o.border_came, o.came_depth};
-  CameGeometry geo;
-  std::string object;
-  if (geometry) {
-    geo = BuildCame(ctx.layout, params);
-    object = CameObjectSdl(ctx.layout, geo, params, repr, n);
-  }
-  const bool has = !object.empty();
-  if (geometry) {
-    ctx.summary.push_back("came " + ToString(repr) + " " + std::to_string(geo.facet_count) + " facets");
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "{\"style\": \"%s\", \"repr\": \"%s\", \"face\": %.17g, \"border\": %.17g, \"depth\": %.17g, "
-                  "\"facets\": %zu, \"lead_area\": %.17g, \"glass_area\": %.17g}",
-                  o.came_style.c_str(), ToString(repr).c_str(), o.came, o.border_came, o.came_depth, geo.facet_count,
-                  geo.lead_area, geo.glass_area);
-    ctx.json.top_level.emplace_back("came", buf);
-  } else {
-    ctx.json.top_level.emplace_back("came", "{\"style\": \"" + o.came_style + "\", \"face\": " + Fmt(o.came) + "}");
-  }
-  if (!ctx.WantsFormat("inc")) return;
+}  // namespace
 
-  // Order 30: the came.
+std::string CameJson(const CameOptions& o, const CameGeometry* geo) {
+  const CameParams& p = o.params;
+  if (!geo) return "{\"style\": \"" + o.style + "\", \"face\": " + Fmt(p.face) + "}";
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "{\"style\": \"%s\", \"repr\": \"%s\", \"face\": %.17g, \"border\": %.17g, \"depth\": %.17g, "
+                "\"facets\": %zu, \"lead_area\": %.17g, \"glass_area\": %.17g}",
+                o.style.c_str(), ToString(o.repr).c_str(), p.face, p.border, p.depth, geo->facet_count,
+                geo->lead_area, geo->glass_area);
+  return buf;
+}
+
+std::string CameInc(const std::string& n, const CameOptions& o, const std::string& object) {
+  const CameParams& p = o.params;
+  const bool has = !object.empty();
   std::string s;
-  s += "// Lead came (--came-style " + o.came_style + ", face " + Fmt(o.came) + " mm, border " + Fmt(o.border_came) +
-       " mm, depth " + Fmt(o.came_depth) + " mm).\n";
+  s += "// Lead came (--came-style " + o.style + ", face " + Fmt(p.face) + " mm, border " + Fmt(p.border) +
+       " mm, depth " + Fmt(p.depth) + " mm).\n";
   s += "// The face is the ring between each cell and its inset by half the face width\n";
   s += "// (by the border width on the outline); ridge at z = -/+ " + n + "_Came_Depth / 2.\n";
-  s += "#declare " + n + "_Came_Depth = " + Fmt(o.came_depth) + ";\n";
+  s += "#declare " + n + "_Came_Depth = " + Fmt(p.depth) + ";\n";
   s += "#declare " + n + "_Has_Came = " + (has ? "true" : "false") + ";\n";
   s += "#ifndef(" + n + "_Came_Texture)\n";
   s += "  #ifdef(SG_T_Lead)\n";
@@ -517,16 +485,17 @@ void Run(RunContext& ctx) {
   if (has) {
     s += "#declare " + n + "_Came =\n" + object;
   } else {
-    s += "// No came geometry: " +
-         std::string(o.came_style != "geometry" ? "--came-style " + o.came_style : "--came 0") +
+    s += "// No came geometry: " + std::string(o.style != "geometry" ? "--came-style " + o.style : "--came 0") +
          " (an invisible, empty-safe placeholder).\n";
     s += "#declare " + n + "_Came = box { <0, 0, 0>, <0, 0, 0> no_image no_shadow no_reflection no_radiosity }\n";
   }
-  ctx.inc_sections.push_back({30, n + "_Came_Depth, " + n + "_Has_Came, " + n + "_Came_Texture, " + n + "_Came", s});
+  return s;
+}
 
-  // Order 40: the pane (one surface, so the colour filters once) and the window.
-  const Num num(ctx.layout);
-  const Polygon& outline = ctx.layout.outline.polygon;
+std::string WindowInc(const Layout& layout, const std::string& n) {
+  // The pane is one surface, so the colour filters once.
+  const Num num(layout);
+  const Polygon& outline = layout.outline.polygon;
   std::string g;
   g += "// The glass: one polygon at z = 0 (a single surface filters once; a box would\n";
   g += "// filter twice). Without image layers it is plain clear glass. " + n + "_Outline is\n";
@@ -544,11 +513,7 @@ void Run(RunContext& ctx) {
   g += "}\n";
   g += "#declare " + n + "_Glass = object { " + n + "_Outline texture { " + n + "_Texture } }\n";
   g += "#declare " + n + " = union { object { " + n + "_Glass } object { " + n + "_Came } }\n";
-  ctx.inc_sections.push_back({40, n + "_Outline, " + n + "_Glass, " + n, g});
+  return g;
 }
-
-}  // namespace
-
-GLASSGEN_REGISTER_STAGE(Stage{"came", 30, AddOptions, Check, Run, {}});
 
 }  // namespace glassgen

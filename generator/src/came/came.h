@@ -1,4 +1,4 @@
-// Lead came as geometry (stage order 30) and the window object (order 40).
+// Lead came as geometry, and the window object of NAME.inc (glass and came).
 //
 // Contract: the came face of each cell is the ring between its polygon and
 // the polygon inset by W/2 on edges shared with a neighbour (W = --came) and
@@ -44,6 +44,15 @@ struct CameParams {
   double depth = 6.0;     // overall depth, mm (front ridge at -depth/2, back at +depth/2)
 };
 
+// The stage's options. The geometry is built only for NAME.inc, with
+// --came-style geometry and a face wider than 0.
+struct CameOptions {
+  CameParams params;
+  std::string style = "geometry";  // geometry | painted | none (--came-style)
+  CameRepr repr = CameRepr::Mesh2;  // --came-repr
+  bool geometry = true;             // style geometry and face > 0
+};
+
 // Fraction of the half depth by which the face drops from ridge to flange edge.
 constexpr double kFlangeDrop = 0.45;
 
@@ -75,6 +84,16 @@ CameGeometry BuildCame(const Layout& layout, const CameParams& params);
 // and for the stage. `name` prefixes identifiers.
 std::string CameObjectSdl(const Layout& layout, const CameGeometry& geo, const CameParams& params,
                           CameRepr repr, const std::string& name);
+
+// NAME.json's "came" section; `geo` is null when no geometry was built.
+std::string CameJson(const CameOptions& options, const CameGeometry* geo);
+// The NAME.inc section declaring NAME_Came_Depth, NAME_Has_Came,
+// NAME_Came_Texture and NAME_Came; `object` is CameObjectSdl's text, or ""
+// for an invisible placeholder (no geometry).
+std::string CameInc(const std::string& name, const CameOptions& options, const std::string& object);
+// The NAME.inc section declaring NAME_Outline, NAME_Glass and NAME (the
+// glass polygon and the came in one union).
+std::string WindowInc(const Layout& layout, const std::string& name);
 
 namespace detail {
 // Polygon inset by a distance per edge (convex CCW in/out); labels[k] of the

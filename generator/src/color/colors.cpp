@@ -5,14 +5,11 @@
 #include <cmath>
 #include <set>
 
-#include <CLI/CLI.hpp>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-#include "app/pipeline.h"
 #include "util/error.h"
 #include "util/hash.h"
-#include "util/parse.h"
 
 namespace glassgen {
 namespace detail {
@@ -248,87 +245,19 @@ CellColors ComputeColors(const Layout& layout, const ColorOptions& o) {
   return out;
 }
 
-// ---- Pipeline stage (order 10).
-namespace {
-
-struct RawColorOptions {
-  std::string colors = "udn", palette = "medieval", color_seed = "0";
-  bool distinct = false;
-};
-RawColorOptions& Raw() {
-  static RawColorOptions r;
-  return r;
+// ---- Checks made before computing.
+void CheckColorInputs(const ColorOptions& o) {
+  (void)LoadPalette("--palette", o.palette);
+  if (o.source != ColorSource::Image) return;
+  auto in = OIIO::ImageInput::open(o.image_path);
+  if (!in) throw InputError("--colors: image:" + o.image_path + ": cannot open (" + OIIO::geterror() + ")");
+  // The header's size, before anything is allocated: colours are means over
+  // cells, so a picture beyond 256 megapixels adds nothing but memory.
+  const OIIO::ImageSpec& spec = in->spec();
+  const double megapixels = static_cast<double>(spec.width) * spec.height / 1e6;
+  if (megapixels > 256)
+    throw InputError("--colors: image:" + o.image_path + ": " + std::to_string(spec.width) + "x" +
+                     std::to_string(spec.height) + " is over 256 megapixels; scale it down first");
 }
-
-ColorOptions Parse(const CoreOptions& core) {
-  const RawColorOptions& r = Raw();
-  ColorOptions o;
-  if (r.colors == "udn") o.source = ColorSource::Udn;
-  else if (r.colors == "hash") o.source = ColorSource::Hash;
-  else if (r.colors.rfind("image:", 0) == 0 && r.colors.size() > 6) {
-    o.source = ColorSource::Image;
-    o.image_path = r.colors.substr(6);
-  } else {
-    throw InputError("--colors: unknown source '" + r.colors + "' (udn, hash, image:PATH)");
-  }
-  o.palette = r.palette;
-  o.distinct_neighbors = r.distinct;
-  int64_t cs = ParseInt("--color-seed", r.color_seed);
-  if (cs < 0) throw InputError("--color-seed: must be a non-negative integer");
-  o.color_seed = static_cast<uint64_t>(cs);
-  o.seed = core.seed;
-  if (o.distinct_neighbors && o.source == ColorSource::Image)
-    throw InputError("--distinct-neighbors: cannot be combined with --colors image:PATH (colours come from the picture)");
-  return o;
-}
-
-void AddOptions(CLI::App& app) {
-  RawColorOptions& r = Raw();
-  app.add_option("--colors", r.colors, "cell colours: udn (related neighbours, uniform values), hash, image:PATH")
-      ->type_name("SOURCE")->capture_default_str();
-  std::string names;
-  for (const auto& n : PaletteNames()) names += (names.empty() ? "" : ", ") + n;
-  app.add_option("--palette", r.palette, "glass palette: " + names + ", or a palette file (see palette.h)")
-      ->type_name("NAME|FILE")->capture_default_str();
-  app.add_option("--color-seed", r.color_seed, "changes the colours only (sites stay)")->type_name("N")->capture_default_str();
-  app.add_flag("--distinct-neighbors", r.distinct, "no two neighbouring cells share a palette entry");
-}
-
-void Check(const CoreOptions& core) {
-  ColorOptions o = Parse(core);
-  Palette p = LoadPalette("--palette", o.palette);
-  (void)p;
-  if (o.source == ColorSource::Image) {
-    auto in = OIIO::ImageInput::open(o.image_path);
-    if (!in) throw InputError("--colors: image:" + o.image_path + ": cannot open (" + OIIO::geterror() + ")");
-    // The header's size, before anything is allocated: colours are means over
-    // cells, so a picture beyond 256 megapixels adds nothing but memory.
-    const OIIO::ImageSpec& spec = in->spec();
-    const double megapixels = static_cast<double>(spec.width) * spec.height / 1e6;
-    if (megapixels > 256)
-      throw InputError("--colors: image:" + o.image_path + ": " + std::to_string(spec.width) + "x" +
-                       std::to_string(spec.height) + " is over 256 megapixels; scale it down first");
-  }
-}
-
-void Run(RunContext& ctx) {
-  CellColors c = ComputeColors(ctx.layout, Parse(ctx.core));
-  ctx.values = std::move(c.values);
-  ctx.colors = std::move(c.colors);
-  ctx.color_codes = std::move(c.codes);
-  ctx.densities = std::move(c.densities);
-  auto prev = ctx.json.per_cell;
-  const RunContext* cp = &ctx;
-  ctx.json.per_cell = [prev, cp](int id, JsonWriter& w) {
-    if (prev) prev(id, w);
-    const size_t k = static_cast<size_t>(id);
-    w.Key("value").Number(cp->values[k]).Key("color").String(HexColor(cp->colors[k]));
-    w.Key("code").String(cp->color_codes[k]).Key("density").Number(cp->densities[k]);
-  };
-}
-
-}  // namespace
-
-GLASSGEN_REGISTER_STAGE(Stage{"colors", 10, AddOptions, Check, Run, {}});
 
 }  // namespace glassgen

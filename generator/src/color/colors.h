@@ -1,6 +1,6 @@
-// The colour stage (order 10): a value in [0, 1), an sRGB colour, a pigment
-// density and a glass code per cell, written to RunContext (values, colors,
-// color_codes, densities) and to NAME.json ("value", "color", "code").
+// The colour stage: a value in [0, 1), an sRGB colour, a pigment density and
+// a glass code per cell (CellColors; NAME.json writes them per cell as
+// "value", "color", "code", "density").
 //
 //   udn          uniformly distributed noise at the cell's site: gradient
 //                noise of the site (in lattice units / 4, two octaves),
@@ -44,6 +44,10 @@ struct CellColors {
 
 // Throws InputError naming --colors / --palette / --distinct-neighbors.
 CellColors ComputeColors(const Layout& layout, const ColorOptions& options);
+
+// What can be checked before computing: the palette loads, the picture's
+// header opens and is at most 256 megapixels. Throws InputError naming the flag.
+void CheckColorInputs(const ColorOptions& options);
 
 // 2-D gradient noise at integer cell (ix, iy) plus fraction (fx, fy) in
 // [0, 1)^2 with a 64-bit key: smooth, zero mean, roughly in [-1, 1].

@@ -152,13 +152,3 @@ Layout ParseLayoutJson(const std::string& text, const std::string& path) {
 }
 
 }  // namespace glassgen
-
-// ---- Pipeline stage: NAME.json, after every stage has added its fields.
-#include "app/pipeline.h"
-
-namespace glassgen {
-GLASSGEN_REGISTER_STAGE(Stage{"json", 95, nullptr, nullptr, [](RunContext& ctx) {
-                                if (!ctx.WantsFormat("json")) return;
-                                ctx.out->WriteFile(ctx.core.name + ".json", LayoutToJson(ctx.layout, ctx.json));
-                              }, {}});
-}  // namespace glassgen

@@ -1,7 +1,8 @@
 // NAME.json, the layout file ("glassgen-layout", version 1): millimetres,
 // origin at the lower-left of the outline's bounding box, y up, polygons
-// counter-clockwise without a repeated closing vertex. Later stages add
-// per-cell fields and top-level sections through LayoutJsonExtras.
+// counter-clockwise without a repeated closing vertex. The window's writer
+// (app/window_json.cpp) adds the stages' per-cell fields and top-level
+// sections through LayoutJsonExtras.
 #pragma once
 #include <functional>
 #include <string>

@@ -8,14 +8,12 @@
 #include <cstdio>
 #include <thread>
 
-#include <CLI/CLI.hpp>
 #include <OpenImageIO/imageio.h>
 
 #include "color/colors.h"
 #include "color/palette.h"
-#include "app/pipeline.h"
 #include "util/error.h"
-#include "util/parse.h"
+#include "util/output_set.h"
 
 namespace glassgen {
 namespace detail {
@@ -464,110 +462,22 @@ std::string TextureInc(const std::string& n, const LayerSize& size, bool with_im
   return s;
 }
 
-// ---- Pipeline stage (order 20).
-namespace {
-
-struct RawLayerOptions {
-  std::string px_per_mm, max_screen_px = "1024", max_image_mb = "1024", border_falloff = "0", blend = "10";
-  std::string amount = "0.25", scale = "30", octaves = "4", clouding = "0.5", glass_seed = "0";
-};
-RawLayerOptions& Raw() {
-  static RawLayerOptions r;
-  return r;
+// ---- The stage's files and its NAME.json section.
+void WriteImageLayers(const Layers& l, const std::string& name, OutputSet& out) {
+  WriteColorPng(l, out.Stage(name + "_color.png"));
+  WriteGreyPng(l, l.filter, out.Stage(name + "_filter.png"));
+  WriteGreyPng(l, l.lead, out.Stage(name + "_lead.png"));
+  WriteIdPng(l, out.Stage(name + "_id.png"));
 }
 
-struct Parsed {
-  LayerOptions opt;
-  double px_per_mm = 0, max_mb = 0;
-  int max_screen_px = 0;
-};
-
-Parsed ParseLayers(const CoreOptions& core) {
-  const RawLayerOptions& r = Raw();
-  Parsed p;
-  if (!r.px_per_mm.empty()) {
-    p.px_per_mm = ParseDouble("--px-per-mm", r.px_per_mm);
-    CheckPositive("--px-per-mm", p.px_per_mm, 1000);
-  }
-  int64_t msp = ParseInt("--max-screen-px", r.max_screen_px);
-  if (msp <= 0 || msp > 1000000) throw InputError("--max-screen-px: must be in [1, 1000000]");
-  p.max_screen_px = static_cast<int>(msp);
-  p.max_mb = ParseDouble("--max-image-mb", r.max_image_mb);
-  CheckPositive("--max-image-mb", p.max_mb, 1e7);
-  LayerOptions& o = p.opt;
-  o.came = core.came_style == "none" ? 0 : core.came;
-  o.border_came = core.came_style == "none" ? 0 : core.border_came;
-  o.border_falloff = ParseDouble("--border-falloff", r.border_falloff);
-  CheckRange("--border-falloff", o.border_falloff, 0, 1000);
-  o.blend = ParseDouble("--blend", r.blend);
-  CheckRange("--blend", o.blend, 0, 1000);
-  o.look.amount = ParseDouble("--glass-amount", r.amount);
-  CheckRange("--glass-amount", o.look.amount, 0, 1);
-  o.look.scale = ParseDouble("--glass-scale", r.scale);
-  CheckPositive("--glass-scale", o.look.scale, 1e6);
-  int64_t oct = ParseInt("--glass-octaves", r.octaves);
-  if (oct < 0 || oct > 12) throw InputError("--glass-octaves: must be in [0, 12]");
-  o.look.octaves = static_cast<int>(oct);
-  o.look.clouding = ParseDouble("--glass-clouding", r.clouding);
-  CheckRange("--glass-clouding", o.look.clouding, 0, 1);
-  int64_t gs = ParseInt("--glass-seed", r.glass_seed);
-  if (gs < 0) throw InputError("--glass-seed: must be a non-negative integer");
-  o.look.seed = ColorKey(core.seed, static_cast<uint64_t>(gs), 3);
-  o.threads = core.threads > 0 ? core.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return p;
+std::string ImagesJson(const std::string& name, const LayerSize& size) {
+  const char* n = name.c_str();
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "{\"color\": \"%s_color.png\", \"filter\": \"%s_filter.png\", \"lead\": \"%s_lead.png\", "
+                "\"id\": \"%s_id.png\", \"px_per_mm\": %.17g, \"width\": %d, \"height\": %d}",
+                n, n, n, n, size.px_per_mm, size.width, size.height);
+  return buf;
 }
-
-void AddOptions(CLI::App& app) {
-  RawLayerOptions& r = Raw();
-  app.add_option("--px-per-mm", r.px_per_mm, "image-layer resolution, texels per mm (overrides --max-screen-px)")->type_name("R");
-  app.add_option("--max-screen-px", r.max_screen_px,
-                 "largest on-screen size of the window in pixels: maps get 2 texels per pixel over the larger side")
-      ->type_name("N")->capture_default_str();
-  app.add_option("--max-image-mb", r.max_image_mb, "refuse image layers needing more working memory than this")->type_name("MB")->capture_default_str();
-  app.add_option("--border-falloff", r.border_falloff, "lead edge blend width, mm (0: exact antialiased edge)")->type_name("MM")->capture_default_str();
-  app.add_option("--blend", r.blend, "with --came 0: colour blend width across cell edges, mm")->type_name("MM")->capture_default_str();
-  app.add_option("--glass-amount", r.amount, "glass look: most clear glass mixed into the pigment, 0 (flat) to 1")->type_name("A")->capture_default_str();
-  app.add_option("--glass-scale", r.scale, "glass look: turbulence scale, mm")->type_name("MM")->capture_default_str();
-  app.add_option("--glass-octaves", r.octaves, "glass look: turbulence octaves")->type_name("N")->capture_default_str();
-  app.add_option("--glass-clouding", r.clouding, "glass look: pull of extreme mixes toward the even mix, 0 to 1")->type_name("C")->capture_default_str();
-  app.add_option("--glass-seed", r.glass_seed, "glass look: noise seed (with --seed)")->type_name("N")->capture_default_str();
-}
-
-void Check(const CoreOptions& core) {
-  Parsed p = ParseLayers(core);
-  if (core.formats.count("png")) ChooseLayerSize(core.width, core.height, p.px_per_mm, p.max_screen_px, p.max_mb);
-}
-
-void Run(RunContext& ctx) {
-  const bool png = ctx.WantsFormat("png"), inc = ctx.WantsFormat("inc");
-  if (!png && !inc) return;
-  Parsed p = ParseLayers(ctx.core);
-  const std::string& n = ctx.core.name;
-  LayerSize size = ChooseLayerSize(ctx.layout.outline.width, ctx.layout.outline.height, p.px_per_mm, p.max_screen_px, p.max_mb);
-  if (png) {
-    if (ctx.layout.cells.size() > 65534)
-      throw InputError("--formats: png: the 16-bit id layer holds at most 65534 cells (this window has " +
-                       std::to_string(ctx.layout.cells.size()) + "); raise --cell or drop png");
-    Layers L = RasterizeLayers(ctx.layout, ctx.colors, ctx.densities, size, p.opt);
-    WriteColorPng(L, ctx.out->Stage(n + "_color.png"));
-    WriteGreyPng(L, L.filter, ctx.out->Stage(n + "_filter.png"));
-    WriteGreyPng(L, L.lead, ctx.out->Stage(n + "_lead.png"));
-    WriteIdPng(L, ctx.out->Stage(n + "_id.png"));
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "{\"color\": \"%s_color.png\", \"filter\": \"%s_filter.png\", \"lead\": \"%s_lead.png\", "
-                  "\"id\": \"%s_id.png\", \"px_per_mm\": %.17g, \"width\": %d, \"height\": %d}",
-                  n.c_str(), n.c_str(), n.c_str(), n.c_str(), size.px_per_mm, size.width, size.height);
-    ctx.json.top_level.push_back({"images", buf});
-    ctx.summary.push_back("png " + std::to_string(size.width) + "x" + std::to_string(size.height));
-  }
-  if (inc)
-    ctx.inc_sections.push_back({20, n + "_Pigment, " + n + "_Finish, " + n + "_Texture (image layers)",
-                                TextureInc(n, size, png)});
-}
-
-}  // namespace
-
-GLASSGEN_REGISTER_STAGE(Stage{"layers", 20, AddOptions, Check, Run, {"png", "inc"}});
 
 }  // namespace glassgen

@@ -1,5 +1,5 @@
-// Image layers (stage order 20): the cells rasterised into the maps POV-Ray
-// samples, and the texture that uses them (NAME.inc, IncSection 20).
+// Image layers: the cells rasterised into the maps POV-Ray samples
+// (NAME_color/filter/lead/id.png), and the texture that uses them (NAME.inc).
 //
 // Raster frame: W x H texels cover the outline's bounding box exactly; texel
 // (col, row) covers x in [col, col + 1) * sx, y in (H_mm - (row + 1) sy,
@@ -38,6 +38,8 @@
 
 namespace glassgen {
 
+class OutputSet;
+
 // The seed's glass look: turbulence composites pigment with clear glass,
 // clouding pulls extreme mixes toward the even mix. amount 0: flat glass.
 struct GlassLook {
@@ -55,6 +57,14 @@ struct LayerOptions {
   double blend = 10;          // mm, only without lead
   GlassLook look;
   int threads = 1;
+};
+
+// The stage's options: how to rasterise, and how large the maps may be.
+struct ImageOptions {
+  LayerOptions layer;
+  double px_per_mm = 0;       // > 0: fixed resolution (--px-per-mm)
+  int max_screen_px = 1024;   // otherwise from the on-screen size (--max-screen-px)
+  double max_image_mb = 1024; // working-memory limit (--max-image-mb)
 };
 
 struct LayerSize {
@@ -92,6 +102,12 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
 void WriteColorPng(const Layers& l, const std::string& path);
 void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path);
 void WriteIdPng(const Layers& l, const std::string& path);
+
+// The four PNG layers as NAME_color.png, NAME_filter.png, NAME_lead.png and
+// NAME_id.png, staged in `out`.
+void WriteImageLayers(const Layers& l, const std::string& name, OutputSet& out);
+// NAME.json's "images" section (file names, resolution, size).
+std::string ImagesJson(const std::string& name, const LayerSize& size);
 
 // The NAME.inc section declaring NAME_Pigment, NAME_Finish, NAME_Texture.
 std::string TextureInc(const std::string& name, const LayerSize& size, bool with_images);

@@ -1,0 +1,111 @@
+// The options of one `glassgen window` run, parsed once (app/cli.cpp) into a
+// WindowOptions owned by the call: no option state outlives the run.
+//
+// On the command line every option is first bound as text (RawWindowOptions)
+// so that its value can be checked with a message naming the flag; the
+// Parse* functions below turn the text into each stage's own options struct
+// and throw InputError("--flag: why") on bad values. Checks that need more
+// than the text (files, budgets, the outline) are CheckWindow (window.h).
+#pragma once
+#include <cstdint>
+#include <set>
+#include <string>
+
+#include "came/came.h"
+#include "color/colors.h"
+#include "geom/outline.h"
+#include "pattern/stage.h"
+#include "raster/layers.h"
+
+namespace CLI { class App; }
+
+namespace glassgen {
+
+// Options every stage may read (the core issue's CLI contract plus the lead
+// dimensions that image layers, came geometry and cutting patterns share).
+struct CoreOptions {
+  std::string name = "Window";
+  std::string out = ".";
+  OutlineKind outline = OutlineKind::Rect;
+  double width = 600, height = 900;  // mm; rose: width only
+  double tolerance = 0.1;            // mm chord error of curves
+  double cell_w = 50, cell_h = 50;   // mm
+  double jitter = 1;
+  uint64_t seed = 1;
+  int64_t origin_i = 0, origin_j = 0;
+  std::set<std::string> formats = {"json"};
+  int threads = 0;                    // 0: all cores
+  long long max_cells = 20000000;     // budget, --max-cells
+  long long max_memory_mb = 8192;     // budget, --max-memory
+  bool quiet = false, verbose = false;
+  // Lead came, shared by image layers, came geometry and cutting patterns.
+  double came = 6.35;        // face width, mm (0: no lead)
+  double heart = 1.6;        // heart (gap between pieces), mm
+  double came_depth = 6.0;   // overall came depth, mm
+  double border_came = 12.7; // border came face width, mm
+  std::string came_style = "geometry";  // geometry | painted | none
+  std::string command_line;  // for file headers
+};
+
+struct WindowOptions {
+  CoreOptions core;
+  ColorOptions color;
+  ImageOptions images;
+  CameOptions came;
+  PatternOptions pattern;
+  bool Wants(const std::string& format) const { return core.formats.count(format) > 0; }
+};
+
+// Every value of --formats ("none": cells only, no stage runs).
+extern const char* const kFormats[];
+
+// ---- The command line's text, bound by AddWindowOptions.
+struct RawCore {
+  std::string name = "Window", out = ".", came_style = "geometry";
+  std::string outline = "rect", size = "600x900", cell = "50", jitter = "1", seed = "1", origin = "0,0",
+              tolerance = "0.1", formats = "json", came = "6.35", heart = "1.6", came_depth = "6",
+              border_came = "12.7", max_cells = "20000000", max_memory = "8192";
+  int threads = 0;
+  bool quiet = false, verbose = false;
+};
+struct RawColor {
+  std::string colors = "udn", palette = "medieval", color_seed = "0";
+  bool distinct = false;
+};
+struct RawImages {
+  std::string px_per_mm, max_screen_px = "1024", max_image_mb = "1024", border_falloff = "0", blend = "10";
+  std::string amount = "0.25", scale = "30", octaves = "4", clouding = "0.5", glass_seed = "0";
+};
+struct RawCame {
+  std::string repr = "mesh2";
+};
+struct RawPattern {
+  std::string min_piece = "200", min_width = "12", min_angle = "30", min_edge = "auto";
+  std::string fix_small = "none", print, waste = "0.25";
+};
+struct RawWindowOptions {
+  RawCore core;
+  RawColor color;
+  RawImages images;
+  RawCame came;
+  RawPattern pattern;
+};
+
+// Adds the options of `glassgen window` to `cmd`, grouped by stage in --help,
+// each bound to its field of `raw` (which must outlive the parse).
+void AddWindowOptions(CLI::App& cmd, RawWindowOptions& raw);
+
+// The parsed options; `command_line` goes into file headers.
+WindowOptions ParseWindowOptions(const RawWindowOptions& raw, const std::string& command_line);
+
+// Per stage: text to options, throwing InputError naming the flag.
+CoreOptions ParseCoreOptions(const RawCore& raw);
+ColorOptions ParseColorOptions(const RawColor& raw, const CoreOptions& core);
+ImageOptions ParseImageOptions(const RawImages& raw, const CoreOptions& core);
+CameOptions ParseCameOptions(const RawCame& raw, const CoreOptions& core);
+PatternOptions ParsePatternOptions(const RawPattern& raw, const CoreOptions& core);
+
+// Worker threads for --threads N (0: every core).
+int ThreadCount(const CoreOptions& core);
+
+}  // namespace glassgen

@@ -1,0 +1,203 @@
+// `glassgen window`: checks before computing and the pipeline (window.h).
+#include "app/window.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <ostream>
+#include <sstream>
+
+#include "geom/outline.h"
+#include "util/error.h"
+#include "util/output_set.h"
+
+namespace glassgen {
+
+void PrintMessage(std::ostream& err, const std::string& what) {
+  std::string line = "glassgen: ";
+  for (unsigned char c : what) {
+    if (c == '\n') line += "\\n";
+    else if (c < 0x20 || c == 0x7f) line += '?';
+    else line += static_cast<char>(c);
+  }
+  line += '\n';
+  err << line << std::flush;
+}
+
+std::string IdList(const std::vector<int>& ids, size_t most) {
+  std::string s;
+  for (size_t k = 0; k < ids.size() && k < most; ++k) s += (k ? ", " : "") + std::to_string(ids[k]);
+  if (ids.size() > most) s += ", ...";
+  return s;
+}
+
+namespace {
+
+std::string Approx(double v) {
+  char buf[64];
+  if (v < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
+  else std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+std::string Shortest(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// ---- Checks before computing.
+
+// Cells the window will have, roughly, before computing anything.
+double EstimateCells(const CoreOptions& o) { return (o.width / o.cell_w + 4) * (o.height / o.cell_h + 4); }
+
+// Peak bytes per cell, measured (1M cells: 0.56 GB without the JSON text,
+// 1.12 GB with it), rounded up.
+double EstimateBytesPerCell(const CoreOptions& o) { return 640.0 + (o.formats.count("json") ? 640.0 : 0.0); }
+
+// Budgets are checked before anything is allocated: refusing is better than
+// being killed by the OOM killer half way through.
+void CheckBudgets(const CoreOptions& o) {
+  const double cells = EstimateCells(o);
+  if (!(cells <= static_cast<double>(o.max_cells)))
+    throw InputError("--size/--cell: about " + Approx(cells) + " cells exceed the budget of " +
+                     std::to_string(o.max_cells) + " cells (raise it with --max-cells)");
+  const double mb = cells * EstimateBytesPerCell(o) / (1024.0 * 1024.0);
+  if (!(mb <= static_cast<double>(o.max_memory_mb)))
+    throw InputError("--size/--cell: about " + Approx(cells) + " cells need about " + Approx(mb) +
+                     " MB, over the budget of " + std::to_string(o.max_memory_mb) +
+                     " MB (raise it with --max-memory)");
+}
+
+// A came face at least as wide as a lattice cell covers every piece of a
+// square grid; after computing, any piece the face covers entirely (its
+// inset by half the face is empty) is refused by name.
+void CheckCameFitsCells(const CoreOptions& o) {
+  if (o.came > 0 && o.came_style != "none" && o.came >= std::min(o.cell_w, o.cell_h))
+    throw InputError("--came: a " + Shortest(o.came) + " mm came face is as wide as the cells (--cell " +
+                     Shortest(o.cell_w) + "x" + Shortest(o.cell_h) +
+                     "): every piece would vanish under the lead (lower --came or raise --cell)");
+}
+
+void CheckCameDepth(const CoreOptions& o) {
+  // A came of no depth would lie in the glass plane (coincident surfaces).
+  if (o.came_style == "geometry" && o.came > 0 && !(o.came_depth > 0))
+    throw InputError("--came-depth: must be positive with --came-style geometry (use --came-style painted for flat lead)");
+}
+
+// ---- Stages.
+
+Layout ComputeWindowCells(const CoreOptions& o) {
+  Outline outline = MakeOutline(o.outline, o.width, o.height, o.tolerance);
+  Lattice lattice;
+  lattice.cell_w = o.cell_w, lattice.cell_h = o.cell_h, lattice.jitter = o.jitter, lattice.seed = o.seed;
+  lattice.origin_i = o.origin_i, lattice.origin_j = o.origin_j;
+  CellOptions co;
+  co.threads = ThreadCount(o);
+  Layout layout = ComputeCells(outline, lattice, co);
+  if (layout.cells.empty()) throw InputError("--size/--cell: the window has no cells");
+  return layout;
+}
+
+// Interior pieces the came face covers entirely (their inset by half the
+// face is empty). Border pieces are left out: the border came covers them.
+std::vector<int> PiecesUnderCame(const CoreOptions& o, const Layout& layout) {
+  std::vector<int> gone;
+  if (!(o.came > 0) || o.came_style == "none") return gone;
+  for (size_t id = 0; id < layout.cells.size(); ++id) {
+    const auto& en = layout.cells[id].edge_neighbors;
+    if (std::find(en.begin(), en.end(), kBorder) != en.end()) continue;
+    Polygon glass = InsetConvex(layout.cells[id].polygon, o.came / 2);
+    if (glass.size() < 3 || !(SignedArea(glass) > 0)) gone.push_back(static_cast<int>(id));
+  }
+  return gone;
+}
+
+// More than 5% of the pieces under lead is refused; fewer are kept in the
+// layout, listed in NAME.json ("covered_by_came") and named in a warning.
+std::vector<int> CheckPiecesUnderCame(const CoreOptions& o, const Layout& layout, std::ostream& err) {
+  std::vector<int> gone = PiecesUnderCame(o, layout);
+  if (gone.size() * 20 > layout.cells.size())
+    throw InputError("--came: the " + Shortest(o.came) + " mm came face covers " + std::to_string(gone.size()) +
+                     " of " + std::to_string(layout.cells.size()) + " pieces entirely (cells " + IdList(gone, 5) +
+                     "): lower --came, raise --cell or lower --jitter");
+  if (!gone.empty())
+    PrintMessage(err, "warning: --came: the " + Shortest(o.came) + " mm came face covers " +
+                          std::to_string(gone.size()) + " piece" + (gone.size() > 1 ? "s" : "") + " entirely (cells " +
+                          IdList(gone, 8) +
+                          (o.formats.count("json") ? "; listed in " + o.name + ".json as covered_by_came)" : ")"));
+  return gone;
+}
+
+LayerSize ImageSize(const WindowOptions& o, double width_mm, double height_mm) {
+  return ChooseLayerSize(width_mm, height_mm, o.images.px_per_mm, o.images.max_screen_px, o.images.max_image_mb);
+}
+
+Layers RasterizeWindow(const WindowOptions& o, const WindowResults& r) {
+  if (r.layout.cells.size() > 65534)
+    throw InputError("--formats: png: the 16-bit id layer holds at most 65534 cells (this window has " +
+                     std::to_string(r.layout.cells.size()) + "); raise --cell or drop png");
+  return RasterizeLayers(r.layout, r.colors.colors, r.colors.densities, *r.image_size, o.images.layer);
+}
+
+bool WantsPattern(const WindowOptions& o) {
+  return o.Wants("svg") || o.Wants("dxf") || o.Wants("bom") || !o.pattern.print.empty();
+}
+
+// Colours, then what the formats need of image layers, came and pieces.
+void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::ostream& out) {
+  r.colors = ComputeColors(r.layout, o.color);
+  if (o.Wants("png") || o.Wants("inc"))
+    r.image_size = ImageSize(o, r.layout.outline.width, r.layout.outline.height);
+  if (o.Wants("png")) WriteImageLayers(RasterizeWindow(o, r), o.core.name, files);
+  // Model only what is written: the came geometry goes into NAME.inc alone.
+  if (o.came.geometry && o.Wants("inc")) r.came = BuildCame(r.layout, o.came.params);
+  if (WantsPattern(o)) {
+    r.pattern = BuildPattern(r.layout, r.colors.codes, r.colors.colors, o.pattern);
+    if (!o.core.quiet)
+      for (const auto& c : r.pattern->set.changes) out << "glassgen: " << o.core.name << ": --fix-small: " << c << "\n";
+  }
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void CheckWindow(const WindowOptions& o) {
+  CheckBudgets(o.core);
+  CheckCameFitsCells(o.core);
+  CheckColorInputs(o.color);
+  if (o.Wants("png")) (void)ImageSize(o, o.core.width, o.core.height);
+  CheckCameDepth(o.core);
+  (void)MakeOutline(o.core.outline, o.core.width, o.core.height, o.core.tolerance);
+}
+
+void RunWindow(const WindowOptions& o, std::ostream& out, std::ostream& err) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CheckWindow(o);
+  // Outputs are staged before any computing so an unwritable --out fails fast.
+  std::unique_ptr<OutputSet> files;
+  if (!o.core.formats.empty()) files = std::make_unique<OutputSet>(o.core.out);
+  WindowResults r;
+  r.layout = ComputeWindowCells(o.core);
+  r.under_came = CheckPiecesUnderCame(o.core, r.layout, err);
+  const double cells_s = SecondsSince(t0);
+  // --formats none computes the cells only (benchmarks): no stage runs.
+  if (files) {
+    RunStages(o, r, *files, out);
+    WriteWindowFiles(o, r, *files);
+    files->Commit();
+  }
+  if (o.core.quiet) return;
+  std::string extra;
+  for (const auto& s : WindowSummary(o, r)) extra += ", " + s;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%zu cells (%.3f s cells, %.3f s total)", r.layout.cells.size(), cells_s,
+                SecondsSince(t0));
+  out << "glassgen: " << o.core.name << ": " << buf << extra << "\n" << std::flush;
+}
+
+}  // namespace glassgen

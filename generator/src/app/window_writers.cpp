@@ -1,0 +1,64 @@
+// The window's files and summary as functions of the stages' results
+// (window.h): NAME.json, NAME.inc, the cutting-pattern files.
+#include <cstdio>
+
+#include "app/window.h"
+#include "layout/layout_json.h"
+#include "util/json_writer.h"
+#include "util/output_set.h"
+
+namespace glassgen {
+
+std::string WindowJson(const WindowOptions& o, const WindowResults& r) {
+  const std::string& n = o.core.name;
+  LayoutJsonExtras extras;
+  // Top-level sections in data order.
+  if (!r.under_came.empty())
+    extras.top_level.push_back({"covered_by_came", "[" + IdList(r.under_came, r.under_came.size()) + "]"});
+  if (o.Wants("png")) extras.top_level.push_back({"images", ImagesJson(n, *r.image_size)});
+  extras.top_level.push_back({"came", CameJson(o.came, r.came ? &*r.came : nullptr)});
+  if (r.pattern) {
+    extras.top_level.push_back({"bom", BomToJson(r.pattern->bom)});
+    extras.top_level.push_back({"cuttability", CuttabilityJson(*r.pattern, o.pattern)});
+  }
+  // Per cell after the layout's own fields: colours, then the piece.
+  const CellColors& c = r.colors;
+  const Pattern* pattern = r.pattern ? &*r.pattern : nullptr;
+  extras.per_cell = [&c, pattern](int id, JsonWriter& w) {
+    const size_t k = static_cast<size_t>(id);
+    w.Key("value").Number(c.values[k]).Key("color").String(HexColor(c.colors[k]));
+    w.Key("code").String(c.codes[k]).Key("density").Number(c.densities[k]);
+    if (pattern) WritePieceFields(*pattern, id, w);
+  };
+  return LayoutToJson(r.layout, extras);
+}
+
+std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowResults& r) {
+  const std::string& n = o.core.name;
+  const std::string object = r.came ? CameObjectSdl(r.layout, *r.came, o.came.params, o.came.repr, n) : "";
+  return {
+      {n + "_Pigment, " + n + "_Finish, " + n + "_Texture (image layers)", TextureInc(n, *r.image_size, o.Wants("png"))},
+      {n + "_Came_Depth, " + n + "_Has_Came, " + n + "_Came_Texture, " + n + "_Came", CameInc(n, o.came, object)},
+      {n + "_Outline, " + n + "_Glass, " + n, WindowInc(r.layout, n)},
+  };
+}
+
+void WriteWindowFiles(const WindowOptions& o, WindowResults& r, OutputSet& files) {
+  const std::string& n = o.core.name;
+  if (r.pattern)
+    r.pages = WritePatternFiles(r.layout, *r.pattern, o.pattern, {o.Wants("svg"), o.Wants("dxf"), o.Wants("bom")}, n,
+                                files);
+  if (o.Wants("inc")) files.WriteFile(n + ".inc", IncludeFile(n, o.core.command_line, r.layout, WindowIncSections(o, r)));
+  if (o.Wants("json")) files.WriteFile(n + ".json", WindowJson(o, r));
+}
+
+std::vector<std::string> WindowSummary(const WindowOptions& o, const WindowResults& r) {
+  std::vector<std::string> s;
+  if (o.Wants("png")) s.push_back("png " + std::to_string(r.image_size->width) + "x" + std::to_string(r.image_size->height));
+  if (r.came) s.push_back("came " + ToString(o.came.repr) + " " + std::to_string(r.came->facet_count) + " facets");
+  if (r.pattern)
+    for (auto& line : PatternSummary(*r.pattern, o.pattern, r.pages)) s.push_back(std::move(line));
+  return s;
+}
+
+}  // namespace glassgen

@@ -1,0 +1,55 @@
+// The cutting-pattern stage: pieces, the cuttability report and the bill of
+// materials from the cells and their colours, and the files made of them:
+// NAME.svg, NAME.dxf, NAME_bom.csv (with svg or bom) and, with --print, the
+// tiled pages NAME_page_NN.svg. NAME.json gets "bom", "cuttability" and per
+// cell "piece" (number), "cut" (template polygon, on the piece's first cell)
+// and "cut_flags".
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cells/cells.h"
+#include "pattern/bom.h"
+#include "pattern/cuttability.h"
+#include "pattern/pieces.h"
+
+namespace glassgen {
+
+class JsonWriter;
+class OutputSet;
+
+struct PatternOptions {
+  PieceOptions pieces;       // heart, border came, --fix-small merge, --min-piece
+  CutOptions cut;            // --min-piece, --min-width, --min-angle, --min-edge
+  double came = 6.35;        // inner came face for the bill of materials, mm
+  double waste_factor = 0.25;  // --glass-waste
+  std::string print;         // --print paper ("" : no pages)
+};
+
+struct Pattern {
+  PieceSet set;
+  CutReport report;
+  Bom bom;
+  std::vector<std::string> codes;  // per piece, from its first cell ("G" without colours)
+  std::vector<uint32_t> colors;    // per piece, sRGB
+};
+
+// cell_codes / cell_colors are per cell (CellColors); empty gives grey "G".
+Pattern BuildPattern(const Layout& layout, const std::vector<std::string>& cell_codes,
+                     const std::vector<uint32_t>& cell_colors, const PatternOptions& options);
+
+struct PatternFiles { bool svg = false, dxf = false, bom = false; };
+
+// Stages the pattern's files in `out`; returns the number of --print pages.
+int WritePatternFiles(const Layout& layout, const Pattern& pattern, const PatternOptions& options,
+                      PatternFiles files, const std::string& name, OutputSet& out);
+
+// NAME.json: the "cuttability" section, and the per-cell fields of cell `id`.
+std::string CuttabilityJson(const Pattern& pattern, const PatternOptions& options);
+void WritePieceFields(const Pattern& pattern, int id, JsonWriter& w);
+
+// Pieces of the final summary line.
+std::vector<std::string> PatternSummary(const Pattern& pattern, const PatternOptions& options, int pages);
+
+}  // namespace glassgen
