@@ -104,6 +104,10 @@ void AddPatternOptions(CLI::App& cmd, RawPattern& r) {
       "merge|none");
   cmd.add_option("--print", r.print, "also write the 1:1 pattern tiled over pages NAME_page_NN.svg")
       ->type_name("a4|letter")->group(group);
+  Opt(cmd, group, "--dxf-version", r.dxf_version,
+      "NAME.dxf as AutoCAD 2000 (LWPOLYLINE) or R12 (POLYLINE, old lasers and routers)", "2000|r12");
+  Opt(cmd, group, "--dxf-layers", r.dxf_layers,
+      "cut: every template on layer CUT; glass: one layer CUT_<code> per glass code", "cut|glass");
   Opt(cmd, group, "--glass-waste", r.waste, "waste factor added to glass areas in the bill of materials", "F");
 }
 
@@ -295,6 +299,7 @@ CameOptions ParseCameOptions(const RawCame& r, const CoreOptions& core) {
   if (!repr) throw InputError("--came-repr: unknown representation '" + r.repr + "' (mesh2, meshes, prism, box)");
   o.repr = *repr;
   o.params = CameParams{core.came, core.border_came, core.came_depth};
+  o.heart = core.heart;
   o.style = core.came_style;
   o.geometry = core.came_style == "geometry" && core.came > 0;
   return o;
@@ -318,6 +323,12 @@ PatternOptions ParsePatternOptions(const RawPattern& r, const CoreOptions& core)
     throw InputError("--fix-small: unknown mode '" + r.fix_small + "' (merge, none)");
   if (!r.print.empty() && !FindPaper(r.print)) throw InputError("--print: unknown paper '" + r.print + "' (a4, letter)");
   o.print = r.print;
+  auto version = ParseDxfVersion(r.dxf_version);
+  if (!version) throw InputError("--dxf-version: unknown version '" + r.dxf_version + "' (2000, r12)");
+  auto layers = ParseDxfLayers(r.dxf_layers);
+  if (!layers) throw InputError("--dxf-layers: unknown choice '" + r.dxf_layers + "' (cut, glass)");
+  o.dxf.version = *version;
+  o.dxf.layers = *layers;
   o.waste_factor = ParseDouble("--glass-waste", r.waste);
   CheckRange("--glass-waste", o.waste_factor, 0, 10);
   o.came = core.came;

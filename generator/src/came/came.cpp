@@ -454,15 +454,21 @@ std::string Fmt(double v) {
 }  // namespace
 
 std::string CameJson(const CameOptions& o, const CameGeometry* geo) {
+  // The dimensions whatever --formats asks; the model's figures (facets,
+  // areas) only when NAME.inc has the model.
   const CameParams& p = o.params;
-  if (!geo) return "{\"style\": \"" + o.style + "\", \"face\": " + Fmt(p.face) + "}";
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "{\"style\": \"%s\", \"repr\": \"%s\", \"face\": %.17g, \"border\": %.17g, \"depth\": %.17g, "
-                "\"facets\": %zu, \"lead_area\": %.17g, \"glass_area\": %.17g}",
-                o.style.c_str(), ToString(o.repr).c_str(), p.face, p.border, p.depth, geo->facet_count,
-                geo->lead_area, geo->glass_area);
-  return buf;
+                "{\"style\": \"%s\", \"repr\": \"%s\", \"face\": %.17g, \"heart\": %.17g, \"border\": %.17g, "
+                "\"depth\": %.17g",
+                o.style.c_str(), ToString(o.repr).c_str(), p.face, o.heart, p.border, p.depth);
+  std::string json = buf;
+  if (geo) {
+    std::snprintf(buf, sizeof buf, ", \"facets\": %zu, \"lead_area\": %.17g, \"glass_area\": %.17g", geo->facet_count,
+                  geo->lead_area, geo->glass_area);
+    json += buf;
+  }
+  return json + "}";
 }
 
 std::string CameInc(const std::string& n, const CameOptions& o, const std::string& object) {

@@ -48,6 +48,7 @@ struct CameParams {
 // --came-style geometry and a face wider than 0.
 struct CameOptions {
   CameParams params;
+  double heart = 1.6;               // mm, for NAME.json
   std::string style = "geometry";  // geometry | painted | none (--came-style)
   CameRepr repr = CameRepr::Mesh2;  // --came-repr
   bool geometry = true;             // style geometry and face > 0

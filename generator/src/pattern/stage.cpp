@@ -42,7 +42,13 @@ int WritePatternFiles(const Layout& layout, const Pattern& p, const PatternOptio
   doc.border_came = o.pieces.border_came;
   if (files.svg) out.WriteFile(n + ".svg", PatternSvg(doc));
   if (files.svg || files.bom) out.WriteFile(n + "_bom.csv", BomToCsv(p.bom));
-  if (files.dxf) out.WriteFile(n + ".dxf", PatternDxf(p.set));
+  if (files.dxf) {
+    DxfOptions dxf = o.dxf;
+    dxf.codes = p.codes;
+    // Not the command line: it names --out, and the bytes must not depend on where they go.
+    dxf.title = "glassgen " GLASSGEN_VERSION ": " + n + " cutting templates, millimetres";
+    out.WriteFile(n + ".dxf", PatternDxf(p.set, dxf));
+  }
   if (o.print.empty()) return 0;
   auto pages = PrintPages(doc, *FindPaper(o.print));
   for (size_t k = 0; k < pages.size(); ++k) {

@@ -12,6 +12,7 @@
 #include "cells/cells.h"
 #include "pattern/bom.h"
 #include "pattern/cuttability.h"
+#include "pattern/dxf.h"
 #include "pattern/pieces.h"
 
 namespace glassgen {
@@ -25,6 +26,7 @@ struct PatternOptions {
   double came = 6.35;        // inner came face for the bill of materials, mm
   double waste_factor = 0.25;  // --glass-waste
   std::string print;         // --print paper ("" : no pages)
+  DxfOptions dxf;            // --dxf-version, --dxf-layers (codes and title are the run's)
 };
 
 struct Pattern {
