@@ -15,6 +15,8 @@
 //   SG_Place(Obj, W, H, Units, Rot, Pos)   place a window: scale, rotate, move
 //   SG_Place_Metres(Obj, W, H, Pos)     the same, upright, mm -> metres
 //   SG_Backlight(W, H, Dist, Lum)       an emissive panel behind a window
+//   SG_Opening(Name, Depth)             the window's outline as a solid, to cut its wall opening
+//   SG_Register_Window(Name, Points)    called by NAME.inc: makes its outline known to SG_Opening
 //
 // Declare SG_T_Lead (or NAME_Came_Texture) before including NAME.inc to give
 // the came this material; NAME.inc falls back to a plain dark lead without it.
@@ -23,6 +25,10 @@
 #ifndef(Stainedglass_Inc_Temp)
 #declare Stainedglass_Inc_Temp = version;
 #version 3.7;
+
+#ifdef(View_POV_Include_Stack)
+  #debug "including stainedglass.inc\n"
+#end
 
 // ---- Glass finishes (the pane's colour comes from NAME_Pigment's filter).
 // Backlit glass is seen mostly by transmitted light: little diffuse, a
@@ -124,6 +130,72 @@
     pigment { rgb Lum } finish { ambient 0 diffuse 0 emission 1 }
     no_shadow
     translate Dist * z
+  }
+#end
+
+// ---- Wall openings
+// The outlines of the windows included so far, by name (NAME.inc registers
+// its own; a scene never needs to call SG_Register_Window itself).
+#declare SG_Window_Count = 0;
+#declare SG_Window_Names = array[256];
+#declare SG_Window_Outlines = array[256];
+
+// SG_Register_Window(Name, Points)
+// Input:  Name, the window's name as a string ("Nave"); Points, its outline
+//         (NAME_Outline_Points: an array of 2-D vectors in mm, counter-
+//         clockwise, not closed).
+// Output: none; SG_Opening(Name, ...) can then build the window's opening.
+#macro SG_Register_Window(Name, Points)
+  #if (dimension_size(Points, 1) < 3)
+    #error concat("SG_Register_Window: the outline of ", Name, " needs at least 3 points\n")
+  #end
+  #local I = 0;
+  #while (I < SG_Window_Count)
+    #if (strcmp(SG_Window_Names[I], Name) = 0) #break #end
+    #local I = I + 1;
+  #end
+  #if (I = SG_Window_Count)
+    #if (I = dimension_size(SG_Window_Names, 1))
+      #error "SG_Register_Window: more than 256 windows\n"
+    #end
+    #declare SG_Window_Count = SG_Window_Count + 1;
+  #end
+  #declare SG_Window_Names[I] = Name;
+  #declare SG_Window_Outlines[I] = Points;
+#end
+
+// SG_Opening(Name, Depth)
+// Input:  Name, the window's name as a string (the --name it was generated
+//         with, e.g. "Nave"; its NAME.inc must be included); Depth (> 0),
+//         the thickness of the solid in mm.
+// Output: a closed prism of the window's outline in the window's own frame
+//         (mm, lower-left at the origin, x-y plane), from z = -Depth/2 to
+//         +Depth/2. Transform it exactly as the window, and `difference` cuts
+//         the window's opening through a wall: with a 0.6 m wall and the
+//         window in its middle,
+//           difference { box { <-3, 0, -0.3>, <3, 4, 0.3> }
+//             SG_Place_Metres(SG_Opening("Nave", 700), Nave_Width, Nave_Height, <0, 1, 0>) }
+//         (NAME_Outline itself is a flat polygon: it has no inside, and a
+//         difference with it removes nothing or everything.)
+#macro SG_Opening(Name, Depth)
+  #if (Depth <= 0)
+    #error concat("SG_Opening: Depth must be positive (window ", Name, ")\n")
+  #end
+  #local I = 0;
+  #while (I < SG_Window_Count)
+    #if (strcmp(SG_Window_Names[I], Name) = 0) #break #end
+    #local I = I + 1;
+  #end
+  #if (I = SG_Window_Count)
+    #error concat("SG_Opening: no window named \"", Name, "\": include stainedglass.inc, then ", Name, ".inc\n")
+  #end
+  #local P = SG_Window_Outlines[I];
+  #local N = dimension_size(P, 1);
+  // A prism extrudes along y; rotating by -90 about x turns its <x, z>
+  // points into <x, y> and its height h into z = -h.
+  prism { linear_sweep linear_spline -Depth / 2, Depth / 2, N + 1,
+    #for (K, 0, N - 1) P[K], #end P[0]
+    rotate -90 * x
   }
 #end
 

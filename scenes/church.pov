@@ -13,7 +13,8 @@
 // optional photon-mapped sun light instead of filtered shadows only),
 // Shafts (0/1, optional dusty air showing coloured sun shafts; ~10x slower),
 // View (0 the nave; 1 close-up of the near lancet; 2 looking down at its
-// sun patch on the floor - views 1 and 2 are used by the tests).
+// sun patch on the floor - views 1 and 2 are used by the tests), Day (0
+// sunrise .. 1 sunset; default: clock when animated, else 0.34).
 // Units: metres (the generated windows are in mm and are scaled by 0.001).
 #version 3.7;
 
@@ -46,8 +47,9 @@ global_settings {
   #end
 }
 
-#include "church_parts.inc"
+#include "stainedglass.inc"
 #include "glass_surfaces.inc"
+#include "church_parts.inc"
 #include "NaveLancet.inc"
 #include "NaveArch.inc"
 #include "ApseLancet.inc"
@@ -99,11 +101,21 @@ sky_sphere {
     }
   }
 }
-// Direction towards the sun: from the left (-x), behind the left windows.
-#declare Sun_Dir = vnormalize(<-1.0, 0.78, 0.42>);
+// The sun crosses the sky over a day: Day 0 is sunrise, 1 sunset (clock
+// when animated: `make animate SCENE=church` makes the coloured patches
+// walk over the floor, the pews and the table). Its azimuth turns from the
+// apse side (+z) past the left wall (-x, where the windows are) to the
+// entrance side; its elevation peaks at 41 degrees. Still renders use
+// Day 0.34, mid-morning, the sun at 36 degrees behind the left windows.
+#ifndef(Day) #declare Day = (clock_on ? clock : 0.34); #end
+#declare Sun_Az = radians(20 + 140 * Day);
+#declare Sun_El = radians(5 + 36 * sin(pi * Day));
+#declare Sun_Dir = <-cos(Sun_El) * sin(Sun_Az), sin(Sun_El), cos(Sun_El) * cos(Sun_Az)>;
+// Lower sun, warmer and dimmer light (more air on the way).
+#declare Sun_Warm = min(1, sin(Sun_El) / sin(radians(36)));
 light_source {
   Sun_Dir * 1000
-  rgb <1.65, 1.45, 1.15> * 2.2
+  rgb <1.65, 1.45 * (0.75 + 0.25 * Sun_Warm), 1.15 * (0.45 + 0.55 * Sun_Warm)> * 2.2 * (0.5 + 0.5 * Sun_Warm)
   parallel
   point_at 0
   #if (Photons) photons { refraction on reflection off } #end
@@ -156,15 +168,12 @@ object { Window(ApseLancet, ApseLancet_Glass) transform T_Apse   Window_Photons(
 #end
 
 // ---- The building
+// The openings: each window's own outline as a solid (SG_Opening, mm),
+// placed by the window's transform, 2 m deep through the 0.7 m wall.
 #declare Openings = union {
-  object { CP_Opening(CP_Kind_Lancet, NaveLancet_Width * Mm, NaveLancet_Height * Mm, 2)
-           scale <1, 1, 1> rotate y * -90
-           translate <-Half_W - Wall_T / 2, Lancet_Sill, Lancet_Z - NaveLancet_Width * Mm / 2> }
-  object { CP_Opening(CP_Kind_Arch, NaveArch_Width * Mm, NaveArch_Height * Mm, 2)
-           rotate y * -90
-           translate <-Half_W - Wall_T / 2, Arch_Sill, Arch_Z - NaveArch_Width * Mm / 2> }
-  object { CP_Opening(CP_Kind_Lancet, ApseLancet_Width * Mm, ApseLancet_Height * Mm, 2)
-           translate <-ApseLancet_Width * Mm / 2, Apse_Sill, Z_Apse + Wall_T / 2> }
+  object { SG_Opening("NaveLancet", 2000) transform T_Lancet }
+  object { SG_Opening("NaveArch", 2000)   transform T_Arch }
+  object { SG_Opening("ApseLancet", 2000) transform T_Apse }
 }
 
 // Walls: one solid shell minus the inner volume and the openings.

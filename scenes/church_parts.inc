@@ -2,22 +2,14 @@
 //
 // Contents:
 //   CP_Stone, CP_Floor, CP_Marble, CP_Brass, CP_Iron   textures
-//   CP_Opening(Kind, W, H, D)      a window-shaped hole for a wall
 //   CP_Candle_Stand(H)             iron torchere with a lit candle at height H
 //   CP_Oak, CP_Pew(L)              dark oak, a pew of length L along x
 //   CP_Flame                       emissive flame (no shadow, no light)
-//
-// Window kinds use glassgen's outline definitions (generator/src/geom/outline.cpp):
-// arch = rectangle plus a semicircle of radius W/2; lancet = equilateral
-// pointed arch (arcs of radius W centred on the opposite springing points,
-// apex W*sqrt(3)/2 above the springing line).
+// (The windows' wall openings come from stainedglass.inc's SG_Opening.)
 
 #ifndef(CP_Parts_Inc_Temp)
 #declare CP_Parts_Inc_Temp = version;
 #version 3.7;
-
-#declare CP_Kind_Arch = 0;
-#declare CP_Kind_Lancet = 1;
 
 // ---- Materials
 #declare CP_Stone_Finish = finish { ambient 0.06 diffuse 0.72 specular 0.04 roughness 0.1 }
@@ -98,37 +90,6 @@
   }
   finish { ambient 0.04 diffuse 0.6 specular 0.35 roughness 0.02 reflection 0.03 }
 }
-
-// ---- Openings
-// CP_Opening: the window-shaped hole through a wall, in window-local
-// coordinates (lower-left of the outline's bounding box at the origin,
-// x-y plane), spanning z from -D to D.
-// Input: Kind (CP_Kind_Arch or CP_Kind_Lancet), W, H (window size), D (> 0).
-// Output: a solid for `difference`.
-#macro CP_Opening(Kind, W, H, D)
-  #if (W <= 0 | H <= 0 | D <= 0)
-    #error "CP_Opening: W, H and D must be positive"
-  #end
-  #if (Kind = CP_Kind_Arch)
-    #local Spring = H - W / 2;
-    #if (Spring < 0) #error "CP_Opening: an arch needs H >= W/2" #end
-    merge {
-      box { <0, -1e-3, -D>, <W, Spring + 1e-4, D> }
-      cylinder { <W / 2, Spring, -D>, <W / 2, Spring, D>, W / 2 }
-    }
-  #else
-    #local Spring = H - W * sqrt(3) / 2;
-    #if (Spring < 0) #error "CP_Opening: a lancet needs H >= W*sqrt(3)/2" #end
-    merge {
-      box { <0, -1e-3, -D>, <W, Spring + 1e-4, D> }
-      intersection {
-        cylinder { <0, Spring, -D>, <0, Spring, D>, W }
-        cylinder { <W, Spring, -D>, <W, Spring, D>, W }
-        box { <0, Spring, -D * 1.01>, <W, H + 1, D * 1.01> }
-      }
-    }
-  #end
-#end
 
 // ---- Props
 // CP_Pew: an oak pew from x = 0 to L, its seat front at z = 0, the back

@@ -542,9 +542,18 @@ void Run(RunContext& ctx) {
     g += k == outline.size() ? "\n" : (k % 6 == 5 ? ",\n  " : ", ");
   }
   g += "}\n";
+  // The same outline as points, so that stainedglass.inc's SG_Opening can
+  // build the closed solid that cuts the window's wall opening.
+  g += "#declare " + n + "_Outline_Points = array[" + std::to_string(outline.size()) + "] {\n  ";
+  for (size_t k = 0; k < outline.size(); ++k) {
+    num.Uv(g, outline[k]);
+    g += k + 1 == outline.size() ? "\n" : (k % 8 == 7 ? ",\n  " : ", ");
+  }
+  g += "}\n";
+  g += "#ifdef(SG_Register_Window) SG_Register_Window(\"" + n + "\", " + n + "_Outline_Points) #end\n";
   g += "#declare " + n + "_Glass = object { " + n + "_Outline texture { " + n + "_Texture } }\n";
   g += "#declare " + n + " = union { object { " + n + "_Glass } object { " + n + "_Came } }\n";
-  ctx.inc_sections.push_back({40, n + "_Outline, " + n + "_Glass, " + n, g});
+  ctx.inc_sections.push_back({40, n + "_Outline, " + n + "_Outline_Points, " + n + "_Glass, " + n, g});
 }
 
 }  // namespace
