@@ -242,5 +242,301 @@
   }
 #end
 
+// ---- Windows with real came on a surface of revolution
+//
+// Why: painted lead on a curved surface is flat. Here the window's own came
+// mesh and glass pieces (NAME_came.inc, flat, in the window's mm frame) are
+// mapped vertex by vertex onto the surface: a point (x, y) of the window
+// goes to the surface point P of the polar chart above (disk centre at the
+// apex, chart radius = arc length along the meridian), a came vertex at
+// height z goes to P - z * N along the surface normal N (the window's front,
+// -z, becomes the outside). Shared vertices of the flat mesh map to the same
+// point, so the curved came is as watertight as the flat one: no gaps at the
+// joints; its cross-section stands normal to the surface. Each glass piece
+// stays a fan of flat facets between its vertices, as a real piece of a
+// Tiffany shade is flat glass; cells of 30-90 mm on a 0.3-1 m surface
+// deviate from the smooth surface by about a millimetre.
+//
+// A surface of revolution is a meridian profile R(t), Y(t) (R the distance
+// from the axis, scaled by A along x and by B along z; t from the apex,
+// R = 0, to the rim), tabulated: SG_Revolution returns it as an array of
+// arrays that SG_Surface_Frame and the NAME_On_Surface macro (NAME_came.inc)
+// read. Profiles: SG_Profile_Ellipsoid (a cap of an ellipsoid or sphere),
+// SG_Profile_Dome (the turtle's shell), SG_Profile_Cone (a cone or
+// cylinder band under a flat top, for lamp shades); any other profile is
+// two arrays.
+
+// SG_Profile_Ellipsoid(Ry, ThetaMax, K): an ellipsoid cap (with A = Rx,
+// B = Rz in SG_Revolution) from the top pole down to polar angle ThetaMax.
+// Input: Ry (> 0), ThetaMax in (0, pi) radians, K (segments, >= 3).
+// Output: array[2] { R, Y } of K + 1 profile points.
+#macro SG_Profile_Ellipsoid(Ry, ThetaMax, K)
+  #if (Ry <= 0 | ThetaMax <= 0 | ThetaMax >= pi | K < 3)
+    #error "SG_Profile_Ellipsoid: need Ry > 0, 0 < ThetaMax < pi, K >= 3\n"
+  #end
+  #local Rp = array[K + 1];
+  #local Yp = array[K + 1];
+  #for (I, 0, K)
+    #local Rp[I] = sin(ThetaMax * I / K);
+    #local Yp[I] = Ry * cos(ThetaMax * I / K);
+  #end
+  array[2] { Rp, Yp }
+#end
+
+// SG_Profile_Dome(C, Pw, K): the profile of SG_Dome_Mesh, height
+// C * (1 - r^2)^Pw at normalised radius r, rings closer towards the rim.
+// Input: C (> 0), Pw in (0, 1], K (>= 3). Output: array[2] { R, Y }.
+#macro SG_Profile_Dome(C, Pw, K)
+  #if (C <= 0 | Pw <= 0 | Pw > 1 | K < 3)
+    #error "SG_Profile_Dome: need C > 0, 0 < Pw <= 1, K >= 3\n"
+  #end
+  #local Rp = array[K + 1];
+  #local Yp = array[K + 1];
+  #for (I, 0, K)
+    #local Rp[I] = sin(pi / 2 * I / K);
+    #local Yp[I] = C * pow(max(1 - Rp[I] * Rp[I], 0), Pw);
+  #end
+  array[2] { Rp, Yp }
+#end
+
+// SG_Profile_Cone(Rt, Yt, Rb, Yb, K): a flat top disk of radius Rt at
+// height Yt, then a straight band (cone, or cylinder when Rt = Rb) down to
+// radius Rb at height Yb. A lamp shade's band: its top disk is where the
+// fitting goes.
+// Input: 0 < Rt, 0 <= Rb, Yb < Yt, K (>= 6). Output: array[2] { R, Y }.
+#macro SG_Profile_Cone(Rt, Yt, Rb, Yb, K)
+  #if (Rt <= 0 | Rb < 0 | Yb >= Yt | K < 6)
+    #error "SG_Profile_Cone: need Rt > 0, Rb >= 0, Yb < Yt, K >= 6\n"
+  #end
+  #local Slant = vlength(<Rb - Rt, Yb - Yt>);
+  #local Kt = max(2, min(K - 3, int(K * Rt / (Rt + Slant) + 0.5)));
+  #local Rp = array[K + 1];
+  #local Yp = array[K + 1];
+  #for (I, 0, K)
+    #if (I <= Kt)
+      #local Rp[I] = Rt * I / Kt;
+      #local Yp[I] = Yt;
+    #else
+      #local Rp[I] = Rt + (Rb - Rt) * (I - Kt) / (K - Kt);
+      #local Yp[I] = Yt + (Yb - Yt) * (I - Kt) / (K - Kt);
+    #end
+  #end
+  array[2] { Rp, Yp }
+#end
+
+// SG_Revolution(Profile, A, B): a surface of revolution, its meridians
+// stretched by A along x and B along z (A = B: round).
+// Input: Profile, array[2] { R, Y } (K + 1 >= 4 points, R[0] = 0: the apex
+//        on the axis; SG_Profile_*), A, B (> 0).
+// Output: the surface as an array for SG_Surface_Frame / NAME_On_Surface.
+#macro SG_Revolution(Profile, A, B)
+  #local Rp = Profile[0];
+  #local Yp = Profile[1];
+  #local K = dimension_size(Rp, 1) - 1;
+  #if (K < 3 | dimension_size(Yp, 1) != K + 1 | A <= 0 | B <= 0)
+    #error "SG_Revolution: need a profile of >= 4 points (R and Y of the same size), A, B > 0\n"
+  #end
+  #if (Rp[0] != 0)
+    #error "SG_Revolution: the profile must start on the axis (R[0] = 0)\n"
+  #end
+  // Profile tangents by central differences; horizontal at the apex, so
+  // the surface is smooth there.
+  #local DR = array[K + 1];
+  #local DY = array[K + 1];
+  #for (I, 0, K)
+    #local I0 = max(I - 1, 0);
+    #local I1 = min(I + 1, K);
+    #local DR[I] = (Rp[I1] - Rp[I0]) / (I1 - I0);
+    #local DY[I] = (I = 0 ? 0 : (Yp[I1] - Yp[I0]) / (I1 - I0));
+  #end
+  // Arc length from the apex along SG_Meridians meridians (the last one
+  // repeats the first, so the chart closes without a seam).
+  #local NP = SG_Meridians;
+  #local S = array[NP + 1];
+  #local Mean = 0;
+  #for (J, 0, NP)
+    #local Phi = 2 * pi * J / NP;
+    #local E2 = pow(A * cos(Phi), 2) + pow(B * sin(Phi), 2);
+    #local T = array[K + 1];
+    #local T[0] = 0;
+    #for (I, 1, K)
+      #local T[I] = T[I - 1] + sqrt(pow(Rp[I] - Rp[I - 1], 2) * E2 + pow(Yp[I] - Yp[I - 1], 2));
+    #end
+    #local S[J] = T;
+    #if (J < NP) #local Mean = Mean + T[K] / NP; #end
+  #end
+  array[6] { Rp, Yp, DR, DY, array[4] { A, B, Mean, K }, S }
+#end
+#ifndef(SG_Meridians) #declare SG_Meridians = 180; #end
+
+// SG_Surface_Frame(Surf, U, V, P, N, Tr, Tp, Phi)
+// Input:  Surf (SG_Revolution), U, V the chart point (the window's x / W,
+//         y / H; the disk of radius 0.5 round <0.5, 0.5> covers the surface).
+// Output (into the identifiers passed, which must exist): P the surface
+//         point, N its unit normal (outwards), Tr the unit tangent along the
+//         meridian (away from the apex), Tp the unit tangent along the
+//         parallel, Phi the chart angle (radians).
+#macro SG_Surface_Frame(Surf, U, V, P, N, Tr, Tp, Phi)
+  // Surf's parts are read in place: `#local X = Surf[k]` would copy arrays.
+  #local K = Surf[4][3];
+  #local NP = dimension_size(Surf[5], 1) - 1;
+  #local X = U - 0.5;
+  #local Z = V - 0.5;
+  #local Rho = sqrt(X * X + Z * Z);
+  // (`? :` evaluates both branches, and atan2(0, 0) is an error.)
+  #if (Rho > 0) #local Ph = atan2(Z, X); #else #local Ph = 0; #end
+  #if (Ph < 0) #local Ph = Ph + 2 * pi; #end
+  #local F = min(Rho / 0.5, 1);
+  #local Jf = Ph / (2 * pi) * NP;
+  #local J0 = min(floor(Jf), NP - 1);
+  #local W = Jf - J0;
+  // Fractional profile index of arc fraction F on meridians J0 and J0 + 1,
+  // blended by the angle between them.
+  #local Tf = 0;
+  #for (J, J0, J0 + 1)
+    #local Sv = F * Surf[5][J][K];
+    #local Lo = 0;
+    #local Hi = K;
+    #while (Hi - Lo > 1)
+      #local Mid = floor((Lo + Hi) / 2);
+      #if (Surf[5][J][Mid] <= Sv) #local Lo = Mid; #else #local Hi = Mid; #end
+    #end
+    #local D = Surf[5][J][Hi] - Surf[5][J][Lo];
+    #local Tj = Lo + (D > 0 ? min(1, max(0, (Sv - Surf[5][J][Lo]) / D)) : 0);
+    #local Tf = Tf + (J = J0 ? 1 - W : W) * Tj;
+  #end
+  #local I = min(floor(Tf), K - 1);
+  #local Fr = Tf - I;
+  #local Rv = Surf[0][I] + Fr * (Surf[0][I + 1] - Surf[0][I]);
+  #local Yv = Surf[1][I] + Fr * (Surf[1][I + 1] - Surf[1][I]);
+  #local Dr = Surf[2][I] + Fr * (Surf[2][I + 1] - Surf[2][I]);
+  #local Dy = Surf[3][I] + Fr * (Surf[3][I + 1] - Surf[3][I]);
+  #local A = Surf[4][0];
+  #local B = Surf[4][1];
+  #local Cp = cos(Ph);
+  #local Sp = sin(Ph);
+  #declare P = <A * Rv * Cp, Yv, B * Rv * Sp>;
+  #declare N = vnormalize(<-B * Dy * Cp, A * B * Dr, -A * Dy * Sp>);
+  #declare Tr = vnormalize(<A * Dr * Cp, Dy, B * Dr * Sp>);
+  #declare Tp = vnormalize(<-A * Sp, 0, B * Cp>);
+  #declare Phi = Ph;
+#end
+
+// SG_Surface_Scale(Surf, W): scene units per millimetre of a window of
+// width W mm on Surf (mean meridian length over the disk's radius W / 2);
+// came heights are scaled by it.
+#macro SG_Surface_Scale(Surf, W) (Surf[4][2] / (W / 2)) #end
+
+// SG_Came_On_Surface(Surf, Vs, Ns, Fs, FNs, W, H)
+// Input:  Surf (SG_Revolution); the flat came mesh of a window (NAME_came.inc:
+//         Vs vertices <x, y, z> mm, Ns normals, Fs and FNs the vertex and
+//         normal indices of each triangle); W, H the window's size (mm).
+// Output: a mesh2 of the came on the surface (no texture).
+#macro SG_Came_On_Surface(Surf, Vs, Ns, Fs, FNs, W, H)
+  #local NV = dimension_size(Vs, 1);
+  #local NF = dimension_size(Fs, 1);
+  #local Sc = SG_Surface_Scale(Surf, W);
+  // Per vertex: its point and where the window's x, y and z axes go there
+  // (x, y of the chart turned into the meridian and parallel directions,
+  // z against the surface normal).
+  #local MP = array[NV];
+  #local BX = array[NV];
+  #local BY = array[NV];
+  #local BZ = array[NV];
+  #local P = 0; #local N = 0; #local Tr = 0; #local Tp = 0; #local Phi = 0;
+  #for (I, 0, NV - 1)
+    #local Q = Vs[I];
+    SG_Surface_Frame(Surf, Q.x / W, Q.y / H, P, N, Tr, Tp, Phi)
+    #local MP[I] = P - Q.z * Sc * N;
+    #local BX[I] = cos(Phi) * Tr - sin(Phi) * Tp;
+    #local BY[I] = sin(Phi) * Tr + cos(Phi) * Tp;
+    #local BZ[I] = -N;
+  #end
+  mesh2 {
+    vertex_vectors { NV, #for (I, 0, NV - 1) MP[I], #end }
+    // One normal per triangle corner: the flat normal in that vertex's frame.
+    normal_vectors { 3 * NF,
+      #for (F, 0, NF - 1)
+        #local Fv = Fs[F];
+        #local Fn = FNs[F];
+        #local Na = Ns[Fn.x]; #local Nb = Ns[Fn.y]; #local Nc = Ns[Fn.z];
+        vnormalize(Na.x * BX[Fv.x] + Na.y * BY[Fv.x] + Na.z * BZ[Fv.x]),
+        vnormalize(Nb.x * BX[Fv.y] + Nb.y * BY[Fv.y] + Nb.z * BZ[Fv.y]),
+        vnormalize(Nc.x * BX[Fv.z] + Nc.y * BY[Fv.z] + Nc.z * BZ[Fv.z]),
+      #end
+    }
+    face_indices { NF, #for (F, 0, NF - 1) Fs[F], #end }
+    normal_indices { NF, #for (F, 0, NF - 1) <3 * F, 3 * F + 1, 3 * F + 2>, #end }
+  }
+#end
+
+// SG_Glass_On_Surface(Surf, GVs, GFs, W, H)
+// Input:  Surf; the glass pieces of a window (NAME_came.inc: GVs vertices
+//         <x, y> mm, GFs triangles); W, H its size (mm).
+// Output: a mesh2 of the pieces on the surface, with the window's uv
+//         coordinates: add `uv_mapping SG_Uv_Texture(NAME_Texture, W, H)`.
+#macro SG_Glass_On_Surface(Surf, GVs, GFs, W, H)
+  #local NV = dimension_size(GVs, 1);
+  #local MP = array[NV];
+  #local MN = array[NV];
+  #local P = 0; #local N = 0; #local Tr = 0; #local Tp = 0; #local Phi = 0;
+  #for (I, 0, NV - 1)
+    SG_Surface_Frame(Surf, GVs[I].u / W, GVs[I].v / H, P, N, Tr, Tp, Phi)
+    #local MP[I] = P;
+    #local MN[I] = N;
+  #end
+  mesh2 {
+    vertex_vectors { NV, #for (I, 0, NV - 1) MP[I], #end }
+    normal_vectors { NV, #for (I, 0, NV - 1) MN[I], #end }
+    uv_vectors { NV, #for (I, 0, NV - 1) <GVs[I].u / W, GVs[I].v / H>, #end }
+    face_indices { dimension_size(GFs, 1), #for (F, 0, dimension_size(GFs, 1) - 1) GFs[F], #end }
+  }
+#end
+
+// SG_Revolution_Mesh(Surf, NRho, NPhi)
+// Input:  Surf (SG_Revolution); NRho rings and NPhi meridians (>= 3).
+// Output: a smooth mesh2 of the whole surface with the same chart as uv
+//         coordinates (the disk of radius 0.5 round <0.5, 0.5>): glass for
+//         painted lead (`uv_mapping SG_Uv_Texture(NAME_Texture, W, H)`), or
+//         an inner glowing shell under a window made with NAME_On_Surface.
+#macro SG_Revolution_Mesh(Surf, NRho, NPhi)
+  #if (NRho < 3 | NPhi < 3)
+    #error "SG_Revolution_Mesh: need NRho, NPhi >= 3\n"
+  #end
+  #local NR = int(NRho);
+  #local NP = int(NPhi);
+  #local NV = 1 + NR * NP;
+  #local MP = array[NV];
+  #local MN = array[NV];
+  #local MU = array[NV];
+  #local P = 0; #local N = 0; #local Tr = 0; #local Tp = 0; #local Phi = 0;
+  #for (I, 0, NR)
+    #for (J, 0, (I = 0 ? 0 : NP - 1))
+      #local K = (I = 0 ? 0 : 1 + (I - 1) * NP + J);
+      #local Uv = <0.5, 0.5> + 0.5 * I / NR * <cos(2 * pi * J / NP), sin(2 * pi * J / NP)>;
+      SG_Surface_Frame(Surf, Uv.u, Uv.v, P, N, Tr, Tp, Phi)
+      #local MP[K] = P;
+      #local MN[K] = N;
+      #local MU[K] = Uv;
+    #end
+  #end
+  mesh2 {
+    vertex_vectors { NV, #for (K, 0, NV - 1) MP[K], #end }
+    normal_vectors { NV, #for (K, 0, NV - 1) MN[K], #end }
+    uv_vectors { NV, #for (K, 0, NV - 1) MU[K], #end }
+    face_indices {
+      NP + 2 * NP * (NR - 1)
+      #for (J, 0, NP - 1) , <0, 1 + J, 1 + mod(J + 1, NP)> #end
+      #for (I, 1, NR - 1)
+        #for (J, 0, NP - 1)
+          #local A0 = 1 + (I - 1) * NP + J;
+          #local A1 = 1 + (I - 1) * NP + mod(J + 1, NP);
+          , <A0, A0 + NP, A1 + NP>, <A0, A1 + NP, A1>
+        #end
+      #end
+    }
+  }
+#end
+
 #version SG_Surfaces_Inc_Temp;
 #end
