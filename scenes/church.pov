@@ -14,7 +14,7 @@
 // Shafts (0/1, optional dusty air showing coloured sun shafts; ~10x slower),
 // View (0 the nave; 1 close-up of the near lancet; 2 looking down at its
 // sun patch on the floor - views 1 and 2 are used by the tests), Day (0
-// sunrise .. 1 sunset; default: clock when animated, else 0.34).
+// sunrise .. 1 sunset, night outside; default: clock when animated, else 0.34).
 // Units: metres (the generated windows are in mm and are scaled by 0.001).
 #version 3.7;
 
@@ -107,12 +107,15 @@ sky_sphere {
 // apse side (+z) past the left wall (-x, where the windows are) to the
 // entrance side; its elevation peaks at 41 degrees. Still renders use
 // Day 0.34, mid-morning, the sun at 36 degrees behind the left windows.
+// Day < -0.05 or > 1.05 puts the sun below the horizon: night, lit by the
+// candle and the lamp alone.
 #ifndef(Day) #declare Day = (clock_on ? clock : 0.34); #end
 #declare Sun_Az = radians(20 + 140 * Day);
 #declare Sun_El = radians(5 + 36 * sin(pi * Day));
 #declare Sun_Dir = <-cos(Sun_El) * sin(Sun_Az), sin(Sun_El), cos(Sun_El) * cos(Sun_Az)>;
 // Lower sun, warmer and dimmer light (more air on the way).
-#declare Sun_Warm = min(1, sin(Sun_El) / sin(radians(36)));
+#declare Sun_Warm = max(0, min(1, sin(Sun_El) / sin(radians(36))));
+#if (Sun_El > 0)
 light_source {
   Sun_Dir * 1000
   rgb <1.65, 1.45 * (0.75 + 0.25 * Sun_Warm), 1.15 * (0.45 + 0.55 * Sun_Warm)> * 2.2 * (0.5 + 0.5 * Sun_Warm)
@@ -120,6 +123,7 @@ light_source {
   point_at 0
   #if (Photons) photons { refraction on reflection off } #end
 }
+#end
 // Sunlit ground outside, seen through the clearest glass.
 plane { y, -0.02 texture { pigment { rgb <0.35, 0.42, 0.25> } } }
 

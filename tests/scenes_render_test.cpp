@@ -27,7 +27,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <OpenImageIO/imageio.h>
+#include "test_image.h"
 
 namespace fs = std::filesystem;
 
@@ -36,28 +36,8 @@ namespace {
 const std::string kSource = GLASSGEN_SOURCE_DIR;
 const char* kThumb = "160x120";
 
-struct Image {
-  int w = 0, h = 0;
-  std::vector<float> rgb;  // stored (sRGB-encoded) values in [0, 1]
-  std::array<float, 3> At(int x, int y) const {
-    const float* p = &rgb[3 * (static_cast<size_t>(y) * w + x)];
-    return {p[0], p[1], p[2]};
-  }
-};
-
-Image ReadPng(const std::string& path) {
-  Image im;
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return im;
-  const OIIO::ImageSpec& spec = in->spec();
-  im.w = spec.width, im.h = spec.height;
-  std::vector<float> all(static_cast<size_t>(im.w) * im.h * spec.nchannels);
-  in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data());
-  im.rgb.resize(static_cast<size_t>(im.w) * im.h * 3);
-  for (size_t k = 0; k < static_cast<size_t>(im.w) * im.h; ++k)
-    for (int c = 0; c < 3; ++c) im.rgb[3 * k + c] = all[k * spec.nchannels + std::min(c, spec.nchannels - 1)];
-  return im;
-}
+using Image = RgbImage;
+Image ReadPng(const std::string& path) { return ReadRgbPng(path); }
 
 struct Hsv { float h, s, v; };  // h in degrees
 Hsv ToHsv(const std::array<float, 3>& c) {
@@ -123,20 +103,24 @@ const RenderResult& RenderScene(const std::string& scene) {
   return cache[scene] = r;
 }
 
-// Another camera (Declare=View=N) of an already generated scene, draft, kThumb.
-Image RenderView(const std::string& scene, int view, std::string* log) {
+// Another render of an already generated scene, draft, kThumb: camera
+// Declare=View=N and further POV-Ray options `opts` (TAG names the files).
+Image RenderWith(const std::string& scene, const std::string& tag, const std::string& opts, std::string* log) {
   const fs::path b = TestBuild();
   const fs::path wd = b / "scenes" / scene;
-  const std::string png = "view" + std::to_string(view) + ".png";
-  const std::string lg = (wd / ("view" + std::to_string(view) + ".log")).string();
+  const std::string png = tag + ".png";
+  const std::string lg = (wd / (tag + ".log")).string();
   std::string cmd = "cd '" + wd.string() + "' && povray '" + kSource + "/scenes/quality/draft.ini' '+I" + kSource +
                     "/scenes/" + scene + ".pov' +O" + png + " +W160 +H120 '+L" + kSource + "/pov' '+L" + kSource +
-                    "/scenes' +L/usr/share/povray-3.7/include -D Declare=View=" + std::to_string(view) + " >'" +
-                    lg + "' 2>&1";
+                    "/scenes' +L/usr/share/povray-3.7/include -D " + opts + " >'" + lg + "' 2>&1";
   int st = std::system(cmd.c_str());
-  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << scene << " view " << view << ": povray failed, see " << lg;
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << scene << " " << tag << ": povray failed, see " << lg;
   if (log) *log = ReadText(lg);
   return ReadPng((wd / png).string());
+}
+
+Image RenderView(const std::string& scene, int view, std::string* log) {
+  return RenderWith(scene, "view" + std::to_string(view), "Declare=View=" + std::to_string(view), log);
 }
 
 int CountWarnings(const std::string& log) {
@@ -147,7 +131,7 @@ int CountWarnings(const std::string& log) {
 
 std::vector<std::string> Scenes() {
   std::vector<std::string> v;
-  for (const char* s : {"pane", "church", "turtle"})
+  for (const char* s : {"pane", "church", "turtle", "lamp"})
     if (fs::exists(kSource + "/scenes/" + s + ".pov")) v.push_back(s);
   return v;
 }
@@ -217,6 +201,44 @@ void CheckChurchLeadLines() {
   EXPECT_GT(cols.size(), 0.6 * (x1 - x0)) << "lead lines reach only " << cols.size() << " columns";
 }
 
+// Two frames of `make animate SCENE=church` (+K: the sun's place in its
+// day) against the same view at night (the sun below the horizon): the
+// frames differ only where the sun falls in one of them, and are the same
+// everywhere else (draft: no radiosity, so an unlit pixel cannot change).
+void CheckChurchDayFrames() {
+  SCOPED_TRACE("church: two animation frames against night");
+  std::string la, lb, ln;
+  Image a = RenderWith("church", "frame_a", "+K0.2", &la);
+  Image b = RenderWith("church", "frame_b", "+K0.6", &lb);
+  Image night = RenderWith("church", "night", "Declare=Day=-0.5", &ln);
+  ASSERT_EQ(a.w, 160);
+  ASSERT_EQ(b.w, 160);
+  ASSERT_EQ(night.w, 160);
+  EXPECT_EQ(CountWarnings(la) + CountWarnings(lb) + CountWarnings(ln), 0) << la << lb << ln;
+  auto differ = [](const Image& p, const Image& q, int x, int y) {
+    auto c = p.At(x, y), d = q.At(x, y);
+    for (int k = 0; k < 3; ++k)
+      if (std::fabs(c[k] - d[k]) > 1.5f / 255) return true;
+    return false;
+  };
+  int changed = 0, changed_in_sun = 0, shade = 0, shade_same = 0;
+  for (int y = 0; y < a.h; ++y)
+    for (int x = 0; x < a.w; ++x) {
+      const bool sun = differ(a, night, x, y) || differ(b, night, x, y);
+      const bool ch = differ(a, b, x, y);
+      changed += ch;
+      changed_in_sun += ch && sun;
+      shade += !sun;
+      shade_same += !sun && !ch;
+    }
+  std::printf("church frames: %d pixels changed (%d of them sunlit in a frame); %d never sunlit, %d of them unchanged\n",
+              changed, changed_in_sun, shade, shade_same);
+  EXPECT_GT(changed, 0.03 * a.w * a.h) << "the frames barely differ: " << changed << " pixels";
+  EXPECT_EQ(changed_in_sun, changed) << "pixels changed where no sun falls";
+  EXPECT_GT(shade, 0.2 * a.w * a.h) << "the sun lights almost everything?";
+  EXPECT_EQ(shade_same, shade);
+}
+
 // The shell fills x 20-70%, y 20-60% of the turtle's draft render: count distinct
 // glass colours there (6 levels per channel) that cover at least 0.4% each.
 void CheckTurtleShell(const Image& im) {
@@ -282,6 +304,7 @@ TEST_P(SceneRender, RendersAtDraftThumbnailWithoutWarningsNotBlackNotFlat) {
   if (scene == "church") {
     CheckChurchSunPatch();
     CheckChurchLeadLines();
+    CheckChurchDayFrames();
   } else if (scene == "turtle") {
     CheckTurtleShell(r.image);
   }
