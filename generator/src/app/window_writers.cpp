@@ -39,7 +39,7 @@ std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowRe
   return {
       {n + "_Pigment, " + n + "_Finish, " + n + "_Texture (image layers)", TextureInc(n, *r.image_size, o.Wants("png"))},
       {n + "_Came_Depth, " + n + "_Has_Came, " + n + "_Came_Texture, " + n + "_Came", CameInc(n, o.came, object)},
-      {n + "_Outline, " + n + "_Glass, " + n, WindowInc(r.layout, n)},
+      {n + "_Outline, " + n + "_Outline_Points, " + n + "_Glass, " + n, WindowInc(r.layout, n)},
   };
 }
 

@@ -92,8 +92,8 @@ std::string CameJson(const CameOptions& options, const CameGeometry* geo);
 // NAME_Came_Texture and NAME_Came; `object` is CameObjectSdl's text, or ""
 // for an invisible placeholder (no geometry).
 std::string CameInc(const std::string& name, const CameOptions& options, const std::string& object);
-// The NAME.inc section declaring NAME_Outline, NAME_Glass and NAME (the
-// glass polygon and the came in one union).
+// The NAME.inc section declaring NAME_Outline, NAME_Outline_Points,
+// NAME_Glass and NAME (the glass polygon and the came in one union).
 std::string WindowInc(const Layout& layout, const std::string& name);
 
 namespace detail {
