@@ -1,8 +1,10 @@
 # One static library per folder, dependencies one way (a folder uses only
 # the folders left of it):
 #
-#   util <- geom <- cells <- layout, color, raster, came, pattern, pov <- app
+#   util <- geom <- cells <- layout, color, raster, came, pattern, pov, photo <- app
 #
+# photo (--sites photo, --colors photo) reads the picture (OpenImageIO) and
+# uses color's palettes and pattern's cuttability checks and site nudging.
 # raster uses color's noise and palette; pov (NAME.inc) assembles raster's
 # texture and came's SDL. geom and cells know nothing of OpenImageIO or
 # CLI11; OpenImageIO is private to the folders that read or write images
@@ -28,7 +30,8 @@ glassgen_module(raster PUBLIC glassgen_color PRIVATE PkgConfig::OIIO)   # PNG la
 glassgen_module(came PUBLIC glassgen_cells)
 glassgen_module(pattern PUBLIC glassgen_cells)
 glassgen_module(pov PUBLIC glassgen_raster glassgen_came)
-glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern PRIVATE CLI11::CLI11)
+glassgen_module(photo PUBLIC glassgen_color glassgen_pattern PRIVATE PkgConfig::OIIO)
+glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo PRIVATE CLI11::CLI11)
 # The version, for file headers and --version.
 foreach(m pattern pov app)
   target_compile_definitions(glassgen_${m} PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")

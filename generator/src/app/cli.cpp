@@ -78,8 +78,10 @@ int RunVerify(const VerifyArgs& v, std::ostream& out, std::ostream& err) {
   int64_t max_cells = ParseInt("--max-cells", v.max_cells);
   if (max_cells <= 0) throw InputError("--max-cells: must be positive");
   Layout layout = ReadLayoutJson(v.layout);
-  // CGAL recomputes every cell of the window: check the budget first.
-  const double cells = (layout.outline.width / layout.lattice.cell_w + 4) * (layout.outline.height / layout.lattice.cell_h + 4);
+  // Every cell of the window is recomputed: check the budget first.
+  const bool sites = !layout.sites.empty();
+  const double cells = sites ? static_cast<double>(layout.sites.size())
+                             : (layout.outline.width / layout.lattice.cell_w + 4) * (layout.outline.height / layout.lattice.cell_h + 4);
   if (!(cells <= static_cast<double>(max_cells)))
     throw InputError(v.layout + ": its window has about " + ApproxCount(cells) + " cells, over the budget of " +
                      std::to_string(max_cells) + " cells (raise it with --max-cells)");
@@ -88,13 +90,14 @@ int RunVerify(const VerifyArgs& v, std::ostream& out, std::ostream& err) {
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "%zu cells compared, %zu missing, %zu neighbour-set mismatches, "
-                "%zu vertex-count mismatches, max vertex deviation %.3g lattice units (tol %.3g), "
+                "%zu vertex-count mismatches, max vertex deviation %.3g %s (tol %.3g), "
                 "max cell area error %.3g, area sum relative error %.3g (%.2f s)",
                 r.cells_compared, r.missing_cells, r.neighbor_mismatches, r.vertex_count_mismatches, r.max_vertex_dev,
-                tol, r.max_area_error, r.area_sum_rel_error, secs);
+                sites ? "site spacings" : "lattice units", tol, r.max_area_error, r.area_sum_rel_error, secs);
   out << "verify " << v.layout << ": " << buf << "\n" << std::flush;
   if (!r.Ok(tol)) {
-    PrintMessage(err, "verify: " + v.layout + ": disagrees with CGAL: " + r.first_problem);
+    PrintMessage(err, "verify: " + v.layout + ": disagrees with " + (sites ? "half-plane clipping: " : "CGAL: ") +
+                          r.first_problem);
     return static_cast<int>(ExitCode::VerifyMismatch);
   }
   return 0;

@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <sstream>
 #include <thread>
 
 #include <CLI/CLI.hpp>
 
 #include "color/palette.h"
+#include "geom/outline.h"
 #include "pattern/svg.h"
 #include "util/error.h"
 #include "util/parse.h"
@@ -61,13 +63,28 @@ void AddCoreOptions(CLI::App& cmd, RawCore& r) {
 
 void AddColorOptions(CLI::App& cmd, RawColor& r) {
   const std::string group = "Colours";
-  Opt(cmd, group, "--colors", r.colors, "cell colours: udn (related neighbours, uniform values), hash, image:PATH",
+  Opt(cmd, group, "--colors", r.colors,
+      "cell colours: udn (related neighbours, uniform values), hash, image:PATH, photo (mean CIELAB of --photo)",
       "SOURCE");
+  Opt(cmd, group, "--glasses", r.glasses, "with --colors photo: quantise to K glasses (k-means in CIELAB; 0: every piece its own)", "K");
   std::string names;
   for (const auto& n : PaletteNames()) names += (names.empty() ? "" : ", ") + n;
-  Opt(cmd, group, "--palette", r.palette, "glass palette: " + names + ", or a palette file (see palette.h)", "NAME|FILE");
+  Opt(cmd, group, "--palette", r.palette,
+      "glass palette: " + names + ", or a palette file (see palette.h); default medieval; with --colors photo each "
+      "piece snaps to its nearest glass",
+      "NAME|FILE");
   Opt(cmd, group, "--color-seed", r.color_seed, "changes the colours only (sites stay)", "N");
   cmd.add_flag("--distinct-neighbors", r.distinct, "no two neighbouring cells share a palette entry")->group(group);
+}
+
+void AddPhotoOptions(CLI::App& cmd, RawPhoto& r) {
+  const std::string group = "Photo (--sites photo, --colors photo)";
+  Opt(cmd, group, "--photo", r.photo, "picture to follow, any format OpenImageIO reads", "PATH");
+  Opt(cmd, group, "--sites", r.sites, "grid: the jittered lattice; photo: pieces placed on --photo", "grid|photo");
+  Opt(cmd, group, "--pieces", r.pieces, "with --sites photo: number of pieces (default: window area / --cell area)", "N");
+  Opt(cmd, group, "--fit", r.fit, "framing: cover (crop, keep aspect), contain (pad with clear glass), stretch",
+      "MODE");
+  Opt(cmd, group, "--focus", r.focus, "point of the photo kept in view when cropping: X,Y in [0,1], 0,0 top-left", "X,Y");
 }
 
 void AddImageOptions(CLI::App& cmd, RawImages& r) {
@@ -224,6 +241,7 @@ void AddWindowOptions(CLI::App& cmd, RawWindowOptions& raw) {
   AddImageOptions(cmd, raw.images);
   AddCameOptions(cmd, raw.came);
   AddPatternOptions(cmd, raw.pattern);
+  AddPhotoOptions(cmd, raw.photo);
 }
 
 CoreOptions ParseCoreOptions(const RawCore& raw) {
@@ -249,10 +267,19 @@ ColorOptions ParseColorOptions(const RawColor& r, const CoreOptions& core) {
   else if (r.colors.rfind("image:", 0) == 0 && r.colors.size() > 6) {
     o.source = ColorSource::Image;
     o.image_path = r.colors.substr(6);
+  } else if (r.colors == "photo") {
+    o.source = ColorSource::Photo;
   } else {
-    throw InputError("--colors: unknown source '" + r.colors + "' (udn, hash, image:PATH)");
+    throw InputError("--colors: unknown source '" + r.colors + "' (udn, hash, image:PATH, photo)");
   }
-  o.palette = r.palette;
+  o.palette_given = !r.palette.empty();
+  o.palette = o.palette_given ? r.palette : "medieval";
+  const uint64_t k = NonNegativeInt("--glasses", r.glasses);
+  if (k > 4096) throw InputError("--glasses: at most 4096");
+  o.glasses = static_cast<int>(k);
+  if (o.glasses > 0 && o.source != ColorSource::Photo) throw InputError("--glasses: needs --colors photo");
+  if (o.glasses > 0 && o.palette_given)
+    throw InputError("--glasses: give either --glasses K (glasses from the photo) or --palette (its glasses), not both");
   o.distinct_neighbors = r.distinct;
   o.color_seed = NonNegativeInt("--color-seed", r.color_seed);
   o.seed = core.seed;
@@ -279,7 +306,8 @@ ImageOptions ParseImageOptions(const RawImages& r, const CoreOptions& core) {
   CheckRange("--border-falloff", o.border_falloff, 0, 1000);
   o.blend = ParseDouble("--blend", r.blend);
   CheckRange("--blend", o.blend, 0, 1000);
-  o.look.amount = ParseDouble("--glass-amount", r.amount);
+  // auto: 0.25, or 0 when colours come from a picture (ParseWindowOptions).
+  o.look.amount = r.amount == "auto" ? 0.25 : ParseDouble("--glass-amount", r.amount);
   CheckRange("--glass-amount", o.look.amount, 0, 1);
   o.look.scale = ParseDouble("--glass-scale", r.scale);
   CheckPositive("--glass-scale", o.look.scale, 1e6);
@@ -347,6 +375,36 @@ WindowOptions ParseWindowOptions(const RawWindowOptions& raw, const std::string&
   o.images = ParseImageOptions(raw.images, o.core);
   o.came = ParseCameOptions(raw.came, o.core);
   o.pattern = ParsePatternOptions(raw.pattern, o.core);
+  o.photo = ParsePhotoOptions(raw.photo, o.core);
+  // The glass look mixes clear glass in: a photo's colours would wash out.
+  if (raw.images.amount == "auto" && (o.color.source == ColorSource::Photo || o.color.source == ColorSource::Image))
+    o.images.layer.look.amount = 0;
+  if (o.color.source == ColorSource::Photo && o.photo.path.empty())
+    throw InputError("--colors: photo needs --photo PATH");
+  return o;
+}
+
+PhotoOptions ParsePhotoOptions(const RawPhoto& r, const CoreOptions& core) {
+  PhotoOptions o;
+  o.path = r.photo;
+  if (r.sites != "grid" && r.sites != "photo") throw InputError("--sites: unknown mode '" + r.sites + "' (grid, photo)");
+  o.sites = r.sites == "photo";
+  if (o.sites && o.path.empty()) throw InputError("--sites: photo needs --photo PATH");
+  if (!r.pieces.empty() && !o.sites) throw InputError("--pieces: needs --sites photo");
+  if (!r.pieces.empty()) {
+    const int64_t n = ParseInt("--pieces", r.pieces);
+    if (n <= 0) throw InputError("--pieces: must be at least 1");
+    o.pieces = n;
+  } else {
+    // The grid's piece count: window area over cell area (the outline's, for arches and roses).
+    o.pieces = std::max<long long>(1, std::llround(MakeOutline(core.outline, core.width, core.height, core.tolerance).Area() /
+                                                   (core.cell_w * core.cell_h)));
+  }
+  if (o.sites && o.pieces > core.max_cells)
+    throw InputError("--pieces: " + std::to_string(o.pieces) + " pieces exceed the budget of " +
+                     std::to_string(core.max_cells) + " cells (raise it with --max-cells)");
+  o.framing.fit = ParseFit(r.fit);
+  ParseFocus(r.focus, &o.framing.focus_x, &o.framing.focus_y);
   return o;
 }
 

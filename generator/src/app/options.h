@@ -15,6 +15,7 @@
 #include "color/colors.h"
 #include "geom/outline.h"
 #include "pattern/stage.h"
+#include "photo/photo.h"
 #include "raster/layers.h"
 
 namespace CLI { class App; }
@@ -53,6 +54,7 @@ struct WindowOptions {
   ImageOptions images;
   CameOptions came;
   PatternOptions pattern;
+  PhotoOptions photo;
   bool Wants(const std::string& format) const { return core.formats.count(format) > 0; }
 };
 
@@ -69,12 +71,12 @@ struct RawCore {
   bool quiet = false, verbose = false;
 };
 struct RawColor {
-  std::string colors = "udn", palette = "medieval", color_seed = "0";
+  std::string colors = "udn", palette, color_seed = "0", glasses = "0";  // palette "": medieval
   bool distinct = false;
 };
 struct RawImages {
   std::string px_per_mm, max_screen_px = "1024", max_image_mb = "1024", border_falloff = "0", blend = "10";
-  std::string amount = "0.25", scale = "30", octaves = "4", clouding = "0.5", glass_seed = "0";
+  std::string amount = "auto", scale = "30", octaves = "4", clouding = "0.5", glass_seed = "0";
 };
 struct RawCame {
   std::string repr = "mesh2";
@@ -84,12 +86,16 @@ struct RawPattern {
   std::string fix_small = "none", print, waste = "0.25";
   std::string dxf_version = "2000", dxf_layers = "cut";
 };
+struct RawPhoto {
+  std::string photo, sites = "grid", pieces, fit = "cover", focus = "0.5,0.5";
+};
 struct RawWindowOptions {
   RawCore core;
   RawColor color;
   RawImages images;
   RawCame came;
   RawPattern pattern;
+  RawPhoto photo;
 };
 
 // Adds the options of `glassgen window` to `cmd`, grouped by stage in --help,
@@ -105,6 +111,7 @@ ColorOptions ParseColorOptions(const RawColor& raw, const CoreOptions& core);
 ImageOptions ParseImageOptions(const RawImages& raw, const CoreOptions& core);
 CameOptions ParseCameOptions(const RawCame& raw, const CoreOptions& core);
 PatternOptions ParsePatternOptions(const RawPattern& raw, const CoreOptions& core);
+PhotoOptions ParsePhotoOptions(const RawPhoto& raw, const CoreOptions& core);
 
 // Worker threads for --threads N (0: every core).
 int ThreadCount(const CoreOptions& core);

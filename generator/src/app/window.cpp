@@ -58,8 +58,8 @@ double EstimateBytesPerCell(const CoreOptions& o) { return 640.0 + (o.formats.co
 
 // Budgets are checked before anything is allocated: refusing is better than
 // being killed by the OOM killer half way through.
-void CheckBudgets(const CoreOptions& o) {
-  const double cells = EstimateCells(o);
+void CheckBudgets(const CoreOptions& o, const PhotoOptions& photo) {
+  const double cells = photo.sites ? static_cast<double>(photo.pieces) : EstimateCells(o);
   if (!(cells <= static_cast<double>(o.max_cells)))
     throw InputError("--size/--cell: about " + Approx(cells) + " cells exceed the budget of " +
                      std::to_string(o.max_cells) + " cells (raise it with --max-cells)");
@@ -88,7 +88,16 @@ void CheckCameDepth(const CoreOptions& o) {
 
 // ---- Stages.
 
-Layout ComputeWindowCells(const CoreOptions& o) {
+PhotoCut CutLimits(const WindowOptions& o) { return {o.pattern.cut, o.pattern.pieces}; }
+
+Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
+  const CoreOptions& o = w.core;
+  if (!w.photo.path.empty()) r.photo = ReadPhoto("--photo", w.photo.path);
+  if (w.photo.sites) {
+    const Outline outline = MakeOutline(o.outline, o.width, o.height, o.tolerance);
+    r.photo_run = MakePhotoLayout(*r.photo, outline, w.photo, CutLimits(w), o.seed);
+    return std::move(r.photo_run->layout);
+  }
   Outline outline = MakeOutline(o.outline, o.width, o.height, o.tolerance);
   Lattice lattice;
   lattice.cell_w = o.cell_w, lattice.cell_h = o.cell_h, lattice.jitter = o.jitter, lattice.seed = o.seed;
@@ -147,7 +156,8 @@ bool WantsPattern(const WindowOptions& o) {
 
 // Colours, then what the formats need of image layers, came and pieces.
 void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::ostream& out) {
-  r.colors = ComputeColors(r.layout, o.color);
+  r.colors = o.color.source == ColorSource::Photo ? PhotoColors(r.layout, *r.photo, o.photo.framing, o.color)
+                                                  : ComputeColors(r.layout, o.color);
   if (o.Wants("png") || o.Wants("inc"))
     r.image_size = ImageSize(o, r.layout.outline.width, r.layout.outline.height);
   if (o.Wants("png")) WriteImageLayers(RasterizeWindow(o, r), o.core.name, files);
@@ -167,8 +177,12 @@ double SecondsSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 void CheckWindow(const WindowOptions& o) {
-  CheckBudgets(o.core);
+  CheckBudgets(o.core, o.photo);
   CheckCameFitsCells(o.core);
+  if (!o.photo.path.empty()) CheckPhotoFile("--photo", o.photo.path);
+  if (o.photo.sites)
+    CheckPhotoPieces(MakeOutline(o.core.outline, o.core.width, o.core.height, o.core.tolerance), o.photo.pieces,
+                     CutLimits(o));
   CheckColorInputs(o.color);
   if (o.Wants("png")) (void)ImageSize(o, o.core.width, o.core.height);
   CheckCameDepth(o.core);
@@ -182,7 +196,7 @@ void RunWindow(const WindowOptions& o, std::ostream& out, std::ostream& err) {
   std::unique_ptr<OutputSet> files;
   if (!o.core.formats.empty()) files = std::make_unique<OutputSet>(o.core.out);
   WindowResults r;
-  r.layout = ComputeWindowCells(o.core);
+  r.layout = ComputeWindowCells(o, r);
   r.under_came = CheckPiecesUnderCame(o.core, r.layout, err);
   const double cells_s = SecondsSince(t0);
   // --formats none computes the cells only (benchmarks): no stage runs.

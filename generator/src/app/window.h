@@ -18,6 +18,7 @@
 #include "cells/cells.h"
 #include "color/colors.h"
 #include "pattern/stage.h"
+#include "photo/photo.h"
 #include "pov/inc_writer.h"
 #include "raster/layers.h"
 
@@ -34,6 +35,8 @@ struct WindowResults {
   std::optional<CameGeometry> came;     // with inc and --came-style geometry
   std::optional<Pattern> pattern;       // with svg, dxf, bom or --print
   int pages = 0;                        // --print pages written
+  std::optional<Photo> photo;           // --photo, read once for sites and colours
+  std::optional<PhotoLayout> photo_run; // --sites photo: placement figures (its layout moved to `layout`)
 };
 
 // Every check made before computing: budgets, the came against the cells,

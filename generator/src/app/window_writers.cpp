@@ -54,6 +54,12 @@ void WriteWindowFiles(const WindowOptions& o, WindowResults& r, OutputSet& files
 
 std::vector<std::string> WindowSummary(const WindowOptions& o, const WindowResults& r) {
   std::vector<std::string> s;
+  if (r.photo_run) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "photo sites (%.3f s placed, %.3f s nudged), %u pieces flagged for cutting",
+                  r.photo_run->place_seconds, r.photo_run->nudge_seconds, r.photo_run->flags_left);
+    s.push_back(buf);
+  }
   if (o.Wants("png")) s.push_back("png " + std::to_string(r.image_size->width) + "x" + std::to_string(r.image_size->height));
   if (r.came) s.push_back("came " + ToString(o.came.repr) + " " + std::to_string(r.came->facet_count) + " facets");
   if (r.pattern)

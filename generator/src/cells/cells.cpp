@@ -333,7 +333,7 @@ namespace {
 }  // namespace
 
 Layout ComputeCells(const Outline& outline, const Lattice& lattice, const CellOptions& options) {
-  Layout layout{outline, lattice, {}};
+  Layout layout{outline, lattice, {}, {}};
   Polygon clip;
   clip.reserve(outline.polygon.size());
   double ymin = INFINITY, ymax = -INFINITY;

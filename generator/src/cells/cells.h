@@ -37,6 +37,8 @@ struct Layout {
   Outline outline;
   Lattice lattice;
   std::vector<Cell> cells;
+  // Sites mode (cells/site_cells.h): every site, mm; cell.i indexes it. Empty: the lattice's sites.
+  std::vector<Vec2> sites;
 };
 
 enum class NeighborSearch {

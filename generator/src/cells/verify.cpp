@@ -8,6 +8,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include "cells/site_verify.h"
 #include "util/error.h"
 
 namespace glassgen {
@@ -23,7 +24,7 @@ using Key = std::pair<int64_t, int64_t>;  // (i, j) window-relative
 }  // namespace
 
 Layout ComputeCellsCgal(const Outline& outline, const Lattice& lattice) {
-  Layout out{outline, lattice, {}};
+  Layout out{outline, lattice, {}, {}};
   const int64_t nx = static_cast<int64_t>(std::ceil(outline.width / lattice.cell_w));
   const int64_t ny = static_cast<int64_t>(std::ceil(outline.height / lattice.cell_h));
   // Sites of cells that can reach the window lie within 2 lattice cells of
@@ -112,6 +113,7 @@ Layout ComputeCellsCgal(const Outline& outline, const Lattice& lattice) {
 }
 
 VerifyReport VerifyLayout(const Layout& layout, double tol) {
+  if (!layout.sites.empty()) return VerifySiteCells(layout, tol);
   VerifyReport r;
   const Lattice& L = layout.lattice;
   Layout ref = ComputeCellsCgal(layout.outline, L);

@@ -28,6 +28,9 @@ struct VerifyReport {
 // in the layout's order conventions (mm).
 Layout ComputeCellsCgal(const Outline& outline, const Lattice& lattice);
 
+// Lattice layouts against CGAL; sites-mode layouts (Layout::sites, computed
+// with CGAL) against half-plane clipping (cells/site_verify.h), tol then in
+// mean site spacings.
 VerifyReport VerifyLayout(const Layout& layout, double tol);
 
 }  // namespace glassgen

@@ -12,6 +12,9 @@
 //                OpenImageIO, stretched over the window's bounding box, over
 //                the pixel centres inside each cell (the nearest pixel to the
 //                centroid when none is); the value is its luminance.
+//   photo        (--photo PATH) the piece's mean CIELAB colour of the framed
+//                photo, optionally quantised (--glasses K) or snapped to
+//                --palette: photo/photo.h, not this module.
 // The seed (sites) and --color-seed are both hash inputs of the noise, so
 // either gives unrelated colours.
 #pragma once
@@ -24,12 +27,15 @@
 
 namespace glassgen {
 
-enum class ColorSource { Udn, Hash, Image };
+// Photo: computed by photo/photo.h (PhotoColors), which reads the --photo file.
+enum class ColorSource { Udn, Hash, Image, Photo };
 
 struct ColorOptions {
   ColorSource source = ColorSource::Udn;
   std::string image_path;
   std::string palette = "medieval";
+  bool palette_given = false;  // --palette on the command line (photo colours snap to it)
+  int glasses = 0;             // --glasses K: photo colours quantised to K glasses (0: none)
   bool distinct_neighbors = false;
   uint64_t color_seed = 0;
   uint64_t seed = 1;  // the pattern seed (--seed)

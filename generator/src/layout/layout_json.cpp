@@ -26,9 +26,20 @@ std::string LayoutToJson(const Layout& layout, const LayoutJsonExtras& extras) {
     w.Point(o.polygon[k].x, o.polygon[k].y);
   }
   w.Raw("]}");
-  w.Raw(",\n ").Key("lattice", false).Raw("{").Key("cell", false).Point(l.cell_w, l.cell_h);
-  w.Key("jitter").Number(l.jitter).Key("seed").Int(static_cast<int64_t>(l.seed));
-  w.Key("origin").Raw("[").Int(l.origin_i).Raw(", ").Int(l.origin_j).Raw("]}");
+  if (layout.sites.empty()) {
+    w.Raw(",\n ").Key("lattice", false).Raw("{").Key("cell", false).Point(l.cell_w, l.cell_h);
+    w.Key("jitter").Number(l.jitter).Key("seed").Int(static_cast<int64_t>(l.seed));
+    w.Key("origin").Raw("[").Int(l.origin_i).Raw(", ").Int(l.origin_j).Raw("]}");
+  } else {
+    // Sites mode: the cells' own sites, every one (a cell's "lattice" is [k, 0], its site's index).
+    w.Raw(",\n ").Key("lattice", false).Raw("{").Key("mode", false).String("sites");
+    w.Key("seed").Int(static_cast<int64_t>(l.seed)).Key("sites").Raw("[");
+    for (size_t k = 0; k < layout.sites.size(); ++k) {
+      if (k) w.Raw(", ");
+      w.Point(layout.sites[k].x, layout.sites[k].y);
+    }
+    w.Raw("]}");
+  }
   for (const auto& [key, value] : extras.top_level) w.Raw(",\n ").Key(key.c_str(), false).Raw(value);
   w.Raw(",\n ").Key("cells", false).Raw("[");
   for (size_t id = 0; id < layout.cells.size(); ++id) {
@@ -67,6 +78,19 @@ Polygon ReadPolygon(const nlohmann::json& j) {
   return p;
 }
 
+// The lattice block in sites mode: the sites, finite and inside 1e7 mm.
+void ReadSites(const nlohmann::json& lat, const std::string& path, Layout& layout) {
+  layout.lattice.seed = lat.at("seed").get<uint64_t>();
+  layout.sites = ReadPolygon(lat.at("sites"));
+  if (layout.sites.empty()) throw InputError(path + ": sites mode without sites");
+  for (Vec2 s : layout.sites)
+    if (!(std::isfinite(s.x) && std::isfinite(s.y) && std::fabs(s.x) <= 1e7 && std::fabs(s.y) <= 1e7))
+      throw InputError(path + ": a site is not finite or beyond 1e7 mm");
+  // The mean spacing stands in for the lattice cell (budgets, noise scales).
+  const double spacing = std::sqrt(layout.outline.Area() / static_cast<double>(layout.sites.size()));
+  if (spacing > 0) layout.lattice.cell_w = layout.lattice.cell_h = spacing;
+}
+
 }  // namespace
 
 Layout ReadLayoutJson(const std::string& path) {
@@ -101,7 +125,11 @@ Layout ParseLayoutJson(const std::string& text, const std::string& path) {
     for (Vec2 v : layout.outline.polygon)
       if (!(std::isfinite(v.x) && std::isfinite(v.y)))
         throw InputError(path + ": window polygon has a non-finite vertex");
+    const int64_t kMaxOrigin = int64_t(1) << 60;
     const auto& lat = j.at("lattice");
+    if (lat.contains("mode") && lat.at("mode").get<std::string>() == "sites") {
+      ReadSites(lat, path, layout);
+    } else {
     layout.lattice.cell_w = lat.at("cell").at(0).get<double>();
     layout.lattice.cell_h = lat.at("cell").at(1).get<double>();
     layout.lattice.jitter = lat.at("jitter").get<double>();
@@ -111,9 +139,9 @@ Layout ParseLayoutJson(const std::string& text, const std::string& path) {
     if (!(layout.lattice.cell_w > 0) || !(layout.lattice.cell_h > 0) || !(layout.lattice.jitter >= 0) ||
         !(layout.lattice.jitter <= 1) || !(layout.lattice.cell_w <= kMaxMm) || !(layout.lattice.cell_h <= kMaxMm))
       throw InputError(path + ": lattice cell must be positive (at most 1e7 mm) and jitter in [0, 1]");
-    const int64_t kMaxOrigin = int64_t(1) << 60;
     for (int64_t v : {layout.lattice.origin_i, layout.lattice.origin_j})
       if (v > kMaxOrigin || v < -kMaxOrigin) throw InputError(path + ": lattice origin beyond 2^60 in magnitude");
+    }
     if (layout.outline.polygon.size() < 3 || !IsConvexCcw(layout.outline.polygon))
       throw InputError(path + ": window polygon must be convex and counter-clockwise");
     for (const auto& jc : j.at("cells")) {
