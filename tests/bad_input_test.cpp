@@ -60,6 +60,7 @@ void Populate(const std::string& d) {
   WriteAll(d + "/notimage.png", "this is text, not a PNG\n");
   WriteAll(d + "/empty.png", "");
   WriteAll(d + "/huge.png", HugePngHeader());
+  WriteAll(d + "/tiny.ppm", "P3\n2 2\n255\n255 0 0  0 255 0\n0 0 255  255 255 255\n");
   WriteAll(d + "/notjson.json", "this is not json\n");
   WriteAll(d + "/truncated.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"window\": {\"outl");
   WriteAll(d + "/wrongformat.json", "{\"format\": \"something-else\", \"version\": 1}\n");
@@ -233,6 +234,35 @@ const std::vector<Row>& Rows() {
       {"image whose header claims 100000x100000", W({"--colors", "image:$D/huge.png"}), kBadInput,
        {"--colors", "huge.png", "megapixels"}, "--colors"},
       {"image that is a directory", W({"--colors", "image:$D/adir"}), kBadInput, {"--colors", "adir"}, "--colors"},
+      // Photo (--sites photo, --colors photo).
+      {"missing photo", W({"--sites", "photo", "--photo", "$D/missing.png"}), kBadInput, {"--photo", "missing.png"},
+       "--photo"},
+      {"photo that is text", W({"--sites", "photo", "--photo", "$D/notimage.png"}), kBadInput,
+       {"--photo", "notimage.png"}, "--photo"},
+      {"empty photo file", W({"--sites", "photo", "--photo", "$D/empty.png"}), kBadInput, {"--photo", "empty.png"},
+       "--photo"},
+      {"photo whose header claims 100000x100000", W({"--sites", "photo", "--photo", "$D/huge.png"}), kBadInput,
+       {"--photo", "huge.png", "megapixels"}, "--photo"},
+      {"photo that is a directory", W({"--colors", "photo", "--photo", "$D/adir"}), kBadInput, {"--photo", "adir"},
+       "--photo"},
+      {"photo sites without a photo", W({"--sites", "photo"}), kBadInput, {"--sites", "--photo"}, "--photo"},
+      {"photo colours without a photo", W({"--colors", "photo"}), kBadInput, {"--colors", "--photo"}, "--photo"},
+      {"unknown sites mode", W({"--sites", "mesh", "--photo", "$D/tiny.ppm"}), kBadInput, {"--sites", "mesh"},
+       "--photo"},
+      {"zero pieces", W({"--sites", "photo", "--photo", "$D/tiny.ppm", "--pieces", "0"}), kBadInput,
+       {"--pieces", "at least 1"}, "--photo"},
+      {"pieces over --max-cells", W({"--sites", "photo", "--photo", "$D/tiny.ppm", "--pieces", "500", "--max-cells", "100"}),
+       kBadInput, {"--pieces", "500", "budget"}, "--photo"},
+      {"pieces too small to cut", W({"--sites", "photo", "--photo", "$D/tiny.ppm", "--pieces", "5000"}), kBadInput,
+       {"--pieces", "mm2", "--min-piece"}, "--photo"},
+      {"pieces without photo sites", W({"--pieces", "10"}), kBadInput, {"--pieces", "--sites photo"}, "--photo"},
+      {"unknown fit", W({"--sites", "photo", "--photo", "$D/tiny.ppm", "--fit", "fill"}), kBadInput,
+       {"--fit", "fill"}, "--photo"},
+      {"focus outside [0,1]", W({"--sites", "photo", "--photo", "$D/tiny.ppm", "--focus", "2,0.5"}), kBadInput,
+       {"--focus"}, "--photo"},
+      {"glasses without photo colours", W({"--glasses", "5"}), kBadInput, {"--glasses", "--colors photo"}, "--photo"},
+      {"glasses and a palette", W({"--colors", "photo", "--photo", "$D/tiny.ppm", "--glasses", "5", "--palette", "grey"}),
+       kBadInput, {"--glasses", "--palette"}, "--photo"},
       {"unknown palette", W({"--palette", "$D/nosuchpalette"}), kBadInput, {"--palette", "nosuchpalette"},
        "--palette"},
       {"malformed palette file", W({"--palette", "$D/badpalette.pal"}), kBadInput, {"badpalette.pal", "line 3"},

@@ -14,26 +14,16 @@
 #include "pattern/nudge.h"
 #include "photo/image.h"
 #include "photo/placement.h"
+#include "test_image.h"
 #include "test_shell.h"
 #include "util/error.h"
 
 namespace glassgen {
 namespace {
 
-// Writes a w x h image with `nch` channels of `type`; px(x, y, c) in [0, 1].
 void WriteImage(const std::string& path, int w, int h, int nch, OIIO::TypeDesc type,
                 const std::function<float(int, int, int)>& px) {
-  std::vector<float> data(static_cast<size_t>(w) * h * nch);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      for (int c = 0; c < nch; ++c) data[(static_cast<size_t>(y) * w + x) * nch + c] = px(x, y, c);
-  auto out = OIIO::ImageOutput::create(path);
-  ASSERT_TRUE(out) << path;
-  OIIO::ImageSpec spec(w, h, nch, type);
-  if (nch == 4) spec.alpha_channel = 3;
-  ASSERT_TRUE(out->open(path, spec));
-  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, data.data()));
-  out->close();
+  ASSERT_TRUE(WriteTestImage(path, w, h, nch, type, px)) << path;
 }
 
 class PhotoTest : public ::testing::Test {

@@ -1,7 +1,9 @@
-// PNG renders read for checks: RGB as stored (sRGB-encoded) in [0, 1].
+// PNG renders read for checks: RGB as stored (sRGB-encoded) in [0, 1]; test
+// pictures written (WriteTestImage).
 #pragma once
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,4 +36,21 @@ inline RgbImage ReadRgbPng(const std::string& path) {
   for (size_t k = 0; k < static_cast<size_t>(im.w) * im.h; ++k)
     for (int c = 0; c < 3; ++c) im.rgb[3 * k + c] = all[k * spec.nchannels + std::min(c, spec.nchannels - 1)];
   return im;
+}
+
+// Writes a w x h test picture with `nch` channels stored as `type`
+// (4 channels: the last is alpha); px(x, y, c) in [0, 1]. False on failure.
+inline bool WriteTestImage(const std::string& path, int w, int h, int nch, OIIO::TypeDesc type,
+                           const std::function<float(int, int, int)>& px) {
+  std::vector<float> data(static_cast<size_t>(w) * h * nch);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < nch; ++c) data[(static_cast<size_t>(y) * w + x) * nch + c] = px(x, y, c);
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) return false;
+  OIIO::ImageSpec spec(w, h, nch, type);
+  if (nch == 4) spec.alpha_channel = 3;
+  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, data.data())) return false;
+  out->close();
+  return true;
 }
