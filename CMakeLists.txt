@@ -32,6 +32,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+# Portable SIMD with runtime dispatch (cells/fast_cells_simd.cpp).
+find_package(hwy REQUIRED)
 find_package(benchmark QUIET)
 
 # The library: every module of the pipeline, linked by the command, tests and benchmarks.
@@ -41,7 +43,7 @@ add_library(glassgen_lib OBJECT ${GLASSGEN_SOURCES})
 target_include_directories(glassgen_lib PUBLIC ${CMAKE_SOURCE_DIR}/generator/src)
 target_compile_definitions(glassgen_lib PUBLIC GLASSGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(glassgen_lib PUBLIC CGAL::CGAL PkgConfig::OIIO
-                      nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+                      nlohmann_json::nlohmann_json CLI11::CLI11 hwy::hwy Threads::Threads)
 
 add_executable(glassgen ${CMAKE_SOURCE_DIR}/generator/cmd/glassgen.cpp)
 target_link_libraries(glassgen PRIVATE glassgen_lib)
@@ -72,9 +74,16 @@ if(TARGET tiles_test)
 endif()
 endif()
 
+# The bench anchor (issue 13): plain CGAL on glassgen's sites; links CGAL
+# and the header-only lattice, nothing of glassgen's library.
+add_executable(cgal_minimal ${CMAKE_SOURCE_DIR}/generator/bench/cgal_minimal.cpp)
+target_include_directories(cgal_minimal PRIVATE ${CMAKE_SOURCE_DIR}/generator/src)
+target_link_libraries(cgal_minimal PRIVATE CGAL::CGAL)
+
 # Benchmarks: generator/bench/*.cpp, each a Google Benchmark binary.
 if(benchmark_FOUND)
   file(GLOB GLASSGEN_BENCHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/generator/bench/*.cpp)
+  list(REMOVE_ITEM GLASSGEN_BENCHES ${CMAKE_SOURCE_DIR}/generator/bench/cgal_minimal.cpp)
   foreach(src ${GLASSGEN_BENCHES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})

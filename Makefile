@@ -16,6 +16,8 @@ DEBIAN_PACKAGES := povray povray-includes libcgal-dev libgmp-dev libmpfr-dev lib
   libopenimageio-dev openimageio-tools cmake ninja-build g++ make libgtest-dev googletest \
   libbenchmark-dev libcli11-dev nlohmann-json3-dev librsvg2-bin gnuplot-nox time \
   python3 python3-numpy libxml2-utils pkg-config
+# Portable SIMD with runtime dispatch (the cell kernel).
+DEBIAN_PACKAGES += libhwy-dev
 # Cutting patterns: tests/pattern_test.cpp checks that Inkscape reads NAME.svg's layers.
 DEBIAN_PACKAGES += inkscape
 # Tiled and animated renders (scripts/render_tiles.sh, scripts/animate.sh):

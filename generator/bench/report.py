@@ -477,6 +477,13 @@ def section_others(H):
     return s
 
 
+def section_anchor(H):
+    import anchor_bench  # generator/bench/anchor_bench.py
+    ctx = {"timed": timed, "last_cpu": LAST_CPU, "glassgen_run": glassgen_run, "build": ARGS.build, "say": say,
+           "table": table, "fmt_rate": fmt_rate, "fmt_n": fmt_n}
+    return anchor_bench.section(ARGS, H, ctx)
+
+
 def section_render(H):
     try:
         import render_bench  # generator/bench/render_bench.py
@@ -501,7 +508,7 @@ def main():
     H = {}
     sections = []
     skip = set(os.environ.get("BENCH_SKIP", "").replace(",", " ").split())
-    for fn in (section_cells, section_scaling, section_render, section_others, section_crackle):
+    for fn in (section_anchor, section_cells, section_scaling, section_render, section_others, section_crackle):
         only = os.environ.get("BENCH_ONLY", "").replace(",", " ").split()
         if fn.__name__.replace("section_", "") in skip or (only and fn.__name__.replace("section_", "") not in only):
             sections.append("## %s\n\nnot measured: skipped (BENCH_SKIP / BENCH_ONLY)\n\n"
@@ -521,7 +528,11 @@ def main():
              "the machine skews timings: read ratios). Mode: %s; the whole run took %.0f s.\n\n"
              % (mname, M["povray"], M["rev"], M["load"], "QUICK" if ARGS.quick else "full", total))
     head += "## Headline (README-ready)\n\n"
-    headline = "Cells per second, %s (`make bench`):\n\n" % mname
+    headline = ""
+    if "anchor" in H:
+        headline += ("Against a minimal CGAL program (Delaunay + circumcentres, nothing else; section 0), %s, "
+                     "load average %.1f:\n\n" % (mname, M["load"])) + H["anchor"] + "\n"
+    headline += "Cells per second, %s (`make bench`):\n\n" % mname
     headline += H.get("cells", "cells: not measured\n")
     headline += ("\n1 thread: cells per second of CPU time; 2 threads: wall time (load average %.0f at the start, "
                  "so 2-thread figures understate). Ratio = glassgen / CGAL.\n" % M["load"])

@@ -1,0 +1,85 @@
+"""generator/bench/anchor_bench.py: issue 13's table, measured in the bench run.
+
+The anchor is bin/cgal_minimal (generator/bench/cgal_minimal.cpp): CGAL 5.5
+Delaunay_triangulation_2 (Epick) of the same jittered sites by range insert,
+then the circumcentres of the faces around each vertex, nothing else.
+glassgen is the whole command (`glassgen window ... --formats none`), start-up
+included; so is the anchor. Rates on 1 thread are cells per second of process
+CPU time (user + sys, /usr/bin/time), robust on a shared machine; the 2-thread
+rate is wall time, compared with the anchor's 1-thread CPU time.
+"""
+import os
+import shutil
+
+
+def _cgal(ctx, n):
+    out, err, wall, rss = ctx["timed"]([os.path.join(ctx["build"], "bin", "cgal_minimal"), "--cells", "%g" % n],
+                                       timeout=1800)
+    sites = int(out.strip().split(",")[0])
+    return sites, max(ctx["last_cpu"][0], 0.01), wall, rss
+
+
+def _glassgen(ctx, work, side, fmt, threads, extra=()):
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work, exist_ok=True)
+    cells, _, _, wall, rss = ctx["glassgen_run"](
+        ["--size", "%dx%d" % (side[0], side[1]), "--cell", "50", "--formats", fmt, "--threads", str(threads),
+         "--max-memory", "60000"] + list(extra), work, timeout=1800)
+    return cells, max(ctx["last_cpu"][0], 0.01), wall, rss
+
+
+def section(args, H, ctx):
+    """Returns the markdown section; puts the headline table into H["anchor"]."""
+    say, table, fmt_rate, fmt_n = ctx["say"], ctx["table"], ctx["fmt_rate"], ctx["fmt_n"]
+    quick = args.quick
+    sizes = [3e4, 1e5] if quick else [1e6, 4e6]
+    work = os.path.join(args.out, "work", "anchor")
+    load = os.getloadavg()
+    say("bench: anchor: glassgen vs minimal CGAL at %s cells" % ", ".join(fmt_n(s) for s in sizes))
+    rows, fig = [], {}
+    for n in sizes:
+        side = round(n ** 0.5) * 50
+        c_sites, c_cpu, c_wall, c_rss = _cgal(ctx, n)
+        g1 = _glassgen(ctx, work, (side, side), "none", 1)
+        g2 = _glassgen(ctx, work, (side, side), "none", 2)
+        r_c, r_1, r_2 = c_sites / c_cpu, g1[0] / g1[1], g2[0] / g2[2]
+        fig[n] = (r_c, r_1, r_2, g1[3] * 1048576 / g1[0], c_rss * 1048576 / c_sites)
+        rows.append([fmt_n(n), fmt_rate(r_1), fmt_rate(r_2), fmt_rate(r_c), "**%.2fx**" % (r_1 / r_c),
+                     "**%.2fx**" % (r_2 / r_c), "%.0f / %.0f" % (g1[3], c_rss)])
+    big = sizes[-1]
+    # Peak memory with json at the smaller size, the 10-cell window, the layers.
+    gj = _glassgen(ctx, work, (round(sizes[0] ** 0.5) * 50,) * 2, "json", 1)
+    small = [_glassgen(ctx, work, (100, 100), "json", 1) for _ in range(3)]
+    s_cells, s_cpu, s_wall, s_rss = min(small, key=lambda r: r[2])
+    ppm = 1 if quick else 8
+    base = _glassgen(ctx, work, (600, 900), "none", 1)
+    lay = _glassgen(ctx, work, (600, 900), "png", 1, ["--px-per-mm", "%g" % ppm])
+    texels = round(600 * ppm) * round(900 * ppm)
+    ns_texel = (lay[1] - base[1]) * 1e9 / texels
+    shutil.rmtree(work, ignore_errors=True)
+    aims = [
+        ["cells/s, 1 thread, vs minimal CGAL, %s cells" % fmt_n(sizes[0]), "%.2fx" % (fig[sizes[0]][1] / fig[sizes[0]][0]),
+         ">= 4x"],
+        ["cells/s, 1 thread, vs minimal CGAL, %s cells" % fmt_n(big), "%.2fx" % (fig[big][1] / fig[big][0]), ">= 4x"],
+        ["cells/s, 2 threads (wall), vs minimal CGAL on 1 thread, %s cells" % fmt_n(big),
+         "%.2fx" % (fig[big][2] / fig[big][0]), ">= 7x"],
+        ["peak memory per cell, `--formats none`, %s cells" % fmt_n(big), "%.0f B (CGAL %.0f B)" % (fig[big][3], fig[big][4]),
+         "<= 120 B"],
+        ["peak memory per cell, `--formats json`, %s cells" % fmt_n(sizes[0]), "%.0f B" % (gj[3] * 1048576 / gj[0]),
+         "<= 400 B"],
+        ["a %d-cell window, `--formats json` (best of 3)" % s_cells, "%.1f ms wall, %.1f MB peak" % (s_wall * 1e3, s_rss),
+         "< 20 ms, < 16 MB"],
+        ["image layers + PNG, 600x900 mm at %g px/mm, CPU per texel" % ppm, "%.1f ns" % ns_texel, "<= 40 ns"],
+    ]
+    head = ["cells", "glassgen 1 thread", "glassgen 2 threads (wall)", "minimal CGAL (1 thread)", "ratio 1 thread",
+            "ratio 2 threads", "peak RSS MB, glassgen / CGAL"]
+    H["anchor"] = (table(head, rows) + "\n" + table(["figure (issue 13)", "measured", "aim"], aims))
+    s = "## 0. Against minimal CGAL (issue 13)\n\n"
+    s += __doc__.split("\n\n", 1)[1].strip() + "\n\n"
+    s += ("Load average %.1f / %.1f / %.1f at the start of this section (2 cores shared: the 2-thread wall figure "
+          "understates under load).\n\n" % load)
+    s += H["anchor"]
+    s += ("\nThe 10-cell window is `--size 100x100 --cell 50 --formats json`; the texel figure is the CPU of "
+          "`--formats png --px-per-mm %g` minus the same window's `--formats none` run, over %.3g texels.\n\n"
+          % (ppm, texels))
+    return s
