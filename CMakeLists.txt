@@ -34,6 +34,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 # Portable SIMD with runtime dispatch (cells/fast_cells_simd.cpp).
 find_package(hwy REQUIRED)
+# PNG layers are written on zlib alone (image/png_file.cpp).
+find_package(ZLIB REQUIRED)
 find_package(benchmark QUIET)
 
 # The library: every module of the pipeline, linked by the command, tests and benchmarks.
@@ -42,11 +44,19 @@ file(GLOB GLASSGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/generator/src/*
 add_library(glassgen_lib OBJECT ${GLASSGEN_SOURCES})
 target_include_directories(glassgen_lib PUBLIC ${CMAKE_SOURCE_DIR}/generator/src)
 target_compile_definitions(glassgen_lib PUBLIC GLASSGEN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(glassgen_lib PUBLIC CGAL::CGAL PkgConfig::OIIO
-                      nlohmann_json::nlohmann_json CLI11::CLI11 hwy::hwy Threads::Threads)
+target_link_libraries(glassgen_lib PUBLIC CGAL::CGAL
+                      nlohmann_json::nlohmann_json CLI11::CLI11 hwy::hwy ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
+
+# libglassgen_image.so next to the binaries (bin/), found via /proc/self/exe.
+add_library(glassgen_image MODULE ${CMAKE_SOURCE_DIR}/generator/src/image/oiio/oiio_plugin.cpp)
+target_include_directories(glassgen_image PRIVATE ${CMAKE_SOURCE_DIR}/generator/src)
+target_link_libraries(glassgen_image PRIVATE PkgConfig::OIIO)
+set_target_properties(glassgen_image PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
+                      CXX_VISIBILITY_PRESET hidden)
 
 add_executable(glassgen ${CMAKE_SOURCE_DIR}/generator/cmd/glassgen.cpp)
 target_link_libraries(glassgen PRIVATE glassgen_lib)
+add_dependencies(glassgen glassgen_image)
 
 # stitch: assembles tiled renders (scripts/render_tiles.sh); OpenImageIO only.
 add_executable(stitch ${CMAKE_SOURCE_DIR}/generator/tools/stitch.cpp)
@@ -61,7 +71,8 @@ file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
 foreach(src ${GLASSGEN_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE glassgen_lib GTest::gtest GTest::gtest_main)
+  # Tests read images back with OpenImageIO directly.
+  target_link_libraries(${name} PRIVATE glassgen_lib PkgConfig::OIIO GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     GLASSGEN_BIN="$<TARGET_FILE:glassgen>"
     GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -87,6 +98,7 @@ if(benchmark_FOUND)
   foreach(src ${GLASSGEN_BENCHES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE glassgen_lib benchmark::benchmark)
+    target_link_libraries(${name} PRIVATE glassgen_lib PkgConfig::OIIO benchmark::benchmark)
+    add_dependencies(${name} glassgen_image)
   endforeach()
 endif()

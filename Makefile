@@ -18,6 +18,8 @@ DEBIAN_PACKAGES := povray povray-includes libcgal-dev libgmp-dev libmpfr-dev lib
   python3 python3-numpy libxml2-utils pkg-config
 # Portable SIMD with runtime dispatch (the cell kernel).
 DEBIAN_PACKAGES += libhwy-dev
+# PNG layers on zlib (image/png_file.cpp).
+DEBIAN_PACKAGES += zlib1g-dev
 # Cutting patterns: tests/pattern_test.cpp checks that Inkscape reads NAME.svg's layers.
 DEBIAN_PACKAGES += inkscape
 # DXF: tests/dxf_test.cpp reads NAME.dxf back with ezdxf, Debian's (0.18) and

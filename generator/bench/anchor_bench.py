@@ -28,6 +28,23 @@ def _glassgen(ctx, work, side, fmt, threads, extra=()):
     return cells, max(ctx["last_cpu"][0], 0.01), wall, rss
 
 
+def _kernel(ctx, args, n, cgal_rate):
+    """The row kernel alone (fast_cells_bench), per SIMD target: what the rest of ComputeCells adds on top."""
+    exe = os.path.join(ctx["build"], "bin", "fast_cells_bench")
+    if not os.access(exe, os.X_OK):
+        return "\nThe row kernel alone: not measured (fast_cells_bench is not built).\n"
+    out, _, _, _ = ctx["timed"]([exe, "--cells", "%g" % n], timeout=900)
+    rows = []
+    for line in out.strip().splitlines()[1:]:
+        target, cells, hash_s, kernel_s, fallback = line.split(",")
+        rate = int(cells) / float(kernel_s)
+        rows.append([target, ctx["fmt_rate"](rate), "%.2fx" % (rate / cgal_rate), "%.3f" % float(hash_s), fallback])
+    return ("\nThe topology kernel alone (cells/fast_cells.h, `fast_cells_bench`, %s cells, thread CPU time; the "
+            "binary picks the first target this CPU runs), against the minimal CGAL program's whole run:\n\n"
+            % ctx["fmt_n"](n) + ctx["table"](["SIMD target", "cells/s", "vs minimal CGAL", "site hashing s",
+                                             "cells on the exact 7x7 path"], rows))
+
+
 def section(args, H, ctx):
     """Returns the markdown section; puts the headline table into H["anchor"]."""
     say, table, fmt_rate, fmt_n = ctx["say"], ctx["table"], ctx["fmt_rate"], ctx["fmt_n"]
@@ -57,6 +74,7 @@ def section(args, H, ctx):
     texels = round(600 * ppm) * round(900 * ppm)
     ns_texel = (lay[1] - base[1]) * 1e9 / texels
     shutil.rmtree(work, ignore_errors=True)
+    kernel = _kernel(ctx, args, sizes[0], fig[sizes[0]][0])
     aims = [
         ["cells/s, 1 thread, vs minimal CGAL, %s cells" % fmt_n(sizes[0]), "%.2fx" % (fig[sizes[0]][1] / fig[sizes[0]][0]),
          ">= 4x"],
@@ -79,6 +97,7 @@ def section(args, H, ctx):
     s += ("Load average %.1f / %.1f / %.1f at the start of this section (2 cores shared: the 2-thread wall figure "
           "understates under load).\n\n" % load)
     s += H["anchor"]
+    s += kernel
     s += ("\nThe 10-cell window is `--size 100x100 --cell 50 --formats json`; the texel figure is the CPU of "
           "`--formats png --px-per-mm %g` minus the same window's `--formats none` run, over %.3g texels.\n\n"
           % (ppm, texels))

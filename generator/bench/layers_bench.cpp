@@ -22,6 +22,7 @@
 
 #include "cells/cells.h"
 #include "color/colors.h"
+#include "raster/layer_png.h"
 #include "raster/layers.h"
 
 namespace glassgen {

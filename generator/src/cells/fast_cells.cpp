@@ -160,10 +160,10 @@ void SiteGrid::FillRow(int64_t r) {
   }
 }
 
-SiteRows SiteGrid::Row(int64_t j) const {
+SiteRows SiteGrid::Row(int64_t j, int64_t i) const {
   SiteRows rows;
   for (int dy = -3; dy <= 3; ++dy) {
-    const size_t at = static_cast<size_t>((j + dy - j0_) * nx_ + 3);
+    const size_t at = static_cast<size_t>((j + dy - j0_) * nx_ + (i - i0_));
     rows.ux[dy + 3] = ux_.data() + at;
     rows.uy[dy + 3] = uy_.data() + at;
   }

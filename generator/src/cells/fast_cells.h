@@ -42,7 +42,8 @@ class SiteGrid {
   SiteGrid(const Lattice& lattice, int64_t i0, int64_t i1, int64_t j0, int64_t j1);
   int64_t rows() const { return ny_; }
   void FillRow(int64_t r);
-  SiteRows Row(int64_t j) const;  // c = 0 is column i0; j in [j0, j1)
+  SiteRows Row(int64_t j) const { return Row(j, i0_ + 3); }  // c = 0 is column i0; j in [j0, j1)
+  SiteRows Row(int64_t j, int64_t i) const;                    // c = 0 is column i, in [i0, i1)
 
  private:
   const Lattice& lattice_;

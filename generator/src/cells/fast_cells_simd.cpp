@@ -40,7 +40,7 @@ void WrapGroup(D d, const SiteRows& rows, int64_t c0, double* cand, double* vxs,
     ky[k] = hn::Sub(hn::Add(hn::Set(d, dy), hn::LoadU(d, rows.uy[dy + 3] + c0 + dx)), py);
   }
   const V tol_orient = hn::Set(d, detail::kTolOrient), tol_cmp = hn::Set(d, detail::kTolCompare);
-  const V zero = hn::Zero(d), one = hn::Set(d, 1.0);
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0), neg_tol_cmp = hn::Neg(tol_cmp);
 
   // The nearest candidate is a Delaunay neighbour with an edge of positive
   // length; a near tie goes to the exact path.
@@ -68,7 +68,9 @@ void WrapGroup(D d, const SiteRows& rows, int64_t c0, double* cand, double* vxs,
     // The next neighbour counter-clockwise: the left candidate whose
     // circle through the site and a has its centre first along the edge,
     // compared division-free: t_c = N_c / (2 D_c).
-    V nb = zero, db = zero, bx = zero, by = zero, bi = hn::Set(d, -1);
+    // (nb, db) = (1, 0) before the first left candidate: then v = -dk, so
+    // the first one wins (a tiny dk goes to the exact path as unsure).
+    V nb = one, db = zero, bx = zero, by = zero, bi = hn::Set(d, -1);
     auto unsure = hn::Lt(zero, zero);
     for (int k = 0; k < detail::kBlock; ++k) {
       const V x = hn::Load(d, cx + k * L), y = hn::Load(d, cy + k * L);
@@ -77,10 +79,9 @@ void WrapGroup(D d, const SiteRows& rows, int64_t c0, double* cand, double* vxs,
       const V v = hn::MulSub(nk, db, hn::Mul(nb, dk));
       const auto self = hn::Eq(hn::Set(d, k), ai);
       const auto left = hn::Gt(dk, tol_orient);
-      const auto have = hn::Gt(db, zero);
       unsure = hn::Or(unsure, hn::AndNot(self, hn::Le(hn::Abs(dk), tol_orient)));
-      unsure = hn::Or(unsure, hn::And(hn::And(left, have), hn::Le(hn::Abs(v), tol_cmp)));
-      const auto better = hn::And(left, hn::Or(hn::Not(have), hn::Lt(v, hn::Neg(tol_cmp))));
+      unsure = hn::Or(unsure, hn::And(left, hn::Le(hn::Abs(v), tol_cmp)));
+      const auto better = hn::And(left, hn::Lt(v, neg_tol_cmp));
       nb = hn::IfThenElse(better, nk, nb);
       db = hn::IfThenElse(better, dk, db);
       bx = hn::IfThenElse(better, x, bx);

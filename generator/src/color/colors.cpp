@@ -6,10 +6,9 @@
 #include <set>
 
 #include <CLI/CLI.hpp>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include "app/pipeline.h"
+#include "image/image_io.h"
 #include "util/error.h"
 #include "util/hash.h"
 #include "util/parse.h"
@@ -73,16 +72,14 @@ double Luminance(uint32_t srgb) {
 
 // Mean linear colour of `path` over each cell's pixel centres.
 std::vector<uint32_t> ImageColors(const Layout& layout, const std::string& path) {
-  OIIO::ImageBuf src(path);
-  if (!src.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-    throw InputError("--colors: image:" + path + ": cannot read (" + src.geterror() + ")");
-  const OIIO::ImageSpec& spec = src.spec();
-  const int w = spec.width, h = spec.height, nch = spec.nchannels;
+  ImageInfo spec;
+  std::vector<float> px;
+  std::string error;
+  if (!ReadImagePixels(path, &spec, &px, &error)) throw InputError("--colors: image:" + path + ": cannot read (" + error + ")");
+  const int w = spec.width, h = spec.height, nch = spec.channels;
   if (w <= 0 || h <= 0 || nch < 1) throw InputError("--colors: image:" + path + ": empty image");
-  std::vector<float> px(static_cast<size_t>(w) * h * nch);
-  src.get_pixels(OIIO::ROI(spec.x, spec.x + w, spec.y, spec.y + h, 0, 1, 0, nch), OIIO::TypeDesc::FLOAT, px.data());
   // 8-bit formats are sRGB-encoded unless tagged linear.
-  std::string cs = spec.get_string_attribute("oiio:ColorSpace", "sRGB");
+  const std::string cs = spec.color_space.empty() ? "sRGB" : spec.color_space;
   const bool linear = cs == "Linear" || cs == "linear";
   auto lin = [&](float c) { return linear ? static_cast<double>(c) : SrgbToLinear(std::clamp<double>(c, 0, 1)); };
   auto sample = [&](int x, int y, double out[3]) {
@@ -299,11 +296,12 @@ void Check(const CoreOptions& core) {
   Palette p = LoadPalette("--palette", o.palette);
   (void)p;
   if (o.source == ColorSource::Image) {
-    auto in = OIIO::ImageInput::open(o.image_path);
-    if (!in) throw InputError("--colors: image:" + o.image_path + ": cannot open (" + OIIO::geterror() + ")");
+    ImageInfo spec;
+    std::string error;
+    if (!ReadImageInfo(o.image_path, &spec, &error))
+      throw InputError("--colors: image:" + o.image_path + ": cannot open (" + error + ")");
     // The header's size, before anything is allocated: colours are means over
     // cells, so a picture beyond 256 megapixels adds nothing but memory.
-    const OIIO::ImageSpec& spec = in->spec();
     const double megapixels = static_cast<double>(spec.width) * spec.height / 1e6;
     if (megapixels > 256)
       throw InputError("--colors: image:" + o.image_path + ": " + std::to_string(spec.width) + "x" +

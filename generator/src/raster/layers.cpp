@@ -1,5 +1,5 @@
 // Image layers: scanline rasterisation of the exact cells, analytic lead
-// coverage, the glass look, PNG output with OpenImageIO (layers.h).
+// coverage, the glass look (layers.h); PNG files in raster/layer_png.h.
 #include "raster/layers.h"
 
 #include <algorithm>
@@ -9,11 +9,11 @@
 #include <thread>
 
 #include <CLI/CLI.hpp>
-#include <OpenImageIO/imageio.h>
 
 #include "color/colors.h"
 #include "color/palette.h"
 #include "app/pipeline.h"
+#include "raster/layer_png.h"
 #include "util/error.h"
 #include "util/parse.h"
 
@@ -242,11 +242,28 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
       octaves.push_back(std::move(g));
     }
   }
+  // Grid cell and fraction of every column and row per octave, computed once
+  // (the same expressions as per texel, so the same doubles): the divisions
+  // were most of the per-texel cost.
+  struct Axis { std::vector<int> cell; std::vector<double> frac; };
+  auto axis = [](int n, int step) {
+    Axis a;
+    a.cell.resize(static_cast<size_t>(n));
+    a.frac.resize(static_cast<size_t>(n));
+    for (int c = 0; c < n; ++c) {
+      a.cell[static_cast<size_t>(c)] = c / step;
+      a.frac[static_cast<size_t>(c)] = static_cast<double>(c - (c / step) * step) / step;
+    }
+    return a;
+  };
+  std::vector<Axis> cols, rows;
+  for (const OctaveGrid& g : octaves) cols.push_back(axis(W, g.step)), rows.push_back(axis(H, g.step));
   auto turbulence = [&](int c, int r) {
     double T = 0;
-    for (const OctaveGrid& g : octaves) {
-      const int gi = c / g.step, gj = r / g.step;
-      const double fx = static_cast<double>(c - gi * g.step) / g.step, fy = static_cast<double>(r - gj * g.step) / g.step;
+    for (size_t k = 0; k < octaves.size(); ++k) {
+      const OctaveGrid& g = octaves[k];
+      const int gi = cols[k].cell[static_cast<size_t>(c)], gj = rows[k].cell[static_cast<size_t>(r)];
+      const double fx = cols[k].frac[static_cast<size_t>(c)], fy = rows[k].frac[static_cast<size_t>(r)];
       const float* t0 = &g.v[static_cast<size_t>(gj) * g.gw + gi];
       T += g.weight * ((1 - fy) * ((1 - fx) * t0[0] + fx * t0[1]) + fy * ((1 - fx) * t0[g.gw] + fx * t0[g.gw + 1]));
     }
@@ -390,42 +407,6 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
   return L;
 }
 
-// ---- PNG output.
-namespace {
-
-void WritePng(const std::string& path, OIIO::ImageSpec spec, const void* data) {
-  // zlib level 2: several times faster than the default 6, files ~10-20% larger.
-  spec.attribute("png:compressionLevel", 2);
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out) throw OutputError(path + ": no PNG writer (" + OIIO::geterror() + ")");
-  if (!out->open(path, spec) || !out->write_image(spec.format, data) || !out->close())
-    throw OutputError(path + ": cannot write PNG (" + out->geterror() + ")");
-}
-
-}  // namespace
-
-void WriteColorPng(const Layers& l, const std::string& path) {
-  OIIO::ImageSpec spec(l.width, l.height, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  WritePng(path, spec, l.color.data());
-}
-
-void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path) {
-  std::vector<uint8_t> px(layer.size());
-  for (size_t k = 0; k < layer.size(); ++k) px[k] = static_cast<uint8_t>(std::lround(std::clamp(layer[k], 0.0f, 1.0f) * 255));
-  OIIO::ImageSpec spec(l.width, l.height, 1, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "Linear");  // gAMA 1.0: data, not colour
-  WritePng(path, spec, px.data());
-}
-
-void WriteIdPng(const Layers& l, const std::string& path) {
-  std::vector<uint16_t> px(l.id.size());
-  for (size_t k = 0; k < l.id.size(); ++k) px[k] = static_cast<uint16_t>(l.id[k] + 1);
-  OIIO::ImageSpec spec(l.width, l.height, 1, OIIO::TypeDesc::UINT16);
-  spec.attribute("oiio:ColorSpace", "Linear");
-  WritePng(path, spec, px.data());
-}
-
 // ---- NAME.inc section.
 std::string TextureInc(const std::string& n, const LayerSize& size, bool with_images) {
   std::string s;
@@ -549,10 +530,8 @@ void Run(RunContext& ctx) {
       throw InputError("--formats: png: the 16-bit id layer holds at most 65534 cells (this window has " +
                        std::to_string(ctx.layout.cells.size()) + "); raise --cell or drop png");
     Layers L = RasterizeLayers(ctx.layout, ctx.colors, ctx.densities, size, p.opt);
-    WriteColorPng(L, ctx.out->Stage(n + "_color.png"));
-    WriteGreyPng(L, L.filter, ctx.out->Stage(n + "_filter.png"));
-    WriteGreyPng(L, L.lead, ctx.out->Stage(n + "_lead.png"));
-    WriteIdPng(L, ctx.out->Stage(n + "_id.png"));
+    WriteLayerPngs(L, {ctx.out->Stage(n + "_color.png"), ctx.out->Stage(n + "_filter.png"),
+                       ctx.out->Stage(n + "_lead.png"), ctx.out->Stage(n + "_id.png")}, p.opt.threads);
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "{\"color\": \"%s_color.png\", \"filter\": \"%s_filter.png\", \"lead\": \"%s_lead.png\", "

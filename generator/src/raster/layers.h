@@ -86,12 +86,7 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
                        const std::vector<double>& densities, const LayerSize& size,
                        const LayerOptions& options, LayerMask mask = {});
 
-// Writes a layer as PNG with OpenImageIO to `path`: 8-bit RGB tagged sRGB;
-// 8-bit grey filter/lead tagged linear (gAMA 1.0); 16-bit grey id + 1.
-// Throws OutputError naming the file.
-void WriteColorPng(const Layers& l, const std::string& path);
-void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path);
-void WriteIdPng(const Layers& l, const std::string& path);
+// PNG files of the layers: raster/layer_png.h.
 
 // The NAME.inc section declaring NAME_Pigment, NAME_Finish, NAME_Texture.
 std::string TextureInc(const std::string& name, const LayerSize& size, bool with_images);

@@ -1,0 +1,136 @@
+#include "image/png_file.h"
+
+#include <zlib.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+namespace glassgen {
+namespace {
+
+void Put32(std::vector<uint8_t>& b, uint32_t v) {
+  for (int s = 24; s >= 0; s -= 8) b.push_back(static_cast<uint8_t>(v >> s));
+}
+
+// Appends a chunk: length, type, data, CRC of type and data.
+void Chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data, size_t n) {
+  Put32(out, static_cast<uint32_t>(n));
+  const size_t at = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data, data + n);
+  Put32(out, static_cast<uint32_t>(crc32(0, out.data() + at, static_cast<uInt>(n + 4))));
+}
+
+void Chunk(std::vector<uint8_t>& out, const char* type, const std::vector<uint8_t>& data) {
+  Chunk(out, type, data.data(), data.size());
+}
+
+// The metadata chunks OpenImageIO wrote for these colour spaces.
+void Metadata(std::vector<uint8_t>& out, bool srgb) {
+  std::vector<uint8_t> b;
+  Put32(b, srgb ? 45455 : 100000);  // gAMA: 1/2.2 or 1.0
+  Chunk(out, "gAMA", b);
+  if (srgb) {
+    const uint8_t intent = 3;  // absolute colorimetric, as OIIO writes
+    Chunk(out, "sRGB", &intent, 1);
+    b.clear();
+    for (uint32_t v : {31270u, 32900u, 64000u, 33000u, 30000u, 60000u, 15000u, 6000u}) Put32(b, v);
+    Chunk(out, "cHRM", b);
+  }
+  b.assign(9, 0);  // oFFs: 0, 0 pixels
+  Chunk(out, "oFFs", b);
+  const std::string text = std::string("oiio:ColorSpace") + '\0' + (srgb ? "sRGB" : "Linear");
+  Chunk(out, "tEXt", reinterpret_cast<const uint8_t*>(text.data()), text.size());
+}
+
+// Writes buffered bytes, counting failures.
+struct File {
+  std::FILE* f;
+  bool ok = true;
+  void Write(const uint8_t* p, size_t n) { ok = ok && std::fwrite(p, 1, n, f) == n; }
+  void Write(const std::vector<uint8_t>& b) { Write(b.data(), b.size()); }
+};
+
+// One IDAT chunk of `n` compressed bytes.
+void Idat(File& file, const uint8_t* data, size_t n) {
+  std::vector<uint8_t> head;
+  Put32(head, static_cast<uint32_t>(n));
+  head.insert(head.end(), {'I', 'D', 'A', 'T'});
+  uint32_t crc = static_cast<uint32_t>(crc32(0, head.data() + 4, 4));
+  crc = static_cast<uint32_t>(crc32(crc, data, static_cast<uInt>(n)));
+  std::vector<uint8_t> tail;
+  Put32(tail, crc);
+  file.Write(head);
+  file.Write(data, n);
+  file.Write(tail);
+}
+
+// The zlib stream of the Up-filtered rows (filter byte 2, then the row's
+// bytes minus the previous row's), as IDAT chunks of up to 256 KiB.
+bool CompressRows(const PngImage& img, const PngEncoding& enc, File& file, std::string* error) {
+  const size_t row = static_cast<size_t>(img.channels) * (img.bits / 8) * static_cast<size_t>(img.width);
+  std::vector<uint8_t> cur(row + 1), prev(row, 0), raw(row), buf(size_t{1} << 18);
+  z_stream z{};
+  if (deflateInit2(&z, enc.level, Z_DEFLATED, 15, 8, enc.rle ? Z_RLE : Z_DEFAULT_STRATEGY) != Z_OK) {
+    *error = "zlib: cannot start";
+    return false;
+  }
+  int rc = Z_OK;
+  for (int y = 0; y < img.height && rc != Z_STREAM_ERROR; ++y) {
+    img.row(y, raw.data());
+    cur[0] = 2;
+    for (size_t k = 0; k < row; ++k) cur[k + 1] = static_cast<uint8_t>(raw[k] - prev[k]);
+    prev.swap(raw);
+    z.next_in = cur.data();
+    z.avail_in = static_cast<uInt>(row + 1);
+    const int flush = y + 1 == img.height ? Z_FINISH : Z_NO_FLUSH;
+    do {
+      z.next_out = buf.data();
+      z.avail_out = static_cast<uInt>(buf.size());
+      rc = deflate(&z, flush);
+      const size_t n = buf.size() - z.avail_out;
+      if (n > 0) Idat(file, buf.data(), n);
+    } while (z.avail_out == 0 && rc != Z_STREAM_ERROR);
+  }
+  deflateEnd(&z);
+  if (rc != Z_STREAM_END) {
+    *error = "zlib: compression failed";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool WritePngFile(const std::string& path, const PngImage& img, const PngEncoding& enc, std::string* error) {
+  if (img.width <= 0 || img.height <= 0 || (img.channels != 1 && img.channels != 3) ||
+      (img.bits != 8 && img.bits != 16) || !img.row) {
+    *error = "unsupported PNG layout";
+    return false;
+  }
+  std::vector<uint8_t> head = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::vector<uint8_t> ihdr;
+  Put32(ihdr, static_cast<uint32_t>(img.width));
+  Put32(ihdr, static_cast<uint32_t>(img.height));
+  ihdr.insert(ihdr.end(), {static_cast<uint8_t>(img.bits), static_cast<uint8_t>(img.channels == 3 ? 2 : 0), 0, 0, 0});
+  Chunk(head, "IHDR", ihdr);
+  Metadata(head, std::strcmp(img.color_space, "sRGB") == 0);
+  File file{std::fopen(path.c_str(), "wb")};
+  if (!file.f) {
+    *error = std::strerror(errno);
+    return false;
+  }
+  file.Write(head);
+  const bool compressed = CompressRows(img, enc, file, error);
+  std::vector<uint8_t> end;
+  Chunk(end, "IEND", nullptr, 0);
+  file.Write(end);
+  const bool closed = std::fclose(file.f) == 0;
+  if (compressed && !(file.ok && closed)) *error = std::strerror(errno);
+  return compressed && file.ok && closed;
+}
+
+}  // namespace glassgen

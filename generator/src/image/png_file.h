@@ -1,0 +1,36 @@
+// PNG writer on zlib alone: the image layers are written without loading
+// OpenImageIO (image/image_io.h says why that matters).
+//
+// Files carry the chunks OpenImageIO 2.4 wrote before (gAMA, sRGB and cHRM
+// for sRGB; gAMA 1.0 for linear data; oFFs; tEXt oiio:ColorSpace), so readers
+// see the same images; the pixels decode to the same values.
+// Encoding, chosen by measurement (bench section 0, notes/fast-cells.md):
+// every row Up-filtered, zlib level 1 with the RLE strategy. libpng's
+// adaptive filter search (OIIO's default) was a quarter of the layers' CPU
+// time; Up + RLE encodes in under half the time at a smaller file.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace glassgen {
+
+struct PngImage {
+  int width = 0, height = 0, channels = 0;  // channels 1 (grey) or 3 (RGB)
+  int bits = 8;                      // 8 or 16
+  // Fills row y (0 at the top) as the file stores it: channels interleaved,
+  // 16-bit samples big-endian; width * channels * bits / 8 bytes. Rows are
+  // asked for in order, once each, so no whole-image copy is needed.
+  std::function<void(int y, uint8_t* row)> row;
+  const char* color_space = "sRGB";  // "sRGB" or "Linear" (gAMA 1.0: data, not colour)
+};
+
+struct PngEncoding {
+  int level = 1;     // zlib level
+  bool rle = true;   // zlib's Z_RLE strategy (else the default strategy)
+};
+
+// Writes `image` to `path`; false and a message when it cannot.
+bool WritePngFile(const std::string& path, const PngImage& image, const PngEncoding& encoding, std::string* error);
+
+}  // namespace glassgen

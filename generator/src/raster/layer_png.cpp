@@ -1,0 +1,83 @@
+#include "raster/layer_png.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <functional>
+#include <thread>
+
+#include "util/error.h"
+
+namespace glassgen {
+namespace {
+
+void Write(const std::string& path, const PngImage& img) {
+  std::string error;
+  if (!WritePngFile(path, img, LayerPngEncoding(), &error)) throw OutputError(path + ": cannot write PNG (" + error + ")");
+}
+
+// round(clamp(v, 0, 1) * 255) as before (std::lround of the float product):
+// the float is exact in double, so floor(x + 0.5) is the same rounding.
+inline uint8_t ToByte(float v) {
+  const float s = (v > 0 ? (v < 1 ? v : 1.0f) : 0.0f) * 255;
+  return static_cast<uint8_t>(static_cast<int>(static_cast<double>(s) + 0.5));
+}
+
+}  // namespace
+
+PngEncoding LayerPngEncoding() { return PngEncoding{1, true}; }
+
+void WriteColorPng(const Layers& l, const std::string& path) {
+  const size_t n = static_cast<size_t>(l.width) * 3;
+  Write(path, PngImage{l.width, l.height, 3, 8, [&](int y, uint8_t* row) {
+                         std::memcpy(row, l.color.data() + static_cast<size_t>(y) * n, n);
+                       }, "sRGB"});
+}
+
+void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path) {
+  const size_t n = static_cast<size_t>(l.width);
+  Write(path, PngImage{l.width, l.height, 1, 8, [&](int y, uint8_t* row) {
+                         const float* src = layer.data() + static_cast<size_t>(y) * n;
+                         for (size_t k = 0; k < n; ++k) row[k] = ToByte(src[k]);
+                       }, "Linear"});
+}
+
+void WriteIdPng(const Layers& l, const std::string& path) {
+  const size_t n = static_cast<size_t>(l.width);
+  Write(path, PngImage{l.width, l.height, 1, 16, [&](int y, uint8_t* row) {
+                         const int32_t* src = l.id.data() + static_cast<size_t>(y) * n;
+                         for (size_t k = 0; k < n; ++k) {
+                           const uint16_t v = static_cast<uint16_t>(src[k] + 1);
+                           row[2 * k] = static_cast<uint8_t>(v >> 8), row[2 * k + 1] = static_cast<uint8_t>(v);
+                         }
+                       }, "Linear"});
+}
+
+void WriteLayerPngs(const Layers& l, const LayerPngPaths& paths, int threads) {
+  std::vector<std::function<void()>> jobs;
+  if (!paths.color.empty()) jobs.push_back([&] { WriteColorPng(l, paths.color); });
+  if (!paths.filter.empty()) jobs.push_back([&] { WriteGreyPng(l, l.filter, paths.filter); });
+  if (!paths.lead.empty()) jobs.push_back([&] { WriteGreyPng(l, l.lead, paths.lead); });
+  if (!paths.id.empty()) jobs.push_back([&] { WriteIdPng(l, paths.id); });
+  // Job k runs on thread k % n; errors are rethrown in job order.
+  const size_t n = std::max<size_t>(1, std::min<size_t>(jobs.size(), static_cast<size_t>(std::max(1, threads))));
+  std::vector<std::exception_ptr> errors(jobs.size());
+  auto run = [&](size_t t) {
+    for (size_t k = t; k < jobs.size(); k += n) {
+      try {
+        jobs[k]();
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < n; ++t) pool.emplace_back(run, t);
+  run(0);
+  for (auto& th : pool) th.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace glassgen

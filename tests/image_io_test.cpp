@@ -1,0 +1,92 @@
+// Image reading is loaded on first use (image/image_io.h) and PNGs are written
+// on zlib alone (image/png_file.h): json and PNG runs do not map OpenImageIO,
+// and OpenImageIO reads the PNGs back with the same pixels and tags; the
+// first read loads the library.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "glassgen_run.h"
+#include "image/image_io.h"
+#include "image/png_file.h"
+
+namespace {
+
+using glassgen_test::MakeTempDir;
+using glassgen_test::ReadAll;
+using glassgen_test::RemoveTree;
+using glassgen_test::RunResult;
+
+// Runs glassgen with the dynamic loader listing what it loads (LD_DEBUG=libs
+// writes "calling init: /path/lib.so" to stderr for every library).
+RunResult RunWithLoaderLog(const std::vector<std::string>& args, const std::string& dir) {
+  setenv("LD_DEBUG", "libs", 1);
+  RunResult r = glassgen_test::Run(args, dir, dir + "/..");
+  unsetenv("LD_DEBUG");
+  return r;
+}
+
+bool Loaded(const RunResult& r, const std::string& lib) {
+  return r.err.find("calling init: ") != std::string::npos && r.err.find(lib) != std::string::npos;
+}
+
+// First in the file: no other test of this process has loaded the library yet.
+TEST(ImageIo, FirstReadLoadsTheLibraryAndPixelsRoundTrip) {
+  EXPECT_FALSE(glassgen::ImageLibraryLoaded());
+  const std::string root = MakeTempDir("imageio");
+  std::vector<uint16_t> px(37 * 11);
+  for (size_t k = 0; k < px.size(); ++k) px[k] = static_cast<uint16_t>(k * 977);
+  std::string error;
+  const glassgen::PngImage img{37, 11, 1, 16, [&](int y, uint8_t* row) {
+                                  for (int x = 0; x < 37; ++x) {
+                                    const uint16_t v = px[static_cast<size_t>(y) * 37 + x];
+                                    row[2 * x] = static_cast<uint8_t>(v >> 8), row[2 * x + 1] = static_cast<uint8_t>(v);
+                                  }
+                                }, "Linear"};
+  ASSERT_TRUE(glassgen::WritePngFile(root + "/a.png", img, glassgen::PngEncoding{}, &error)) << error;
+  EXPECT_FALSE(glassgen::ImageLibraryLoaded());
+  glassgen::ImageInfo info;
+  std::vector<float> back;
+  ASSERT_TRUE(glassgen::ReadImagePixels(root + "/a.png", &info, &back, &error)) << error;
+  EXPECT_TRUE(glassgen::ImageLibraryLoaded());
+  ASSERT_EQ(back.size(), px.size());
+  EXPECT_EQ(info.color_space, "Linear");
+  for (size_t k = 0; k < px.size(); ++k) ASSERT_EQ(static_cast<int>(back[k] * 65535 + 0.5f), px[k]) << k;
+  EXPECT_FALSE(glassgen::ReadImageInfo(root + "/missing.png", &info, &error));
+  EXPECT_FALSE(error.empty());
+  RemoveTree(root);
+}
+
+TEST(ImageIo, JsonRunDoesNotLoadOpenImageIo) {
+  const std::string root = MakeTempDir("imageio"), dir = root + "/out";
+  ASSERT_EQ(system(("mkdir -p '" + dir + "'").c_str()), 0);
+  RunResult r = RunWithLoaderLog({"window", "--size", "100x100", "--cell", "50", "--formats", "json", "--out", dir}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
+  EXPECT_TRUE(Loaded(r, "libstdc++")) << "LD_DEBUG=libs gave no loader log";
+  EXPECT_FALSE(Loaded(r, "libOpenImageIO")) << "a json-only run mapped OpenImageIO";
+  EXPECT_FALSE(Loaded(r, "libglassgen_image"));
+  EXPECT_FALSE(ReadAll(dir + "/Window.json").empty());
+  RemoveTree(root);
+}
+
+TEST(ImageIo, PngRunWritesPngsOpenImageIoReads) {
+  const std::string root = MakeTempDir("imageio"), dir = root + "/out";
+  ASSERT_EQ(system(("mkdir -p '" + dir + "'").c_str()), 0);
+  RunResult r = RunWithLoaderLog(
+      {"window", "--size", "200x300", "--cell", "50", "--formats", "png,json", "--px-per-mm", "0.5", "--out", dir}, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
+  EXPECT_FALSE(Loaded(r, "libOpenImageIO")) << "writing PNGs mapped OpenImageIO";
+  for (const char* layer : {"color", "filter", "lead", "id"}) {
+    glassgen::ImageInfo info;
+    std::string error;
+    ASSERT_TRUE(glassgen::ReadImageInfo(dir + "/Window_" + layer + ".png", &info, &error)) << layer << ": " << error;
+    EXPECT_EQ(info.width, 100) << layer;
+    EXPECT_EQ(info.height, 150) << layer;
+  }
+  RemoveTree(root);
+}
+
+}  // namespace
