@@ -2,34 +2,29 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
-
-#include <OpenImageIO/imageio.h>
 
 #include "color/palette.h"
+#include "image/image_io.h"
 #include "util/error.h"
 #include "util/parse.h"
 
 namespace glassgen {
 namespace {
 
-std::unique_ptr<OIIO::ImageInput> OpenPhoto(const std::string& flag, const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    std::string why = OIIO::geterror();
-    if (why.empty()) why = "not an image OpenImageIO can read";
-    throw InputError(flag + ": " + path + ": cannot read (" + why + ")");
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw InputError(flag + ": " + path + ": the image is empty (" + std::to_string(spec.width) + "x" +
-                     std::to_string(spec.height) + ")");
-  // The header's size, before anything is allocated: 256 megapixels is far
-  // beyond what a window's pieces can show.
-  if (static_cast<double>(spec.width) * spec.height > kMaxPhotoMegapixels * 1e6)
-    throw InputError(flag + ": " + path + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+// The header, checked before anything is allocated.
+ImageInfo CheckedInfo(const std::string& flag, const std::string& path) {
+  ImageInfo info;
+  std::string why;
+  if (!ReadImageInfo(path, &info, &why))
+    throw InputError(flag + ": " + path + ": cannot read (" + (why.empty() ? "not an image OpenImageIO can read" : why) + ")");
+  if (info.width <= 0 || info.height <= 0 || info.channels <= 0)
+    throw InputError(flag + ": " + path + ": the image is empty (" + std::to_string(info.width) + "x" +
+                     std::to_string(info.height) + ")");
+  // 256 megapixels is far beyond what a window's pieces can show.
+  if (static_cast<double>(info.width) * info.height > kMaxPhotoMegapixels * 1e6)
+    throw InputError(flag + ": " + path + ": " + std::to_string(info.width) + "x" + std::to_string(info.height) +
                      " is over 256 megapixels; scale it down first");
-  return in;
+  return info;
 }
 
 bool IsLinear(const std::string& cs) {
@@ -38,20 +33,19 @@ bool IsLinear(const std::string& cs) {
 
 }  // namespace
 
-void CheckPhotoFile(const std::string& flag, const std::string& path) { (void)OpenPhoto(flag, path); }
+void CheckPhotoFile(const std::string& flag, const std::string& path) { (void)CheckedInfo(flag, path); }
 
 Photo ReadPhoto(const std::string& flag, const std::string& path) {
-  auto in = OpenPhoto(flag, path);
-  const OIIO::ImageSpec spec = in->spec();
-  const int w = spec.width, h = spec.height, nch = spec.nchannels;
-  std::vector<float> px(static_cast<size_t>(w) * h * nch);
-  if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, px.data()))
-    throw InputError(flag + ": " + path + ": cannot read the pixels (" + in->geterror() + ")");
-  in->close();
-  const bool linear = IsLinear(spec.get_string_attribute("oiio:ColorSpace", "sRGB"));
+  ImageInfo spec = CheckedInfo(flag, path);
+  std::vector<float> px;
+  std::string why;
+  if (!ReadImagePixels(path, &spec, &px, &why)) throw InputError(flag + ": " + path + ": cannot read the pixels (" + why + ")");
+  const int w = spec.width, h = spec.height, nch = spec.channels;
+  // Files without a colour-space tag are sRGB-encoded.
+  const bool linear = IsLinear(spec.color_space);
   const int alpha = spec.alpha_channel;
   // OIIO hands alpha premultiplied unless the file says otherwise.
-  const bool associated = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 0;
+  const bool associated = !spec.unassociated_alpha;
   const int colour_channels = std::min(3, alpha >= 0 ? std::min(nch, alpha) : nch);
   Photo p;
   p.width = w, p.height = h;
