@@ -25,6 +25,8 @@ DEBIAN_PACKAGES += inkscape
 # DXF: tests/dxf_test.cpp reads NAME.dxf back with ezdxf, Debian's (0.18) and
 # 1.4 from PyPI in $(BUILD)/venv (the venv needs python3-venv).
 DEBIAN_PACKAGES += python3-ezdxf python3-venv
+# The photo bench and README picture: scikit-image (sample photos, SLIC, Canny).
+DEBIAN_PACKAGES += python3-skimage
 EZDXF_PYPI := ezdxf==1.4.*
 # Print PDF (NAME_pattern.pdf): cairo; tests measure it with pdfinfo/pdftoppm.
 DEBIAN_PACKAGES += libcairo2-dev poppler-utils

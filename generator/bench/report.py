@@ -484,6 +484,20 @@ def section_anchor(H):
     return anchor_bench.section(ARGS, H, ctx)
 
 
+def section_photo(H):
+    """Issue 14's table (generator/bench/photo_bench.py, Debian's python3 with python3-skimage)."""
+    py = "/usr/bin/python3"
+    bench = os.path.join(ARGS.root, "generator", "bench", "photo_bench.py")
+    cmd = [py, bench, "--build", ARGS.build, "--out", ARGS.out] + (["--quick"] if ARGS.quick else [])
+    rc, out, err, dt = run(cmd, timeout=3600, check=False)
+    md = os.path.join(ARGS.out, "photo.md")
+    if rc != 0 or not os.path.exists(md):
+        return "## Photo windows (issue 14)\n\nnot measured: photo_bench.py failed: %s\n\n" % err.strip()[-600:]
+    say(out.strip().splitlines()[-1] if out.strip() else "photo bench done")
+    with open(md) as f:
+        return f.read()
+
+
 def section_render(H):
     try:
         import render_bench  # generator/bench/render_bench.py
@@ -508,7 +522,8 @@ def main():
     H = {}
     sections = []
     skip = set(os.environ.get("BENCH_SKIP", "").replace(",", " ").split())
-    for fn in (section_anchor, section_cells, section_scaling, section_render, section_others, section_crackle):
+    for fn in (section_anchor, section_cells, section_scaling, section_render, section_others, section_crackle,
+               section_photo):
         only = os.environ.get("BENCH_ONLY", "").replace(",", " ").split()
         if fn.__name__.replace("section_", "") in skip or (only and fn.__name__.replace("section_", "") not in only):
             sections.append("## %s\n\nnot measured: skipped (BENCH_SKIP / BENCH_ONLY)\n\n"
