@@ -97,6 +97,8 @@ TEST(FastCells, AgreesWithReferenceOnHardCases) {
         const Stats st = Check({jit, seed, o, -o / 3, 40, 24});
         EXPECT_EQ(st.mismatches, 0u) << Name({jit, seed, o, -o / 3, 40, 24});
       }
+  // Rows shorter than a SIMD group, and 13 = one group plus an overlapping one.
+  for (int64_t nx : {1, 5, 13}) EXPECT_EQ(Check({1, 9, 0, 0, nx, 9}).mismatches, 0u) << nx << " cells a row";
 }
 
 TEST(FastCells, EverySimdTargetGivesTheSameCells) {

@@ -67,12 +67,13 @@ int CompareDist(const Cand& c1, const Cand& c2) {
 // The 7x7 block minus the centre and the (+-3, +-3) corners: every
 // neighbour any jittered site can have.
 int Gather7x7(const SiteRows& rows, int64_t c, Cand* out) {
-  const double px = rows.ux[3][c], py = rows.uy[3][c];
+  const double px = rows.row[3][c].x, py = rows.row[3][c].y;
   int n = 0;
   for (int dy = -3; dy <= 3; ++dy)
     for (int dx = -3; dx <= 3; ++dx) {
       if ((dx == 0 && dy == 0) || (std::abs(dx) == 3 && std::abs(dy) == 3)) continue;
-      out[n++] = {dx + rows.ux[dy + 3][c + dx] - px, dy + rows.uy[dy + 3][c + dx] - py, PackOffset(dx, dy)};
+      const Vec2 q = rows.row[dy + 3][c + dx];
+      out[n++] = {dx + q.x - px, dy + q.y - py, PackOffset(dx, dy)};
     }
   return n;
 }
@@ -90,7 +91,7 @@ void ExactCell(const SiteRows& rows, int64_t c, RowCells& out) {
   int first = 0;
   for (int k = 1; k < n; ++k)
     if (CompareDist(cand[k], cand[first]) < 0) first = k;
-  const double px = rows.ux[3][c], py = rows.uy[3][c];
+  const double px = rows.row[3][c].x, py = rows.row[3][c].y;
   int a = first, steps = 0;
   do {
     int b = -1;
@@ -104,7 +105,6 @@ void ExactCell(const SiteRows& rows, int64_t c, RowCells& out) {
     out.gen.push_back(cand[b].gen);
     a = b;
   } while (a != first);
-  ++out.fallback_cells;
 }
 
 // Whether a site outside the 5x5-minus-corners block lies in the empty disc
@@ -131,8 +131,9 @@ bool OuterSiteInDisc(const SiteRows& rows, int64_t c, const LaneRing& ring) {
 void FinishCell(const SiteRows& rows, int64_t c, LaneFlag flag, const LaneRing& ring, RowCells& out) {
   if (flag == kLaneExact || (flag == kLaneDisc && OuterSiteInDisc(rows, c, ring))) {
     ExactCell(rows, c, out);
+    ++out.fallback_cells;
   } else {
-    const double px = rows.ux[3][c], py = rows.uy[3][c];
+    const double px = rows.row[3][c].x, py = rows.row[3][c].y;
     for (int s = 0; s < ring.n; ++s) {
       const size_t at = static_cast<size_t>(s) * ring.stride;
       out.vertex.push_back({px + ring.vx[at], py + ring.vy[at]});
@@ -143,29 +144,28 @@ void FinishCell(const SiteRows& rows, int64_t c, LaneFlag flag, const LaneRing& 
   out.start.push_back(static_cast<uint32_t>(out.vertex.size()));
 }
 
+void FinishExactCell(const SiteRows& rows, int64_t c, RowCells& out) {
+  ExactCell(rows, c, out);
+  ++out.fallback_cells;
+  out.start.push_back(static_cast<uint32_t>(out.vertex.size()));
+}
+
 }  // namespace detail
 
 SiteGrid::SiteGrid(const Lattice& lattice, int64_t i0, int64_t i1, int64_t j0, int64_t j1)
-    : lattice_(lattice), i0_(i0 - 3), j0_(j0 - 3), nx_(i1 - i0 + 6 + kFastCellsPad), ny_(j1 - j0 + 6) {
-  ux_.resize(static_cast<size_t>(nx_ * ny_));
-  uy_.resize(ux_.size());
+    : lattice_(lattice), i0_(i0 - 3), j0_(j0 - 3), nx_(i1 - i0 + 6), ny_(j1 - j0 + 6) {
+  offsets_.resize(static_cast<size_t>(nx_ * ny_));
 }
 
 void SiteGrid::FillRow(int64_t r) {
   const size_t at = static_cast<size_t>(r * nx_);
-  for (int64_t c = 0; c < nx_; ++c) {
-    const Vec2 o = lattice_.SiteOffset(i0_ + c, j0_ + r);
-    ux_[at + static_cast<size_t>(c)] = o.x;
-    uy_[at + static_cast<size_t>(c)] = o.y;
-  }
+  for (int64_t c = 0; c < nx_; ++c) offsets_[at + static_cast<size_t>(c)] = lattice_.SiteOffset(i0_ + c, j0_ + r);
 }
 
 SiteRows SiteGrid::Row(int64_t j, int64_t i) const {
   SiteRows rows;
   for (int dy = -3; dy <= 3; ++dy) {
-    const size_t at = static_cast<size_t>((j + dy - j0_) * nx_ + (i - i0_));
-    rows.ux[dy + 3] = ux_.data() + at;
-    rows.uy[dy + 3] = uy_.data() + at;
+    rows.row[dy + 3] = offsets_.data() + static_cast<size_t>((j + dy - j0_) * nx_ + (i - i0_));
   }
   return rows;
 }

@@ -24,18 +24,17 @@
 
 namespace glassgen {
 
-// Site offsets (each in [0, 1), multiples of 2^-48) around one lattice row,
-// structure of arrays: ux[dy + 3][c] is the x offset of the site in column
-// c (relative to the row's first cell) of row j + dy, dy in [-3, 3].
-// Columns c in [-3, count + kFastCellsPad) must be readable.
+// Site offsets (each coordinate in [0, 1), multiples of 2^-48) around one
+// lattice row: row[dy + 3][c] is the offset of the site in column c
+// (relative to the row's first cell) of row j + dy, dy in [-3, 3]. Columns
+// c in [-3, count + 3) must be readable.
 struct SiteRows {
-  const double* ux[7];
-  const double* uy[7];
+  const Vec2* row[7];
 };
-constexpr int kFastCellsPad = 16;
 
 // The site offsets of lattice cells [i0, i1) x [j0, j1) and the margin the
-// kernel reads, hashed once into structure-of-arrays rows. Rows are filled
+// kernel reads, hashed once (tests and benchmarks; ComputeCells has its own
+// grid). Rows are filled
 // by FillRow (independent: callers may fill them in parallel).
 class SiteGrid {
  public:
@@ -48,7 +47,7 @@ class SiteGrid {
  private:
   const Lattice& lattice_;
   int64_t i0_, j0_, nx_, ny_;  // storage origin (i0 - 3, j0 - 3) and size
-  std::vector<double> ux_, uy_;
+  std::vector<Vec2> offsets_;
 };
 
 // Unclipped cells of one row, in column order. Cell c's ring is
@@ -100,6 +99,9 @@ struct LaneRing {
 // Finishes cell c of the row: appends the SIMD ring when `flag` is kLaneOk
 // or the disc check clears it, else the scalar exact 7x7 cell.
 void FinishCell(const SiteRows& rows, int64_t c, LaneFlag flag, const LaneRing& ring, RowCells& out);
+
+// The scalar exact 7x7 cell c, appended (rows shorter than a SIMD group).
+void FinishExactCell(const SiteRows& rows, int64_t c, RowCells& out);
 
 // The per-target SIMD kernel: cells [0, count) of the row.
 void RowCellsSimd(const SiteRows& rows, int64_t count, RowCells& out);

@@ -6,6 +6,8 @@
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 #include "hwy/highway.h"
 
+#include <algorithm>
+
 #include "cells/fast_cells.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -22,22 +24,28 @@ void WrapGroup(D d, const SiteRows& rows, int64_t c0, double* cand, double* vxs,
                double* nsteps, double* flags) {
   using V = hn::Vec<D>;
   const size_t L = hn::Lanes(d);
-  const V px = hn::LoadU(d, rows.ux[3] + c0), py = hn::LoadU(d, rows.uy[3] + c0);
+  // Sites are (x, y) pairs: deinterleaved on load.
+  auto load = [&](int dx, int dy, V* x, V* y) {
+    hn::LoadInterleaved2(d, &rows.row[dy + 3][c0 + dx].x, *x, *y);
+  };
+  V px, py;
+  load(0, 0, &px, &py);
   // Candidates relative to the site: exact (multiples of 2^-48 below 4).
   double* cx = cand;
   double* cy = cand + detail::kBlock * L;
   for (int k = 0; k < detail::kBlock; ++k) {
     const int dx = detail::kBlockDx[k], dy = detail::kBlockDy[k];
-    const V x = hn::Sub(hn::Add(hn::Set(d, dx), hn::LoadU(d, rows.ux[dy + 3] + c0 + dx)), px);
-    const V y = hn::Sub(hn::Add(hn::Set(d, dy), hn::LoadU(d, rows.uy[dy + 3] + c0 + dx)), py);
-    hn::Store(x, d, cx + k * L);
-    hn::Store(y, d, cy + k * L);
+    V x, y;
+    load(dx, dy, &x, &y);
+    hn::Store(hn::Sub(hn::Add(hn::Set(d, dx), x), px), d, cx + k * L);
+    hn::Store(hn::Sub(hn::Add(hn::Set(d, dy), y), py), d, cy + k * L);
   }
   V kx[4], ky[4];
   for (int k = 0; k < 4; ++k) {
     const int dx = detail::kCornerDx[k], dy = detail::kCornerDy[k];
-    kx[k] = hn::Sub(hn::Add(hn::Set(d, dx), hn::LoadU(d, rows.ux[dy + 3] + c0 + dx)), px);
-    ky[k] = hn::Sub(hn::Add(hn::Set(d, dy), hn::LoadU(d, rows.uy[dy + 3] + c0 + dx)), py);
+    load(dx, dy, &kx[k], &ky[k]);
+    kx[k] = hn::Sub(hn::Add(hn::Set(d, dx), kx[k]), px);
+    ky[k] = hn::Sub(hn::Add(hn::Set(d, dy), ky[k]), py);
   }
   const V tol_orient = hn::Set(d, detail::kTolOrient), tol_cmp = hn::Set(d, detail::kTolCompare);
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0), neg_tol_cmp = hn::Neg(tol_cmp);
@@ -131,12 +139,22 @@ void RowCellsImpl(const SiteRows& rows, int64_t count, RowCells& out) {
   HWY_ALIGN double cand[2 * detail::kBlock * kMaxL];
   HWY_ALIGN double vxs[kMaxSteps * kMaxL], vys[kMaxSteps * kMaxL], gens[kMaxSteps * kMaxL];
   HWY_ALIGN double nsteps[kMaxL], flags[kMaxL];
-  for (int64_t c0 = 0; c0 < count; c0 += static_cast<int64_t>(L)) {
+  const int64_t lanes = static_cast<int64_t>(L);
+  if (count < lanes) {  // too short for one group: the exact path
+    for (int64_t c = 0; c < count; ++c) detail::FinishExactCell(rows, c, out);
+    return;
+  }
+  // Groups of L cells; the last one ends at `count` (overlapping the one
+  // before), so nothing is read beyond the row's margin of 3.
+  for (int64_t done = 0; done < count;) {
+    const int64_t c0 = std::min(done, count - lanes);
     WrapGroup(d, rows, c0, cand, vxs, vys, gens, nsteps, flags);
-    for (size_t l = 0; l < L && c0 + static_cast<int64_t>(l) < count; ++l) {
-      const detail::LaneRing ring{static_cast<int>(nsteps[l]), vxs + l, vys + l, gens + l, L};
-      detail::FinishCell(rows, c0 + static_cast<int64_t>(l), static_cast<detail::LaneFlag>(flags[l]), ring, out);
+    for (int64_t l = done - c0; l < lanes; ++l) {
+      const size_t k = static_cast<size_t>(l);
+      const detail::LaneRing ring{static_cast<int>(nsteps[k]), vxs + k, vys + k, gens + k, L};
+      detail::FinishCell(rows, c0 + l, static_cast<detail::LaneFlag>(flags[k]), ring, out);
     }
+    done = c0 + lanes;
   }
 }
 
