@@ -12,6 +12,13 @@ import os
 import shutil
 
 
+def _n(n):
+    """4e6 rather than 4e+06."""
+    e = len("%d" % int(n)) - 1
+    m = n / 10 ** e
+    return ("%ge%d" % (m, e)) if abs(m - round(m)) < 1e-9 else "%g" % n
+
+
 def _cgal(ctx, n):
     out, err, wall, rss = ctx["timed"]([os.path.join(ctx["build"], "bin", "cgal_minimal"), "--cells", "%g" % n],
                                        timeout=1800)
@@ -41,13 +48,13 @@ def _kernel(ctx, args, n, cgal_rate):
         rows.append([target, ctx["fmt_rate"](rate), "%.2fx" % (rate / cgal_rate), "%.3f" % float(hash_s), fallback])
     return ("\nThe topology kernel alone (cells/fast_cells.h, `fast_cells_bench`, %s cells, thread CPU time; the "
             "binary picks the first target this CPU runs), against the minimal CGAL program's whole run:\n\n"
-            % ctx["fmt_n"](n) + ctx["table"](["SIMD target", "cells/s", "vs minimal CGAL", "site hashing s",
+            % _n(n) + ctx["table"](["SIMD target", "cells/s", "vs minimal CGAL", "site hashing s",
                                              "cells on the exact 7x7 path"], rows))
 
 
 def section(args, H, ctx):
     """Returns the markdown section; puts the headline table into H["anchor"]."""
-    say, table, fmt_rate, fmt_n = ctx["say"], ctx["table"], ctx["fmt_rate"], ctx["fmt_n"]
+    say, table, fmt_rate, fmt_n = ctx["say"], ctx["table"], ctx["fmt_rate"], _n
     quick = args.quick
     sizes = [3e4, 1e5] if quick else [1e6, 4e6]
     work = os.path.join(args.out, "work", "anchor")
@@ -85,7 +92,7 @@ def section(args, H, ctx):
          "<= 120 B"],
         ["peak memory per cell, `--formats json`, %s cells" % fmt_n(sizes[0]), "%.0f B" % (gj[3] * 1048576 / gj[0]),
          "<= 400 B"],
-        ["a %d-cell window, `--formats json` (best of 3)" % s_cells, "%.1f ms wall, %.1f MB peak" % (s_wall * 1e3, s_rss),
+        ["a %d-cell window, `--formats json` (best of 3)" % s_cells, "%.1f ms wall (%.0f ms CPU), %.1f MB peak" % (s_wall * 1e3, s_cpu * 1e3, s_rss),
          "< 20 ms, < 16 MB"],
         ["image layers + PNG, 600x900 mm at %g px/mm, CPU per texel" % ppm, "%.1f ns" % ns_texel, "<= 40 ns"],
     ]

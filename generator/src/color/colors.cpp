@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 
 #include "image/image_io.h"
@@ -44,6 +45,29 @@ double UdnRaw(int64_t I, int64_t J, double u, double v, uint64_t key) {
   return n;
 }
 
+// Sorts doubles ascending (no NaNs) by an LSD radix sort of their bits
+// mapped to unsigned order: the same sequence as std::sort, in a fraction of
+// the time (the table below is built in every run that has udn colours).
+void RadixSort(std::vector<double>& v) {
+  std::vector<uint64_t> a(v.size()), b(v.size());
+  for (size_t k = 0; k < v.size(); ++k) {
+    uint64_t u;
+    std::memcpy(&u, &v[k], sizeof u);
+    a[k] = (u >> 63) ? ~u : u | (uint64_t{1} << 63);
+  }
+  for (int shift = 0; shift < 64; shift += 16) {
+    std::vector<size_t> count(65537, 0);
+    for (uint64_t x : a) ++count[((x >> shift) & 0xffff) + 1];
+    for (size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+    for (uint64_t x : a) b[count[(x >> shift) & 0xffff]++] = x;
+    a.swap(b);
+  }
+  for (size_t k = 0; k < v.size(); ++k) {
+    const uint64_t u = (a[k] >> 63) ? a[k] & ~(uint64_t{1} << 63) : ~a[k];
+    std::memcpy(&v[k], &u, sizeof u);
+  }
+}
+
 // Sorted samples of UdnRaw at random positions: its distribution, measured.
 const std::vector<double>& UdnTable() {
   static const std::vector<double> table = [] {
@@ -54,7 +78,7 @@ const std::vector<double>& UdnTable() {
       int64_t I = static_cast<int64_t>(h[0] >> 12) - (1 << 19), J = static_cast<int64_t>(h[1] >> 12) - (1 << 19);
       t[static_cast<size_t>(s)] = UdnRaw(I, J, UnitFromBits(h[2]), UnitFromBits(h[3]), 0x5eedULL + static_cast<uint64_t>(s % 64));
     }
-    std::sort(t.begin(), t.end());
+    RadixSort(t);
     return t;
   }();
   return table;
