@@ -81,7 +81,8 @@ tl_generate_assets() {
   [ -x "$bin" ] || tl_die "$bin: glassgen is not built (run make build)"
   mkdir -p "$dest/.stamps" || tl_die "$dest: cannot create" 3
   local formats=png,inc,json layers=1
-  "$bin" window --help 2>/dev/null | grep -q -- '--max-screen-px' || { formats=inc,json layers=0; }
+  # grep reads the whole help (no -q): quitting early would SIGPIPE glassgen and, under pipefail, fail.
+  "$bin" window --help 2>/dev/null | grep -- '--max-screen-px' >/dev/null || { formats=inc,json layers=0; }
   local binsum; binsum=$(sha256sum "$bin" | cut -d' ' -f1)
   while IFS= read -r raw || [ -n "$raw" ]; do
     line=${raw%%#*}
