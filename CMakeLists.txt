@@ -50,26 +50,10 @@ target_link_libraries(glassgen PRIVATE glassgen_lib)
 add_executable(stitch ${CMAKE_SOURCE_DIR}/generator/tools/stitch.cpp)
 target_link_libraries(stitch PRIVATE PkgConfig::OIIO)
 
-# Tests: every tests/*_test.cpp is one GoogleTest binary registered with ctest.
+# Tests (GoogleTest, ctest labels unit/cli/render/cluster): tests/CMakeLists.txt.
 if(GLASSGEN_BUILD_TESTS)
-find_package(GTest REQUIRED)
-enable_testing()
-include(GoogleTest)
-file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
-foreach(src ${GLASSGEN_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE glassgen_lib GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    GLASSGEN_BIN="$<TARGET_FILE:glassgen>"
-    GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  add_dependencies(${name} glassgen)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-endforeach()
-# tiles_test runs bin/stitch through scripts/render_tiles.sh.
-if(TARGET tiles_test)
-  add_dependencies(tiles_test stitch)
-endif()
+  enable_testing()
+  add_subdirectory(tests)
 endif()
 
 # Benchmarks: generator/bench/*.cpp, each a Google Benchmark binary.

@@ -1,6 +1,8 @@
 # glassgen — top-level entry points. `make scene` renders, `make test` tests.
-# Every target that needs packages depends on `deps`, so a fresh Debian 12
-# machine needs nothing but these two commands.
+# Every target installs the Debian packages it needs (deps-*), so a fresh
+# Debian 12 machine needs nothing but these commands.
+#   WERROR=ON       warnings fail the build (CI: .ci/run)
+#   SANITIZE=address,undefined  an ASan+UBSan build in build-san
 
 SHELL      := /bin/bash
 JOBS       ?= $(shell nproc)
@@ -12,48 +14,93 @@ SCENE      ?= pane
 SIZE       ?=
 QUICK      ?=
 
-DEBIAN_PACKAGES := povray povray-includes libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
-  libopenimageio-dev openimageio-tools cmake ninja-build g++ make libgtest-dev googletest \
-  libbenchmark-dev libcli11-dev nlohmann-json3-dev librsvg2-bin gnuplot-nox time \
-  python3 python3-numpy libxml2-utils pkg-config
-# Cutting patterns: tests/pattern_test.cpp checks that Inkscape reads NAME.svg's layers.
-DEBIAN_PACKAGES += inkscape
+WERROR     ?= OFF
+THREADS    ?=
+
+# ---- Debian packages, per target: `make scene` installs only what builds
+# bin/glassgen and renders; render-tiles/animate, test, bench and fuzz add
+# their own. One installer, $(call install,LIST), used by every target.
+BUILD_PACKAGES  := cmake ninja-build g++ make pkg-config libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
+  libopenimageio-dev libcli11-dev nlohmann-json3-dev
+RENDER_PACKAGES := povray povray-includes
 # Tiled and animated renders (scripts/render_tiles.sh, scripts/animate.sh):
-# GNU parallel, rsync for its --basefile/--return; sshd and Slurm (munge, slurmctld,
-# slurmd) for the tests that start a loopback sshd and a private one-node cluster.
-DEBIAN_PACKAGES += parallel rsync openssh-client openssh-server slurm-wlm
+# GNU parallel, rsync for its --basefile/--return, oiiotool for the contact
+# sheet, ffmpeg for the video and GIF, GNU time for the per-job timings.
+TILES_PACKAGES  := parallel rsync openssh-client openimageio-tools ffmpeg time
+BENCH_PACKAGES  := libbenchmark-dev gnuplot-nox time python3 python3-numpy
+# The suite: GoogleTest; readers the tests check outputs with (rsvg, xmllint;
+# tests/pattern_test.cpp checks that Inkscape reads NAME.svg's layers); sshd
+# and Slurm (munge, slurmctld, slurmd) for the tests that start a loopback
+# sshd and a private one-node cluster; bench_quick_test runs the bench.
+TEST_PACKAGES   := libgtest-dev googletest librsvg2-bin libxml2-utils inkscape openssh-server slurm-wlm \
+  $(TILES_PACKAGES) $(BENCH_PACKAGES)
+FUZZ_PACKAGES   := clang libclang-rt-14-dev
+DEBIAN_PACKAGES  = $(BUILD_PACKAGES) $(RENDER_PACKAGES) $(TEST_PACKAGES) $(FUZZ_PACKAGES)
 
-.PHONY: all deps build test scene scenes bench fuzz clean
-all: build
-
-# Install only what is missing (dpkg -s is cheap; apt-get update only when needed).
-deps:
-	@missing=""; for p in $(DEBIAN_PACKAGES); do \
-	  dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+# $(call install,PACKAGES): apt-get installs those missing (dpkg -s is cheap;
+# apt-get update only when something is missing).
+define install
+	@missing=""; for p in $(sort $(1)); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
 	if [ -n "$$missing" ]; then \
-	  echo "make deps: installing$$missing"; \
+	  echo "make $@: installing$$missing"; \
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
 	  $$SUDO apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
 	fi
+endef
 
-$(BUILD)/build.ninja: CMakeLists.txt | deps
-	cmake -S . -B $(BUILD) -G Ninja -DGLASSGEN_SANITIZE=$(SANITIZE)
+# $(call configure,TESTS): configures BUILD when it has no build.ninja or
+# the settings changed. TESTS=OFF (make scene) keeps a build folder that
+# already has the tests, so scene and test never undo each other's work.
+CCACHE := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+define configure
+	@tests=$(1); grep -qs '^GLASSGEN_BUILD_TESTS:BOOL=ON' $(BUILD)/CMakeCache.txt && tests=ON; \
+	flags="-DGLASSGEN_BUILD_TESTS=$$tests -DGLASSGEN_SANITIZE=$(SANITIZE) -DGLASSGEN_WERROR=$(WERROR) $(CCACHE)"; \
+	if [ ! -f $(BUILD)/build.ninja ] || [ "$$(cat $(BUILD)/.make-flags 2>/dev/null)" != "$$flags" ]; then \
+	  cmake -S . -B $(BUILD) -G Ninja $$flags && echo "$$flags" > $(BUILD)/.make-flags; fi
+endef
 
-build: deps $(BUILD)/build.ninja
+.PHONY: all deps deps-build deps-render deps-tiles deps-test deps-bench build build-glassgen build-tiles \
+  test scene scenes bench fuzz clean
+all: build
+
+deps: ; $(call install,$(DEBIAN_PACKAGES))
+deps-build: ; $(call install,$(BUILD_PACKAGES))
+deps-render: ; $(call install,$(BUILD_PACKAGES) $(RENDER_PACKAGES))
+deps-tiles: ; $(call install,$(BUILD_PACKAGES) $(RENDER_PACKAGES) $(TILES_PACKAGES))
+deps-bench: ; $(call install,$(BUILD_PACKAGES) $(RENDER_PACKAGES) $(BENCH_PACKAGES))
+deps-test: ; $(call install,$(BUILD_PACKAGES) $(RENDER_PACKAGES) $(TEST_PACKAGES))
+
+# Everything: tool, stitch, tests and benchmarks.
+build: deps-test
+	$(call configure,ON)
 	cmake --build $(BUILD) -j $(JOBS)
+
+# Only what a render needs: bin/glassgen (and bin/stitch for tiles).
+build-glassgen: deps-render
+	$(call configure,OFF)
+	cmake --build $(BUILD) -j $(JOBS) --target glassgen
+build-tiles: deps-tiles
+	$(call configure,OFF)
+	cmake --build $(BUILD) -j $(JOBS) --target glassgen stitch
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-scene: build
-	@QUALITY=$(QUALITY) SIZE=$(SIZE) BUILD=$(BUILD) scenes/render.sh $(SCENE)
+# One render per scene and quality: BUILD/renders/SCENE_QUALITY.png.
+scene: build-glassgen
+	@QUALITY=$(QUALITY) SIZE=$(SIZE) THREADS=$(THREADS) BUILD=$(BUILD) scenes/render.sh $(SCENE)
 
-scenes: build
-	@for s in pane church turtle; do [ -f scenes/$$s.pov ] || continue; \
-	  QUALITY=$(QUALITY) SIZE=$(SIZE) BUILD=$(BUILD) scenes/render.sh $$s || exit 1; done
+# Every scenes/*.pov that has a .windows file.
+scenes: build-glassgen
+	@for w in scenes/*.windows; do s=$$(basename $$w .windows); [ -f scenes/$$s.pov ] || continue; \
+	  QUALITY=$(QUALITY) SIZE=$(SIZE) THREADS=$(THREADS) BUILD=$(BUILD) scenes/render.sh $$s || exit 1; done
 
-bench: build
+# Benchmarks: generator/bench/*.cpp, one binary each, and bin/glassgen.
+BENCHES := $(basename $(notdir $(wildcard generator/bench/*.cpp)))
+bench: deps-bench
+	$(call configure,OFF)
+	cmake --build $(BUILD) -j $(JOBS) --target glassgen $(BENCHES)
 	@QUICK=$(QUICK) BUILD=$(BUILD) generator/bench/run.sh
 
 # Fuzzing: make fuzz [FUZZ_SECONDS=60] [FUZZ_TARGETS="options cells"]. Each
@@ -63,11 +110,8 @@ bench: build
 # generator/fuzz/regressions/TARGET/ so the test suite keeps it).
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS ?= options palette layout cells
-FUZZ_PACKAGES := clang libclang-rt-14-dev
-fuzz: deps
-	@missing=""; for p in $(FUZZ_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
-	if [ -n "$$missing" ]; then echo "make fuzz: installing$$missing"; SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
-	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; fi
+fuzz: deps-build
+	$(call install,$(FUZZ_PACKAGES))
 	@[ -f build-fuzz/build.ninja ] || cmake -S generator/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++
 	cmake --build build-fuzz -j $(JOBS)
 	@mkdir -p build-fuzz/crashes; status=0; \
@@ -88,14 +132,16 @@ ENGINE  ?= parallel
 HOSTS   ?=
 FRAMES  ?= 24
 .PHONY: render-tiles animate
-render-tiles: build
-	@QUALITY=$(QUALITY) SIZE=$(SIZE) TILES=$(TILES) ENGINE=$(ENGINE) HOSTS=$(HOSTS) BUILD=$(BUILD) \
-	  scripts/render_tiles.sh $(SCENE)
+render-tiles: build-tiles
+	@QUALITY=$(QUALITY) SIZE=$(SIZE) TILES=$(TILES) ENGINE=$(ENGINE) HOSTS=$(HOSTS) THREADS=$(THREADS) \
+	  BUILD=$(BUILD) scripts/render_tiles.sh $(SCENE)
 
 # Animation (clock 0..1 over the frames): make animate SCENE=church FRAMES=48 [ENGINE=..] [HOSTS=..]
-animate: build
-	@QUALITY=$(QUALITY) SIZE=$(SIZE) FRAMES=$(FRAMES) ENGINE=$(ENGINE) HOSTS=$(HOSTS) BUILD=$(BUILD) \
-	  scripts/animate.sh $(SCENE)
+# Frames, a contact sheet, an mp4 and a small GIF in BUILD/renders/.
+animate: build-tiles
+	@QUALITY=$(QUALITY) SIZE=$(SIZE) FRAMES=$(FRAMES) ENGINE=$(ENGINE) HOSTS=$(HOSTS) THREADS=$(THREADS) \
+	  BUILD=$(BUILD) scripts/animate.sh $(SCENE)
 
+# Every build folder the targets make: build, build-san (SANITIZE), build-fuzz.
 clean:
-	rm -rf build build-san
+	rm -rf build build-san build-fuzz $(BUILD)

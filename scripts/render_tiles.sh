@@ -1,4 +1,4 @@
-#!/bin/bash
+#!/usr/bin/env bash
 # render_tiles.sh: renders one POV-Ray image as CxR tiles (+SC/+EC/+SR/+ER
 # partial renders) through GNU parallel (here, or over ssh with --hosts) or
 # as a Slurm job array, and stitches them with OpenImageIO (bin/stitch)
@@ -32,14 +32,15 @@
 #   --ssh CMD        ssh command for parallel --ssh (e.g. "ssh -F cfg") [ssh]
 #   --remote-dir D   work folder on ssh hosts, relative to their home [glassgen-tiles/<job>]
 #   --jobs N         tiles at a time per host [one per core]
-#   --threads N      POV-Ray threads per tile (+WT) [1]
+#   --threads N      POV-Ray threads per tile (+WT) and for the pretrace [1 per tile;
+#                    the pretrace, which runs alone, every core] (Makefile: THREADS)
 #   --retries N      attempts per tile [3]
 #   --radiosity M    auto | on | off: shared pretrace pass (+RFO/+RFI); off: each
 #                    tile runs its own pretrace (seams) [auto]
 #   --pov FILE       scene file instead of scenes/SCENE.pov
 #   --assets DIR     folder of includes/images to ship [generated for SCENE; FILE's folder with --pov]
 #   --povray-opts S  extra POV-Ray switches, space separated (e.g. "+A0.3 +AM2")
-#   --out FILE       stitched image [BUILD/renders/SCENE_tiled.png]
+#   --out FILE       stitched image [BUILD/renders/SCENE_QUALITY_tiled.png]; also with --stage stitch
 #   --jobdir DIR     job folder [BUILD/tiles/SCENE-WxH-CxR-Q]
 #   --build DIR      build folder (bin/glassgen, bin/stitch) [build]
 #   --wait           Slurm: wait for the job to end (sbatch --wait on its last step)
@@ -48,65 +49,54 @@
 #   -q               quiet
 # Output: the stitched image; JOBDIR/timing.txt with the measured times; a
 # summary line on stderr.
-# Exit codes: 0 ok, 2 bad arguments, 3 cannot write, 4 a render or the stitch failed.
-set -u -o pipefail
+# Exit codes (README): 0 ok, 2 bad arguments or a missing tool, 3 cannot
+# write, 4 a render or the stitch failed.
+set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/tiles_lib.sh"
 
-# ---- options
-SCENE="" QUALITY=${QUALITY:-preview} INI="" SIZE=${SIZE:-} TILES=${TILES:-2x2} ENGINE=${ENGINE:-parallel}
-HOSTS=${HOSTS:-} SSH_CMD=${TILES_SSH:-} REMOTE_DIR="" JOBS="" THREADS=1 RETRIES=3 RADIOSITY=auto BLOCK=32
-POV="" ASSETS="" ASSETS_SET=0 POVOPTS="" OUT="" JOBDIR="" BUILD=${BUILD:-build} DRY=0 WAIT=0 STAGE="" TL_QUIET=0
-while [ $# -gt 0 ]; do
-  opt=$1
-  case $opt in
-    --quality|--ini|--size|--tiles|--engine|--hosts|--ssh|--remote-dir|--jobs|--threads|--retries|--radiosity|\
-    --pov|--assets|--povray-opts|--out|--jobdir|--build|--stage)
-      [ $# -ge 2 ] || tl_die "$opt: needs a value"
-      val=$2; shift 2
-      case $opt in
-        --quality) QUALITY=$val ;; --ini) INI=$val ;; --size) SIZE=$val ;; --tiles) TILES=$val ;;
-        --engine) ENGINE=$val ;; --hosts) HOSTS=$val ;; --ssh) SSH_CMD=$val ;; --remote-dir) REMOTE_DIR=$val ;;
-        --jobs) JOBS=$val ;; --threads) THREADS=$val ;; --retries) RETRIES=$val ;; --radiosity) RADIOSITY=$val ;;
-        --pov) POV=$val ;; --assets) ASSETS=$val ASSETS_SET=1 ;; --povray-opts) POVOPTS=$val ;; --out) OUT=$val ;;
-        --jobdir) JOBDIR=$val ;; --build) BUILD=$val ;; --stage) STAGE=$val ;;
-      esac ;;
-    --dry-run) DRY=1; shift ;;
-    --wait) WAIT=1; shift ;;
-    -q) TL_QUIET=1; shift ;;
-    -h|--help) sed -n '2,/^set -u/p' "$0" | sed -e '$d' -e 's/^# \{0,1\}//'; exit 0 ;;
-    -*) tl_die "$opt: unknown option (see --help)" ;;
-    *) [ -z "$SCENE" ] || tl_die "$opt: only one scene may be given"; SCENE=$1; shift ;;
+# ---- options (the shared ones: tl_parse_options in tiles_lib.sh)
+tl_defaults
+TILES=${TILES:-2x2} RADIOSITY=auto BLOCK=32 OUT="" OUT_GIVEN=""
+tiles_option() {
+  case $1 in
+    --tiles) TILES=$2 ;; --radiosity) RADIOSITY=$2 ;; --out) OUT=$2 OUT_GIVEN=$2 ;;
+    *) return 1 ;;
   esac
-done
-BUILD=$(cd "$TL_REPO" && mkdir -p "$BUILD" && cd "$BUILD" && pwd)
+}
+tl_parse_options tiles_option "$@"
 STITCH=${STITCH:-$BUILD/bin/stitch}
 
 # ---- one step of an existing job (what Slurm runs)
 pretrace() {  # renders the radiosity samples of the whole frame once
   [ -s "$JOBDIR/bundle/radiosity.rca" ] && return 0
   local t0; t0=$(tl_now)
-  tl_log "render_tiles: radiosity pretrace over the whole ${W}x${H} frame (+RFO, no anti-aliasing)"
+  # It runs alone, before the tiles: every core (or THREADS), not one per tile.
+  local threads; threads=$(tl_threads "${PRETRACE_THREADS:-}")
+  tl_log "render_tiles: radiosity pretrace over the whole ${W}x${H} frame (+RFO, no anti-aliasing, $threads threads)"
   (cd "$JOBDIR/bundle" && /usr/bin/time -f "%e %U %S" -o ../pretrace.time.part \
-     povray job.ini -A -F +RFO +RFradiosity.rca.part > ../pretrace.log 2>&1) ||
-    tl_die "$JOBDIR/pretrace.log: the radiosity pretrace failed" 4
-  [ -s "$JOBDIR/bundle/radiosity.rca.part" ] || tl_die "$JOBDIR/pretrace.log: POV-Ray saved no radiosity samples" 4
+     povray job.ini -A -F +RFO +RFradiosity.rca.part +WT"$threads" > ../pretrace.log 2>&1) ||
+    tl_die "$JOBDIR/pretrace.log: the radiosity pretrace failed" "$TL_FAILED"
+  [ -s "$JOBDIR/bundle/radiosity.rca.part" ] ||
+    tl_die "$JOBDIR/pretrace.log: POV-Ray saved no radiosity samples" "$TL_FAILED"
   mv "$JOBDIR/bundle/radiosity.rca.part" "$JOBDIR/bundle/radiosity.rca"
   tail -n 1 "$JOBDIR/pretrace.time.part" > "$JOBDIR/pretrace.time" && rm -f "$JOBDIR/pretrace.time.part"
   rm -f "$JOBDIR/bundle.tar.gz"  # the archive must carry the samples
   tl_log "render_tiles: pretrace took $(tl_elapsed "$t0") s"
 }
 stitch() {
-  [ -x "$STITCH" ] || tl_die "$STITCH: the stitch tool is not built (run make build)" 2
-  mkdir -p "$(dirname "$OUT")" || tl_die "$OUT: cannot create its folder" 3
-  local t0; t0=$(tl_now)
-  "$STITCH" -q --manifest "$JOBDIR/manifest.txt" -o "$OUT" || tl_die "$OUT: stitching failed (see above)" 4
+  [ -x "$STITCH" ] || tl_die "$STITCH: the stitch tool is not built (run make render-tiles)"
+  mkdir -p "$(dirname "$OUT")" || tl_die "$OUT: cannot create its folder" "$TL_CANNOT_WRITE"
+  local t0 rc=0; t0=$(tl_now)
+  "$STITCH" -q --manifest "$JOBDIR/manifest.txt" -o "$OUT" || rc=$?
+  # stitch has the same exit codes; it named the problem.
+  [ "$rc" = 0 ] || exit "$rc"
   STITCH_S=$(tl_elapsed "$t0")
 }
 if [ -n "$STAGE" ]; then
-  [ -n "$JOBDIR" ] && [ -f "$JOBDIR/config.sh" ] || tl_die "--stage: needs --jobdir of a prepared job"
-  source "$JOBDIR/config.sh"
+  tl_stage
+  [ -z "$OUT_GIVEN" ] || OUT=$(tl_abs "$OUT_GIVEN")
   case $STAGE in pretrace) pretrace ;; stitch|finish) stitch ;; *) tl_die "--stage: '$STAGE' must be pretrace or stitch" ;; esac
-  exit 0
+  exit "$TL_OK"
 fi
 
 # ---- check the settings
@@ -114,70 +104,30 @@ tl_check_scene
 [[ $TILES =~ ^([0-9]+)x([0-9]+)$ ]] || tl_die "TILES: '$TILES' must be CxR, e.g. 4x4"
 TC=${BASH_REMATCH[1]} TR=${BASH_REMATCH[2]}
 [ "$TC" -ge 1 ] && [ "$TR" -ge 1 ] || tl_die "TILES: '$TILES' needs at least one column and one row"
-case $ENGINE in parallel|slurm) ;; *) tl_die "ENGINE: '$ENGINE' must be parallel or slurm" ;; esac
 case $RADIOSITY in auto|on|off) ;; *) tl_die "--radiosity: '$RADIOSITY' must be auto, on or off" ;; esac
-[[ $THREADS =~ ^[1-9][0-9]*$ ]] || tl_die "--threads: '$THREADS' must be a positive integer"
-[[ $RETRIES =~ ^[1-9][0-9]*$ ]] || tl_die "--retries: '$RETRIES' must be a positive integer"
-[ -z "$JOBS" ] || [[ $JOBS =~ ^[1-9][0-9]*$ ]] || tl_die "--jobs: '$JOBS' must be a positive integer"
-[ "$ENGINE" = slurm ] && [ -n "$HOSTS" ] && tl_die "HOSTS: Slurm chooses the hosts; use HOSTS with ENGINE=parallel"
-command -v povray >/dev/null || tl_die "povray: not installed (make deps)"
-
-if [ -n "$INI" ]; then
-  [ -f "$INI" ] || tl_die "--ini: $INI: no such file"
-else
-  INI=$(tl_quality_ini "$QUALITY")
-fi
-if [ -n "$SIZE" ]; then
-  tl_parse_size SIZE "$SIZE"
-elif [ -n "$INI" ] && read -r TL_W TL_H < <(tl_ini_size "$INI"); then :
-else
-  tl_die "SIZE: not given and ${INI:-no quality preset} sets no Width/Height"
-fi
-W=$TL_W H=$TL_H
+tl_check_job
 # POV-Ray reads an end column/row of 1 as the fraction 100%: tiles need 2+ pixels.
 [ $((W / TC)) -ge 2 ] && [ $((H / TR)) -ge 2 ] || tl_die "TILES: $TILES tiles of a ${W}x${H} image would be under 2 pixels"
 [ -n "$JOBDIR" ] || JOBDIR="$BUILD/tiles/$SCENE-${W}x$H-$TILES-$QUALITY"
-mkdir -p "$JOBDIR" && JOBDIR=$(cd "$JOBDIR" && pwd) || tl_die "$JOBDIR: cannot create the job folder" 3
-[ -n "$OUT" ] || OUT="$BUILD/renders/${SCENE}_tiled.png"
-case $OUT in /*) ;; *) OUT="$(pwd)/$OUT" ;; esac
+mkdir -p "$JOBDIR" && JOBDIR=$(cd "$JOBDIR" && pwd) || tl_die "$JOBDIR: cannot create the job folder" "$TL_CANNOT_WRITE"
+[ -n "$OUT" ] || OUT="$BUILD/renders/${SCENE}_${QUALITY}_tiled.png"
+OUT=$(tl_abs "$OUT")
 [ -n "$REMOTE_DIR" ] || REMOTE_DIR="glassgen-tiles/$(basename "$JOBDIR")"
 
 # ---- generated includes and image maps: once, for the whole image
 T_ALL=$(tl_now)
-if [ "$ASSETS_SET" = 0 ] && [ "$POV" = "$TL_REPO/scenes/$SCENE.pov" ]; then
-  ASSETS="$JOBDIR/assets"
-  tl_generate_assets "$SCENE" "$W" "$H" "$ASSETS" "$BUILD/bin/glassgen"
-fi
-[ -z "$ASSETS" ] || [ -d "$ASSETS" ] || tl_die "--assets: $ASSETS: no such folder"
+tl_assets "$JOBDIR"
 
 # ---- the bundle: scene, assets, include folders, job.ini
-ini_text="; job.ini: written by scripts/render_tiles.sh for $SCENE ${W}x$H, $TILES tiles"
-if [ -n "$INI" ]; then
-  ini_text+=$'\n'"; from $INI"$'\n'"$(cat "$INI")"
-else  # the quality contract's Declare, when the presets are not there yet
-  ini_text+=$'\n'"Declare=Quality=$(tl_quality_number "$QUALITY")"
-fi
-ini_text+="
-Input_File_Name=$(basename "$POV")
-Width=$W
-Height=$H
-Library_Path=lib/pov
-Library_Path=lib/scenes
-Library_Path=/usr/share/povray-3.7/include
-Display=Off
-Pause_When_Done=Off
-Output_File_Type=N
-Work_Threads=$THREADS
-Render_Block_Size=$BLOCK"
-for s in $POVOPTS; do ini_text+=$'\n'"$s"; done
-tl_make_bundle "$JOBDIR" "$POV" "$ASSETS" "$ini_text" "radiosity=$RADIOSITY"
+tl_make_bundle "$JOBDIR" "$POV" "$ASSETS" "$(tl_job_ini render_tiles.sh "$TILES tiles" "Render_Block_Size=$BLOCK")" \
+  "radiosity=$RADIOSITY"
 [ "$TL_FRESH" = 1 ] && tl_log "render_tiles: new job folder $JOBDIR" || tl_log "render_tiles: reusing $JOBDIR"
 
 # ---- radiosity: does the scene use it at these settings?
 if [ ! -f "$JOBDIR/bundle/.radiosity" ]; then
   if [ "$RADIOSITY" = auto ]; then
     (cd "$JOBDIR/bundle" && povray job.ini -F +SC1 +EC2 +SR1 +ER2 > ../probe.log 2>&1) ||
-      tl_die "$JOBDIR/probe.log: the scene does not render (see the log)" 4
+      tl_die "$JOBDIR/probe.log: the scene does not render (see the log)" "$TL_FAILED"
     if grep -q 'Radiosity Time: *No radiosity' "$JOBDIR/probe.log"; then echo off; else echo on; fi > "$JOBDIR/bundle/.radiosity"
   else
     echo "$RADIOSITY" > "$JOBDIR/bundle/.radiosity"
@@ -222,40 +172,14 @@ ntiles=$((TC * TR)) ntodo=$(wc -l < "$JOBDIR/todo.txt")
 cat > "$JOBDIR/config.sh" <<EOF
 # written by scripts/render_tiles.sh: what --stage reads
 W=$W H=$H TILES=$TILES RAD=$RAD
+PRETRACE_THREADS=$PRETRACE_THREADS
 OUT=$(printf %q "$OUT")
 STITCH=$(printf %q "$STITCH")
 EOF
 
-# ---- Slurm: a job array on the shared job folder
-if [ "$ENGINE" = slurm ]; then
-  tl_slurm_job "$JOBDIR" "$0" "$SCENE" "$BUILD" "$THREADS" "$RETRIES" "$JOBS" "$RAD" "$ntodo" "$OUT"
-  if [ "$DRY" = 1 ] || ! command -v sbatch >/dev/null; then
-    tl_log "render_tiles: Slurm job ready, $ntodo of $ntiles tiles to render: run $JOBDIR/submit.sh on the cluster"
-    [ "$DRY" = 1 ] || tl_log "render_tiles: (sbatch is not installed here, so nothing was submitted)"
-    exit 0
-  fi
-  WAIT=$( [ "$WAIT" = 1 ] && echo 1 ) "$JOBDIR/submit.sh" || tl_die "sbatch: $JOBDIR/submit.sh failed" 4
-  exit 0
-fi
-
-if [ "$DRY" = 1 ]; then
-  tl_log "render_tiles: job ready, $ntodo of $ntiles tiles to render: $JOBDIR"
-  exit 0
-fi
-
-# ---- GNU parallel, here or over ssh
-[ "$RAD" = on ] && pretrace
-T_TILES=$(tl_now)
-if [ "$ntodo" -gt 0 ]; then
-  tl_log "render_tiles: $ntodo of $ntiles tiles of $SCENE ${W}x$H through GNU parallel on ${HOSTS:-this machine}"
-  tl_run_parallel "$JOBDIR" "$RETRIES" "$JOBS" "$HOSTS" "$SSH_CMD" "$REMOTE_DIR"
-  failed=$?
-  [ -n "$HOSTS" ] && [ "$failed" = 0 ] && tl_clean_remote "$HOSTS" "$SSH_CMD" "$REMOTE_DIR"
-  [ "$failed" = 0 ] || tl_log "render_tiles: $failed tile(s) still failed after $RETRIES attempts"
-else
-  tl_log "render_tiles: all $ntiles tiles already rendered"
-fi
-TILES_S=$(tl_elapsed "$T_TILES")
+# ---- the tiles: a Slurm job array on the shared job folder, or GNU parallel here or over ssh
+tl_run_jobs render_tiles.sh tiles "$ntodo" "$ntiles" "$RAD" "$OUT"
+TILES_S=$JOBS_S
 stitch
 
 # ---- timing: the tiles' summed CPU and wall time against the job's wall time

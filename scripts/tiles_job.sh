@@ -13,43 +13,33 @@
 #   out/NAME.time      "wall user sys" seconds of the successful attempt
 #   out/NAME.log       POV-Ray's output of the last attempt
 #   out/NAME.attempts  attempts made in this folder
-# Exit: 0 done or already done; POV-Ray's exit code (128+signal if killed);
-# 90-92 broken job folder.
-# Test hook: GLASSGEN_TILES_KILL=NAME kills that job's POV-Ray with SIGKILL
-# as soon as it starts, on the first attempt only.
-set -u
-cd "$(dirname "$0")" || exit 90
+#   out/NAME.history   "attempt K host H exit C" per attempt (C: POV-Ray's
+#                      exit status, 128+signal when it was killed)
+# Exit codes (README): 0 done or already done, 2 broken job folder or a name
+# not in jobs.txt, 3 out/ not writable, 4 POV-Ray failed or was killed.
+set -euo pipefail
+cd "$(dirname "$0")"
 name=${1:?usage: job.sh NAME}
 [ -s "out/$name.png" ] && { echo "job $name: already done"; exit 0; }
-mkdir -p out || exit 90
+mkdir -p out || { echo "glassgen: $(pwd)/out: cannot create" >&2; exit 3; }
 
 # A remote host receives the bundle as one archive; the first job unpacks it.
 if [ ! -f bundle/.complete ] && [ -f bundle.tar.gz ]; then
-  flock bundle.tar.gz -c '[ -f bundle/.complete ] || { rm -rf bundle && tar -xzf bundle.tar.gz; }' || exit 90
+  flock bundle.tar.gz -c '[ -f bundle/.complete ] || { rm -rf bundle && tar -xzf bundle.tar.gz; }' ||
+    { echo "glassgen: $(pwd)/bundle.tar.gz: cannot unpack" >&2; exit 2; }
 fi
-[ -f bundle/.complete ] || { echo "job $name: $(pwd)/bundle is missing or incomplete" >&2; exit 90; }
+[ -f bundle/.complete ] || { echo "glassgen: $(pwd)/bundle: missing or incomplete" >&2; exit 2; }
 args=$(awk -v n="$name" '$1 == n { $1 = ""; print; found = 1; exit } END { exit !found }' jobs.txt) ||
-  { echo "job $name: not listed in $(pwd)/jobs.txt" >&2; exit 91; }
+  { echo "glassgen: $(pwd)/jobs.txt: job $name is not listed" >&2; exit 2; }
 
 attempt=$(( $(cat "out/$name.attempts" 2>/dev/null || echo 0) + 1 ))
 echo "$attempt" > "out/$name.attempts"
 partial="out/.$name.partial.png"
 rm -f "$partial" "out/$name.time.part"
-cd bundle || exit 92
+rc=0
 # shellcheck disable=SC2086  # args are POV-Ray switches without spaces
-/usr/bin/time -f "%e %U %S" -o "../out/$name.time.part" \
-  povray job.ini $args "+O../$partial" > "../out/$name.log" 2>&1 &
-tpid=$!
-if [ "${GLASSGEN_TILES_KILL:-}" = "$name" ] && [ "$attempt" = 1 ]; then
-  p=""
-  for _ in $(seq 1000); do p=$(pgrep -P "$tpid" -x povray) && break; sleep 0.005; done
-  if [ -n "$p" ] && kill -KILL "$p"; then
-    echo "job $name: attempt $attempt: POV-Ray (pid $p) killed by GLASSGEN_TILES_KILL" >> "../out/$name.faults"
-  fi
-fi
-wait "$tpid"
-rc=$?
-cd ..
+(cd bundle && /usr/bin/time -f "%e %U %S" -o "../out/$name.time.part" \
+   povray job.ini $args "+O../$partial" > "../out/$name.log" 2>&1) || rc=$?
 echo "attempt $attempt host $(hostname) exit $rc" >> "out/$name.history"
 if [ "$rc" = 0 ] && [ -s "$partial" ]; then
   tail -n 1 "out/$name.time.part" > "out/$name.time"
@@ -59,5 +49,4 @@ if [ "$rc" = 0 ] && [ -s "$partial" ]; then
 fi
 rm -f "$partial" "$partial.pov-state" "out/$name.time.part"
 echo "job $name: attempt $attempt failed with exit $rc (log: $(pwd)/out/$name.log)" >&2
-[ "$rc" = 0 ] && rc=1
-exit "$rc"
+exit 4

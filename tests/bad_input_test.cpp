@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
-#include "glassgen_run.h"
+#include "support/support.h"
 
 namespace {
 
-using glassgen_test::ReadAll;
-using glassgen_test::WriteAll;
+using glassgen_test::Slurp;
+using glassgen_test::WriteFile;
 
 constexpr int kBadInput = 2, kOutputFailed = 3;
 
@@ -51,43 +51,43 @@ std::string HugePngHeader() {
 // $OUT the output folder in it.
 void Populate(const std::string& d) {
   mkdir((d + "/out").c_str(), 0755);
-  WriteAll(d + "/out/Window.json", "{\"precious\": \"an earlier layout\"}\n");
-  WriteAll(d + "/out/Window.inc", "// an earlier include\n");
-  WriteAll(d + "/out/Window_color.png", "not really a png, but the user's\n");
-  WriteAll(d + "/out/notes.txt", "keep me\n");
-  WriteAll(d + "/afile", "a plain file\n");
+  WriteFile(d + "/out/Window.json", "{\"precious\": \"an earlier layout\"}\n");
+  WriteFile(d + "/out/Window.inc", "// an earlier include\n");
+  WriteFile(d + "/out/Window_color.png", "not really a png, but the user's\n");
+  WriteFile(d + "/out/notes.txt", "keep me\n");
+  WriteFile(d + "/afile", "a plain file\n");
   mkdir((d + "/adir").c_str(), 0755);
-  WriteAll(d + "/notimage.png", "this is text, not a PNG\n");
-  WriteAll(d + "/empty.png", "");
-  WriteAll(d + "/huge.png", HugePngHeader());
-  WriteAll(d + "/notjson.json", "this is not json\n");
-  WriteAll(d + "/truncated.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"window\": {\"outl");
-  WriteAll(d + "/wrongformat.json", "{\"format\": \"something-else\", \"version\": 1}\n");
-  WriteAll(d + "/version2.json", "{\"format\": \"glassgen-layout\", \"version\": 2}\n");
+  WriteFile(d + "/notimage.png", "this is text, not a PNG\n");
+  WriteFile(d + "/empty.png", "");
+  WriteFile(d + "/huge.png", HugePngHeader());
+  WriteFile(d + "/notjson.json", "this is not json\n");
+  WriteFile(d + "/truncated.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"window\": {\"outl");
+  WriteFile(d + "/wrongformat.json", "{\"format\": \"something-else\", \"version\": 1}\n");
+  WriteFile(d + "/version2.json", "{\"format\": \"glassgen-layout\", \"version\": 2}\n");
   const std::string win =
       "\"window\": {\"outline\": \"rect\", \"width\": 100, \"height\": 100, \"area\": 10000, "
       "\"polygon\": [[0, 0], [100, 0], [100, 100], [0, 100]]}";
-  WriteAll(d + "/negcell.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", " + win +
+  WriteFile(d + "/negcell.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", " + win +
                                     ", \"lattice\": {\"cell\": [-5, 50], \"jitter\": 1, \"seed\": 1, "
                                     "\"origin\": [0, 0]}, \"cells\": []}\n");
-  WriteAll(d + "/concave.json",
+  WriteFile(d + "/concave.json",
            "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", \"window\": {\"outline\": \"rect\", "
            "\"width\": 100, \"height\": 100, \"area\": 10000, \"polygon\": [[0, 0], [100, 0], [50, 20], [100, 100], "
            "[0, 100]]}, \"lattice\": {\"cell\": [50, 50], \"jitter\": 1, \"seed\": 1, \"origin\": [0, 0]}, "
            "\"cells\": []}\n");
-  WriteAll(d + "/hugewindow.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", "
+  WriteFile(d + "/hugewindow.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", "
                                    "\"window\": {\"outline\": \"rect\", \"width\": 1000000, \"height\": 1000000, "
                                    "\"polygon\": [[0, 0], [1000000, 0], [1000000, 1000000], [0, 1000000]]}, "
                                    "\"lattice\": {\"cell\": [0.01, 0.01], \"jitter\": 1, \"seed\": 1, "
                                    "\"origin\": [0, 0]}, \"cells\": []}\n");
-  WriteAll(d + "/nancell.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", " + win +
+  WriteFile(d + "/nancell.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", " + win +
                                     ", \"lattice\": {\"cell\": [50, 50], \"jitter\": 1, \"seed\": 1, "
                                     "\"origin\": [0, 0]}, \"cells\": [{\"lattice\": [0, 0], \"site\": [1e999, 1], "
                                     "\"polygon\": [], \"area\": 0, \"neighbors\": []}]}\n");
-  WriteAll(d + "/badpalette.pal", "glassgen-palette 1\nR1 #9b111e 1.0 ruby\nB2 blue\n");
-  WriteAll(d + "/emptypalette.pal", "");
-  WriteAll(d + "/noheader.pal", "R1 #9b111e\n");
-  WriteAll(d + "/baddensity.pal", "glassgen-palette 1\nR1 #9b111e 7 ruby\n");
+  WriteFile(d + "/badpalette.pal", "glassgen-palette 1\nR1 #9b111e 1.0 ruby\nB2 blue\n");
+  WriteFile(d + "/emptypalette.pal", "");
+  WriteFile(d + "/noheader.pal", "R1 #9b111e\n");
+  WriteFile(d + "/baddensity.pal", "glassgen-palette 1\nR1 #9b111e 7 ruby\n");
 }
 
 struct Row {
@@ -98,6 +98,8 @@ struct Row {
   const char* needs = nullptr;     // an option of another stage the row needs
   bool default_out = true;         // append --out $D/out to `window` rows
 };
+// gtest prints a parameter with PrintTo in failure messages (not its bytes).
+void PrintTo(const Row& r, std::ostream* os) { *os << r.what; }
 
 std::vector<std::string> W(std::initializer_list<std::string> a) {
   std::vector<std::string> v = {"window"};
@@ -296,9 +298,7 @@ bool HasOption(const std::string& option) {
   static std::map<std::string, bool> cache;
   auto it = cache.find(option);
   if (it != cache.end()) return it->second;
-  std::string cap = glassgen_test::MakeTempDir("help");
-  auto r = glassgen_test::Run({"window", option}, cap, cap);
-  glassgen_test::RemoveTree(cap);
+  auto r = glassgen_test::Glassgen({"window", option});
   return cache[option] = r.err.find("not expected") == std::string::npos;
 }
 
@@ -308,10 +308,8 @@ TEST_P(BadInput, OneLineNoFilesTouched) {
   const Row& row = GetParam();
   if (row.needs && !HasOption(row.needs))
     GTEST_SKIP() << "glassgen has no " << row.needs << " option (yet)";
-  const std::string d = glassgen_test::MakeTempDir("bad");
-  const std::string cap = glassgen_test::MakeTempDir("badcap");
+  const std::string d = glassgen_test::ScratchDir("bad");
   ASSERT_FALSE(d.empty());
-  ASSERT_FALSE(cap.empty());
   Populate(d);
   // A folder nobody may write to: root ignores permission bits, so root
   // gets a pseudo-file-system folder instead.
@@ -327,13 +325,13 @@ TEST_P(BadInput, OneLineNoFilesTouched) {
     args.push_back(d + "/out");
   }
   const auto before = glassgen_test::TakeSnapshot(d);
-  auto r = glassgen_test::Run(args, d, cap, 120);
+  auto r = glassgen_test::Glassgen(args, {d, 120});
   const auto after = glassgen_test::TakeSnapshot(d);
   const std::string cmd = glassgen_test::Join(args);
 
   EXPECT_FALSE(r.timed_out) << row.what << ": " << cmd;
   EXPECT_EQ(r.signal, 0) << row.what << ": " << cmd << " died of signal " << r.signal << "\n" << r.err;
-  EXPECT_EQ(r.exit_code, row.exit_code) << row.what << ": " << cmd << "\nstderr: " << r.err;
+  EXPECT_EQ(r.code, row.exit_code) << row.what << ": " << cmd << "\nstderr: " << r.err;
   // Exactly one line, "glassgen: ...".
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << row.what << ": " << cmd << "\nstderr: " << r.err;
   EXPECT_TRUE(!r.err.empty() && r.err.back() == '\n') << row.what << ": " << r.err;
@@ -347,13 +345,16 @@ TEST_P(BadInput, OneLineNoFilesTouched) {
   // Nothing created, nothing changed, nothing removed.
   EXPECT_EQ(glassgen_test::DiffSnapshots(before, after), "") << row.what << ": " << cmd;
   glassgen_test::RemoveTree(d);
-  glassgen_test::RemoveTree(cap);
 }
 
+// The test name is the row's description, so it stays the same when rows are
+// added or moved (ctest --rerun-failed, -R); a repeated description gets _2, _3.
 std::string RowName(const ::testing::TestParamInfo<Row>& info) {
   std::string n;
   for (char c : std::string(info.param.what)) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return std::to_string(info.index) + "_" + n;
+  int seen = 0;
+  for (size_t k = 0; k < info.index; ++k) seen += Rows()[k].what == std::string(info.param.what);
+  return seen ? n + "_" + std::to_string(seen + 1) : n;
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(Rows()), RowName);
@@ -368,14 +369,12 @@ TEST(BadInputTable, HasAtLeastFortyCoreCases) {
 // The good invocation the rows are variations of does succeed, so a row
 // fails for its own reason only.
 TEST(BadInputTable, BaselineSucceeds) {
-  const std::string d = glassgen_test::MakeTempDir("good");
-  const std::string cap = glassgen_test::MakeTempDir("goodcap");
-  auto r = glassgen_test::Run({"window", "--out", d + "/out", "-q"}, d, cap);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string d = glassgen_test::ScratchDir("good");
+  auto r = glassgen_test::Glassgen({"window", "--out", d + "/out", "-q"}, {d});
+  EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");
-  EXPECT_FALSE(ReadAll(d + "/out/Window.json").empty());
+  EXPECT_FALSE(Slurp(d + "/out/Window.json").empty());
   glassgen_test::RemoveTree(d);
-  glassgen_test::RemoveTree(cap);
 }
 
 }  // namespace

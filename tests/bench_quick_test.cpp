@@ -5,40 +5,31 @@
 // to keep this test under a minute; `make bench` runs them.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 
-#include <unistd.h>
+#include "support/support.h"
 
 namespace {
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using glassgen_test::Slurp;
 
 bool IsPng(const std::string& path) {
-  std::string s = ReadFile(path);
+  std::string s = Slurp(path);
   return s.size() > 1000 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
 }
 
 TEST(BenchQuick, WritesReportAndPlots) {
   const std::string bin = GLASSGEN_BIN;                       // BUILD/bin/glassgen
   const std::string build = bin.substr(0, bin.rfind("/bin/"));  // BUILD
-  char tmpl[] = "/tmp/glassgen_bench_quick_XXXXXX";
-  ASSERT_NE(mkdtemp(tmpl), nullptr);
-  const std::string out = tmpl;
-  const std::string cmd = "QUICK=1 BENCH_SKIP=others BUILD='" + build + "' BENCH_OUT='" + out + "' '" +
-                          GLASSGEN_SOURCE_DIR "/generator/bench/run.sh' > '" + out + "/log.txt' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  const std::string log = ReadFile(out + "/log.txt");
-  ASSERT_EQ(rc, 0) << log;
-  const std::string report = ReadFile(out + "/report.md");
+  glassgen_test::Scratch scratch("bench_quick");
+  const std::string out = scratch.path();
+  glassgen_test::RunOptions o;
+  o.merge_stderr = true;
+  o.env = {"QUICK=1", "BENCH_SKIP=others", "BUILD=" + build, "BENCH_OUT=" + out};
+  auto run = glassgen_test::Run({GLASSGEN_SOURCE_DIR "/generator/bench/run.sh"}, o);
+  const std::string& log = run.out;
+  ASSERT_EQ(run.code, 0) << log;
+  const std::string report = Slurp(out + "/report.md");
   ASSERT_FALSE(report.empty()) << log;
   EXPECT_EQ(report.rfind("# glassgen benchmark report", 0), 0u);
   // The machine is named and the headline table is on top, before any section.
@@ -60,7 +51,6 @@ TEST(BenchQuick, WritesReportAndPlots) {
     EXPECT_TRUE(IsPng(out + "/" + png)) << png;
   // The printed headline is the report's.
   EXPECT_NE(log.find("| cells | glassgen 1 thread"), std::string::npos);
-  std::system(("rm -rf '" + out + "'").c_str());
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 // stage writes what --came-style and --came-repr ask for.
 #include <gtest/gtest.h>
 
-#include "test_shell.h"
+#include "support/support.h"
 
 #include <sys/wait.h>
 
@@ -21,6 +21,10 @@
 
 namespace glassgen {
 namespace {
+
+using glassgen_test::ScratchDir;
+using glassgen_test::Shell;
+using glassgen_test::Slurp;
 
 struct Fixture {
   const char* name;
@@ -105,7 +109,9 @@ TEST_P(CameTiling, FacesAndInsetsTileTheWindow) {
       for (Vec2 v : cc.inset) {
         for (size_t k = 0; k < n; ++k)
           EXPECT_GE(LeftDistance(c.polygon[k], c.polygon[(k + 1) % n], v), width_of(k) - tol) << "cell " << id;
-        if (band > 0) EXPECT_GE(to_outline(v), band - tol) << "glass inside the border came, cell " << id;
+        if (band > 0) {
+          EXPECT_GE(to_outline(v), band - tol) << "glass inside the border came, cell " << id;
+        }
       }
       add_piece(cc.inset);
     }
@@ -273,7 +279,7 @@ const std::string kWindow = std::string(GLASSGEN_BIN) + " window --name Tw --siz
 TEST(CameCommand, StylesAndRepresentations) {
   std::string d = TempDir("styles");
   for (const char* repr : {"mesh2", "meshes", "prism", "box"}) {
-    ShellResult r = Shell(kWindow + " --formats inc --out " + d + " --came-repr " + repr);
+    auto r = Shell(kWindow + " --formats inc --out " + d + " --came-repr " + repr);
     ASSERT_EQ(r.code, 0) << r.out;
     std::string inc = Slurp(d + "/Tw.inc");
     EXPECT_NE(inc.find("#declare Tw_Came =\n" + std::string(repr == std::string("mesh2") ? "mesh2" : "union")), std::string::npos) << repr;
@@ -284,7 +290,7 @@ TEST(CameCommand, StylesAndRepresentations) {
     EXPECT_NE(inc.find("#declare Tw = union { object { Tw_Glass } object { Tw_Came } }"), std::string::npos);
   }
   for (const char* style : {"--came-style painted", "--came-style none", "--came 0"}) {
-    ShellResult r = Shell(kWindow + " --formats inc,json --out " + d + " " + style);
+    auto r = Shell(kWindow + " --formats inc,json --out " + d + " " + style);
     ASSERT_EQ(r.code, 0) << r.out;
     std::string inc = Slurp(d + "/Tw.inc");
     EXPECT_NE(inc.find("#declare Tw_Has_Came = false;"), std::string::npos) << style;
@@ -293,10 +299,10 @@ TEST(CameCommand, StylesAndRepresentations) {
     EXPECT_NE(inc.find("#declare Tw_Came = box { <0, 0, 0>, <0, 0, 0> no_image"), std::string::npos) << style;
     EXPECT_LT(inc.size(), 6000u) << style << ": no geometry written";
   }
-  ShellResult bad = Shell(kWindow + " --formats inc --out " + d + " --came-repr sweep");
+  auto bad = Shell(kWindow + " --formats inc --out " + d + " --came-repr sweep");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.out.find("glassgen: --came-repr: unknown representation 'sweep'"), std::string::npos) << bad.out;
-  ShellResult flat = Shell(kWindow + " --formats inc --out " + d + " --came-depth 0");
+  auto flat = Shell(kWindow + " --formats inc --out " + d + " --came-depth 0");
   EXPECT_EQ(flat.code, 2);
   EXPECT_NE(flat.out.find("glassgen: --came-depth: must be positive"), std::string::npos) << flat.out;
   EXPECT_EQ(Shell(kWindow + " --formats inc --out " + d + " --came-depth 0 --came-style painted").code, 0);

@@ -15,6 +15,7 @@
 #include "color/colors.h"
 #include "color/palette.h"
 #include "util/error.h"
+#include "support/support.h"
 
 namespace glassgen {
 namespace {
@@ -241,7 +242,8 @@ TEST(Colors, ImageMeanColourPerCell) {
       else if (x < w / 2) p[0] = 220, p[1] = 10, p[2] = 10;
       else p[0] = 10, p[1] = 10, p[2] = 220;
     }
-  const std::string path = testing::TempDir() + "colors_test_image_" + std::to_string(getpid()) + ".png";
+  glassgen_test::Scratch scratch("colors_image");
+  const std::string path = scratch / "image.png";
   auto out = OIIO::ImageOutput::create(path);
   ASSERT_TRUE(out && out->open(path, OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8)));
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()) && out->close());
@@ -263,7 +265,9 @@ TEST(Colors, ImageMeanColourPerCell) {
       ++checked;
     }
     // A straddling cell is a mix: red and blue both present.
-    if (x0 < 195 && x1 > 205) EXPECT_TRUE(((c.colors[id] >> 16) & 255) > 20 && (c.colors[id] & 255) > 20) << id;
+    if (x0 < 195 && x1 > 205) {
+      EXPECT_TRUE(((c.colors[id] >> 16) & 255) > 20 && (c.colors[id] & 255) > 20) << id;
+    }
     EXPECT_TRUE(c.values[id] >= 0 && c.values[id] < 1);
   }
   EXPECT_GT(checked, 40);
@@ -272,10 +276,11 @@ TEST(Colors, ImageMeanColourPerCell) {
 }
 
 TEST(Colors, JsonHasValueAndColorPerCell) {
-  const std::string dir = testing::TempDir() + "colors_json_" + std::to_string(getpid());
+  glassgen_test::Scratch scratch("colors_json");
+  const std::string dir = scratch.path();
   const std::string cmd = std::string(GLASSGEN_BIN) + " window -q --name Cj --size 200x150 --cell 30 --out " + dir +
                           " --formats json --colors hash --color-seed 4";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  ASSERT_EQ(glassgen_test::Shell(cmd).code, 0) << cmd;
   std::ifstream in(dir + "/Cj.json");
   auto j = nlohmann::json::parse(in);
   ASSERT_GT(j.at("cells").size(), 10u);
@@ -289,9 +294,8 @@ TEST(Colors, JsonHasValueAndColorPerCell) {
   }
   // Bad values name their flags, exit 2.
   for (const char* bad : {"--colors rainbow", "--palette nosuch", "--color-seed -1", "--colors image:/nonexistent.png"}) {
-    std::string c2 = std::string(GLASSGEN_BIN) + " window -q --size 200x150 --out " + dir + " " + bad + " 2>/dev/null";
-    int rc = std::system(c2.c_str());
-    EXPECT_EQ(WEXITSTATUS(rc), 2) << bad;
+    std::string c2 = std::string(GLASSGEN_BIN) + " window -q --size 200x150 --out " + dir + " " + bad;
+    EXPECT_EQ(glassgen_test::Shell(c2).code, 2) << bad;
   }
 }
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "glassgen_run.h"
+#include "support/support.h"
 
 namespace {
 
@@ -21,9 +21,9 @@ using glassgen_test::Snapshot;
 
 // "glassgen: --formats: unknown format '?' (dxf, inc, json, none, png)" -> formats.
 std::vector<std::string> KnownFormats() {
-  std::string cap = glassgen_test::MakeTempDir("fmtcap");
-  auto r = glassgen_test::Run({"window", "--formats", "no-such-format", "--out", cap + "/out"}, cap, cap);
-  glassgen_test::RemoveTree(cap);
+  glassgen_test::Scratch scratch("fmt");
+  const std::string cap = scratch.path();
+  auto r = glassgen_test::Glassgen({"window", "--formats", "no-such-format", "--out", cap + "/out"}, {cap});
   std::vector<std::string> formats;
   auto open = r.err.rfind('('), close = r.err.rfind(')');
   if (open == std::string::npos || close == std::string::npos || close < open) return formats;
@@ -37,9 +37,7 @@ std::vector<std::string> KnownFormats() {
 }
 
 std::string HelpText() {
-  std::string cap = glassgen_test::MakeTempDir("helpcap");
-  auto r = glassgen_test::Run({"window", "--help"}, cap, cap);
-  glassgen_test::RemoveTree(cap);
+  auto r = glassgen_test::Glassgen({"window", "--help"});
   return r.out;
 }
 
@@ -47,6 +45,8 @@ struct Config {
   const char* name;
   std::vector<std::string> args;
 };
+// gtest prints a parameter with PrintTo in failure messages (not its bytes).
+void PrintTo(const Config& c, std::ostream* os) { *os << c.name; }
 
 // Thumbnail-sized windows that still exercise every outline and the lead.
 const Config kConfigs[] = {
@@ -66,8 +66,7 @@ TEST_P(Determinism, ByteIdenticalAcrossRunsAndThreads) {
   for (const auto& f : formats) list += (list.empty() ? "" : ",") + f;
   const std::string help = HelpText();
 
-  const std::string d = glassgen_test::MakeTempDir("det");
-  const std::string cap = glassgen_test::MakeTempDir("detcap");
+  const std::string d = glassgen_test::ScratchDir("det");
   std::vector<std::string> base = {"window", "--name", "Det", "--out", d + "/out", "--formats", list};
   base.insert(base.end(), c.args.begin(), c.args.end());
   if (help.find("--max-screen-px ") != std::string::npos) {  // keep image layers at thumbnail size
@@ -81,8 +80,8 @@ TEST_P(Determinism, ByteIdenticalAcrossRunsAndThreads) {
     args.push_back("--threads");
     args.push_back(threads);
     glassgen_test::RemoveTree(d + "/out");
-    auto r = glassgen_test::Run(args, d, cap, 300);
-    ASSERT_EQ(r.exit_code, 0) << glassgen_test::Join(args) << "\n" << r.err;
+    auto r = glassgen_test::Glassgen(args, {d, 300});
+    ASSERT_EQ(r.code, 0) << glassgen_test::Join(args) << "\n" << r.err;
     runs.push_back(glassgen_test::TakeSnapshot(d + "/out"));
   }
   // Every format wrote something named after it (Det.json, Det.inc, Det_color.png, ...).
@@ -98,7 +97,6 @@ TEST_P(Determinism, ByteIdenticalAcrossRunsAndThreads) {
         << c.name << ": run " << k << " (threads " << (k == 1 ? "1" : "2") << ") differs from run 0 (threads 2)";
   }
   glassgen_test::RemoveTree(d);
-  glassgen_test::RemoveTree(cap);
 }
 
 INSTANTIATE_TEST_SUITE_P(Windows, Determinism, ::testing::ValuesIn(kConfigs),
@@ -107,32 +105,27 @@ INSTANTIATE_TEST_SUITE_P(Windows, Determinism, ::testing::ValuesIn(kConfigs),
 // The seed is an input of the pattern, not an offset: different seeds give
 // different files (so the byte-identity above is not trivially true).
 TEST(Determinism, DifferentSeedsDiffer) {
-  const std::string d = glassgen_test::MakeTempDir("seed");
-  const std::string cap = glassgen_test::MakeTempDir("seedcap");
+  const std::string d = glassgen_test::ScratchDir("seed");
   std::string json[2];
   for (int s = 0; s < 2; ++s) {
-    auto r = glassgen_test::Run({"window", "--size", "200x200", "--cell", "25", "--seed", s ? "2" : "1", "--out",
-                                 d + "/s" + std::to_string(s), "-q"},
-                                d, cap);
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    json[s] = glassgen_test::ReadAll(d + "/s" + std::to_string(s) + "/Window.json");
+    auto r = glassgen_test::Glassgen({"window", "--size", "200x200", "--cell", "25", "--seed", s ? "2" : "1", "--out",
+                                 d + "/s" + std::to_string(s), "-q"}, {d});
+    ASSERT_EQ(r.code, 0) << r.err;
+    json[s] = glassgen_test::Slurp(d + "/s" + std::to_string(s) + "/Window.json");
   }
   EXPECT_NE(json[0], json[1]);
   glassgen_test::RemoveTree(d);
-  glassgen_test::RemoveTree(cap);
 }
 
 // NAME.inc records the command line in a // comment: a CR or LF in an
 // argument (here the output folder's name) would end the comment and let the
 // rest run as SDL. It must stay on its one line, escaped.
 TEST(IncludeHeader, CommandLineCannotSmuggleSdl) {
-  const std::string d = glassgen_test::MakeTempDir("sdl");
-  const std::string cap = glassgen_test::MakeTempDir("sdlcap");
+  const std::string d = glassgen_test::ScratchDir("sdl");
   const std::string out = d + "/x\r#declare Evil = 1;\n#debug \"pwned\"";
-  auto r = glassgen_test::Run({"window", "--formats", "inc", "--size", "200x200", "--cell", "40", "--out", out, "-q"},
-                              d, cap);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::string inc = glassgen_test::ReadAll(out + "/Window.inc");
+  auto r = glassgen_test::Glassgen({"window", "--formats", "inc", "--size", "200x200", "--cell", "40", "--out", out, "-q"}, {d});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string inc = glassgen_test::Slurp(out + "/Window.inc");
   ASSERT_FALSE(inc.empty());
   EXPECT_EQ(inc.find('\r'), std::string::npos);
   std::stringstream ss(inc);
@@ -142,7 +135,6 @@ TEST(IncludeHeader, CommandLineCannotSmuggleSdl) {
     EXPECT_EQ(line.rfind("// Command: ", 0), 0u) << "argument bytes escaped the comment: " << line;
   }
   glassgen_test::RemoveTree(d);
-  glassgen_test::RemoveTree(cap);
 }
 
 }  // namespace

@@ -6,12 +6,11 @@
 
 #include <dirent.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "../generator/fuzz/fuzz_checks.h"
+#include "support/support.h"
 
 namespace {
 
@@ -28,12 +27,7 @@ std::vector<std::string> FilesIn(const std::string& dir) {
   return files;
 }
 
-std::string Bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string Bytes(const std::string& path) { return glassgen_test::Slurp(path); }
 
 using Check = std::string (*)(const uint8_t*, size_t);
 

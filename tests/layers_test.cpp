@@ -16,6 +16,7 @@
 #include "color/palette.h"
 #include "raster/layers.h"
 #include "util/error.h"
+#include "support/support.h"
 
 namespace glassgen {
 namespace {
@@ -306,7 +307,9 @@ TEST(Layers, CameZeroBlendsColoursSmoothly) {
     for (int c = 0; c < L.width; ++c) {
       const size_t t = static_cast<size_t>(r) * L.width + c;
       Vec2 p = TexelCentre(layout, L, c + 0.5, r + 0.5);
-      if (InsideDistance(layout.outline.polygon, p) > 2 * sx) EXPECT_LT(L.lead[t], 1e-6f);
+      if (InsideDistance(layout.outline.polygon, p) > 2 * sx) {
+        EXPECT_LT(L.lead[t], 1e-6f);
+      }
       const int id = L.id[t];
       if (id < 0) continue;
       if (InsideDistance(layout.cells[static_cast<size_t>(id)].polygon, p) > 5.5) {
@@ -373,19 +376,15 @@ TEST(Layers, GlassLookMixesClearGlassAndAmountZeroIsFlat) {
 }
 
 // ---- The command: files, JSON, include.
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using glassgen_test::Slurp;
 
 TEST(LayersCli, WritesFourLayersJsonAndInclude) {
-  const std::string dir = testing::TempDir() + "layers_cli_" + std::to_string(getpid());
+  glassgen_test::Scratch scratch("layers_cli");
+  const std::string dir = scratch.path();
   auto run = [&](const std::string& extra) {
     std::string cmd = std::string(GLASSGEN_BIN) + " window -q --name Lc --outline arch --size 240x360 --cell 30 --out " +
                       dir + " --formats json,png,inc --max-screen-px 150 " + extra;
-    return std::system(cmd.c_str());
+    return glassgen_test::Shell(cmd).code;
   };
   ASSERT_EQ(run("--threads 1"), 0);
   auto j = nlohmann::json::parse(Slurp(dir + "/Lc.json"));
@@ -426,10 +425,10 @@ TEST(LayersCli, WritesFourLayersJsonAndInclude) {
   for (const char* f : {"Lc_color.png", "Lc_filter.png", "Lc_lead.png", "Lc_id.png"})
     EXPECT_TRUE(Slurp(dir + "/" + f) == before[static_cast<size_t>(k++)]) << f;
   // A map over the budget is refused naming the flags, exit 2, no files.
-  std::string cmd = std::string(GLASSGEN_BIN) + " window -q --name Big --size 2000x2000 --out " + dir +
-                    " --formats png --px-per-mm 50 2>" + dir + "/err.txt";
-  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
-  std::string err = Slurp(dir + "/err.txt");
+  auto big = glassgen_test::Glassgen({"window", "-q", "--name", "Big", "--size", "2000x2000", "--out", dir, "--formats",
+                                      "png", "--px-per-mm", "50"});
+  EXPECT_EQ(big.code, 2);
+  const std::string& err = big.err;
   EXPECT_NE(err.find("--max-image-mb"), std::string::npos) << err;
   EXPECT_FALSE(std::ifstream(dir + "/Big_color.png").good());
 }

@@ -11,7 +11,7 @@
 // 0.06 (the lead is unlit in this render: only its reflection could show).
 #include <gtest/gtest.h>
 
-#include "test_shell.h"
+#include "support/support.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,7 +23,6 @@
 #include <sstream>
 #include <string>
 
-#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include "came/came.h"
@@ -31,6 +30,14 @@
 
 namespace glassgen {
 namespace {
+
+using glassgen_test::Image;
+using glassgen_test::Linearized;
+using glassgen_test::ReadImage;
+using glassgen_test::ScratchDir;
+using glassgen_test::SrgbToLinear;
+using glassgen_test::Shell;
+using glassgen_test::Slurp;
 
 std::string TempDir(const std::string& tag) { return ScratchDir("pane_render_" + tag); }
 
@@ -44,28 +51,6 @@ std::string Warnings(const std::string& log) {
         line.find("Possible") != std::string::npos)
       w += line + "\n";
   return w;
-}
-
-struct Image {
-  int w = 0, h = 0, ch = 0;
-  std::vector<float> px;  // linear
-  float At(int x, int y, int c) const { return px[(static_cast<size_t>(y) * w + x) * ch + c]; }
-};
-
-float SrgbToLinear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
-
-Image ReadPng(const std::string& path, bool linearize) {
-  Image img;
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return img;
-  const OIIO::ImageSpec& spec = in->spec();
-  img.w = spec.width, img.h = spec.height, img.ch = spec.nchannels;
-  img.px.resize(static_cast<size_t>(img.w) * img.h * img.ch);
-  in->read_image(0, 0, 0, img.ch, OIIO::TypeDesc::FLOAT, img.px.data());
-  in->close();
-  if (linearize)
-    for (float& v : img.px) v = SrgbToLinear(v);
-  return img;
 }
 
 // Which cell, and whether lead or glass, a point of the window is in.
@@ -148,7 +133,7 @@ Rendered RenderWindow(const std::string& tag, const std::string& extra) {
                     " --cell 40 --jitter 0.9 --seed 5 --came " + std::to_string(kCame) + " --border-came " +
                     std::to_string(kBorder) + " --came-depth " + std::to_string(kDepth) + " --out " + r.dir +
                     (r.layers ? " --formats inc,json,png --px-per-mm 2" : " --formats inc,json") + " " + extra;
-  ShellResult g = Shell(cmd);
+  auto g = Shell(cmd);
   EXPECT_EQ(g.code, 0) << cmd << "\n" << g.out;
   if (g.code != 0) return r;
   r.layout = ReadLayoutJson(r.dir + "/Tp.json");
@@ -167,11 +152,11 @@ Rendered RenderWindow(const std::string& tag, const std::string& extra) {
   pov.close();
   char dims[64];
   std::snprintf(dims, sizeof dims, " +W%d +H%d", static_cast<int>(kW), static_cast<int>(kH));
-  ShellResult p = Shell("cd " + r.dir + " && povray +Itest.pov +Otest.png -A -D +WT2 +FN" + dims +
+  auto p = Shell("cd " + r.dir + " && povray +Itest.pov +Otest.png -A -D +WT2 +FN" + dims +
                         " +L" GLASSGEN_SOURCE_DIR "/pov +L/usr/share/povray-3.7/include");
   r.code = p.code;
   r.log = p.out;
-  r.img = ReadPng(r.dir + "/test.png", true);
+  r.img = Linearized(ReadImage(r.dir + "/test.png"));
   return r;
 }
 
@@ -206,8 +191,8 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   if (r.layers) {
     ASSERT_TRUE(r.json.contains("images")) << "image layers without \"images\" in Tp.json";
     ppm = r.json["images"]["px_per_mm"].get<double>();
-    filter = ReadPng(r.dir + "/" + r.json["images"]["filter"].get<std::string>(), false);
-    color = ReadPng(r.dir + "/" + r.json["images"]["color"].get<std::string>(), true);
+    filter = ReadImage(r.dir + "/" + r.json["images"]["filter"].get<std::string>());
+    color = Linearized(ReadImage(r.dir + "/" + r.json["images"]["color"].get<std::string>()));
     ASSERT_GT(filter.w, 0);
     ASSERT_EQ(color.w, filter.w);
   }
@@ -356,11 +341,11 @@ TEST(PaneRender, StainedglassIncParsesEverything) {
          "light_source { <1, 2, -3> rgb 1 }\n"
          "camera { location <0, 0.4, -1.2> look_at <0, 0.35, 0> }\n";
   pov.close();
-  ShellResult p = Shell("cd " + w.dir + " && povray +Ilib.pov +Olib.png -A -D +W64 +H48 +FN +L" GLASSGEN_SOURCE_DIR
+  auto p = Shell("cd " + w.dir + " && povray +Ilib.pov +Olib.png -A -D +W64 +H48 +FN +L" GLASSGEN_SOURCE_DIR
                         "/pov +L/usr/share/povray-3.7/include");
   ASSERT_EQ(p.code, 0) << p.out;
   EXPECT_EQ(Warnings(p.out), "");
-  Image img = ReadPng(w.dir + "/lib.png", true);
+  Image img = Linearized(ReadImage(w.dir + "/lib.png"));
   ASSERT_EQ(img.w, 64);
   // The window, centred at x = 0 from 0.2 m to 0.5 m up, fills the middle
   // column against the bright backlight: lead-dark pixels appear there.
@@ -372,7 +357,7 @@ TEST(PaneRender, StainedglassIncParsesEverything) {
   std::ofstream bad2(w.dir + "/bad2.pov");
   bad2 << "#version 3.7;\n#include \"stainedglass.inc\"\n#declare S = sphere { 0, 1 }\nobject { SG_Place(S, 0, 1, 1, 0, 0) }\n";
   bad2.close();
-  ShellResult b = Shell("cd " + w.dir + " && povray +Ibad2.pov -D +W8 +H8 -F +L" GLASSGEN_SOURCE_DIR "/pov");
+  auto b = Shell("cd " + w.dir + " && povray +Ibad2.pov -D +W8 +H8 -F +L" GLASSGEN_SOURCE_DIR "/pov");
   EXPECT_NE(b.code, 0);
   EXPECT_NE(b.out.find("SG_Place: W, H and Units must be positive"), std::string::npos) << b.out;
 }
@@ -382,15 +367,15 @@ TEST(PaneRender, MakeSceneDraftThumbnail) {
   // a scratch build directory (so `make test` leaves build/renders alone).
   std::string build = TempDir("build");
   Shell("mkdir -p " + build + "/bin && ln -s " GLASSGEN_BIN " " + build + "/bin/glassgen");
-  ShellResult s = Shell("cd " GLASSGEN_SOURCE_DIR " && QUALITY=draft SIZE=96x72 BUILD=" + build + " scenes/render.sh pane");
+  auto s = Shell("cd " GLASSGEN_SOURCE_DIR " && QUALITY=draft SIZE=96x72 BUILD=" + build + " scenes/render.sh pane");
   ASSERT_EQ(s.code, 0) << s.out;
   EXPECT_NE(s.out.find("render pane: 96x72 draft"), std::string::npos) << s.out;
   EXPECT_NE(s.out.find(", 0 warnings"), std::string::npos) << s.out;
   // A second run reuses the generated window (same line, same binary).
-  ShellResult again = Shell("cd " GLASSGEN_SOURCE_DIR " && QUALITY=draft SIZE=96x72 BUILD=" + build + " scenes/render.sh pane");
+  auto again = Shell("cd " GLASSGEN_SOURCE_DIR " && QUALITY=draft SIZE=96x72 BUILD=" + build + " scenes/render.sh pane");
   ASSERT_EQ(again.code, 0) << again.out;
   EXPECT_NE(again.out.find("generate Pane: up to date"), std::string::npos) << again.out;
-  Image img = ReadPng(build + "/renders/pane.png", true);
+  Image img = Linearized(ReadImage(build + "/renders/pane_draft.png"));
   ASSERT_EQ(img.w, 96);
   ASSERT_EQ(img.h, 72);
   double mx = 0, mn = 1e9;

@@ -27,35 +27,21 @@
 #include "pattern/dxf.h"
 #include "pattern/svg.h"
 #include "pattern/pieces.h"
+#include "support/support.h"
 
 namespace glassgen {
 namespace {
 
 // ---- helpers
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using glassgen_test::Exists;
+using glassgen_test::Slurp;
 
-bool Exists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
-
-std::string TempDir(const std::string& tag) {
-  std::string d = ::testing::TempDir() + "glassgen-pattern-" + tag + "-" + std::to_string(getpid());
-  std::system(("rm -rf '" + d + "'").c_str());
-  return d;
-}
+// A fresh empty folder for one test's outputs (its log goes next to it).
+std::string TempDir(const std::string& tag) { return glassgen_test::ScratchDir("pattern-" + tag); }
 
 // Runs a shell command; returns its exit status.
-int Sh(const std::string& cmd) {
-  int s = std::system(cmd.c_str());
-  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-}
+int Sh(const std::string& cmd) { return glassgen_test::Shell(cmd).code; }
 
 int Glassgen(const std::string& args, const std::string& log) {
   return Sh(std::string(GLASSGEN_BIN) + " " + args + " >'" + log + "' 2>&1");
@@ -217,6 +203,8 @@ struct Fixture {
   double w, h, cell, jitter;
   uint64_t seed;
 };
+// gtest prints a parameter with PrintTo in failure messages (not its bytes).
+void PrintTo(const Fixture& f, std::ostream* os) { *os << f.name; }
 const Fixture kFixtures[] = {
     {"rect", OutlineKind::Rect, 300, 400, 40, 1, 3},
     {"arch", OutlineKind::Arch, 300, 500, 35, 1, 7},
@@ -253,8 +241,9 @@ TEST_P(PatternGeometry, CutIsCellInsetByHalfHeartExactly) {
     // Every cut vertex keeps exactly half the heart from the cell's interior edges (at least).
     for (Vec2 v : p.cut)
       for (size_t k = 0; k < cell.polygon.size(); ++k)
-        if (cell.edge_neighbors[k] != kBorder)
+        if (cell.edge_neighbors[k] != kBorder) {
           EXPECT_GE(Inside(cell.polygon[k], cell.polygon[(k + 1) % cell.polygon.size()], v), 0.8 - 1e-6);
+        }
     // Cells away from the border: the classic inset, each edge moved in by 0.8 mm.
     bool interior = true;
     for (int nb : cell.edge_neighbors) interior = interior && nb != kBorder;
@@ -524,7 +513,9 @@ TEST(Cuttability, FixSmallMergesIntoConvexUnions) {
     for (int c : p.cells) ++seen[static_cast<size_t>(c)], area += layout.cells[static_cast<size_t>(c)].area;
     EXPECT_TRUE(IsConvexCcw(p.polygon, 1e-9));
     EXPECT_NEAR(SignedArea(p.polygon), area, 1e-6);
-    if (p.cells.size() > 1) EXPECT_GT(p.cut_area, 0);
+    if (p.cells.size() > 1) {
+      EXPECT_GT(p.cut_area, 0);
+    }
   }
   for (int s : seen) EXPECT_EQ(s, 1);
   // The lead between merged cells is gone.
@@ -629,7 +620,8 @@ TEST(PatternCli, SvgIsValidWithLayersAndPrintsAtOneToOne) {
   // It renders.
   EXPECT_EQ(Sh("rsvg-convert -w 300 '" + svg_path + "' -o '" + dir + "/preview.png'"), 0);
   EXPECT_GT(Slurp(dir + "/preview.png").size(), 1000u);
-  std::system(("rm -rf '" + dir + "' '" + dir + ".log'").c_str());
+  glassgen_test::RemoveTree(dir);
+  glassgen_test::RemoveTree(dir + ".log");
 }
 
 // Colours layer alone, rasterised at the id layer's resolution, names at every
@@ -643,8 +635,10 @@ void CheckColoursAgainstIds(bool want_png) {
   std::snprintf(extra, sizeof extra, " --px-per-mm %g", R);
   bool have_png = want_png &&
                   Glassgen(std::string(kWindow) + " --out " + dir + " --formats png,svg,json" + extra, dir + ".log") == 0;
-  if (!have_png) ASSERT_EQ(Glassgen(std::string(kWindow) + " --out " + dir + " --formats svg,json", dir + ".log"), 0)
-      << Slurp(dir + ".log");
+  if (!have_png) {
+    ASSERT_EQ(Glassgen(std::string(kWindow) + " --out " + dir + " --formats svg,json", dir + ".log"), 0)
+        << Slurp(dir + ".log");
+  }
   auto j = nlohmann::json::parse(Slurp(dir + "/Pane.json"));
   const double W = j["window"]["width"].get<double>(), H = j["window"]["height"].get<double>();
   std::vector<Polygon> cells;
@@ -723,7 +717,8 @@ void CheckColoursAgainstIds(bool want_png) {
   EXPECT_GT(checked, tw * th / 2);
   EXPECT_EQ(wrong, 0);
   EXPECT_EQ(far_off, 0);
-  std::system(("rm -rf '" + dir + "' '" + dir + ".log'").c_str());
+  glassgen_test::RemoveTree(dir);
+  glassgen_test::RemoveTree(dir + ".log");
 }
 
 TEST(PatternCli, ColoursLayerMatchesTheIdLayer) { CheckColoursAgainstIds(true); }
@@ -752,7 +747,8 @@ TEST(PatternCli, InkscapeReadsTheLayersAtOneToOne) {
   ASSERT_TRUE(boxes.count("colours"));
   EXPECT_NEAR(boxes["colours"][2], 300 * 96 / 25.4, 0.1);
   EXPECT_NEAR(boxes["colours"][3], 400 * 96 / 25.4, 0.1);
-  std::system(("rm -rf '" + dir + "' '" + dir + ".log'").c_str());
+  glassgen_test::RemoveTree(dir);
+  glassgen_test::RemoveTree(dir + ".log");
 }
 
 TEST(PatternCli, SameBytesWhateverThreads) {
@@ -765,7 +761,7 @@ TEST(PatternCli, SameBytesWhateverThreads) {
     EXPECT_FALSE(x.empty()) << f;
     EXPECT_TRUE(x == Slurp(b + f)) << f;
   }
-  std::system(("rm -rf '" + a + "' '" + b + "' '" + a + ".log' '" + b + ".log'").c_str());
+  for (const std::string& p : {a, b, a + ".log", b + ".log"}) glassgen_test::RemoveTree(p);
 }
 
 TEST(PatternCli, BadOptionsNameTheFlagAndWriteNothing) {
@@ -783,7 +779,8 @@ TEST(PatternCli, BadOptionsNameTheFlagAndWriteNothing) {
     EXPECT_FALSE(Exists(dir + "/Pane.svg"));
     EXPECT_FALSE(Exists(dir + "/Pane_bom.csv"));
   }
-  std::system(("rm -rf '" + dir + "' '" + dir + ".log'").c_str());
+  glassgen_test::RemoveTree(dir);
+  glassgen_test::RemoveTree(dir + ".log");
 }
 
 }  // namespace

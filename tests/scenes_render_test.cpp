@@ -27,7 +27,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <OpenImageIO/imageio.h>
+#include "support/support.h"
 
 namespace fs = std::filesystem;
 
@@ -36,28 +36,8 @@ namespace {
 const std::string kSource = GLASSGEN_SOURCE_DIR;
 const char* kThumb = "160x120";
 
-struct Image {
-  int w = 0, h = 0;
-  std::vector<float> rgb;  // stored (sRGB-encoded) values in [0, 1]
-  std::array<float, 3> At(int x, int y) const {
-    const float* p = &rgb[3 * (static_cast<size_t>(y) * w + x)];
-    return {p[0], p[1], p[2]};
-  }
-};
-
-Image ReadPng(const std::string& path) {
-  Image im;
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return im;
-  const OIIO::ImageSpec& spec = in->spec();
-  im.w = spec.width, im.h = spec.height;
-  std::vector<float> all(static_cast<size_t>(im.w) * im.h * spec.nchannels);
-  in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data());
-  im.rgb.resize(static_cast<size_t>(im.w) * im.h * 3);
-  for (size_t k = 0; k < static_cast<size_t>(im.w) * im.h; ++k)
-    for (int c = 0; c < 3; ++c) im.rgb[3 * k + c] = all[k * spec.nchannels + std::min(c, spec.nchannels - 1)];
-  return im;
-}
+using glassgen_test::Image;
+using glassgen_test::ReadImage;
 
 struct Hsv { float h, s, v; };  // h in degrees
 Hsv ToHsv(const std::array<float, 3>& c) {
@@ -71,17 +51,13 @@ Hsv ToHsv(const std::array<float, 3>& c) {
   return o;
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using glassgen_test::Slurp;
 
-// A private build folder: bin/glassgen links to the binary under test.
+// A private build folder: bin/glassgen links to the binary under test;
+// removed when the last test ended.
 const fs::path& TestBuild() {
   static fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("glassgen_scenes_test_" + std::to_string(::getpid()));
+    fs::path d = glassgen_test::ScratchDir("scenes_test");
     fs::create_directories(d / "bin");
     fs::create_symlink(fs::absolute(GLASSGEN_BIN), d / "bin" / "glassgen");
     return d;
@@ -91,10 +67,7 @@ const fs::path& TestBuild() {
 
 class CleanupBuild : public ::testing::Environment {
  public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(fs::temp_directory_path() / ("glassgen_scenes_test_" + std::to_string(::getpid())), ec);
-  }
+  void TearDown() override { glassgen_test::RemoveTree(TestBuild().string()); }
 };
 [[maybe_unused]] ::testing::Environment* const kCleanup = ::testing::AddGlobalTestEnvironment(new CleanupBuild);
 
@@ -112,14 +85,13 @@ const RenderResult& RenderScene(const std::string& scene) {
   if (it != cache.end()) return it->second;
   RenderResult r;
   const fs::path b = TestBuild();
-  const std::string out = (b / (scene + ".out")).string();
-  std::string cmd = "cd '" + kSource + "' && QUALITY=draft SIZE=" + kThumb + " BUILD='" + b.string() +
-                    "' scenes/render.sh " + scene + " >'" + out + "' 2>&1";
-  int st = std::system(cmd.c_str());
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.output = ReadText(out);
-  r.log = ReadText((b / "scenes" / scene / (scene + ".log")).string());
-  r.image = ReadPng((b / "renders" / (scene + ".png")).string());
+  glassgen_test::RunOptions o;
+  o.cwd = kSource, o.merge_stderr = true, o.env = {"QUALITY=draft", std::string("SIZE=") + kThumb, "BUILD=" + b.string()};
+  auto run = glassgen_test::Run({"scenes/render.sh", scene}, o);
+  r.rc = run.code;
+  r.output = run.out;
+  r.log = Slurp((b / "scenes" / scene / (scene + ".log")).string());
+  r.image = ReadImage((b / "renders" / (scene + "_draft.png")).string());
   return cache[scene] = r;
 }
 
@@ -133,10 +105,9 @@ Image RenderView(const std::string& scene, int view, std::string* log) {
                     "/scenes/" + scene + ".pov' +O" + png + " +W160 +H120 '+L" + kSource + "/pov' '+L" + kSource +
                     "/scenes' +L/usr/share/povray-3.7/include -D Declare=View=" + std::to_string(view) + " >'" +
                     lg + "' 2>&1";
-  int st = std::system(cmd.c_str());
-  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << scene << " view " << view << ": povray failed, see " << lg;
-  if (log) *log = ReadText(lg);
-  return ReadPng((wd / png).string());
+  EXPECT_EQ(glassgen_test::Shell(cmd).code, 0) << scene << " view " << view << ": povray failed, see " << lg;
+  if (log) *log = Slurp(lg);
+  return ReadImage((wd / png).string());
 }
 
 int CountWarnings(const std::string& log) {
@@ -145,14 +116,17 @@ int CountWarnings(const std::string& log) {
   return n;
 }
 
+// Every scene `make scenes` renders: scenes/NAME.pov with a NAME.windows.
 std::vector<std::string> Scenes() {
   std::vector<std::string> v;
-  for (const char* s : {"pane", "church", "turtle"})
-    if (fs::exists(kSource + "/scenes/" + s + ".pov")) v.push_back(s);
+  for (const auto& e : fs::directory_iterator(kSource + "/scenes"))
+    if (e.path().extension() == ".windows" && fs::exists(kSource + "/scenes/" + e.path().stem().string() + ".pov"))
+      v.push_back(e.path().stem().string());
+  std::sort(v.begin(), v.end());
   return v;
 }
 
-bool HavePovray() { return std::system("command -v povray >/dev/null 2>&1") == 0; }
+bool HavePovray() { return glassgen_test::Shell("command -v povray").code == 0; }
 
 // View 2 looks straight down at the sun patch of the near lancet: the lit
 // floor must show several distinct hues (the floor's own marble is beige
@@ -167,7 +141,7 @@ void CheckChurchSunPatch() {
   int lit = 0;
   for (int y = 0; y < im.h; ++y)
     for (int x = 0; x < im.w; ++x) {
-      Hsv c = ToHsv(im.At(x, y));
+      Hsv c = ToHsv(im.Rgb(x, y));
       if (c.v < 0.25 || c.s < 0.25) continue;
       ++lit;
       ++bins[static_cast<int>(c.h / 30) % 12];
@@ -199,7 +173,7 @@ void CheckChurchLeadLines() {
   std::set<int> rows, cols;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
-      Hsv c = ToHsv(im.At(x, y));
+      Hsv c = ToHsv(im.Rgb(x, y));
       ++total;
       if (c.v < 0.12) {
         ++dark;
@@ -228,7 +202,7 @@ void CheckTurtleShell(const Image& im) {
   int n = 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
-      auto c = im.At(x, y);
+      auto c = im.Rgb(x, y);
       Hsv h = ToHsv(c);
       if (h.s < 0.3 || h.v < 0.15) continue;
       ++n;
@@ -240,7 +214,7 @@ void CheckTurtleShell(const Image& im) {
   std::map<int, int> hue_count;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
-      Hsv h = ToHsv(im.At(x, y));
+      Hsv h = ToHsv(im.Rgb(x, y));
       if (h.s >= 0.3 && h.v >= 0.15) ++hue_count[static_cast<int>(h.h / 30) % 12];
     }
   for (auto& [k, c] : bins)
@@ -270,7 +244,7 @@ TEST_P(SceneRender, RendersAtDraftThumbnailWithoutWarningsNotBlackNotFlat) {
   const size_t n = static_cast<size_t>(r.image.w) * r.image.h;
   for (int y = 0; y < r.image.h; ++y)
     for (int x = 0; x < r.image.w; ++x) {
-      auto c = r.image.At(x, y);
+      auto c = r.image.Rgb(x, y);
       double l = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
       sum += l, sum2 += l * l;
     }

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "glassgen_run.h"
+#include "support/support.h"
 
 namespace {
 
@@ -26,10 +26,7 @@ bool HasTempFile(const std::string& dir) {
   return found;
 }
 
-bool Exists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
+using glassgen_test::Exists;
 
 // Still running? Does not reap it (WNOWAIT), so Wait gets the status.
 bool Running(pid_t pid) {
@@ -40,8 +37,10 @@ bool Running(pid_t pid) {
 
 // The formats to write: every one the binary has, so every stage's temp
 // files are in play.
-std::string AllFormats(const std::string& cap) {
-  auto r = glassgen_test::Run({"window", "--formats", "?", "--out", cap + "/x"}, cap, cap);
+std::string AllFormats() {
+  glassgen_test::Scratch scratch("formats");
+  const std::string cap = scratch.path();
+  auto r = glassgen_test::Glassgen({"window", "--formats", "?", "--out", cap + "/x"});
   auto open = r.err.rfind('('), close = r.err.rfind(')');
   std::string list, f;
   std::stringstream ss(r.err.substr(open + 1, close - open - 1));
@@ -54,8 +53,8 @@ std::string AllFormats(const std::string& cap) {
   return list.empty() ? "json" : list;
 }
 
-std::string WindowHelp(const std::string& cap) {
-  return glassgen_test::Run({"window", "--help"}, cap, cap).out;
+std::string WindowHelp() {
+  return glassgen_test::Glassgen({"window", "--help"}).out;
 }
 
 struct Outcome {
@@ -66,21 +65,21 @@ struct Outcome {
 // Starts a large job writing to `out`, waits until `ready(out)` holds, sends
 // `sig`, and waits for the end.
 template <class Ready>
-Outcome InterruptWhen(const std::vector<std::string>& args, const std::string& cwd, const std::string& cap, int sig,
+Outcome InterruptWhen(const std::vector<std::string>& args, const std::string& cwd, int sig,
                       Ready ready) {
   Outcome o;
-  pid_t pid = glassgen_test::Spawn(args, cwd, cap);
+  auto child = glassgen_test::Spawn(glassgen_test::GlassgenArgv(args), {cwd});
   auto t0 = std::chrono::steady_clock::now();
   while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 240) {
     if (ready()) {
       o.saw_temp = true;
-      kill(pid, sig);
+      kill(child.pid, sig);
       break;
     }
-    if (!Running(pid)) break;
+    if (!Running(child.pid)) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  o.result = glassgen_test::Wait(pid, cap, 240);
+  o.result = glassgen_test::Wait(child, 240);
   return o;
 }
 
@@ -89,46 +88,42 @@ class Interrupt : public ::testing::TestWithParam<int> {};
 // The signal arrives while stages are writing: temp files exist.
 TEST_P(Interrupt, WhileWritingLeavesOnlyTheUsersFiles) {
   const int sig = GetParam();
-  const std::string d = glassgen_test::MakeTempDir("sig");
-  const std::string cap = glassgen_test::MakeTempDir("sigcap");
+  const std::string d = glassgen_test::ScratchDir("sig");
   const std::string out = d + "/out";
   mkdir(out.c_str(), 0755);
-  glassgen_test::WriteAll(out + "/Big.json", "{\"earlier\": true}\n");
-  glassgen_test::WriteAll(out + "/Big.inc", "// earlier\n");
-  glassgen_test::WriteAll(out + "/mine.txt", "the user's\n");
+  glassgen_test::WriteFile(out + "/Big.json", "{\"earlier\": true}\n");
+  glassgen_test::WriteFile(out + "/Big.inc", "// earlier\n");
+  glassgen_test::WriteFile(out + "/mine.txt", "the user's\n");
   const auto before = glassgen_test::TakeSnapshot(d);
 
   // ~54000 cells (under the 16-bit id layer's limit), large image layers.
   std::vector<std::string> args = {"window", "--name", "Big", "--size", "700x700", "--cell", "3", "--came", "0.5",
-                                   "--heart", "0.2", "--formats", AllFormats(cap), "--out", out, "--threads", "2"};
-  if (WindowHelp(cap).find("--max-screen-px ") != std::string::npos) {
+                                   "--heart", "0.2", "--formats", AllFormats(), "--out", out, "--threads", "2"};
+  if (WindowHelp().find("--max-screen-px ") != std::string::npos) {
     args.push_back("--max-screen-px");
     args.push_back("1500");
   }
-  Outcome o = InterruptWhen(args, d, cap, sig, [&] { return HasTempFile(out); });
+  Outcome o = InterruptWhen(args, d, sig, [&] { return HasTempFile(out); });
   ASSERT_TRUE(o.saw_temp) << "the job ended before any temp file appeared: " << o.result.err;
-  EXPECT_EQ(o.result.signal, sig) << "exit " << o.result.exit_code << ": " << o.result.err;
+  EXPECT_EQ(o.result.signal, sig) << "exit " << o.result.code << ": " << o.result.err;
   EXPECT_EQ(glassgen_test::DiffSnapshots(before, glassgen_test::TakeSnapshot(d)), "");
   glassgen_test::RemoveTree(d);
-  glassgen_test::RemoveTree(cap);
 }
 
 // The signal arrives while the cells are computed, before any file: the
 // output folders the run created are removed again.
 TEST_P(Interrupt, WhileComputingRemovesCreatedFolders) {
   const int sig = GetParam();
-  const std::string d = glassgen_test::MakeTempDir("sig2");
-  const std::string cap = glassgen_test::MakeTempDir("sig2cap");
+  const std::string d = glassgen_test::ScratchDir("sig2");
   const std::string out = d + "/new/deeper/out";
   const auto before = glassgen_test::TakeSnapshot(d);
   std::vector<std::string> args = {"window", "--size", "1000x1000", "--cell", "1",  "--came", "0.5",
                                    "--heart", "0.2", "--out", out, "--threads", "2"};
-  Outcome o = InterruptWhen(args, d, cap, sig, [&] { return Exists(out); });
+  Outcome o = InterruptWhen(args, d, sig, [&] { return Exists(out); });
   ASSERT_TRUE(o.saw_temp) << "the output folder never appeared: " << o.result.err;
-  EXPECT_EQ(o.result.signal, sig) << "exit " << o.result.exit_code << ": " << o.result.err;
+  EXPECT_EQ(o.result.signal, sig) << "exit " << o.result.code << ": " << o.result.err;
   EXPECT_EQ(glassgen_test::DiffSnapshots(before, glassgen_test::TakeSnapshot(d)), "");
   glassgen_test::RemoveTree(d);
-  glassgen_test::RemoveTree(cap);
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM),
@@ -139,23 +134,22 @@ INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM),
 // At any moment, a run is either complete (every output there, no temp) or
 // never happened: signals at several points of one job.
 TEST(Interrupt, AllOrNothingAtAnyMoment) {
-  const std::string d = glassgen_test::MakeTempDir("sig3");
-  const std::string cap = glassgen_test::MakeTempDir("sig3cap");
+  const std::string d = glassgen_test::ScratchDir("sig3");
   const std::string out = d + "/out";
   std::vector<std::string> args = {"window", "--size", "400x400", "--cell", "2.5", "--came", "0.5", "--heart", "0.2",
-                                   "--formats", AllFormats(cap), "--out", out, "--threads", "2", "-q"};
+                                   "--formats", AllFormats(), "--out", out, "--threads", "2", "-q"};
   // The full set of outputs, from an uninterrupted run.
-  auto full = glassgen_test::Run(args, d, cap, 240);
-  ASSERT_EQ(full.exit_code, 0) << full.err;
+  auto full = glassgen_test::Glassgen(args, {d, 240});
+  ASSERT_EQ(full.code, 0) << full.err;
   const auto complete = glassgen_test::TakeSnapshot(out);
   ASSERT_FALSE(complete.empty());
   int interrupted = 0;
   for (int delay_ms : {30, 150, 400, 800, 1500}) {
     glassgen_test::RemoveTree(out);
-    pid_t pid = glassgen_test::Spawn(args, d, cap);
+    auto child = glassgen_test::Spawn(glassgen_test::GlassgenArgv(args), {d});
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    kill(pid, SIGTERM);
-    auto r = glassgen_test::Wait(pid, cap, 240);
+    kill(child.pid, SIGTERM);
+    auto r = glassgen_test::Wait(child, 240);
     auto now = glassgen_test::TakeSnapshot(d);
     now.erase("out");
     const auto got = glassgen_test::TakeSnapshot(out);
@@ -169,14 +163,13 @@ TEST(Interrupt, AllOrNothingAtAnyMoment) {
     } else if (r.signal == SIGTERM) {
       SUCCEED() << "signal during or after the commit: complete outputs";
     } else {
-      EXPECT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_EQ(r.code, 0) << r.err;
       EXPECT_EQ(glassgen_test::DiffSnapshots(complete, glassgen_test::TakeSnapshot(out)), "")
           << "after " << delay_ms << " ms: a finished run differs from the uninterrupted one";
     }
   }
   EXPECT_GT(interrupted, 0) << "no signal landed during the job; make it larger";
   glassgen_test::RemoveTree(d);
-  glassgen_test::RemoveTree(cap);
 }
 
 }  // namespace

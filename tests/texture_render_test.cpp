@@ -9,21 +9,16 @@
 #include <fstream>
 #include <sstream>
 
-#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include "geom/geometry.h"
 #include "color/palette.h"
+#include "support/support.h"
 
 namespace glassgen {
 namespace {
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using glassgen_test::Slurp;
 
 double InsideDistance(const Polygon& poly, Vec2 p) {
   double d = 1e300;
@@ -35,14 +30,14 @@ double InsideDistance(const Polygon& poly, Vec2 p) {
 }
 
 TEST(TextureRender, BacklitPaneShowsCellColoursAndLead) {
-  const std::string dir = testing::TempDir() + "texture_render_" + std::to_string(getpid());
-  std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
+  glassgen_test::Scratch scratch("texture_render");
+  const std::string dir = scratch.path();
   // 120 x 90 mm, rendered at 2 px/mm; flat glass (no glass look) so the
   // expected colour follows from the cell colour and density alone.
   const std::string gen = std::string(GLASSGEN_BIN) +
                           " window -q --name Tp --size 120x90 --cell 22 --seed 4 --came 3 --border-came 4 "
                           "--came-style painted --glass-amount 0 --px-per-mm 4 --formats json,png,inc --out " + dir;
-  ASSERT_EQ(std::system(gen.c_str()), 0) << gen;
+  ASSERT_EQ(glassgen_test::Shell(gen).code, 0) << gen;
   const int W = 240, H = 180;
   std::ofstream pov(dir + "/pane.pov");
   pov << "#version 3.7;\n"
@@ -58,17 +53,13 @@ TEST(TextureRender, BacklitPaneShowsCellColoursAndLead) {
   const std::string render = "cd " + dir + " && povray +Ipane.pov +Opane.png +W" + std::to_string(W) + " +H" +
                              std::to_string(H) + " -A -D +FN File_Gamma=sRGB +WT2 +L/usr/share/povray-3.7/include "
                              "> povray.log 2>&1";
-  ASSERT_EQ(std::system(render.c_str()), 0) << Slurp(dir + "/povray.log");
-  auto in = OIIO::ImageInput::open(dir + "/pane.png");
-  ASSERT_TRUE(in);
-  ASSERT_EQ(in->spec().width, W);
-  ASSERT_EQ(in->spec().height, H);
-  const int nch = in->spec().nchannels;
-  std::vector<uint8_t> px(static_cast<size_t>(W) * H * nch);
-  ASSERT_TRUE(in->read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT8, px.data()));
-  auto pixel = [&](Vec2 mm, int k) {  // pixel whose area holds the point (mm, y up)
+  ASSERT_EQ(glassgen_test::Shell(render).code, 0) << Slurp(dir + "/povray.log");
+  const glassgen_test::Image img = glassgen_test::ReadImage(dir + "/pane.png");
+  ASSERT_EQ(img.w, W);
+  ASSERT_EQ(img.h, H);
+  auto pixel = [&](Vec2 mm, int k) {  // 8-bit value of the pixel whose area holds the point (mm, y up)
     int c = std::clamp(static_cast<int>(mm.x * 2), 0, W - 1), r = std::clamp(static_cast<int>((90 - mm.y) * 2), 0, H - 1);
-    return static_cast<int>(px[(static_cast<size_t>(r) * W + c) * nch + k]);
+    return static_cast<int>(std::lround(img.At(c, r, k) * 255));
   };
 
   auto j = nlohmann::json::parse(Slurp(dir + "/Tp.json"));

@@ -34,6 +34,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "support/support.h"
+
 namespace {
 
 const std::string kSource = GLASSGEN_SOURCE_DIR;
@@ -41,32 +43,13 @@ const std::string kBinDir = std::string(GLASSGEN_BIN).substr(0, std::string(GLAS
 const std::string kBuild = kBinDir.substr(0, kBinDir.rfind('/'));
 const std::string kScene = kSource + "/tests/data/tiles_scene.pov";
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Result Shell(const std::string& cmd) {
-  FILE* p = popen(("(" + cmd + ") 2>&1").c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-}
-
-std::string Q(const std::string& s) { return "'" + s + "'"; }
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-bool Exists(const std::string& path) { return access(path.c_str(), F_OK) == 0; }
+using Result = glassgen_test::RunResult;
+using glassgen_test::Exists;
+using glassgen_test::Image;
+using glassgen_test::ReadImage;
+using glassgen_test::Shell;
+using glassgen_test::Slurp;
+std::string Q(const std::string& s) { return glassgen_test::Quote(s); }
 
 // A TCP port free on the loopback interface right now.
 int FreeLoopbackPort() {
@@ -83,31 +66,9 @@ int FreeLoopbackPort() {
   return port;
 }
 
-struct Image {
-  int w = 0, h = 0, nc = 0;
-  std::string format;
-  std::vector<unsigned char> bytes;  // native 8-bit pixels
-  std::vector<float> f;              // the same in [0, 1]
-  OIIO::ParamValueList meta;
-};
-
-Image ReadImage(const std::string& path) {
-  Image img;
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return img;
-  const OIIO::ImageSpec& s = in->spec();
-  img.w = s.width, img.h = s.height, img.nc = s.nchannels, img.format = s.format.c_str();
-  img.meta = s.extra_attribs;
-  img.bytes.resize(size_t(img.w) * img.h * img.nc);
-  img.f.resize(img.bytes.size());
-  in->read_image(0, 0, 0, img.nc, OIIO::TypeDesc::UINT8, img.bytes.data());
-  for (size_t k = 0; k < img.bytes.size(); ++k) img.f[k] = img.bytes[k] / 255.0f;
-  return img;
-}
-
 // The PNG chunks of a file: type, and the data of the header chunks.
 std::vector<std::string> PngChunks(const std::string& path) {
-  std::string d = ReadText(path);
+  std::string d = Slurp(path);
   std::vector<std::string> out;
   for (size_t i = 8; i + 12 <= d.size();) {
     const unsigned char* b = reinterpret_cast<const unsigned char*>(d.data() + i);
@@ -136,7 +97,7 @@ Diff Compare(const Image& a, const Image& b, int cols, int rows, int band = 2) {
       double m = 0;
       for (int c = 0; c < a.nc; ++c) {
         size_t k = (size_t(y) * a.w + x) * a.nc + c;
-        m = std::max(m, double(std::fabs(a.f[k] - b.f[k])));
+        m = std::max(m, double(std::fabs(a.px[k] - b.px[k])));
       }
       bool edge = false;
       for (int e : xs) edge |= x >= e - band && x < e + band;
@@ -161,9 +122,8 @@ class TilesTest : public ::testing::Test {
   std::string dir, assets, ini;
 
   void SetUp() override {
-    char tmpl[] = "/tmp/glassgen_tiles_test.XXXXXX";
-    ASSERT_NE(mkdtemp(tmpl), nullptr);
-    dir = tmpl;
+    dir = glassgen_test::ScratchDir("tiles_test");
+    ASSERT_FALSE(dir.empty());
     assets = dir + "/assets";
     ASSERT_EQ(mkdir(assets.c_str(), 0755), 0);
     WriteMap(assets + "/tiles_map.png");
@@ -179,7 +139,7 @@ class TilesTest : public ::testing::Test {
   }
   void TearDown() override {
     if (!HasFailure()) {
-      Shell("rm -rf " + Q(dir));
+      glassgen_test::RemoveTree(dir);
     } else {
       std::printf("kept %s for inspection\n", dir.c_str());
     }
@@ -209,11 +169,25 @@ class TilesTest : public ::testing::Test {
     std::string out = dir + "/" + name;
     Result r = Shell("cd " + Q(assets) + " && povray " + Q(ini) + " +I" + Q(kScene) + " +O" + Q(out) + " +W" +
                   std::to_string(w) + " +H" + std::to_string(h) + " -D +WT1 " + extra);
-    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(r.code, 0) << r.out;
     return ReadImage(out);
   }
 
   // scripts/render_tiles.sh on the test scene; `args` adds options.
+  // PATH=... for Tiles(): a stand-in `povray` that dies of SIGKILL on the
+  // first attempt of tile NAME (and leaves dir/killed-NAME), then runs the
+  // real one; the scripts carry no test hook.
+  std::string KillFirstAttemptOf(const std::string& name) {
+    const std::string bin = dir + "/killbin";
+    mkdir(bin.c_str(), 0755);
+    std::ofstream(bin + "/povray") << "#!/bin/bash\n"
+                                   << "for a in \"$@\"; do case $a in +O*/." << name << ".partial.png)\n"
+                                   << "  mkdir " << Q(dir + "/killed-" + name) << " 2>/dev/null && kill -KILL $$ ;;\n"
+                                   << "esac; done\nexec /usr/bin/povray \"$@\"\n";
+    chmod((bin + "/povray").c_str(), 0755);
+    return "PATH=" + Q(bin) + ":\"$PATH\"";
+  }
+
   Result Tiles(const std::string& jobdir, const std::string& out, const std::string& args,
             const std::string& env = "") {
     return Shell(env + " STITCH=" + Q(kBinDir + "/stitch") + " " + Q(kSource + "/scripts/render_tiles.sh") +
@@ -229,13 +203,13 @@ TEST_F(TilesTest, TwoByTwoThroughParallelEqualsSingleRender) {
   Image ref = Single(w, h, "", "single.png");
   ASSERT_EQ(ref.w, w);
   Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 99x73 --tiles 2x2");
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(r.code, 0) << r.out;
   Image t = ReadImage(dir + "/tiled.png");
   ASSERT_EQ(t.w, w);
   ASSERT_EQ(t.h, h);
   ASSERT_EQ(t.nc, ref.nc);
   EXPECT_EQ(t.format, ref.format);
-  EXPECT_TRUE(t.bytes == ref.bytes) << "2x2 tiles differ from the single render: " << Str(Compare(t, ref, 2, 2));
+  EXPECT_TRUE(t.px == ref.px) << "2x2 tiles differ from the single render: " << Str(Compare(t, ref, 2, 2));
   // Metadata of a single render: same names, same values except the render time.
   for (const auto& p : ref.meta) {
     const OIIO::ParamValue* q = t.meta.find_pv(p.name());
@@ -254,21 +228,21 @@ TEST_F(TilesTest, TwoByTwoThroughParallelEqualsSingleRender) {
   // The same tiles stitched again give the same bytes.
   Result again = Shell(Q(kBinDir + "/stitch") + " -q --manifest " + Q(dir + "/job/manifest.txt") + " -o " +
                        Q(dir + "/again.png"));
-  ASSERT_EQ(again.code, 0) << again.output;
-  EXPECT_EQ(ReadText(dir + "/again.png"), ReadText(dir + "/tiled.png"));
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_EQ(Slurp(dir + "/again.png"), Slurp(dir + "/tiled.png"));
   // Four tiles ran, each its own window: tiles are partial renders, black
   // outside (so the stitch must have taken each tile's own window).
   Image r0c0 = ReadImage(dir + "/job/out/r0c0.png");
   ASSERT_EQ(r0c0.w, w);
-  EXPECT_EQ(r0c0.bytes[(size_t(h - 1) * w + (w - 1)) * 3 + 0] + r0c0.bytes[(size_t(h - 1) * w + (w - 1)) * 3 + 1], 0);
-  std::string timing = ReadText(dir + "/job/timing.txt");
+  EXPECT_EQ(r0c0.px[(size_t(h - 1) * w + (w - 1)) * 3 + 0] + r0c0.px[(size_t(h - 1) * w + (w - 1)) * 3 + 1], 0);
+  std::string timing = Slurp(dir + "/job/timing.txt");
   EXPECT_NE(timing.find("tiles_rendered_now 4"), std::string::npos) << timing;
   EXPECT_NE(timing.find("radiosity off"), std::string::npos) << timing;
   std::printf("timing (99x73, 2x2, this machine):\n%s", timing.c_str());
   // Threads per tile change nothing (a new job: the settings differ).
   Result threads = Tiles(dir + "/job2", dir + "/threads.png", "--size 99x73 --tiles 2x2 --threads 2 --jobs 1");
-  ASSERT_EQ(threads.code, 0) << threads.output;
-  EXPECT_TRUE(ReadImage(dir + "/threads.png").bytes == ref.bytes);
+  ASSERT_EQ(threads.code, 0) << threads.out;
+  EXPECT_TRUE(ReadImage(dir + "/threads.png").px == ref.px);
 }
 
 TEST_F(TilesTest, ReRunKeepsFinishedTilesAndRendersOnlyMissingOnes) {
@@ -276,22 +250,22 @@ TEST_F(TilesTest, ReRunKeepsFinishedTilesAndRendersOnlyMissingOnes) {
   struct stat before{};
   ASSERT_EQ(stat((dir + "/job/out/r0c0.png").c_str(), &before), 0);
   Result again = Tiles(dir + "/job", dir + "/b.png", "--size 64x64 --tiles 2x2");
-  ASSERT_EQ(again.code, 0) << again.output;
-  EXPECT_NE(again.output.find("all 4 tiles already rendered"), std::string::npos) << again.output;
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("all 4 tiles already rendered"), std::string::npos) << again.out;
   ASSERT_EQ(std::remove((dir + "/job/out/r1c1.png").c_str()), 0);
   Result third = Tiles(dir + "/job", dir + "/c.png", "--size 64x64 --tiles 2x2");
-  ASSERT_EQ(third.code, 0) << third.output;
-  EXPECT_NE(third.output.find("1 of 4 tiles"), std::string::npos) << third.output;
+  ASSERT_EQ(third.code, 0) << third.out;
+  EXPECT_NE(third.out.find("1 of 4 tiles"), std::string::npos) << third.out;
   struct stat after{};
   ASSERT_EQ(stat((dir + "/job/out/r0c0.png").c_str(), &after), 0);
   EXPECT_EQ(before.st_mtim.tv_nsec, after.st_mtim.tv_nsec);
   EXPECT_EQ(before.st_mtime, after.st_mtime);
-  EXPECT_EQ(ReadText(dir + "/job/out/r0c0.attempts"), "1\n");
-  EXPECT_TRUE(ReadImage(dir + "/a.png").bytes == ReadImage(dir + "/c.png").bytes);
+  EXPECT_EQ(Slurp(dir + "/job/out/r0c0.attempts"), "1\n");
+  EXPECT_TRUE(ReadImage(dir + "/a.png").px == ReadImage(dir + "/c.png").px);
   // A changed setting is a new job: everything is rendered again.
   Result changed = Tiles(dir + "/job", dir + "/d.png", "--size 64x64 --tiles 2x2 --povray-opts +A0.1");
-  ASSERT_EQ(changed.code, 0) << changed.output;
-  EXPECT_NE(changed.output.find("4 of 4 tiles"), std::string::npos) << changed.output;
+  ASSERT_EQ(changed.code, 0) << changed.out;
+  EXPECT_NE(changed.out.find("4 of 4 tiles"), std::string::npos) << changed.out;
 }
 
 // ---- failures
@@ -300,25 +274,25 @@ TEST_F(TilesTest, KilledTileIsRetriedByParallel) {
   WriteIni(2);
   Image ref = Single(64, 64, "", "single.png");
   Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x64 --tiles 2x2 --retries 3",
-                "GLASSGEN_TILES_KILL=r0c1");
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_TRUE(Exists(dir + "/job/out/r0c1.faults")) << "the test hook did not kill the tile";
-  EXPECT_EQ(ReadText(dir + "/job/out/r0c1.attempts"), "2\n");
-  std::string history = ReadText(dir + "/job/out/r0c1.history");
+                KillFirstAttemptOf("r0c1"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(Exists(dir + "/killed-r0c1")) << "the stand-in povray did not kill the tile";
+  EXPECT_EQ(Slurp(dir + "/job/out/r0c1.attempts"), "2\n");
+  std::string history = Slurp(dir + "/job/out/r0c1.history");
   EXPECT_NE(history.find("attempt 1 host"), std::string::npos) << history;
   EXPECT_NE(history.find("exit 137"), std::string::npos) << history;  // SIGKILL
   EXPECT_NE(history.find("attempt 2 host"), std::string::npos) << history;
-  EXPECT_EQ(ReadText(dir + "/job/out/r0c0.attempts"), "1\n");
-  EXPECT_TRUE(ReadImage(dir + "/tiled.png").bytes == ref.bytes);
+  EXPECT_EQ(Slurp(dir + "/job/out/r0c0.attempts"), "1\n");
+  EXPECT_TRUE(ReadImage(dir + "/tiled.png").px == ref.px);
 }
 
 TEST_F(TilesTest, TileThatStaysFailedFailsTheStitchNamingIt) {
   // One attempt only: the killed tile is not retried, the stitch must refuse.
   Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x64 --tiles 2x2 --retries 1",
-                "GLASSGEN_TILES_KILL=r1c0");
-  EXPECT_EQ(r.code, 4) << r.output;
-  EXPECT_NE(r.output.find("glassgen: stitch: missing tile(s): r1c0 ("), std::string::npos) << r.output;
-  EXPECT_EQ(r.output.find("r0c0 ("), std::string::npos) << r.output;
+                KillFirstAttemptOf("r1c0"));
+  EXPECT_EQ(r.code, 4) << r.out;
+  EXPECT_NE(r.out.find("glassgen: stitch: missing tile(s): r1c0 ("), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("r0c0 ("), std::string::npos) << r.out;
   EXPECT_FALSE(Exists(dir + "/tiled.png")) << "no output on failure";
   // The stitch tool alone, on the finished job with two tiles removed.
   ASSERT_EQ(Tiles(dir + "/job", dir + "/tiled.png", "--size 64x64 --tiles 2x2").code, 0);
@@ -326,24 +300,24 @@ TEST_F(TilesTest, TileThatStaysFailedFailsTheStitchNamingIt) {
   ASSERT_EQ(std::remove((dir + "/job/out/r1c1.png").c_str()), 0);
   Result s = Shell(Q(kBinDir + "/stitch") + " --manifest " + Q(dir + "/job/manifest.txt") + " -o " +
                 Q(dir + "/again.png"));
-  EXPECT_EQ(s.code, 4) << s.output;
-  EXPECT_NE(s.output.find("missing tile(s): r0c1 (" + dir + "/job/out/r0c1.png), r1c1 ("), std::string::npos)
-      << s.output;
+  EXPECT_EQ(s.code, 4) << s.out;
+  EXPECT_NE(s.out.find("missing tile(s): r0c1 (" + dir + "/job/out/r0c1.png), r1c1 ("), std::string::npos)
+      << s.out;
   EXPECT_FALSE(Exists(dir + "/again.png"));
 }
 
 TEST_F(TilesTest, StitchRejectsBadManifests) {
   std::ofstream(dir + "/overlap.txt") << "size 10 10\ntile a a.png 0 0 6 10\ntile b b.png 5 0 10 10\n";
   Result o = Shell(Q(kBinDir + "/stitch") + " --manifest " + Q(dir + "/overlap.txt"));
-  EXPECT_EQ(o.code, 2) << o.output;
-  EXPECT_NE(o.output.find("covered by 2 tiles"), std::string::npos) << o.output;
+  EXPECT_EQ(o.code, 2) << o.out;
+  EXPECT_NE(o.out.find("covered by 2 tiles"), std::string::npos) << o.out;
   std::ofstream(dir + "/gap.txt") << "size 10 10\ntile a a.png 0 0 5 10\n";
   Result g = Shell(Q(kBinDir + "/stitch") + " --manifest " + Q(dir + "/gap.txt"));
-  EXPECT_EQ(g.code, 2) << g.output;
-  EXPECT_NE(g.output.find("covered by 0 tiles"), std::string::npos) << g.output;
+  EXPECT_EQ(g.code, 2) << g.out;
+  EXPECT_NE(g.out.find("covered by 0 tiles"), std::string::npos) << g.out;
   Result bad = Tiles(dir + "/job", dir + "/x.png", "--size 64x48 --tiles 40x2");
-  EXPECT_EQ(bad.code, 2) << bad.output;
-  EXPECT_NE(bad.output.find("glassgen: TILES: 40x2"), std::string::npos) << bad.output;
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("glassgen: TILES: 40x2"), std::string::npos) << bad.out;
 }
 
 // ---- radiosity: one pretrace (+RFO), every tile loads it (+RFI)
@@ -352,17 +326,17 @@ TEST_F(TilesTest, RadiosityTilesShareOnePretraceWithinBound) {
   const int w = 128, h = 96;
   Image ref = Single(w, h, "Declare=Radiosity=1", "single.png");
   Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 128x96 --tiles 2x2 --povray-opts Declare=Radiosity=1");
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(ReadText(dir + "/job/timing.txt").find("radiosity on"), std::string::npos) << "probe missed radiosity";
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(Slurp(dir + "/job/timing.txt").find("radiosity on"), std::string::npos) << "probe missed radiosity";
   EXPECT_TRUE(Exists(dir + "/job/bundle/radiosity.rca"));
-  EXPECT_NE(ReadText(dir + "/job/jobs.txt").find("+RFI +RFradiosity.rca"), std::string::npos);
+  EXPECT_NE(Slurp(dir + "/job/jobs.txt").find("+RFI +RFradiosity.rca"), std::string::npos);
   Image t = ReadImage(dir + "/tiled.png");
   ASSERT_EQ(t.w, w);
   Diff shared = Compare(t, ref, 2, 2);
   // Tiles that each run their own pretrace, for comparison.
   Result n = Tiles(dir + "/naive", dir + "/naive.png",
                 "--size 128x96 --tiles 2x2 --radiosity off --povray-opts Declare=Radiosity=1");
-  ASSERT_EQ(n.code, 0) << n.output;
+  ASSERT_EQ(n.code, 0) << n.out;
   Diff naive = Compare(ReadImage(dir + "/naive.png"), ref, 2, 2);
   std::printf("radiosity, 128x96, 2x2 tiles vs single render:\n  +RFO/+RFI: %s\n  own pretraces: %s\n",
               Str(shared).c_str(), Str(naive).c_str());
@@ -404,7 +378,7 @@ TEST_F(SshTilesTest, TilesOverSshToLocalhostEqualSingleRender) {
   Result keys = Shell("{ [ -d /run/sshd ] || mkdir -p -m 0755 /run/sshd; } && ssh-keygen -q -t ed25519 -N '' -f " + Q(s + "/host_key") +
                    " && ssh-keygen -q -t ed25519 -N '' -f " + Q(s + "/user_key") + " && cp " +
                    Q(s + "/user_key.pub") + " " + Q(s + "/authorized_keys"));
-  ASSERT_EQ(keys.code, 0) << keys.output;
+  ASSERT_EQ(keys.code, 0) << keys.out;
   std::ofstream(s + "/sshd_config") << "ListenAddress 127.0.0.1\nPort " << port << "\nHostKey " << s
                                     << "/host_key\nAuthorizedKeysFile " << s << "/authorized_keys\nPidFile " << s
                                     << "/sshd.pid\nPasswordAuthentication no\nKbdInteractiveAuthentication no\n"
@@ -418,20 +392,20 @@ TEST_F(SshTilesTest, TilesOverSshToLocalhostEqualSingleRender) {
                      << s << "/cm-%C\n  ControlPersist 20\n";
   Result start = Shell("/usr/sbin/sshd -D -e -f " + Q(s + "/sshd_config") + " > " + Q(s + "/sshd.log") +
                     " 2>&1 & echo $!");
-  sshd = std::atoi(start.output.c_str());
-  ASSERT_GT(sshd, 0) << start.output;
+  sshd = std::atoi(start.out.c_str());
+  ASSERT_GT(sshd, 0) << start.out;
   Result up = Shell("for i in $(seq 50); do ssh -F " + Q(cfg) + " glassgen-loopback true && exit 0; sleep 0.1; done; exit 1");
-  if (up.code != 0) GTEST_SKIP() << "sshd did not accept a loopback login (" << up.output << ReadText(s + "/sshd.log") << ")";
+  if (up.code != 0) GTEST_SKIP() << "sshd did not accept a loopback login (" << up.out << Slurp(s + "/sshd.log") << ")";
 
   Image ref = Single(64, 48, "", "single.png");
   Result r = Tiles(dir + "/job", dir + "/tiled.png",
                 "--size 64x48 --tiles 2x1 --hosts glassgen-loopback --ssh " + Q("ssh -F " + cfg) +
                     " --remote-dir " + Q(dir + "/remote"));
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_TRUE(ReadImage(dir + "/tiled.png").bytes == ref.bytes);
-  std::string joblog = ReadText(dir + "/job/joblog");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(ReadImage(dir + "/tiled.png").px == ref.px);
+  std::string joblog = Slurp(dir + "/job/joblog");
   EXPECT_NE(joblog.find("glassgen-loopback"), std::string::npos) << joblog;
-  EXPECT_NE(ReadText(s + "/sshd.log").find("Accepted publickey"), std::string::npos);
+  EXPECT_NE(Slurp(s + "/sshd.log").find("Accepted publickey"), std::string::npos);
   EXPECT_FALSE(Exists(dir + "/remote")) << "the remote work folder should be removed after success";
 }
 
@@ -439,15 +413,19 @@ TEST_F(SshTilesTest, TilesOverSshToLocalhostEqualSingleRender) {
 
 TEST_F(TilesTest, SlurmJobScriptsRenderEveryTileAndChainTheSteps) {
   Image ref = Single(64, 64, "", "single.png");
-  std::string job = dir + "/job";
+  // A job folder whose path has a space, | and & (sed "s|...|" broke on them).
+  std::string job = dir + "/job |&x";
   Result r = Tiles(job, dir + "/tiled.png", "--size 64x64 --tiles 2x2 --engine slurm --jobs 3 --retries 4 --dry-run");
-  ASSERT_EQ(r.code, 0) << r.output;
-  std::string script = ReadText(job + "/slurm_job.sh");
-  for (const char* want : {"#SBATCH --requeue", "#SBATCH --cpus-per-task=1", "#SBATCH --chdir=", "scontrol requeue",
-                           "-lt 4 ]", "--stage \"$1\"", "./job.sh \"$name\""})
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::string script = Slurp(job + "/slurm_job.sh");
+  for (const char* want : {"#SBATCH --requeue", "scontrol requeue", "-lt \"$RETRIES\" ]", "--stage \"$1\"",
+                           "./job.sh \"$name\"", "source ./slurm_job.env"})
     EXPECT_NE(script.find(want), std::string::npos) << want << "\n" << script;
-  EXPECT_EQ(script.find('@'), std::string::npos) << "unreplaced @VAR@ in\n" << script;
-  std::string submit = ReadText(job + "/submit.sh");
+  std::string env = Slurp(job + "/slurm_job.env");
+  EXPECT_NE(env.find("RETRIES=4"), std::string::npos) << env;
+  EXPECT_NE(env.find("JOBDIR=" + glassgen_test::Shell("printf %q " + Q(job)).out), std::string::npos) << env;
+  std::string submit = Slurp(job + "/submit.sh");
+  EXPECT_NE(submit.find("--cpus-per-task=1"), std::string::npos) << submit;
   EXPECT_NE(submit.find("--array=0-3%3 ./slurm_job.sh task"), std::string::npos) << submit;
   EXPECT_NE(submit.find("afterany:$arr"), std::string::npos) << submit;
   EXPECT_EQ(submit.find("slurm_job.sh pretrace"), std::string::npos) << "no radiosity, no pretrace step\n" << submit;
@@ -460,26 +438,29 @@ TEST_F(TilesTest, SlurmJobScriptsRenderEveryTileAndChainTheSteps) {
                                   << "echo \"$n $*\" >> " << dir << "/sbatch.log\necho $n\n";
   chmod((fake + "/sbatch").c_str(), 0755);
   Result sub = Shell("PATH=" + Q(fake) + ":$PATH " + Q(job + "/submit.sh"));
-  ASSERT_EQ(sub.code, 0) << sub.output;
-  std::string log = ReadText(dir + "/sbatch.log");
-  EXPECT_NE(log.find("100 --parsable --array=0-3%3 ./slurm_job.sh task"), std::string::npos) << log;
-  EXPECT_NE(log.find("101 --parsable --dependency=afterany:100 --job-name=glassgen-tiles_scene-finish ./slurm_job.sh finish"),
+  ASSERT_EQ(sub.code, 0) << sub.out;
+  std::string log = Slurp(dir + "/sbatch.log");
+  // Each step gets the job folder as one argument, whatever its characters.
+  const std::string common = "--parsable --chdir=" + job + " --output=" + job + "/slurm/%x-%A_%a.out --cpus-per-task=1";
+  EXPECT_NE(log.find("100 " + common + " --job-name=glassgen-tiles_scene --array=0-3%3 ./slurm_job.sh task"),
+            std::string::npos) << log;
+  EXPECT_NE(log.find("101 " + common + " --dependency=afterany:100 --job-name=glassgen-tiles_scene-finish ./slurm_job.sh finish"),
             std::string::npos) << log;
 
   // Every array task by hand (as Slurm would run them), then the finish step.
   for (int k = 0; k < 4; ++k) {
     Result t = Shell("cd " + Q(job) + " && SLURM_ARRAY_TASK_ID=" + std::to_string(k) + " SLURM_ARRAY_JOB_ID=1 bash slurm_job.sh task");
-    ASSERT_EQ(t.code, 0) << t.output;
+    ASSERT_EQ(t.code, 0) << t.out;
   }
   Result fin = Shell("cd " + Q(job) + " && STITCH=" + Q(kBinDir + "/stitch") + " bash slurm_job.sh finish");
-  ASSERT_EQ(fin.code, 0) << fin.output;
-  EXPECT_TRUE(ReadImage(dir + "/tiled.png").bytes == ref.bytes);
+  ASSERT_EQ(fin.code, 0) << fin.out;
+  EXPECT_TRUE(ReadImage(dir + "/tiled.png").px == ref.px);
 
   // With radiosity the pretrace comes first and the array waits for it.
   Result rad = Tiles(dir + "/radjob", dir + "/rad.png",
                   "--size 64x64 --tiles 2x2 --engine slurm --dry-run --povray-opts Declare=Radiosity=1");
-  ASSERT_EQ(rad.code, 0) << rad.output;
-  std::string rsub = ReadText(dir + "/radjob/submit.sh");
+  ASSERT_EQ(rad.code, 0) << rad.out;
+  std::string rsub = Slurp(dir + "/radjob/submit.sh");
   EXPECT_NE(rsub.find("./slurm_job.sh pretrace"), std::string::npos) << rsub;
   EXPECT_NE(rsub.find("dep=\"--dependency=afterok:$pre\""), std::string::npos) << rsub;
 }
@@ -492,7 +473,7 @@ class SlurmClusterTest : public TilesTest {
   std::string conf, sd;
   void TearDown() override {
     for (const char* pidfile : {"/slurmd.pid", "/slurmctld.pid", "/munge/munged.pid"}) {
-      int pid = std::atoi(ReadText(sd + pidfile).c_str());
+      int pid = std::atoi(Slurp(sd + pidfile).c_str());
       if (pid > 0) kill(pid, SIGTERM);
     }
     TilesTest::TearDown();
@@ -530,14 +511,14 @@ TEST_F(SlurmClusterTest, SlurmArrayOnALocalClusterEqualsSingleRender) {
                     " /usr/sbin/slurmctld -c && " + env + " /usr/sbin/slurmd && for i in $(seq 100); do " + env +
                     " sinfo -h -o %T 2>/dev/null | grep -q idle && exit 0; sleep 0.2; done; exit 1");
   if (up.code != 0)
-    GTEST_SKIP() << "the private Slurm cluster did not come up: " << up.output << ReadText(sd + "/slurmctld.log");
+    GTEST_SKIP() << "the private Slurm cluster did not come up: " << up.out << Slurp(sd + "/slurmctld.log");
 
   Image ref = Single(64, 64, "", "single.png");
   Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x64 --tiles 2x2 --engine slurm --wait", env);
-  ASSERT_EQ(r.code, 0) << r.output << ReadText(sd + "/slurmctld.log");
-  EXPECT_NE(r.output.find("submitted: array"), std::string::npos) << r.output;
-  EXPECT_TRUE(ReadImage(dir + "/tiled.png").bytes == ref.bytes);
-  EXPECT_EQ(ReadText(dir + "/job/out/r1c1.attempts"), "1\n");
+  ASSERT_EQ(r.code, 0) << r.out << Slurp(sd + "/slurmctld.log");
+  EXPECT_NE(r.out.find("submitted: array"), std::string::npos) << r.out;
+  EXPECT_TRUE(ReadImage(dir + "/tiled.png").px == ref.px);
+  EXPECT_EQ(Slurp(dir + "/job/out/r1c1.attempts"), "1\n");
 }
 
 // ---- animation
@@ -547,19 +528,28 @@ TEST_F(TilesTest, AnimationFramesFollowTheClock) {
   Result r = Shell("STITCH=unused " + Q(kSource + "/scripts/animate.sh") + " --pov " + Q(kScene) + " --assets " +
                 Q(assets) + " --ini " + Q(ini) + " --build " + Q(kBuild) + " --jobdir " + Q(dir + "/job") +
                 " --out-dir " + Q(out) + " --size 48x36 --frames 3");
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(r.code, 0) << r.out;
   Image f0 = ReadImage(out + "/tiles_scene_0000.png"), f2 = ReadImage(out + "/tiles_scene_0002.png");
   ASSERT_EQ(f0.w, 48);
-  EXPECT_FALSE(f0.bytes == f2.bytes) << "the sun should move between frames";
-  EXPECT_TRUE(f2.bytes == Single(48, 36, "+K1", "k1.png").bytes) << "last frame is clock = 1";
-  EXPECT_TRUE(ReadImage(out + "/tiles_scene_0001.png").bytes == Single(48, 36, "+K0.5", "k05.png").bytes);
+  EXPECT_FALSE(f0.px == f2.px) << "the sun should move between frames";
+  EXPECT_TRUE(f2.px == Single(48, 36, "+K1", "k1.png").px) << "last frame is clock = 1";
+  EXPECT_TRUE(ReadImage(out + "/tiles_scene_0001.png").px == Single(48, 36, "+K0.5", "k05.png").px);
   Image sheet = ReadImage(out + "/tiles_scene_sheet.png");
   EXPECT_GT(sheet.w, 3 * 48);
+  // The video and the GIF next to the frames' folder, read back: 3 frames of 48x36.
+  const std::string stem = dir + "/tiles_scene_preview";
+  Result probe = Shell("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                       "stream=codec_name,width,height,nb_read_frames -of default=noprint_wrappers=1 " + Q(stem + ".mp4"));
+  for (const char* want : {"codec_name=h264", "width=48", "height=36", "nb_read_frames=3"})
+    EXPECT_NE(probe.out.find(want), std::string::npos) << want << "\n" << probe.out;
+  Image gif = ReadImage(stem + ".gif");
+  EXPECT_EQ(gif.w, 48) << "the GIF (OIIO reads its first frame)";
+  EXPECT_EQ(gif.h, 36);
   std::ofstream(dir + "/job/out/f0001.png").close();  // an empty frame counts as missing
   std::remove((dir + "/job/out/f0001.png").c_str());
   Result a = Shell(Q(kSource + "/scripts/animate.sh") + " --jobdir " + Q(dir + "/job") + " --stage finish");
-  EXPECT_EQ(a.code, 4) << a.output;
-  EXPECT_NE(a.output.find("missing frame(s): f0001"), std::string::npos) << a.output;
+  EXPECT_EQ(a.code, 4) << a.out;
+  EXPECT_NE(a.out.find("missing frame(s): f0001"), std::string::npos) << a.out;
 }
 
 }  // namespace

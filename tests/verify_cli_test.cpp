@@ -2,40 +2,32 @@
 // verify's ability to catch a wrong layout (it must be able to fail).
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <functional>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
+#include "support/support.h"
+
 namespace {
 
-std::string TempDir() {
-  char tmpl[] = "/tmp/glassgen-verify-XXXXXX";
-  const char* d = mkdtemp(tmpl);
-  EXPECT_NE(d, nullptr);
-  return d ? d : "/tmp";
-}
+using glassgen_test::Scratch;
 
+// `cmd` through the shell; its stdout and stderr into *out.
 int RunCmd(const std::string& cmd, std::string* out = nullptr) {
-  std::string full = cmd + " 2>&1";
-  FILE* p = popen(full.c_str(), "r");
-  std::string text;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) text.append(buf, n);
-  int status = pclose(p);
-  if (out) *out = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  auto r = glassgen_test::Shell(cmd);
+  if (out) *out = r.out;
+  return r.code;
 }
 
 struct Case {
   const char* name;
   const char* args;
 };
+// gtest prints a parameter with PrintTo in failure messages (not its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name << ": " << c.args; }
 
 const Case kCases[] = {
     {"jitter0", "--outline rect --size 500x400 --cell 50 --jitter 0"},
@@ -56,11 +48,12 @@ class VerifyCli : public ::testing::TestWithParam<Case> {};
 
 TEST_P(VerifyCli, WindowThenVerifyAgrees) {
   const Case& c = GetParam();
-  std::string dir = TempDir(), out;
+  Scratch scratch("verify");
+  const std::string dir = scratch.path();
+  std::string out;
   ASSERT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " window -q --came 0 --name T --out " + dir + " " + c.args, &out), 0) << c.name << ": " << out;
   EXPECT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " verify " + dir + "/T.json", &out), 0) << c.name << ": " << out;
   EXPECT_NE(out.find("0 neighbour-set mismatches"), std::string::npos) << out;
-  std::system(("rm -rf " + dir).c_str());
 }
 
 INSTANTIATE_TEST_SUITE_P(HardCases, VerifyCli, ::testing::ValuesIn(kCases), [](const auto& info) {
@@ -72,7 +65,9 @@ INSTANTIATE_TEST_SUITE_P(HardCases, VerifyCli, ::testing::ValuesIn(kCases), [](c
 
 // Rewrites T.json with `edit` applied, then expects verify to exit 1.
 void ExpectVerifyCatches(const std::function<void(nlohmann::json&)>& edit, const char* what) {
-  std::string dir = TempDir(), out;
+  Scratch scratch("verify");
+  const std::string dir = scratch.path();
+  std::string out;
   ASSERT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " window -q --name T --size 300x300 --cell 30 --out " + dir), 0);
   nlohmann::json j;
   {
@@ -86,7 +81,6 @@ void ExpectVerifyCatches(const std::function<void(nlohmann::json&)>& edit, const
   }
   EXPECT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " verify " + dir + "/T.json", &out), 1) << what << ": " << out;
   EXPECT_NE(out.find("disagrees with CGAL"), std::string::npos) << out;
-  std::system(("rm -rf " + dir).c_str());
 }
 
 TEST(VerifyCli, CatchesAMovedVertex) {

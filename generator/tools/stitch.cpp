@@ -20,9 +20,9 @@
 //   in units of the format's full scale (1/255 for 8 bit), border_max over
 //   pixels within N (default 2) of an inner tile edge.
 //
-// Exit codes: 0 ok, 2 bad arguments or manifest, 3 OUT cannot be written,
-// 4 a tile is missing or unreadable (the message names every such tile),
-// 5 --diff: REF differs in size or channels.
+// Exit codes (README's table, shared by every glassgen tool): 0 ok, 1 --diff:
+// REF differs in size or channels, 2 bad arguments or manifest, 3 OUT cannot
+// be written, 4 a tile is missing or unreadable (the message names every such tile).
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -43,7 +43,7 @@
 
 namespace stitch {
 
-enum ExitCode : int { kOk = 0, kBadInput = 2, kOutputFailed = 3, kTileFailed = 4, kDiffMismatch = 5 };
+enum ExitCode : int { kOk = 0, kDiffMismatch = 1, kBadInput = 2, kOutputFailed = 3, kTileFailed = 4 };
 
 struct Failure : std::runtime_error {
   int code;
@@ -294,8 +294,8 @@ int Main(int argc, char** argv) {
       "  --diff REF       compare the stitched image with REF and print the differences\n"
       "  --border N       width in pixels of the band each side of inner tile edges (default 2)\n"
       "  -q               no summary line\n"
-      "exit codes: 0 ok, 2 bad arguments or manifest, 3 output not written, 4 tile missing or bad,\n"
-      "  5 --diff size or channels differ\n";
+      "exit codes: 0 ok, 1 --diff size or channels differ, 2 bad arguments or manifest,\n"
+      "  3 output not written, 4 tile missing or bad\n";
   try {
     for (int k = 1; k < argc; ++k) {
       std::string a = argv[k];

@@ -1,0 +1,66 @@
+# Every tests/*_test.cpp is one GoogleTest binary; each test is one ctest
+# case named Suite.Test[/param] (NO_PRETTY_VALUES: the name generators give
+# readable names, so ctest must not append "# GetParam() = <bytes>").
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# ctest labels: `ctest -L unit` (library calls, no subprocess), `-L cli` (runs
+# bin/glassgen), `-L render` (POV-Ray), `-L cluster` (GNU parallel, ssh,
+# Slurm). A binary is labelled by the list it is in; suites named in
+# GLASSGEN_CLI_SUITES inside a unit binary run the command and are labelled cli.
+set(GLASSGEN_UNIT_TESTS cells_test colors_test layers_test came_test pattern_test fuzz_regression_test)
+set(GLASSGEN_CLI_TESTS bad_input_test determinism_test signal_test verify_cli_test bench_quick_test)
+set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test)
+set(GLASSGEN_CLUSTER_TESTS tiles_test)
+set(GLASSGEN_CLI_SUITES CameCommand PatternCli LayersCli)
+# Slow labels first, so that -j2 does not end on one long test (ctest keeps
+# measured costs after the first run).
+set(GLASSGEN_COST_unit 1)
+set(GLASSGEN_COST_cli 2)
+set(GLASSGEN_COST_render 5)
+set(GLASSGEN_COST_cluster 5)
+
+# Helpers every test may use (tests/support/): images, subprocesses, scratch folders, files.
+file(GLOB GLASSGEN_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(glassgen_test_support STATIC ${GLASSGEN_TEST_SUPPORT})
+target_include_directories(glassgen_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glassgen_test_support PUBLIC GTest::gtest PkgConfig::OIIO)
+target_compile_definitions(glassgen_test_support PUBLIC
+  GLASSGEN_BIN="$<TARGET_FILE:glassgen>"
+  GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+function(glassgen_discover name label filter)
+  gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
+                       PROPERTIES TIMEOUT 600 LABELS ${label} COST ${GLASSGEN_COST_${label}})
+endfunction()
+
+file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src ${GLASSGEN_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE glassgen_lib glassgen_test_support GTest::gtest_main)
+  add_dependencies(${name} glassgen)
+  set(label "")
+  foreach(l unit cli render cluster)
+    string(TOUPPER ${l} L)
+    if(name IN_LIST GLASSGEN_${L}_TESTS)
+      set(label ${l})
+    endif()
+  endforeach()
+  if(NOT label)
+    message(WARNING "tests/${name}.cpp has no label: add it to a list in tests/CMakeLists.txt (unit for now)")
+    set(label unit)
+  endif()
+  if(label STREQUAL unit)
+    list(TRANSFORM GLASSGEN_CLI_SUITES APPEND ".*" OUTPUT_VARIABLE cli)
+    list(JOIN cli ":" cli)
+    glassgen_discover(${name} unit "-${cli}")
+    glassgen_discover(${name} cli "${cli}")
+  else()
+    glassgen_discover(${name} ${label} "*")
+  endif()
+endforeach()
+# tiles_test runs bin/stitch through scripts/render_tiles.sh.
+if(TARGET tiles_test)
+  add_dependencies(tiles_test stitch)
+endif()
