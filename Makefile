@@ -22,6 +22,8 @@ THREADS    ?=
 # their own. One installer, $(call install,LIST), used by every target.
 BUILD_PACKAGES  := cmake ninja-build g++ make pkg-config libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
   libopenimageio-dev libcli11-dev nlohmann-json3-dev
+# Print PDF (NAME_pattern.pdf): cairo.
+BUILD_PACKAGES  += libcairo2-dev
 RENDER_PACKAGES := povray povray-includes
 # Tiled and animated renders (scripts/render_tiles.sh, scripts/animate.sh):
 # GNU parallel, rsync for its --basefile/--return, oiiotool for the contact
@@ -34,6 +36,11 @@ BENCH_PACKAGES  := libbenchmark-dev gnuplot-nox time python3 python3-numpy
 # sshd and a private one-node cluster; bench_quick_test runs the bench.
 TEST_PACKAGES   := libgtest-dev googletest librsvg2-bin libxml2-utils inkscape openssh-server slurm-wlm \
   $(TILES_PACKAGES) $(BENCH_PACKAGES)
+# DXF: tests/dxf_test.cpp reads NAME.dxf back with ezdxf, Debian's (0.18) and
+# 1.4 from PyPI in $(BUILD)/venv (the venv needs python3-venv); the print PDF
+# is measured with pdfinfo/pdftoppm.
+TEST_PACKAGES   += python3-ezdxf python3-venv poppler-utils
+EZDXF_PYPI := ezdxf==1.4.*
 FUZZ_PACKAGES   := clang libclang-rt-14-dev
 DEBIAN_PACKAGES  = $(BUILD_PACKAGES) $(RENDER_PACKAGES) $(TEST_PACKAGES) $(FUZZ_PACKAGES)
 
@@ -84,7 +91,13 @@ build-tiles: deps-tiles
 	$(call configure,OFF)
 	cmake --build $(BUILD) -j $(JOBS) --target glassgen stitch
 
-test: build
+# ezdxf 1.4 for tests/dxf_test.cpp (pip is a no-op when it is already there).
+$(BUILD)/venv/.ezdxf: Makefile | deps-test
+	/usr/bin/python3 -m venv $(BUILD)/venv
+	$(BUILD)/venv/bin/pip install -q --disable-pip-version-check '$(EZDXF_PYPI)'
+	touch $@
+
+test: build $(BUILD)/venv/.ezdxf
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # One render per scene and quality: BUILD/renders/SCENE_QUALITY.png.
