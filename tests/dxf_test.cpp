@@ -62,7 +62,7 @@ TEST_P(DxfReaders, AuditCleanAndPolygonsReadBack) {
                                  "--jitter", "1", "--seed", "4", "--came-style", "none", "--formats", "dxf,json",
                                  "--dxf-version", c.version, "--dxf-layers", c.layers}, {dir, 60});
   ASSERT_EQ(run.code, 0) << run.err;
-  auto layout = nlohmann::json::parse(ReadAll(dir + "/Pane.json"));
+  auto layout = nlohmann::json::parse(Slurp(dir + "/Pane.json"));
   // Expected: cut templates per layer in numbering order, and all numbers.
   std::map<int, std::pair<std::string, Poly>> by_number;
   for (const auto& cell : layout["cells"]) {

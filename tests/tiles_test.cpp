@@ -325,7 +325,10 @@ TEST_F(TilesTest, StitchRejectsBadManifests) {
 TEST_F(TilesTest, RadiosityTilesShareOnePretraceWithinBound) {
   const int w = 128, h = 96;
   Image ref = Single(w, h, "Declare=Radiosity=1", "single.png");
-  Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 128x96 --tiles 2x2 --povray-opts Declare=Radiosity=1");
+  // --threads 1: the pretrace on one thread like the reference (POV-Ray's
+  // radiosity samples depend on the thread count; see the next test).
+  Result r = Tiles(dir + "/job", dir + "/tiled.png",
+                   "--size 128x96 --tiles 2x2 --threads 1 --povray-opts Declare=Radiosity=1");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(Slurp(dir + "/job/timing.txt").find("radiosity on"), std::string::npos) << "probe missed radiosity";
   EXPECT_TRUE(Exists(dir + "/job/bundle/radiosity.rca"));
@@ -335,7 +338,7 @@ TEST_F(TilesTest, RadiosityTilesShareOnePretraceWithinBound) {
   Diff shared = Compare(t, ref, 2, 2);
   // Tiles that each run their own pretrace, for comparison.
   Result n = Tiles(dir + "/naive", dir + "/naive.png",
-                "--size 128x96 --tiles 2x2 --radiosity off --povray-opts Declare=Radiosity=1");
+                "--size 128x96 --tiles 2x2 --threads 1 --radiosity off --povray-opts Declare=Radiosity=1");
   ASSERT_EQ(n.code, 0) << n.out;
   Diff naive = Compare(ReadImage(dir + "/naive.png"), ref, 2, 2);
   std::printf("radiosity, 128x96, 2x2 tiles vs single render:\n  +RFO/+RFI: %s\n  own pretraces: %s\n",
@@ -350,6 +353,23 @@ TEST_F(TilesTest, RadiosityTilesShareOnePretraceWithinBound) {
   EXPECT_LT(shared.over2, long(0.005 * w * h)) << Str(shared);
   EXPECT_LT(shared.mean * 3, naive.mean) << "shared samples should beat per-tile pretraces: " << Str(shared)
                                          << " vs " << Str(naive);
+}
+
+// The pretrace runs alone before the tiles: on every core unless --threads
+// (THREADS) says otherwise; the tiles keep one thread each.
+TEST_F(TilesTest, PretraceUsesEveryCoreOrThreads) {
+  const std::string cores = Shell("nproc").out.substr(0, Shell("nproc").out.find('\n'));
+  for (const std::string& threads : {std::string(""), std::string("3")}) {
+    const std::string job = dir + "/job" + threads;
+    Result r = Tiles(job, dir + "/tiled" + threads + ".png",
+                     "--size 64x48 --tiles 2x2 --povray-opts Declare=Radiosity=1" +
+                         (threads.empty() ? "" : " --threads " + threads));
+    ASSERT_EQ(r.code, 0) << r.out;
+    const std::string want = "using " + (threads.empty() ? cores : threads) + " thread(s)";
+    EXPECT_NE(Slurp(job + "/pretrace.log").find(want), std::string::npos) << want << "\n" << Slurp(job + "/pretrace.log");
+    EXPECT_NE(Slurp(job + "/bundle/job.ini").find("Work_Threads=" + (threads.empty() ? "1" : threads)),
+              std::string::npos);
+  }
 }
 
 // ---- ssh: parallel --sshlogin against an sshd on a loopback port
