@@ -38,7 +38,11 @@ file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cp
 foreach(src ${GLASSGEN_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE glassgen_lib glassgen_test_support GTest::gtest_main)
+  # What it links: ${name}_LIBS when set above (e.g. a unit test: its stage's library), else the whole library.
+  if(NOT DEFINED ${name}_LIBS)
+    set(${name}_LIBS glassgen_lib)
+  endif()
+  target_link_libraries(${name} PRIVATE ${${name}_LIBS} glassgen_test_support GTest::gtest_main)
   add_dependencies(${name} glassgen)
   set(label "")
   foreach(l unit cli render cluster)

@@ -573,3 +573,28 @@ TEST_F(TilesTest, AnimationFramesFollowTheClock) {
 }
 
 }  // namespace
+
+namespace {
+
+// The Makefile's targets and variables are the contract (README): each
+// target hands its variables to the script it runs (make -n prints the
+// command without running it).
+TEST(MakefileContract, TargetsPassTheirVariablesToTheScripts) {
+  struct Case { const char* target; const char* vars; std::vector<std::string> want; };
+  const Case cases[] = {
+      {"scene", "SCENE=church QUALITY=draft SIZE=64x48 THREADS=3", {"QUALITY=draft", "SIZE=64x48", "THREADS=3",
+                                                                     "scenes/render.sh church"}},
+      {"render-tiles", "SCENE=turtle QUALITY=final TILES=3x2 ENGINE=slurm HOSTS=a,b THREADS=2",
+       {"QUALITY=final", "TILES=3x2", "ENGINE=slurm", "HOSTS=a,b", "THREADS=2", "scripts/render_tiles.sh turtle"}},
+      {"animate", "SCENE=church FRAMES=7 THREADS=2 ENGINE=parallel",
+       {"FRAMES=7", "THREADS=2", "ENGINE=parallel", "scripts/animate.sh church"}},
+  };
+  for (const Case& c : cases) {
+    auto r = glassgen_test::Shell("make -n -s -C " + glassgen_test::Quote(GLASSGEN_SOURCE_DIR) + " " + c.target + " " +
+                                  c.vars);
+    ASSERT_EQ(r.code, 0) << c.target << "\n" << r.out;
+    for (const auto& w : c.want) EXPECT_NE(r.out.find(w), std::string::npos) << c.target << ": " << w << "\n" << r.out;
+  }
+}
+
+}  // namespace
