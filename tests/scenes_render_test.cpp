@@ -95,19 +95,23 @@ const RenderResult& RenderScene(const std::string& scene) {
   return cache[scene] = r;
 }
 
-// Another camera (Declare=View=N) of an already generated scene, draft, kThumb.
-Image RenderView(const std::string& scene, int view, std::string* log) {
+// Another render of an already generated scene, draft, kThumb: camera
+// Declare=View=N and further POV-Ray options `opts` (TAG names the files).
+Image RenderWith(const std::string& scene, const std::string& tag, const std::string& opts, std::string* log) {
   const fs::path b = TestBuild();
   const fs::path wd = b / "scenes" / scene;
-  const std::string png = "view" + std::to_string(view) + ".png";
-  const std::string lg = (wd / ("view" + std::to_string(view) + ".log")).string();
+  const std::string png = tag + ".png";
+  const std::string lg = (wd / (tag + ".log")).string();
   std::string cmd = "cd '" + wd.string() + "' && povray '" + kSource + "/scenes/quality/draft.ini' '+I" + kSource +
                     "/scenes/" + scene + ".pov' +O" + png + " +W160 +H120 '+L" + kSource + "/pov' '+L" + kSource +
-                    "/scenes' +L/usr/share/povray-3.7/include -D Declare=View=" + std::to_string(view) + " >'" +
-                    lg + "' 2>&1";
-  EXPECT_EQ(glassgen_test::Shell(cmd).code, 0) << scene << " view " << view << ": povray failed, see " << lg;
+                    "/scenes' +L/usr/share/povray-3.7/include -D " + opts + " >'" + lg + "' 2>&1";
+  EXPECT_EQ(glassgen_test::Shell(cmd).code, 0) << scene << " " << tag << ": povray failed, see " << lg;
   if (log) *log = Slurp(lg);
   return ReadImage((wd / png).string());
+}
+
+Image RenderView(const std::string& scene, int view, std::string* log) {
+  return RenderWith(scene, "view" + std::to_string(view), "Declare=View=" + std::to_string(view), log);
 }
 
 int CountWarnings(const std::string& log) {
@@ -191,6 +195,44 @@ void CheckChurchLeadLines() {
   EXPECT_GT(cols.size(), 0.6 * (x1 - x0)) << "lead lines reach only " << cols.size() << " columns";
 }
 
+// Two frames of `make animate SCENE=church` (+K: the sun's place in its
+// day) against the same view at night (the sun below the horizon): the
+// frames differ only where the sun falls in one of them, and are the same
+// everywhere else (draft: no radiosity, so an unlit pixel cannot change).
+void CheckChurchDayFrames() {
+  SCOPED_TRACE("church: two animation frames against night");
+  std::string la, lb, ln;
+  Image a = RenderWith("church", "frame_a", "+K0.2", &la);
+  Image b = RenderWith("church", "frame_b", "+K0.6", &lb);
+  Image night = RenderWith("church", "night", "Declare=Day=-0.5", &ln);
+  ASSERT_EQ(a.w, 160);
+  ASSERT_EQ(b.w, 160);
+  ASSERT_EQ(night.w, 160);
+  EXPECT_EQ(CountWarnings(la) + CountWarnings(lb) + CountWarnings(ln), 0) << la << lb << ln;
+  auto differ = [](const Image& p, const Image& q, int x, int y) {
+    auto c = p.Rgb(x, y), d = q.Rgb(x, y);
+    for (int k = 0; k < 3; ++k)
+      if (std::fabs(c[k] - d[k]) > 1.5f / 255) return true;
+    return false;
+  };
+  int changed = 0, changed_in_sun = 0, shade = 0, shade_same = 0;
+  for (int y = 0; y < a.h; ++y)
+    for (int x = 0; x < a.w; ++x) {
+      const bool sun = differ(a, night, x, y) || differ(b, night, x, y);
+      const bool ch = differ(a, b, x, y);
+      changed += ch;
+      changed_in_sun += ch && sun;
+      shade += !sun;
+      shade_same += !sun && !ch;
+    }
+  std::printf("church frames: %d pixels changed (%d of them sunlit in a frame); %d never sunlit, %d of them unchanged\n",
+              changed, changed_in_sun, shade, shade_same);
+  EXPECT_GT(changed, 0.03 * a.w * a.h) << "the frames barely differ: " << changed << " pixels";
+  EXPECT_EQ(changed_in_sun, changed) << "pixels changed where no sun falls";
+  EXPECT_GT(shade, 0.2 * a.w * a.h) << "the sun lights almost everything?";
+  EXPECT_EQ(shade_same, shade);
+}
+
 // The shell fills x 20-70%, y 20-60% of the turtle's draft render: count distinct
 // glass colours there (6 levels per channel) that cover at least 0.4% each.
 void CheckTurtleShell(const Image& im) {
@@ -256,6 +298,7 @@ TEST_P(SceneRender, RendersAtDraftThumbnailWithoutWarningsNotBlackNotFlat) {
   if (scene == "church") {
     CheckChurchSunPatch();
     CheckChurchLeadLines();
+    CheckChurchDayFrames();
   } else if (scene == "turtle") {
     CheckTurtleShell(r.image);
   }
