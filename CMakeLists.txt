@@ -34,17 +34,12 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(benchmark QUIET)
 
-# The library: every module of the pipeline, linked by the command, tests and benchmarks.
-file(GLOB GLASSGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/generator/src/*/*.cpp)
-# OBJECT: every module is linked, so stages that register themselves are kept.
-add_library(glassgen_lib OBJECT ${GLASSGEN_SOURCES})
-target_include_directories(glassgen_lib PUBLIC ${CMAKE_SOURCE_DIR}/generator/src)
-target_compile_definitions(glassgen_lib PUBLIC GLASSGEN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(glassgen_lib PUBLIC CGAL::CGAL PkgConfig::OIIO
-                      nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+# The libraries, one per folder of generator/src (generator/src/CMakeLists.txt).
+set(GLASSGEN_VERSION ${PROJECT_VERSION})
+add_subdirectory(generator/src)
 
 add_executable(glassgen ${CMAKE_SOURCE_DIR}/generator/cmd/glassgen.cpp)
-target_link_libraries(glassgen PRIVATE glassgen_lib)
+target_link_libraries(glassgen PRIVATE glassgen_app)
 
 # stitch: assembles tiled renders (scripts/render_tiles.sh); OpenImageIO only.
 add_executable(stitch ${CMAKE_SOURCE_DIR}/generator/tools/stitch.cpp)
@@ -62,6 +57,6 @@ if(benchmark_FOUND)
   foreach(src ${GLASSGEN_BENCHES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE glassgen_lib benchmark::benchmark)
+    target_link_libraries(${name} PRIVATE glassgen_app PkgConfig::OIIO benchmark::benchmark)
   endforeach()
 endif()

@@ -9,7 +9,8 @@ include(GoogleTest)
 # Slurm). A binary is labelled by the list it is in; suites named in
 # GLASSGEN_CLI_SUITES inside a unit binary run the command and are labelled cli.
 set(GLASSGEN_UNIT_TESTS cells_test colors_test layers_test came_test pattern_test fuzz_regression_test)
-set(GLASSGEN_CLI_TESTS bad_input_test determinism_test signal_test verify_cli_test bench_quick_test dxf_test)
+set(GLASSGEN_CLI_TESTS bad_input_test determinism_test signal_test verify_cli_test bench_quick_test dxf_test
+  reentrant_test)
 set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test pov_library_test)
 set(GLASSGEN_CLUSTER_TESTS tiles_test)
 set(GLASSGEN_CLI_SUITES CameCommand PatternCli LayersCli)
@@ -29,6 +30,19 @@ target_compile_definitions(glassgen_test_support PUBLIC
   GLASSGEN_BIN="$<TARGET_FILE:glassgen>"
   GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# What a unit test links: its folder's library (and what it reads files
+# with). Tests not listed (the black-box ones run bin/glassgen) get the
+# whole pipeline.
+set(cells_test_LIBS glassgen_cells)
+set(came_test_LIBS glassgen_came)
+set(colors_test_LIBS glassgen_color PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(layers_test_LIBS glassgen_raster PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(pattern_test_LIBS glassgen_pattern PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(pane_render_test_LIBS glassgen_came glassgen_layout PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(texture_render_test_LIBS glassgen_color PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(fuzz_regression_test_LIBS glassgen_app)
+set(reentrant_test_LIBS glassgen_app)
+
 function(glassgen_discover name label filter)
   gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
                        PROPERTIES TIMEOUT 600 LABELS ${label} COST ${GLASSGEN_COST_${label}})
@@ -38,9 +52,8 @@ file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cp
 foreach(src ${GLASSGEN_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  # What it links: ${name}_LIBS when set above (e.g. a unit test: its stage's library), else the whole library.
   if(NOT DEFINED ${name}_LIBS)
-    set(${name}_LIBS glassgen_lib)
+    set(${name}_LIBS glassgen_app PkgConfig::OIIO nlohmann_json::nlohmann_json)
   endif()
   target_link_libraries(${name} PRIVATE ${${name}_LIBS} glassgen_test_support GTest::gtest_main)
   add_dependencies(${name} glassgen)
