@@ -43,6 +43,12 @@ set(texture_render_test_LIBS glassgen_color PkgConfig::OIIO nlohmann_json::nlohm
 set(fuzz_regression_test_LIBS glassgen_app)
 set(reentrant_test_LIBS glassgen_app)
 
+# Suites that run as ONE ctest test each (named after the suite): tables
+# whose rows take milliseconds in-process, where a process per row (~0.25 s
+# of CPU to start a test binary) would cost 50x the rows themselves. gtest
+# still names each failing row; `bin/bad_input_test --gtest_filter=...` runs one.
+set(bad_input_test_GROUPED "Table/BadInput.*")
+
 function(glassgen_discover name label filter)
   gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
                        PROPERTIES TIMEOUT 600 LABELS ${label} COST ${GLASSGEN_COST_${label}})
@@ -68,13 +74,26 @@ foreach(src ${GLASSGEN_TESTS})
     message(WARNING "tests/${name}.cpp has no label: add it to a list in tests/CMakeLists.txt (unit for now)")
     set(label unit)
   endif()
+  # Grouped suites: one ctest test each, and left out of the per-test discovery.
+  set(exclude "")
+  foreach(group ${${name}_GROUPED})
+    string(REGEX REPLACE "\\.\\*$" "" group_name "${group}")
+    add_test(NAME ${group_name} COMMAND ${name} --gtest_filter=${group})
+    set_tests_properties(${group_name} PROPERTIES LABELS ${label} TIMEOUT 600 COST ${GLASSGEN_COST_${label}})
+    string(APPEND exclude ":${group}")
+  endforeach()
   if(label STREQUAL unit)
     list(TRANSFORM GLASSGEN_CLI_SUITES APPEND ".*" OUTPUT_VARIABLE cli)
     list(JOIN cli ":" cli)
     glassgen_discover(${name} unit "-${cli}")
     glassgen_discover(${name} cli "${cli}")
   else()
-    glassgen_discover(${name} ${label} "*")
+    if(exclude)
+      string(SUBSTRING "${exclude}" 1 -1 exclude)
+      glassgen_discover(${name} ${label} "-${exclude}")
+    else()
+      glassgen_discover(${name} ${label} "*")
+    endif()
   endif()
 endforeach()
 # tiles_test runs bin/stitch through scripts/render_tiles.sh.

@@ -1,9 +1,14 @@
-// Bad input gets a clear error and loses nothing (issue 8). Each row runs the
-// real binary in a fresh temp directory whose output folder already holds
+// Bad input gets a clear error and loses nothing (issue 8). Each row runs
+// the command in a fresh temp directory whose output folder already holds
 // files; it must exit with the row's code, print exactly ONE line on stderr
 // ("glassgen: ...") naming the flag or file with the row's words, create no
 // file or directory anywhere in the temp directory, and leave the files that
 // were there byte-identical.
+//
+// The table runs in-process (RunCommand, app/cli.h: the entry point is
+// re-entrant and answers as a fresh process would); a handful of rows, one
+// per kind of failure, also run the real binary (kProcessRows) to check the
+// exit status and files a process leaves.
 //
 // Rows for options of other stages (colours, layers, came, patterns) say
 // which option they need; they are skipped, saying so, when the binary does
@@ -13,10 +18,13 @@
 #include <unistd.h>
 
 #include <functional>
+#include <iterator>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "app/cli.h"
 #include "support/support.h"
 
 namespace {
@@ -292,20 +300,32 @@ std::string Substitute(std::string s, const std::string& d, const std::string& r
   return s;
 }
 
+// `glassgen ARGS` in this process, in `cwd` (relative paths and the
+// command line in file headers are then a subprocess's).
+glassgen_test::RunResult RunInProcess(const std::vector<std::string>& args, const std::string& cwd) {
+  char old[4096];
+  EXPECT_NE(getcwd(old, sizeof old), nullptr);
+  EXPECT_EQ(chdir(cwd.c_str()), 0);
+  std::ostringstream out, err;
+  glassgen_test::RunResult r;
+  r.code = glassgen::RunCommand(args, out, err);
+  r.out = out.str(), r.err = err.str();
+  EXPECT_EQ(chdir(old), 0);
+  return r;
+}
+
 // Whether `glassgen window` has an option (hidden ones included): CLI11
 // answers an unknown one with "... not expected".
 bool HasOption(const std::string& option) {
   static std::map<std::string, bool> cache;
   auto it = cache.find(option);
   if (it != cache.end()) return it->second;
-  auto r = glassgen_test::Glassgen({"window", option});
+  auto r = RunInProcess({"window", option}, "/");
   return cache[option] = r.err.find("not expected") == std::string::npos;
 }
 
-class BadInput : public ::testing::TestWithParam<Row> {};
-
-TEST_P(BadInput, OneLineNoFilesTouched) {
-  const Row& row = GetParam();
+// One row, in-process or as a process; every assertion either way.
+void CheckRow(const Row& row, bool process) {
   if (row.needs && !HasOption(row.needs))
     GTEST_SKIP() << "glassgen has no " << row.needs << " option (yet)";
   const std::string d = glassgen_test::ScratchDir("bad");
@@ -325,7 +345,7 @@ TEST_P(BadInput, OneLineNoFilesTouched) {
     args.push_back(d + "/out");
   }
   const auto before = glassgen_test::TakeSnapshot(d);
-  auto r = glassgen_test::Glassgen(args, {d, 120});
+  auto r = process ? glassgen_test::Glassgen(args, {d, 120}) : RunInProcess(args, d);
   const auto after = glassgen_test::TakeSnapshot(d);
   const std::string cmd = glassgen_test::Join(args);
 
@@ -347,17 +367,47 @@ TEST_P(BadInput, OneLineNoFilesTouched) {
   glassgen_test::RemoveTree(d);
 }
 
+class BadInput : public ::testing::TestWithParam<Row> {};
+TEST_P(BadInput, OneLineNoFilesTouched) { CheckRow(GetParam(), false); }
+
+// One row per kind of failure, as a real process: exit status, stderr, files.
+const char* const kProcessRows[] = {
+    "negative size",                 // an option's value (2)
+    "unknown option",                // CLI11's own refusal (2)
+    "image that is text",            // an input file (2)
+    "output directory not writable", // the output (3)
+    "verify: not JSON",              // the other subcommand (2)
+    "huge window (cell budget)",     // a budget, refused before any work (2)
+};
+const std::vector<Row>& ProcessRows() {
+  static const std::vector<Row> rows = [] {
+    std::vector<Row> v;
+    for (const Row& r : Rows())
+      for (const char* w : kProcessRows)
+        if (r.what == std::string(w)) v.push_back(r);
+    return v;
+  }();
+  return rows;
+}
+class BadInputProcess : public ::testing::TestWithParam<Row> {};
+TEST_P(BadInputProcess, ExitCodeOneLineNoFilesTouched) { CheckRow(GetParam(), true); }
+
 // The test name is the row's description, so it stays the same when rows are
 // added or moved (ctest --rerun-failed, -R); a repeated description gets _2, _3.
-std::string RowName(const ::testing::TestParamInfo<Row>& info) {
+std::string RowName(const std::vector<Row>& rows, const ::testing::TestParamInfo<Row>& info) {
   std::string n;
   for (char c : std::string(info.param.what)) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   int seen = 0;
-  for (size_t k = 0; k < info.index; ++k) seen += Rows()[k].what == std::string(info.param.what);
+  for (size_t k = 0; k < info.index; ++k) seen += rows[k].what == std::string(info.param.what);
   return seen ? n + "_" + std::to_string(seen + 1) : n;
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(Rows()), RowName);
+INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(Rows()),
+                         [](const auto& info) { return RowName(Rows(), info); });
+INSTANTIATE_TEST_SUITE_P(Process, BadInputProcess, ::testing::ValuesIn(ProcessRows()),
+                         [](const auto& info) { return RowName(ProcessRows(), info); });
+
+TEST(BadInputTable, ProcessRowsAreInTheTable) { EXPECT_EQ(ProcessRows().size(), std::size(kProcessRows)); }
 
 // The table is the issue's: at least 40 cases of the core options alone.
 TEST(BadInputTable, HasAtLeastFortyCoreCases) {
@@ -369,12 +419,15 @@ TEST(BadInputTable, HasAtLeastFortyCoreCases) {
 // The good invocation the rows are variations of does succeed, so a row
 // fails for its own reason only.
 TEST(BadInputTable, BaselineSucceeds) {
-  const std::string d = glassgen_test::ScratchDir("good");
-  auto r = glassgen_test::Glassgen({"window", "--out", d + "/out", "-q"}, {d});
-  EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.err, "");
-  EXPECT_FALSE(Slurp(d + "/out/Window.json").empty());
-  glassgen_test::RemoveTree(d);
+  for (bool process : {false, true}) {
+    const std::string d = glassgen_test::ScratchDir("good");
+    const std::vector<std::string> args = {"window", "--out", d + "/out", "-q"};
+    auto r = process ? glassgen_test::Glassgen(args, {d}) : RunInProcess(args, d);
+    EXPECT_EQ(r.code, 0) << (process ? "process: " : "in-process: ") << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_FALSE(Slurp(d + "/out/Window.json").empty());
+    glassgen_test::RemoveTree(d);
+  }
 }
 
 }  // namespace
