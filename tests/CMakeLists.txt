@@ -8,9 +8,10 @@ include(GoogleTest)
 # bin/glassgen), `-L render` (POV-Ray), `-L cluster` (GNU parallel, ssh,
 # Slurm). A binary is labelled by the list it is in; suites named in
 # GLASSGEN_CLI_SUITES inside a unit binary run the command and are labelled cli.
-set(GLASSGEN_UNIT_TESTS cells_test colors_test layers_test came_test pattern_test fuzz_regression_test)
+set(GLASSGEN_UNIT_TESTS cells_test colors_test layers_test came_test pattern_test fuzz_regression_test
+  fast_cells_test)
 set(GLASSGEN_CLI_TESTS bad_input_test determinism_test signal_test verify_cli_test bench_quick_test dxf_test
-  reentrant_test)
+  reentrant_test image_io_test)
 set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test pov_library_test)
 set(GLASSGEN_CLUSTER_TESTS tiles_test)
 set(GLASSGEN_CLI_SUITES CameCommand PatternCli LayersCli)
@@ -62,7 +63,8 @@ foreach(src ${GLASSGEN_TESTS})
     set(${name}_LIBS glassgen_app PkgConfig::OIIO nlohmann_json::nlohmann_json)
   endif()
   target_link_libraries(${name} PRIVATE ${${name}_LIBS} glassgen_test_support GTest::gtest_main)
-  add_dependencies(${name} glassgen)
+  # bin/glassgen, and bin/libglassgen_image.so that it (and in-process image reading) loads on first use.
+  add_dependencies(${name} glassgen glassgen_image_oiio)
   set(label "")
   foreach(l unit cli render cluster)
     string(TOUPPER ${l} L)

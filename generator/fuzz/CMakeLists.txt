@@ -22,6 +22,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(hwy REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # Every library of generator/src (its CMakeLists.txt) instrumented; each
 # target links the folder it fuzzes.

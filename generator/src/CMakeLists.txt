@@ -1,12 +1,13 @@
 # One static library per folder, dependencies one way (a folder uses only
 # the folders left of it):
 #
-#   util <- geom <- cells <- layout, color, raster, came, pattern, pov <- app
+#   util <- geom <- cells <- layout, image, color, raster, came, pattern, pov <- app
 #
 # raster uses color's noise and palette; pov (NAME.inc) assembles raster's
 # texture and came's SDL. geom and cells know nothing of OpenImageIO or
-# CLI11; OpenImageIO is private to the folders that read or write images
-# (color, raster), CLI11 to app. Included by the top-level CMakeLists.txt and
+# CLI11; OpenImageIO is linked by no library at all: image/ opens
+# libglassgen_image.so (image/oiio/) on the first image read, and writes
+# PNGs on zlib. CLI11 is private to app. Included by the top-level CMakeLists.txt and
 # by generator/fuzz/CMakeLists.txt (GLASSGEN_VERSION set by either).
 
 # glassgen_module(NAME [PUBLIC deps...] [PRIVATE deps...]): glassgen_NAME
@@ -21,10 +22,11 @@ endfunction()
 
 glassgen_module(util PUBLIC Threads::Threads)
 glassgen_module(geom PUBLIC glassgen_util PRIVATE CGAL::CGAL)       # exact predicates
-glassgen_module(cells PUBLIC glassgen_geom PRIVATE CGAL::CGAL)      # verify: CGAL's Delaunay
+glassgen_module(cells PUBLIC glassgen_geom hwy::hwy PRIVATE CGAL::CGAL)  # verify: CGAL's Delaunay; SIMD kernel
 glassgen_module(layout PUBLIC glassgen_cells PRIVATE nlohmann_json::nlohmann_json)
-glassgen_module(color PUBLIC glassgen_cells PRIVATE PkgConfig::OIIO)    # image:PATH colours
-glassgen_module(raster PUBLIC glassgen_color PRIVATE PkgConfig::OIIO)   # PNG layers
+glassgen_module(image PUBLIC glassgen_util PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
+glassgen_module(color PUBLIC glassgen_cells PRIVATE glassgen_image)     # image:PATH colours
+glassgen_module(raster PUBLIC glassgen_color PRIVATE glassgen_image)    # PNG layers
 glassgen_module(came PUBLIC glassgen_cells)
 glassgen_module(pattern PUBLIC glassgen_cells)
 glassgen_module(pov PUBLIC glassgen_raster glassgen_came)
@@ -33,3 +35,11 @@ glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern PRIVATE
 foreach(m pattern pov app)
   target_compile_definitions(glassgen_${m} PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")
 endforeach()
+
+# libglassgen_image.so: the only code that links OpenImageIO, next to the
+# binaries (bin/) where image/image_io.cpp finds it via /proc/self/exe.
+add_library(glassgen_image_oiio MODULE ${CMAKE_CURRENT_SOURCE_DIR}/image/oiio/oiio_plugin.cpp)
+target_include_directories(glassgen_image_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glassgen_image_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(glassgen_image_oiio PROPERTIES OUTPUT_NAME glassgen_image
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin CXX_VISIBILITY_PRESET hidden)

@@ -3,11 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
+#include "image/image_io.h"
 #include "util/error.h"
 #include "util/hash.h"
 
@@ -46,6 +45,29 @@ double UdnRaw(int64_t I, int64_t J, double u, double v, uint64_t key) {
   return n;
 }
 
+// Sorts doubles ascending (no NaNs) by an LSD radix sort of their bits
+// mapped to unsigned order: the same sequence as std::sort, in a fraction of
+// the time (the table below is built in every run that has udn colours).
+void RadixSort(std::vector<double>& v) {
+  std::vector<uint64_t> a(v.size()), b(v.size());
+  for (size_t k = 0; k < v.size(); ++k) {
+    uint64_t u;
+    std::memcpy(&u, &v[k], sizeof u);
+    a[k] = (u >> 63) ? ~u : u | (uint64_t{1} << 63);
+  }
+  for (int shift = 0; shift < 64; shift += 16) {
+    std::vector<size_t> count(65537, 0);
+    for (uint64_t x : a) ++count[((x >> shift) & 0xffff) + 1];
+    for (size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+    for (uint64_t x : a) b[count[(x >> shift) & 0xffff]++] = x;
+    a.swap(b);
+  }
+  for (size_t k = 0; k < v.size(); ++k) {
+    const uint64_t u = (a[k] >> 63) ? a[k] & ~(uint64_t{1} << 63) : ~a[k];
+    std::memcpy(&v[k], &u, sizeof u);
+  }
+}
+
 // Sorted samples of UdnRaw at random positions: its distribution, measured.
 const std::vector<double>& UdnTable() {
   static const std::vector<double> table = [] {
@@ -56,7 +78,7 @@ const std::vector<double>& UdnTable() {
       int64_t I = static_cast<int64_t>(h[0] >> 12) - (1 << 19), J = static_cast<int64_t>(h[1] >> 12) - (1 << 19);
       t[static_cast<size_t>(s)] = UdnRaw(I, J, UnitFromBits(h[2]), UnitFromBits(h[3]), 0x5eedULL + static_cast<uint64_t>(s % 64));
     }
-    std::sort(t.begin(), t.end());
+    RadixSort(t);
     return t;
   }();
   return table;
@@ -70,16 +92,14 @@ double Luminance(uint32_t srgb) {
 
 // Mean linear colour of `path` over each cell's pixel centres.
 std::vector<uint32_t> ImageColors(const Layout& layout, const std::string& path) {
-  OIIO::ImageBuf src(path);
-  if (!src.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-    throw InputError("--colors: image:" + path + ": cannot read (" + src.geterror() + ")");
-  const OIIO::ImageSpec& spec = src.spec();
-  const int w = spec.width, h = spec.height, nch = spec.nchannels;
+  ImageInfo spec;
+  std::vector<float> px;
+  std::string error;
+  if (!ReadImagePixels(path, &spec, &px, &error)) throw InputError("--colors: image:" + path + ": cannot read (" + error + ")");
+  const int w = spec.width, h = spec.height, nch = spec.channels;
   if (w <= 0 || h <= 0 || nch < 1) throw InputError("--colors: image:" + path + ": empty image");
-  std::vector<float> px(static_cast<size_t>(w) * h * nch);
-  src.get_pixels(OIIO::ROI(spec.x, spec.x + w, spec.y, spec.y + h, 0, 1, 0, nch), OIIO::TypeDesc::FLOAT, px.data());
   // 8-bit formats are sRGB-encoded unless tagged linear.
-  std::string cs = spec.get_string_attribute("oiio:ColorSpace", "sRGB");
+  const std::string cs = spec.color_space.empty() ? "sRGB" : spec.color_space;
   const bool linear = cs == "Linear" || cs == "linear";
   auto lin = [&](float c) { return linear ? static_cast<double>(c) : SrgbToLinear(std::clamp<double>(c, 0, 1)); };
   auto sample = [&](int x, int y, double out[3]) {
@@ -249,11 +269,12 @@ CellColors ComputeColors(const Layout& layout, const ColorOptions& o) {
 void CheckColorInputs(const ColorOptions& o) {
   (void)LoadPalette("--palette", o.palette);
   if (o.source != ColorSource::Image) return;
-  auto in = OIIO::ImageInput::open(o.image_path);
-  if (!in) throw InputError("--colors: image:" + o.image_path + ": cannot open (" + OIIO::geterror() + ")");
+  ImageInfo spec;
+  std::string error;
+  if (!ReadImageInfo(o.image_path, &spec, &error))
+    throw InputError("--colors: image:" + o.image_path + ": cannot open (" + error + ")");
   // The header's size, before anything is allocated: colours are means over
   // cells, so a picture beyond 256 megapixels adds nothing but memory.
-  const OIIO::ImageSpec& spec = in->spec();
   const double megapixels = static_cast<double>(spec.width) * spec.height / 1e6;
   if (megapixels > 256)
     throw InputError("--colors: image:" + o.image_path + ": " + std::to_string(spec.width) + "x" +
