@@ -51,42 +51,10 @@ add_dependencies(glassgen glassgen_image_oiio)
 add_executable(stitch ${CMAKE_SOURCE_DIR}/generator/tools/stitch.cpp)
 target_link_libraries(stitch PRIVATE PkgConfig::OIIO)
 
-# Tests: every tests/*_test.cpp is one GoogleTest binary registered with ctest.
+# Tests (GoogleTest, ctest labels unit/cli/render/cluster): tests/CMakeLists.txt.
 if(GLASSGEN_BUILD_TESTS)
-find_package(GTest REQUIRED)
-enable_testing()
-include(GoogleTest)
-file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cpp)
-# What a unit test links: its folder's library (and what it reads files
-# with). Tests not listed (the black-box ones run bin/glassgen) get the
-# whole pipeline.
-set(cells_test_LIBS glassgen_cells)
-set(came_test_LIBS glassgen_came)
-set(colors_test_LIBS glassgen_color PkgConfig::OIIO nlohmann_json::nlohmann_json)
-set(layers_test_LIBS glassgen_raster PkgConfig::OIIO nlohmann_json::nlohmann_json)
-set(pattern_test_LIBS glassgen_pattern PkgConfig::OIIO nlohmann_json::nlohmann_json)
-set(photo_test_LIBS glassgen_photo glassgen_image PkgConfig::OIIO)
-set(pane_render_test_LIBS glassgen_came glassgen_layout PkgConfig::OIIO nlohmann_json::nlohmann_json)
-set(texture_render_test_LIBS glassgen_color PkgConfig::OIIO nlohmann_json::nlohmann_json)
-set(fuzz_regression_test_LIBS glassgen_app)
-set(reentrant_test_LIBS glassgen_app)
-foreach(src ${GLASSGEN_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  if(NOT DEFINED ${name}_LIBS)
-    set(${name}_LIBS glassgen_app PkgConfig::OIIO nlohmann_json::nlohmann_json)
-  endif()
-  target_link_libraries(${name} PRIVATE ${${name}_LIBS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    GLASSGEN_BIN="$<TARGET_FILE:glassgen>"
-    GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  add_dependencies(${name} glassgen)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-endforeach()
-# tiles_test runs bin/stitch through scripts/render_tiles.sh.
-if(TARGET tiles_test)
-  add_dependencies(tiles_test stitch)
-endif()
+  enable_testing()
+  add_subdirectory(tests)
 endif()
 
 # The bench anchor (issue 13): plain CGAL on glassgen's sites; links CGAL

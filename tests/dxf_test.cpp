@@ -6,28 +6,20 @@
 // ezdxf 1.4 from PyPI in build/venv (`make test` installs it).
 #include <gtest/gtest.h>
 
-#include <sys/stat.h>
-#include <sys/wait.h>
-
-#include <cstdio>
-
 #include <map>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "glassgen_run.h"
+#include "support/support.h"
 
 namespace {
 
-using glassgen_test::ReadAll;
+using glassgen_test::Slurp;
 using Poly = std::vector<std::vector<double>>;
 
-bool Exists(const std::string& p) {
-  struct stat st;
-  return stat(p.c_str(), &st) == 0;
-}
+using glassgen_test::Exists;
 
 std::string BuildDir() {
   std::string bin = GLASSGEN_BIN;  // BUILD/bin/glassgen
@@ -44,34 +36,33 @@ std::vector<std::string> Readers() {
 
 // Runs `python script args...`; stdout (and stderr) into *out, returns the exit status.
 int Python(const std::string& python, const std::vector<std::string>& args, std::string* out) {
-  std::string cmd = "'" + python + "'";
-  for (const auto& a : args) cmd += " '" + a + "'";
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return -1;
-  char buf[65536];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out->append(buf, n);
-  const int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::vector<std::string> argv = {python};
+  argv.insert(argv.end(), args.begin(), args.end());
+  glassgen_test::RunOptions o;
+  o.merge_stderr = true;
+  auto r = glassgen_test::Run(argv, o);
+  *out += r.out;
+  return r.code;
 }
 
 struct Case {
   const char* version;  // --dxf-version
   const char* layers;   // --dxf-layers
 };
+// gtest prints a parameter with PrintTo in failure messages (not its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << "--dxf-version " << c.version << " --dxf-layers " << c.layers; }
 
 class DxfReaders : public ::testing::TestWithParam<Case> {};
 
 TEST_P(DxfReaders, AuditCleanAndPolygonsReadBack) {
   const Case c = GetParam();
-  const std::string dir = glassgen_test::MakeTempDir("dxf");
+  const std::string dir = glassgen_test::ScratchDir("dxf");
   ASSERT_FALSE(dir.empty());
-  auto run = glassgen_test::Run({"window", "--name", "Pane", "--size", "300x400", "--cell", "40",
+  auto run = glassgen_test::Glassgen({"window", "--name", "Pane", "--size", "300x400", "--cell", "40",
                                  "--jitter", "1", "--seed", "4", "--came-style", "none", "--formats", "dxf,json",
-                                 "--dxf-version", c.version, "--dxf-layers", c.layers},
-                                dir, dir, 60);
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  auto layout = nlohmann::json::parse(ReadAll(dir + "/Pane.json"));
+                                 "--dxf-version", c.version, "--dxf-layers", c.layers}, {dir, 60});
+  ASSERT_EQ(run.code, 0) << run.err;
+  auto layout = nlohmann::json::parse(Slurp(dir + "/Pane.json"));
   // Expected: cut templates per layer in numbering order, and all numbers.
   std::map<int, std::pair<std::string, Poly>> by_number;
   for (const auto& cell : layout["cells"]) {
@@ -135,11 +126,10 @@ INSTANTIATE_TEST_SUITE_P(Versions, DxfReaders,
                          });
 
 TEST(DxfCli, UnknownVersionOrLayersIsBadInput) {
-  const std::string dir = glassgen_test::MakeTempDir("dxf-bad");
+  const std::string dir = glassgen_test::ScratchDir("dxf-bad");
   for (auto [flag, value] : {std::pair{"--dxf-version", "14"}, std::pair{"--dxf-layers", "colour"}}) {
-    auto r = glassgen_test::Run({"window", "--formats", "dxf", "--out", dir + "/o", flag, value}, dir,
-                                dir, 60);
-    EXPECT_EQ(r.exit_code, 2);
+    auto r = glassgen_test::Glassgen({"window", "--formats", "dxf", "--out", dir + "/o", flag, value}, {dir, 60});
+    EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find(std::string("glassgen: ") + flag + ": "), std::string::npos) << r.err;
     EXPECT_FALSE(Exists(dir + "/o/Window.dxf"));
   }

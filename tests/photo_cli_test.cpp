@@ -11,8 +11,7 @@
 #include <functional>
 #include <set>
 
-#include "test_image.h"
-#include "test_shell.h"
+#include "support/support.h"
 
 namespace {
 
@@ -20,7 +19,7 @@ const std::string kBin = GLASSGEN_BIN;
 
 void WriteImage(const std::string& path, int w, int h, int nch, OIIO::TypeDesc type,
                 const std::function<float(int, int, int)>& px) {
-  ASSERT_TRUE(WriteTestImage(path, w, h, nch, type, px)) << path;
+  ASSERT_TRUE(glassgen_test::WriteImage(path, w, h, nch, type, px)) << path;
 }
 
 struct Picture {
@@ -47,13 +46,13 @@ class PhotoCli : public ::testing::Test {
  protected:
   static std::string dir;
   static void SetUpTestSuite() {
-    dir = ScratchDir("photo_cli");
+    dir = glassgen_test::ScratchDir("photo_cli");
     for (const Picture& p : Pictures()) WriteImage(dir + "/" + p.name, p.w, p.h, p.nch, p.type, p.px);
   }
-  static ShellResult Window(const std::string& out, const std::string& args) {
-    return Shell(kBin + " window --sites photo --size 400x300 --pieces 80 --out '" + dir + "/" + out + "' " + args);
+  static glassgen_test::RunResult Window(const std::string& out, const std::string& args) {
+    return glassgen_test::Shell(kBin + " window --sites photo --size 400x300 --pieces 80 --out '" + dir + "/" + out + "' " + args);
   }
-  static nlohmann::json Json(const std::string& path) { return nlohmann::json::parse(Slurp(path)); }
+  static nlohmann::json Json(const std::string& path) { return nlohmann::json::parse(glassgen_test::Slurp(path)); }
 };
 std::string PhotoCli::dir;
 
@@ -61,7 +60,7 @@ TEST_F(PhotoCli, EveryPictureVerifiesAndIsCuttable) {
   for (const Picture& p : Pictures()) {
     SCOPED_TRACE(p.name);
     const std::string out = std::string("v_") + p.name;
-    ShellResult r = Window(out, std::string("--photo '") + dir + "/" + p.name + "' --colors photo --formats json,bom");
+    glassgen_test::RunResult r = Window(out, std::string("--photo '") + dir + "/" + p.name + "' --colors photo --formats json,bom");
     ASSERT_EQ(r.code, 0) << r.out;
     EXPECT_NE(r.out.find("0 pieces flagged for cutting"), std::string::npos) << r.out;
     const auto j = Json(dir + "/" + out + "/Window.json");
@@ -71,7 +70,7 @@ TEST_F(PhotoCli, EveryPictureVerifiesAndIsCuttable) {
     const auto& c = j["cuttability"];
     EXPECT_EQ(c["small"].get<int>() + c["narrow"].get<int>() + c["acute"].get<int>() + c["short_edges"].get<int>(), 0)
         << c.dump();
-    ShellResult v = Shell(kBin + " verify '" + dir + "/" + out + "/Window.json'");
+    glassgen_test::RunResult v = glassgen_test::Shell(kBin + " verify '" + dir + "/" + out + "/Window.json'");
     EXPECT_EQ(v.code, 0) << v.out;
     EXPECT_NE(v.out.find("80 cells compared, 0 missing, 0 neighbour-set mismatches, 0 vertex-count mismatches"),
               std::string::npos)
@@ -85,17 +84,17 @@ TEST_F(PhotoCli, SameBytesWhateverTheThreads) {
   ASSERT_EQ(Window("t2", args + "--threads 2").code, 0);
   ASSERT_EQ(Window("t2b", args + "--threads 2").code, 0);
   for (const char* f : {"Window.json", "Window.svg", "Window_color.png", "Window_id.png"}) {
-    const std::string a = Slurp(dir + "/t1/" + f);
+    const std::string a = glassgen_test::Slurp(dir + "/t1/" + f);
     EXPECT_FALSE(a.empty()) << f;
-    EXPECT_EQ(a, Slurp(dir + "/t2/" + f)) << f;
-    EXPECT_EQ(a, Slurp(dir + "/t2b/" + f)) << f;
+    EXPECT_EQ(a, glassgen_test::Slurp(dir + "/t2/" + f)) << f;
+    EXPECT_EQ(a, glassgen_test::Slurp(dir + "/t2b/" + f)) << f;
   }
   ASSERT_EQ(Window("s6", "--photo '" + dir + "/edge.png' --seed 6").code, 0);
-  EXPECT_NE(Slurp(dir + "/t1/Window.json"), Slurp(dir + "/s6/Window.json"));
+  EXPECT_NE(glassgen_test::Slurp(dir + "/t1/Window.json"), glassgen_test::Slurp(dir + "/s6/Window.json"));
 }
 
 TEST_F(PhotoCli, GlassesQuantiseAndNeighboursStayDistinct) {
-  ShellResult r = Window("g", "--photo '" + dir + "/deep.tif' --colors photo --glasses 5 --distinct-neighbors --formats json,bom");
+  glassgen_test::RunResult r = Window("g", "--photo '" + dir + "/deep.tif' --colors photo --glasses 5 --distinct-neighbors --formats json,bom");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = Json(dir + "/g/Window.json");
   std::set<std::string> codes;
@@ -105,14 +104,14 @@ TEST_F(PhotoCli, GlassesQuantiseAndNeighboursStayDistinct) {
   for (const auto& c : j["cells"])
     for (int nb : c["neighbors"]) EXPECT_NE(c["code"], j["cells"][nb]["code"]) << c["id"] << " " << nb;
   // The bill of materials lists the glasses, one line each.
-  std::string bom = Slurp(dir + "/g/Window_bom.csv");
+  std::string bom = glassgen_test::Slurp(dir + "/g/Window_bom.csv");
   int lines = 0;
   for (const std::string& code : codes) lines += bom.find("\nglass," + code + ",") != std::string::npos;
   EXPECT_EQ(lines, static_cast<int>(codes.size())) << bom;
 }
 
 TEST_F(PhotoCli, DefaultPieceCountComesFromTheCell) {
-  ShellResult r = Shell(kBin + " window --sites photo --photo '" + dir + "/edge.png' --size 400x300 --cell 40 --out '" +
+  glassgen_test::RunResult r = glassgen_test::Shell(kBin + " window --sites photo --photo '" + dir + "/edge.png' --size 400x300 --cell 40 --out '" +
                         dir + "/d'");
   ASSERT_EQ(r.code, 0) << r.out;
   // 400 x 300 / 40^2 = 75.

@@ -14,8 +14,7 @@
 #include "pattern/nudge.h"
 #include "photo/image.h"
 #include "photo/placement.h"
-#include "test_image.h"
-#include "test_shell.h"
+#include "support/support.h"
 #include "util/error.h"
 
 namespace glassgen {
@@ -23,13 +22,13 @@ namespace {
 
 void WriteImage(const std::string& path, int w, int h, int nch, OIIO::TypeDesc type,
                 const std::function<float(int, int, int)>& px) {
-  ASSERT_TRUE(WriteTestImage(path, w, h, nch, type, px)) << path;
+  ASSERT_TRUE(glassgen_test::WriteImage(path, w, h, nch, type, px)) << path;
 }
 
 class PhotoTest : public ::testing::Test {
  protected:
   static std::string dir;
-  static void SetUpTestSuite() { dir = ScratchDir("photo"); }
+  static void SetUpTestSuite() { dir = glassgen_test::ScratchDir("photo"); }
 };
 std::string PhotoTest::dir;
 
@@ -71,7 +70,7 @@ TEST_F(PhotoTest, TransparentPixelsAreClearGlass) {
 
 TEST_F(PhotoTest, BadFilesNameTheFlagAndTheFile) {
   const std::string missing = dir + "/nope.png", empty = dir + "/empty.png", text = dir + "/text.png";
-  Shell("touch '" + empty + "' && echo hello > '" + text + "'");
+  glassgen_test::Shell("touch '" + empty + "' && echo hello > '" + text + "'");
   for (const std::string& p : {missing, empty, text}) {
     try {
       ReadPhoto("--photo", p);

@@ -7,15 +7,19 @@
 // Each test generates a small window with glassgen into its own folder.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "test_image.h"
-#include "test_shell.h"
+#include "support/support.h"
 
 namespace {
+
+using glassgen_test::ScratchDir;
+using glassgen_test::Shell;
+using glassgen_test::Slurp;
 
 const std::string kSource = GLASSGEN_SOURCE_DIR;
 
@@ -23,12 +27,17 @@ bool HavePovray() { return Shell("command -v povray").code == 0; }
 
 // glassgen window ARGS --out DIR; the run must succeed.
 void Generate(const std::string& dir, const std::string& args) {
-  ShellResult r = Shell(std::string(GLASSGEN_BIN) + " window " + args + " --out '" + dir + "' -q");
+  auto r = Shell(std::string(GLASSGEN_BIN) + " window " + args + " --out '" + dir + "' -q");
   ASSERT_EQ(r.code, 0) << r.out;
 }
 
+float MaxChannel(const glassgen_test::Image& im, int x, int y) {
+  auto c = im.Rgb(x, y);
+  return std::max({c[0], c[1], c[2]});
+}
+
 struct Render {
-  RgbImage image;
+  glassgen_test::Image image;
   std::string log;
   int warnings = 0;
 };
@@ -40,13 +49,13 @@ Render RenderPov(const std::string& dir, const std::string& name, const std::str
     std::fputs(pov.c_str(), f);
     std::fclose(f);
   }
-  ShellResult r = Shell("cd '" + dir + "' && povray +I" + name + ".pov +O" + name + ".png -D +FN " + opts + " +L" +
+  auto r = Shell("cd '" + dir + "' && povray +I" + name + ".pov +O" + name + ".png -D +FN " + opts + " +L" +
                         kSource + "/pov +L/usr/share/povray-3.7/include");
   Render out;
   out.log = r.out;
   EXPECT_EQ(r.code, 0) << r.out;
   for (size_t p = r.out.find("Warning:"); p != std::string::npos; p = r.out.find("Warning:", p + 1)) ++out.warnings;
-  out.image = ReadRgbPng(dir + "/" + name + ".png");
+  out.image = glassgen_test::ReadImage(dir + "/" + name + ".png");
   return out;
 }
 
@@ -105,7 +114,7 @@ difference {
     for (int i = 0; i < W; ++i) {
       double x = -0.25 + (i + 0.5) * 0.5 / W, y = 1.8 - (j + 0.5) * 0.9 / H;
       bool in = Inside(poly, (x + 0.15) * 1000, (y - 1) * 1000);
-      bool dark = r.image.Max(i, j) < 0.5;
+      bool dark = MaxChannel(r.image, i, j) < 0.5;
       (in ? hole : wall) += 1;
       if (in != dark) ++wrong;
     }
