@@ -105,7 +105,7 @@ test: build $(BUILD)/venv/.ezdxf
 
 # One render per scene and quality: BUILD/renders/SCENE_QUALITY.png.
 scene: build-glassgen
-	@QUALITY=$(QUALITY) SIZE=$(SIZE) THREADS=$(THREADS) BUILD=$(BUILD) scenes/render.sh $(SCENE)
+	@QUALITY=$(QUALITY) SIZE=$(SIZE) THREADS=$(THREADS) BUILD=$(BUILD) PHOTO='$(PHOTO)' scenes/render.sh $(SCENE)
 
 # Every scenes/*.pov that has a .windows file.
 scenes: build-glassgen

@@ -13,7 +13,9 @@
 # --max-screen-px set from the render size (the larger side), unless the line
 # has its own --max-screen-px or --px-per-mm. A line may say
 # `--max-screen-px-frac F`: the window covers about F of the image width, so
-# the layers get round(F * width) pixels. A window is regenerated only when
+# the layers get round(F * width) pixels; `--pattern` adds svg,bom to the
+# formats and the pattern is copied to BUILD/renders/SCENE_NAME.svg; @PHOTO@
+# stands for $PHOTO (make scene SCENE=photo PHOTO=picture.jpg). A window is regenerated only when
 # its line, the image size it gets or the glassgen binary changed
 # (tl_generate_assets in scripts/tiles_lib.sh, shared with the tiled renders).
 #
@@ -75,6 +77,10 @@ if [ "$rc" -ne 0 ] || [ ! -s "$out/$tmp" ]; then
   tl_die "$POV: POV-Ray failed (exit $rc, log $log)" 4
 fi
 mv -f "$out/$tmp" "$image" || tl_die "$image: cannot write" 3
+# Cutting patterns of windows whose line says --pattern, next to the render.
+for svg in "$out"/*.svg; do
+  [ -f "$svg" ] && { cp -f "$svg" "$renders/${SCENE}_$(basename "$svg")" || tl_die "$renders: cannot write" 3; }
+done
 rm -f "$out/$tmp.pov-state"
 warnings=$(grep -c 'Warning:' "$log" || true)
 [ "$warnings" = 0 ] || grep 'Warning:' "$log" >&2

@@ -240,6 +240,9 @@ tl_run_jobs() {
 # --max-screen-px-frac F becomes --max-screen-px round(F * W). A window is
 # regenerated only when its line, the image size or the glassgen binary
 # changed, so every tile and frame uses the same files.
+# Without PHOTO: scikit-image's astronaut (python3-skimage; NASA, public domain).
+TL_DEFAULT_PHOTO=/usr/lib/python3/dist-packages/skimage/data/astronaut.png
+
 tl_generate_assets() {
   local scene=$1 w=$2 h=$3 dest=$4 bin=$5 windows="$TL_REPO/scenes/$1.windows" raw line n=0
   [ -f "$windows" ] || return 0
@@ -255,10 +258,17 @@ tl_generate_assets() {
     read -r -a args <<< "$line" || true
     [ ${#args[@]} -gt 0 ] || continue
     n=$((n + 1))
-    local px=$((w > h ? w : h)) own=0 name="window$n" a k
+    local px=$((w > h ? w : h)) own=0 name="window$n" a k fmt=$formats photo_sum=""
     for ((k = 0; k < ${#args[@]}; k++)); do
       a=${args[k]}
+      if [[ $a == *@PHOTO@* ]]; then  # the picture of `make scene SCENE=photo PHOTO=...`
+        local pic=${PHOTO:-$TL_DEFAULT_PHOTO}
+        [ -f "$pic" ] || tl_die "PHOTO: ${pic:-(none)}: no such file (make scene SCENE=$scene PHOTO=path/to/picture.jpg)"
+        a=${a//@PHOTO@/$(cd "$(dirname "$pic")" && pwd)/$(basename "$pic")}
+        photo_sum=$(sha256sum "$pic" | cut -d' ' -f1)  # a new picture at the same path regenerates
+      fi
       case $a in
+        --pattern) fmt="$fmt,svg,bom"; continue ;;  # also the cutting pattern (NAME.svg, NAME_bom.csv)
         --max-screen-px-frac)
           [[ ${args[k + 1]:-} =~ ^[0-9]*\.?[0-9]+$ ]] || tl_die "$windows: line $n: --max-screen-px-frac needs a number"
           px=$(awk -v f="${args[k + 1]}" -v w="$w" 'BEGIN { p = int(f * w + 0.5); print (p < 1 ? 1 : p) }')
@@ -269,8 +279,8 @@ tl_generate_assets() {
       pass+=("$a")
     done
     [ "$layers" = 1 ] && [ "$own" = 0 ] && extra=(--max-screen-px "$px")
-    local -a cmd=("$bin" window "${pass[@]}" --out "$dest" --formats "$formats" "${extra[@]}")
-    local key; key=$(printf '%s\n' "$binsum" "${cmd[@]:1}" | sha256sum | cut -d' ' -f1)
+    local -a cmd=("$bin" window "${pass[@]}" --out "$dest" --formats "$fmt" "${extra[@]}")
+    local key; key=$(printf '%s\n' "$binsum" "$photo_sum" "${cmd[@]:1}" | sha256sum | cut -d' ' -f1)
     if [ "$(cat "$dest/.stamps/$name" 2>/dev/null)" = "$key" ] && [ -f "$dest/$name.inc" ]; then
       tl_log "generate $name: up to date"
       continue
