@@ -105,7 +105,9 @@ TEST_P(CameTiling, FacesAndInsetsTileTheWindow) {
       for (Vec2 v : cc.inset) {
         for (size_t k = 0; k < n; ++k)
           EXPECT_GE(LeftDistance(c.polygon[k], c.polygon[(k + 1) % n], v), width_of(k) - tol) << "cell " << id;
-        if (band > 0) EXPECT_GE(to_outline(v), band - tol) << "glass inside the border came, cell " << id;
+        if (band > 0) {
+          EXPECT_GE(to_outline(v), band - tol) << "glass inside the border came, cell " << id;
+        }
       }
       add_piece(cc.inset);
     }

@@ -45,7 +45,9 @@ void CheckInvariants(const Fixture& f, const Layout& layout) {
     Vec2 site = layout.lattice.FromMm(c.site);
     Polygon win;
     for (Vec2 v : layout.outline.polygon) win.push_back(layout.lattice.FromMm(v));
-    if (ContainsConvex(win, site, 1e-9)) EXPECT_TRUE(ContainsConvex(lat, site, 1e-9)) << "cell " << id;
+    if (ContainsConvex(win, site, 1e-9)) {
+      EXPECT_TRUE(ContainsConvex(lat, site, 1e-9)) << "cell " << id;
+    }
     // Symmetric neighbour relation.
     for (int n : c.neighbors) {
       const auto& nn = layout.cells[static_cast<size_t>(n)].neighbors;

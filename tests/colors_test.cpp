@@ -263,7 +263,9 @@ TEST(Colors, ImageMeanColourPerCell) {
       ++checked;
     }
     // A straddling cell is a mix: red and blue both present.
-    if (x0 < 195 && x1 > 205) EXPECT_TRUE(((c.colors[id] >> 16) & 255) > 20 && (c.colors[id] & 255) > 20) << id;
+    if (x0 < 195 && x1 > 205) {
+      EXPECT_TRUE(((c.colors[id] >> 16) & 255) > 20 && (c.colors[id] & 255) > 20) << id;
+    }
     EXPECT_TRUE(c.values[id] >= 0 && c.values[id] < 1);
   }
   EXPECT_GT(checked, 40);

@@ -306,7 +306,9 @@ TEST(Layers, CameZeroBlendsColoursSmoothly) {
     for (int c = 0; c < L.width; ++c) {
       const size_t t = static_cast<size_t>(r) * L.width + c;
       Vec2 p = TexelCentre(layout, L, c + 0.5, r + 0.5);
-      if (InsideDistance(layout.outline.polygon, p) > 2 * sx) EXPECT_LT(L.lead[t], 1e-6f);
+      if (InsideDistance(layout.outline.polygon, p) > 2 * sx) {
+        EXPECT_LT(L.lead[t], 1e-6f);
+      }
       const int id = L.id[t];
       if (id < 0) continue;
       if (InsideDistance(layout.cells[static_cast<size_t>(id)].polygon, p) > 5.5) {

@@ -253,8 +253,9 @@ TEST_P(PatternGeometry, CutIsCellInsetByHalfHeartExactly) {
     // Every cut vertex keeps exactly half the heart from the cell's interior edges (at least).
     for (Vec2 v : p.cut)
       for (size_t k = 0; k < cell.polygon.size(); ++k)
-        if (cell.edge_neighbors[k] != kBorder)
+        if (cell.edge_neighbors[k] != kBorder) {
           EXPECT_GE(Inside(cell.polygon[k], cell.polygon[(k + 1) % cell.polygon.size()], v), 0.8 - 1e-6);
+        }
     // Cells away from the border: the classic inset, each edge moved in by 0.8 mm.
     bool interior = true;
     for (int nb : cell.edge_neighbors) interior = interior && nb != kBorder;
@@ -524,7 +525,9 @@ TEST(Cuttability, FixSmallMergesIntoConvexUnions) {
     for (int c : p.cells) ++seen[static_cast<size_t>(c)], area += layout.cells[static_cast<size_t>(c)].area;
     EXPECT_TRUE(IsConvexCcw(p.polygon, 1e-9));
     EXPECT_NEAR(SignedArea(p.polygon), area, 1e-6);
-    if (p.cells.size() > 1) EXPECT_GT(p.cut_area, 0);
+    if (p.cells.size() > 1) {
+      EXPECT_GT(p.cut_area, 0);
+    }
   }
   for (int s : seen) EXPECT_EQ(s, 1);
   // The lead between merged cells is gone.
@@ -643,8 +646,10 @@ void CheckColoursAgainstIds(bool want_png) {
   std::snprintf(extra, sizeof extra, " --px-per-mm %g", R);
   bool have_png = want_png &&
                   Glassgen(std::string(kWindow) + " --out " + dir + " --formats png,svg,json" + extra, dir + ".log") == 0;
-  if (!have_png) ASSERT_EQ(Glassgen(std::string(kWindow) + " --out " + dir + " --formats svg,json", dir + ".log"), 0)
-      << Slurp(dir + ".log");
+  if (!have_png) {
+    ASSERT_EQ(Glassgen(std::string(kWindow) + " --out " + dir + " --formats svg,json", dir + ".log"), 0)
+        << Slurp(dir + ".log");
+  }
   auto j = nlohmann::json::parse(Slurp(dir + "/Pane.json"));
   const double W = j["window"]["width"].get<double>(), H = j["window"]["height"].get<double>();
   std::vector<Polygon> cells;

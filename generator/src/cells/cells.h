@@ -15,10 +15,9 @@
 #include "geom/geometry.h"
 #include "cells/lattice.h"
 #include "geom/outline.h"
+#include "geom/subdivision.h"
 
 namespace glassgen {
-
-constexpr int kBorder = -1;  // edge label: the window outline
 
 // Edges shorter than this (lattice units) are merged into a vertex: it is
 // the vertex accuracy verify checks, and glassgen and verify both apply it.

@@ -1,0 +1,333 @@
+#include "geom/subdivision.h"
+
+#include <algorithm>
+#include <numeric>
+#include <unordered_map>
+
+#include "util/error.h"
+
+namespace glassgen {
+
+// ---- CellView ---------------------------------------------------------------
+
+CellView::CellView(const Subdivision& s, int id)
+    : s_(&s), id_(id), begin_(s.ring_begin[static_cast<size_t>(id)]),
+      n_(s.ring_begin[static_cast<size_t>(id) + 1] - begin_) {}
+int CellView::vertex_id(int k) const { return s_->ring[static_cast<size_t>(begin_ + k)]; }
+Vec2 CellView::vertex(int k) const { return s_->vertices[static_cast<size_t>(vertex_id(k))]; }
+int CellView::across(int k) const { return s_->across[static_cast<size_t>(begin_ + k)]; }
+int CellView::twin(int k) const { return s_->twin[static_cast<size_t>(begin_ + k)]; }
+Vec2 CellView::site() const { return s_->sites[static_cast<size_t>(id_)]; }
+CellIndex CellView::index() const { return s_->index[static_cast<size_t>(id_)]; }
+double CellView::area() const { return s_->areas[static_cast<size_t>(id_)]; }
+
+Polygon CellView::polygon() const {
+  Polygon p(static_cast<size_t>(n_));
+  for (int k = 0; k < n_; ++k) p[static_cast<size_t>(k)] = vertex(k);
+  return p;
+}
+
+std::vector<int> CellView::Neighbors() const {
+  std::vector<int> out;
+  for (int k = 0; k < n_; ++k)
+    if (across(k) != kBorder) out.push_back(across(k));
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// ---- Invariants -------------------------------------------------------------
+
+std::string CheckSubdivision(const Subdivision& s) {
+  const size_t n = s.sites.size(), h = s.ring.size();
+  if (s.ring_begin.size() != n + 1 || s.index.size() != n || s.areas.size() != n)
+    return "per-cell arrays differ in length";
+  if (s.across.size() != h || s.twin.size() != h) return "per-half-edge arrays differ in length";
+  if (s.ring_begin.front() != 0 || static_cast<size_t>(s.ring_begin.back()) != h) return "ring offsets do not span the rings";
+  for (int c = 0; c < s.cell_count(); ++c) {
+    const CellView cell = s.cell(c);
+    const std::string at = "cell " + std::to_string(c) + ": ";
+    if (cell.size() < 3) return at + "fewer than 3 vertices";
+    for (int k = 0; k < cell.size(); ++k) {
+      const int v = cell.vertex_id(k);
+      if (v < 0 || v >= s.vertex_count()) return at + "vertex id out of range";
+      for (int t = 0; t < k; ++t)
+        if (cell.vertex_id(t) == v) return at + "vertex " + std::to_string(v) + " twice in the ring";
+      const int nb = cell.across(k), tw = cell.twin(k);
+      if (nb == kBorder) {
+        if (tw != -1) return at + "border edge with a twin";
+        continue;
+      }
+      if (nb < 0 || nb >= s.cell_count() || nb == c) return at + "across out of range";
+      if (tw < s.ring_begin[static_cast<size_t>(nb)] || tw >= s.ring_begin[static_cast<size_t>(nb) + 1])
+        return at + "edge " + std::to_string(k) + " has no twin in cell " + std::to_string(nb);
+      const size_t t = static_cast<size_t>(tw);
+      if (s.across[t] != c || s.twin[t] != cell.half_edge(k)) return at + "twin does not point back";
+      if (s.ring[t] != cell.vertex_id((k + 1) % cell.size()) ||
+          s.ring[static_cast<size_t>(s.Next(nb, tw))] != cell.vertex_id(k))
+        return at + "twin runs between other vertices";
+    }
+  }
+  return "";
+}
+
+// ---- Builder ----------------------------------------------------------------
+
+VertexKey VertexKey::Of(int64_t x, int64_t y, int64_t z) {
+  if (x > y) std::swap(x, y);
+  if (y > z) std::swap(y, z);
+  if (x > y) std::swap(x, y);
+  return {x, y, z};
+}
+
+void SubdivisionBuilder::BeginCell(int64_t label, Vec2 site, CellIndex index) {
+  GLASSGEN_CHECK(label >= 0 && (labels_.empty() || label > labels_.back()));
+  GLASSGEN_CHECK(begin_.back() == keys_.size());  // the previous cell is complete
+  labels_.push_back(label);
+  sites_.push_back(site);
+  index_.push_back(index);
+  begin_.push_back(static_cast<uint32_t>(keys_.size()));
+}
+
+void SubdivisionBuilder::AddVertex(const VertexKey& key, Vec2 pos, int64_t across_label) {
+  GLASSGEN_CHECK(!labels_.empty());
+  keys_.push_back(key);
+  pos_.push_back(pos);
+  across_.push_back(across_label);
+  begin_.back() = static_cast<uint32_t>(keys_.size());
+}
+
+void SubdivisionBuilder::CancelCell() {
+  GLASSGEN_CHECK(!labels_.empty());
+  begin_.pop_back();
+  const size_t k = begin_.back();
+  keys_.resize(k), pos_.resize(k), across_.resize(k);
+  labels_.pop_back(), sites_.pop_back(), index_.pop_back();
+}
+
+void SubdivisionBuilder::Append(SubdivisionBuilder&& o) {
+  if (o.labels_.empty()) return;
+  GLASSGEN_CHECK(labels_.empty() || o.labels_.front() > labels_.back());
+  const uint32_t base = static_cast<uint32_t>(keys_.size());
+  labels_.insert(labels_.end(), o.labels_.begin(), o.labels_.end());
+  sites_.insert(sites_.end(), o.sites_.begin(), o.sites_.end());
+  index_.insert(index_.end(), o.index_.begin(), o.index_.end());
+  for (size_t c = 1; c < o.begin_.size(); ++c) begin_.push_back(base + o.begin_[c]);
+  keys_.insert(keys_.end(), o.keys_.begin(), o.keys_.end());
+  pos_.insert(pos_.end(), o.pos_.begin(), o.pos_.end());
+  across_.insert(across_.end(), o.across_.begin(), o.across_.end());
+  o = {};
+}
+
+namespace {
+
+struct KeyHash {
+  size_t operator()(const VertexKey& k) const {
+    uint64_t h = static_cast<uint64_t>(k.a) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<uint64_t>(k.b) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+    h ^= static_cast<uint64_t>(k.c) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+    return static_cast<size_t>(h);
+  }
+};
+
+// Label -> builder cell: a dense table when the labels are dense (the
+// lattice), else binary search.
+class LabelIndex {
+ public:
+  explicit LabelIndex(const std::vector<int64_t>& labels) : labels_(labels) {
+    if (labels.empty()) return;
+    lo_ = labels.front();
+    const int64_t span = labels.back() - lo_ + 1;
+    if (span <= 8 * static_cast<int64_t>(labels.size()) + 1024) {
+      dense_.assign(static_cast<size_t>(span), -1);
+      for (size_t c = 0; c < labels.size(); ++c) dense_[static_cast<size_t>(labels[c] - lo_)] = static_cast<int>(c);
+    }
+  }
+  int Find(int64_t label) const {
+    if (labels_.empty() || label < lo_ || label > labels_.back()) return -1;
+    if (!dense_.empty()) return dense_[static_cast<size_t>(label - lo_)];
+    auto it = std::lower_bound(labels_.begin(), labels_.end(), label);
+    return it != labels_.end() && *it == label ? static_cast<int>(it - labels_.begin()) : -1;
+  }
+
+ private:
+  const std::vector<int64_t>& labels_;
+  int64_t lo_ = 0;
+  std::vector<int> dense_;
+};
+
+int FindRoot(std::vector<int>& parent, int v) {
+  while (parent[static_cast<size_t>(v)] != v) {
+    parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
+    v = parent[static_cast<size_t>(v)];
+  }
+  return v;
+}
+
+}  // namespace
+
+namespace detail {
+
+// Provisional vertex ids: equal keys, one id, numbered in first-use order.
+// A vertex is found in the ring of an earlier cell its key names (the cells
+// that meet there), so no global table is needed; keys naming no earlier
+// holder (outline corners, cells that are not in their vertex's key) go
+// through a small hash map.
+std::vector<int> DedupByKey(const std::vector<int64_t>& labels, const std::vector<uint32_t>& begin,
+                            const std::vector<VertexKey>& keys, const LabelIndex& index,
+                            std::vector<size_t>* first_corner) {
+  std::vector<int> vid(keys.size(), -1);
+  std::unordered_map<VertexKey, int, KeyHash> loose;
+  auto holder = [&](const VertexKey& key, int64_t own) -> int {
+    for (int64_t l : {key.a, key.b, key.c}) {
+      if (l < 0 || l >= own) continue;
+      const int d = index.Find(l);
+      if (d < 0) continue;
+      for (uint32_t q = begin[static_cast<size_t>(d)]; q < begin[static_cast<size_t>(d) + 1]; ++q)
+        if (keys[q] == key) return vid[q];
+    }
+    return -1;
+  };
+  for (size_t c = 0; c < labels.size(); ++c) {
+    const int64_t own = labels[c];
+    for (uint32_t q = begin[c]; q < begin[c + 1]; ++q) {
+      const VertexKey& key = keys[q];
+      int v = holder(key, own);
+      const bool member = key.a == own || key.b == own || key.c == own;
+      if (v < 0 && (!member || !loose.empty())) {
+        auto it = loose.find(key);
+        if (it != loose.end()) v = it->second;
+      }
+      if (v < 0) {
+        v = static_cast<int>(first_corner->size());
+        first_corner->push_back(q);
+        if (!member) loose.emplace(key, v);
+      }
+      vid[q] = v;
+    }
+  }
+  return vid;
+}
+
+
+// Cells after merging, in builder terms: kept cells' rings of provisional ids.
+struct Kept {
+  std::vector<int> cell_id;  // builder cell -> final id or -1
+  std::vector<size_t> cells;  // final id -> builder cell
+  std::vector<uint32_t> begin{0};
+  std::vector<int> vid;
+  std::vector<int64_t> across;
+};
+
+// Edges shorter than min_edge: one union over all cells, so a vertex merged
+// in one cell is merged in every cell that uses it (into the lowest id).
+void MergeShortEdges(const std::vector<uint32_t>& begin, const std::vector<Vec2>& vpos, double min_edge,
+                     std::vector<int>& vid) {
+  std::vector<int> parent(vpos.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const double eps2 = min_edge * min_edge;
+  for (size_t c = 0; c + 1 < begin.size(); ++c)
+    for (uint32_t q = begin[c]; q < begin[c + 1]; ++q) {
+      const uint32_t q1 = q + 1 < begin[c + 1] ? q + 1 : begin[c];
+      const Vec2 d = vpos[static_cast<size_t>(vid[q])] - vpos[static_cast<size_t>(vid[q1])];
+      if (Dot(d, d) < eps2) {
+        const int a = FindRoot(parent, vid[q]), b = FindRoot(parent, vid[q1]);
+        parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+      }
+    }
+  for (int& v : vid) v = FindRoot(parent, v);
+}
+
+// Collapses runs of one id (the run's vertex keeps the last outgoing edge)
+// and drops cells left with fewer than 3 vertices or no more than min_area.
+Kept CollapseRuns(const std::vector<uint32_t>& begin, const std::vector<int>& vid,
+                  const std::vector<int64_t>& across, const std::vector<Vec2>& vpos, double min_area) {
+  Kept out;
+  const size_t ncell = begin.size() - 1;
+  out.cell_id.assign(ncell, -1);
+  out.vid.reserve(vid.size()), out.across.reserve(vid.size());
+  Polygon ring;
+  for (size_t c = 0; c < ncell; ++c) {
+    const size_t start = out.vid.size();
+    for (uint32_t q = begin[c]; q < begin[c + 1]; ++q) {
+      if (out.vid.size() > start && out.vid.back() == vid[q]) {
+        out.across.back() = across[q];
+        continue;
+      }
+      out.vid.push_back(vid[q]);
+      out.across.push_back(across[q]);
+    }
+    while (out.vid.size() > start + 1 && out.vid.back() == out.vid[start]) {
+      out.vid.pop_back(), out.across.pop_back();
+    }
+    ring.clear();
+    for (size_t k = start; k < out.vid.size(); ++k) ring.push_back(vpos[static_cast<size_t>(out.vid[k])]);
+    if (ring.size() < 3 || SignedArea(ring) <= min_area) {
+      out.vid.resize(start), out.across.resize(start);
+      continue;
+    }
+    out.cell_id[c] = static_cast<int>(out.cells.size());
+    out.cells.push_back(c);
+    out.begin.push_back(static_cast<uint32_t>(out.vid.size()));
+  }
+  return out;
+}
+
+// Twin of every interior half-edge: the half-edge of the cell across that
+// points back (two convex cells share at most one edge).
+void FindTwins(Subdivision& s) {
+  s.twin.assign(s.ring.size(), -1);
+  for (int c = 0; c < s.cell_count(); ++c)
+    for (int h = s.ring_begin[static_cast<size_t>(c)]; h < s.ring_begin[static_cast<size_t>(c) + 1]; ++h) {
+      const int d = s.across[static_cast<size_t>(h)];
+      if (d == kBorder) continue;
+      for (int t = s.ring_begin[static_cast<size_t>(d)]; t < s.ring_begin[static_cast<size_t>(d) + 1]; ++t)
+        if (s.across[static_cast<size_t>(t)] == c) {
+          s.twin[static_cast<size_t>(h)] = t;
+          break;
+        }
+    }
+}
+
+}  // namespace detail
+
+Subdivision SubdivisionBuilder::Finish(const SubdivisionOptions& opt) && {
+  const LabelIndex lookup(labels_);
+  std::vector<size_t> first_corner;
+  std::vector<int> vid = detail::DedupByKey(labels_, begin_, keys_, lookup, &first_corner);
+  std::vector<Vec2> vpos(first_corner.size());
+  for (size_t v = 0; v < vpos.size(); ++v) vpos[v] = pos_[first_corner[v]];
+  detail::MergeShortEdges(begin_, vpos, opt.min_edge, vid);
+  const detail::Kept kept = detail::CollapseRuns(begin_, vid, across_, vpos, opt.min_area);
+
+  // Final vertex ids in first-use order over the kept rings; positions to mm.
+  Subdivision s;
+  std::vector<int> final_id(vpos.size(), -1);
+  s.ring.reserve(kept.vid.size());
+  for (int v : kept.vid) {
+    int& f = final_id[static_cast<size_t>(v)];
+    if (f < 0) {
+      f = s.vertex_count();
+      const Vec2 p = vpos[static_cast<size_t>(v)];
+      s.vertices.push_back({p.x * opt.to_mm.x, p.y * opt.to_mm.y});
+    }
+    s.ring.push_back(f);
+  }
+  s.across.reserve(kept.across.size());
+  for (int64_t l : kept.across) {
+    const int d = l < 0 ? -1 : lookup.Find(l);
+    s.across.push_back(d < 0 ? kBorder : kept.cell_id[static_cast<size_t>(d)]);
+  }
+  s.ring_begin.assign(kept.begin.begin(), kept.begin.end());
+  for (size_t c : kept.cells) {
+    s.sites.push_back({sites_[c].x * opt.to_mm.x, sites_[c].y * opt.to_mm.y});
+    s.index.push_back(index_[c]);
+  }
+  s.areas.resize(s.sites.size());
+  for (int c = 0; c < s.cell_count(); ++c) s.areas[static_cast<size_t>(c)] = SignedArea(s.cell(c).polygon());
+  detail::FindTwins(s);
+  *this = {};
+  return s;
+}
+
+}  // namespace glassgen

@@ -1,0 +1,160 @@
+// The planar subdivision: THE data structure every stage after the cells
+// reads. Flat arrays (Delaunator / pbrt TriangleMesh style), no per-cell heap
+// allocation:
+//
+//   vertices[v]            position, mm, window frame; every vertex once
+//   ring_begin[c]..[c+1]   cell c's half-edges, counter-clockwise (y up)
+//   ring[h]                vertex where half-edge h starts; h runs from ring[h]
+//                          to the ring's next vertex
+//   across[h]              cell on the other side of h, or kBorder
+//   twin[h]                the half-edge of across[h] running the other way,
+//                          or -1 (border, or a neighbour dropped for no area)
+//   sites[c], index[c], areas[c]   per cell: site (mm), lattice index, area (mm^2)
+//
+// Two cells that share a vertex share its id, so equality is exact and
+// "each edge once" is a loop over half-edges with across > cell or border;
+// nothing downstream welds with an epsilon.
+//
+// Build one with SubdivisionBuilder from per-cell rings of keyed vertices: a
+// key names a vertex exactly (its generators), and the builder gives equal
+// keys one id. The builder serves any set of sites (the jittered grid, CGAL
+// on general sites, a SIMD kernel).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geom/geometry.h"
+
+namespace glassgen {
+
+constexpr int kBorder = -1;  // across label: the window outline
+
+// Lattice index of a grid site, window-relative (absolute = origin + i).
+// General (non-grid) sites store their index in the caller's list as {k, 0}.
+struct CellIndex {
+  int64_t i = 0, j = 0;
+};
+
+class Subdivision;
+
+// A read-only view of one cell; cheap to copy.
+class CellView {
+ public:
+  CellView(const Subdivision& s, int id);
+  int id() const { return id_; }
+  int size() const { return n_; }                  // number of vertices = edges
+  int half_edge(int k) const { return begin_ + k; }  // global half-edge of edge k
+  int vertex_id(int k) const;                      // vertex k (0 <= k < size)
+  Vec2 vertex(int k) const;                        // mm
+  int across(int k) const;                         // cell across edge k (vertex k -> k+1) or kBorder
+  int twin(int k) const;                           // half-edge across edge k, or -1
+  Vec2 site() const;
+  CellIndex index() const;
+  double area() const;
+  Polygon polygon() const;          // a copy of the vertex positions, CCW
+  std::vector<int> Neighbors() const;  // sorted distinct cells across an edge
+
+ private:
+  const Subdivision* s_;
+  int id_, begin_, n_;
+};
+
+class Subdivision {
+ public:
+  std::vector<Vec2> vertices;
+  std::vector<int32_t> ring_begin{0};  // cell_count() + 1 offsets
+  std::vector<int32_t> ring, across, twin;
+  std::vector<Vec2> sites;
+  std::vector<CellIndex> index;
+  std::vector<double> areas;
+
+  int cell_count() const { return static_cast<int>(sites.size()); }
+  int vertex_count() const { return static_cast<int>(vertices.size()); }
+  int half_edge_count() const { return static_cast<int>(ring.size()); }
+  bool empty() const { return sites.empty(); }
+  CellView cell(int c) const { return CellView(*this, c); }
+  // Next half-edge of the same cell (the one starting where h ends).
+  int Next(int cell, int h) const { return h + 1 < ring_begin[cell + 1] ? h + 1 : ring_begin[cell]; }
+
+  // Range over the cells: `for (CellView c : sub.cells())`.
+  class Iterator {
+   public:
+    Iterator(const Subdivision* s, int c) : s_(s), c_(c) {}
+    CellView operator*() const { return s_->cell(c_); }
+    Iterator& operator++() { ++c_; return *this; }
+    bool operator!=(const Iterator& o) const { return c_ != o.c_; }
+   private:
+    const Subdivision* s_;
+    int c_;
+  };
+  struct Range {
+    const Subdivision* s;
+    Iterator begin() const { return {s, 0}; }
+    Iterator end() const { return {s, s->cell_count()}; }
+  };
+  Range cells() const { return {this}; }
+};
+
+// Checks the structure's own invariants (offsets, ids in range, twins
+// pointing back, no vertex repeated in a ring). Returns "" or the first
+// problem found; tests and verify use it.
+std::string CheckSubdivision(const Subdivision& s);
+
+// An exact name for a vertex: the labels of the three things that meet there,
+// sorted. Labels >= 0 are cells (BeginCell's label); labels < 0 are
+// anything else the caller numbers (outline edges: kOutlineEdge(k)).
+//   Voronoi vertex: its three generators (for four or more cocircular sites
+//                   the three smallest, so every cell names it alike)
+//   clip vertex:    the two cells of the edge and the outline edge
+//   outline corner: its two outline edges and kNoLabel
+struct VertexKey {
+  int64_t a, b, c;  // a <= b <= c
+  static VertexKey Of(int64_t x, int64_t y, int64_t z);  // sorts
+  bool operator==(const VertexKey& o) const { return a == o.a && b == o.b && c == o.c; }
+};
+constexpr int64_t kNoLabel = INT64_MIN;
+constexpr int64_t OutlineEdgeLabel(int k) { return -1 - static_cast<int64_t>(k); }
+
+struct SubdivisionOptions {
+  Vec2 to_mm{1, 1};      // positions are given in builder units; mm = unit * to_mm
+  double min_edge = 0;   // builder units: shorter edges are merged into a vertex
+  double min_area = 0;   // builder units^2: cells with no more area are dropped
+  int threads = 1;
+};
+
+// Collects cells (in increasing label order) and turns them into a
+// Subdivision. Builders filled in parallel (one per row) are joined in order
+// with Append, so the result does not depend on the thread count.
+class SubdivisionBuilder {
+ public:
+  // Starts a cell. `label` >= 0 names it in keys and in across labels; labels
+  // increase with the order cells are added (the final cell order).
+  void BeginCell(int64_t label, Vec2 site, CellIndex index);
+  // The next vertex of the current cell, counter-clockwise: its key, its
+  // position (builder units; equal keys must come with equal positions), and
+  // the label of the cell across the edge from it to the next vertex
+  // (< 0: border). Equal keys get one vertex id.
+  void AddVertex(const VertexKey& key, Vec2 pos, int64_t across_label);
+  // Drops the current cell (e.g. it came out empty).
+  void CancelCell();
+  void Append(SubdivisionBuilder&& other);
+  size_t cell_count() const { return labels_.size(); }
+
+  // Dedups by key, merges edges shorter than min_edge (the same way in every
+  // cell: each run collapses to its first vertex id), drops cells with fewer
+  // than 3 vertices or no more than min_area, resolves across labels to cell
+  // ids (kBorder for a label that names no kept cell), finds twins.
+  Subdivision Finish(const SubdivisionOptions& options) &&;
+
+ private:
+  std::vector<int64_t> labels_;
+  std::vector<Vec2> sites_;
+  std::vector<CellIndex> index_;
+  std::vector<uint32_t> begin_{0};
+  std::vector<VertexKey> keys_;
+  std::vector<Vec2> pos_;
+  std::vector<int64_t> across_;
+};
+
+}  // namespace glassgen
