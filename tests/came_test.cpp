@@ -3,6 +3,9 @@
 // stage writes what --came-style and --came-repr ask for.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <map>
+
 #include "test_shell.h"
 
 #include <sys/wait.h>
@@ -58,7 +61,7 @@ TEST_P(CameTiling, FacesAndInsetsTileTheWindow) {
   SCOPED_TRACE(std::string("fixture ") + f.name + " seed " + std::to_string(f.seed));
   Layout layout = Make(f);
   CameGeometry geo = BuildCame(layout, f.came);
-  ASSERT_EQ(geo.cells.size(), layout.cells.size());
+  ASSERT_EQ(geo.cells.size(), layout.subdivision.sites.size());
   const double area = layout.outline.Area();
   // 1. Areas: lead + glass = window, to rounding.
   EXPECT_NEAR((geo.lead_area + geo.glass_area) / area, 1.0, 1e-9);
@@ -83,19 +86,19 @@ TEST_P(CameTiling, FacesAndInsetsTileTheWindow) {
     for (size_t k = 0; k < outline.size(); ++k) d = std::min(d, LeftDistance(outline[k], outline[(k + 1) % outline.size()], v));
     return d;
   };
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const Cell& c = layout.cells[id];
+  for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
+    const CellView c = layout.subdivision.cell(static_cast<int>(id));
     const CameCell& cc = geo.cells[id];
-    const size_t n = c.polygon.size();
-    auto width_of = [&](size_t k) { return c.edge_neighbors[k] == kBorder ? band : f.came.face / 2; };
+    const size_t n = c.polygon().size();
+    auto width_of = [&](size_t k) { return c.across(static_cast<int>(k)) == kBorder ? band : f.came.face / 2; };
     for (const CameFacet& fa : cc.facets) {
       ASSERT_EQ(fa.poly.size(), 3u);
       EXPECT_TRUE(IsConvexCcw(fa.poly, 1e-9)) << "cell " << id;
       for (Vec2 v : fa.poly) {
-        EXPECT_TRUE(ContainsConvex(c.polygon, v, tol)) << "cell " << id;
+        EXPECT_TRUE(ContainsConvex(c.polygon(), v, tol)) << "cell " << id;
         double excess = band > 0 ? to_outline(v) - band : 1e300;
         for (size_t e = 0; e < n; ++e)
-          excess = std::min(excess, LeftDistance(c.polygon[e], c.polygon[(e + 1) % n], v) - width_of(e));
+          excess = std::min(excess, LeftDistance(c.polygon()[e], c.polygon()[(e + 1) % n], v) - width_of(e));
         EXPECT_LE(excess, tol) << "spike: cell " << id;
       }
       add_piece(fa.poly);
@@ -104,7 +107,7 @@ TEST_P(CameTiling, FacesAndInsetsTileTheWindow) {
       EXPECT_TRUE(IsConvexCcw(cc.inset, 1e-9)) << "cell " << id;
       for (Vec2 v : cc.inset) {
         for (size_t k = 0; k < n; ++k)
-          EXPECT_GE(LeftDistance(c.polygon[k], c.polygon[(k + 1) % n], v), width_of(k) - tol) << "cell " << id;
+          EXPECT_GE(LeftDistance(c.polygon()[k], c.polygon()[(k + 1) % n], v), width_of(k) - tol) << "cell " << id;
         if (band > 0) {
           EXPECT_GE(to_outline(v), band - tol) << "glass inside the border came, cell " << id;
         }
@@ -158,6 +161,33 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, CameTiling, ::testing::ValuesIn(kFixtures),
                            return s + "_" + std::to_string(info.index);
                          });
 
+// The mesh2 is watertight by construction: ridge vertices are the
+// subdivision's shared vertex ids, so every mesh edge is used by exactly two
+// triangles (front, back, flange and outline walls close the surface).
+TEST_P(CameTiling, Mesh2IsWatertight) {
+  const Fixture& f = GetParam();
+  SCOPED_TRACE(std::string("fixture ") + f.name);
+  Layout layout = Make(f);
+  CameGeometry geo = BuildCame(layout, f.came);
+  const std::string sdl = CameObjectSdl(layout, geo, f.came, CameRepr::Mesh2, "T");
+  size_t at = sdl.find("face_indices {");
+  ASSERT_NE(at, std::string::npos);
+  size_t faces = 0;
+  ASSERT_EQ(std::sscanf(sdl.c_str() + at, "face_indices { %zu,", &faces), 1);
+  at = sdl.find('<', at);
+  std::map<std::pair<size_t, size_t>, int> uses;
+  for (size_t t = 0; t < faces; ++t) {
+    size_t v[3];
+    ASSERT_EQ(std::sscanf(sdl.c_str() + at, "<%zu,%zu,%zu>", &v[0], &v[1], &v[2]), 3);
+    for (int k = 0; k < 3; ++k) ++uses[{std::min(v[k], v[(k + 1) % 3]), std::max(v[k], v[(k + 1) % 3])}];
+    at = sdl.find('<', at + 1);
+  }
+  size_t bad = 0;
+  for (const auto& [edge, n] : uses) bad += n != 2;
+  EXPECT_EQ(bad, 0u) << "of " << uses.size() << " mesh edges";
+  EXPECT_GT(uses.size(), layout.subdivision.sites.size());
+}
+
 TEST(Came, FourWayJointsOfAGridAreSquare) {
   // Jitter 0: every interior vertex is a 4-way cross. A square cell away
   // from the border has a square of glass W smaller, and its came is the
@@ -167,13 +197,13 @@ TEST(Came, FourWayJointsOfAGridAreSquare) {
   CameGeometry geo = BuildCame(layout, f.came);
   const double s = f.cell, w = f.came.face;
   int interior = 0;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const Cell& c = layout.cells[id];
+  for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
+    const CellView c = layout.subdivision.cell(static_cast<int>(id));
     bool border = false;
-    for (int nb : c.edge_neighbors) border |= nb == kBorder;
+    for (int nb : c.Across()) border |= nb == kBorder;
     double x0 = 1e300, y0 = 1e300;
-    for (Vec2 v : c.polygon) x0 = std::min(x0, v.x), y0 = std::min(y0, v.y);
-    if (border || c.polygon.size() != 4 || x0 < f.came.border || y0 < f.came.border ||
+    for (Vec2 v : c.polygon()) x0 = std::min(x0, v.x), y0 = std::min(y0, v.y);
+    if (border || c.polygon().size() != 4 || x0 < f.came.border || y0 < f.came.border ||
         x0 + s > f.w - f.came.border || y0 + s > f.h - f.came.border)
       continue;
     ++interior;
@@ -198,11 +228,11 @@ TEST(Came, BorderCameIsABandAlongTheOutline) {
   Layout layout = Make(f);
   CameGeometry geo = BuildCame(layout, f.came);
   int trimmed = 0;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
+  for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
     bool touches = false;
-    for (int nb : layout.cells[id].edge_neighbors) touches |= nb == kBorder;
+    for (int nb : layout.subdivision.cell(static_cast<int>(id)).Across()) touches |= nb == kBorder;
     if (touches) continue;
-    for (Vec2 v : layout.cells[id].polygon)
+    for (Vec2 v : layout.subdivision.cell(static_cast<int>(id)).polygon())
       if (std::min({v.x, v.y, f.w - v.x, f.h - v.y}) < f.came.border - f.came.face / 2) {
         ++trimmed;
         for (Vec2 g : geo.cells[id].inset) EXPECT_GE(std::min({g.x, g.y, f.w - g.x, f.h - g.y}), f.came.border - 1e-9);
@@ -228,8 +258,8 @@ TEST(Came, StressPerCellAreasAndOrientation) {
     CameParams p{0.5 + 2.5 * (seed % 6), (seed % 7 == 0) ? 0 : 3 + 2.0 * (seed % 5), 6};
     CameGeometry geo = BuildCame(layout, p);
     ++windows;
-    for (size_t id = 0; id < layout.cells.size(); ++id) {
-      const Cell& c = layout.cells[id];
+    for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
+      const CellView c = layout.subdivision.cell(static_cast<int>(id));
       const CameCell& cc = geo.cells[id];
       double lead = 0;
       for (const CameFacet& f : cc.facets) {
@@ -239,8 +269,8 @@ TEST(Came, StressPerCellAreasAndOrientation) {
         lead += a;
       }
       double glass = cc.inset.empty() ? 0 : SignedArea(cc.inset);
-      EXPECT_NEAR(lead + glass, c.area, 1e-9 * c.area + 1e-9) << "seed " << seed << " cell " << id;
-      for (Vec2 v : cc.inset) EXPECT_TRUE(ContainsConvex(c.polygon, v, 1e-9)) << "seed " << seed << " cell " << id;
+      EXPECT_NEAR(lead + glass, c.area(), 1e-9 * c.area() + 1e-9) << "seed " << seed << " cell " << id;
+      for (Vec2 v : cc.inset) EXPECT_TRUE(ContainsConvex(c.polygon(), v, 1e-9)) << "seed " << seed << " cell " << id;
     }
   }
   EXPECT_EQ(windows, 48);

@@ -29,28 +29,28 @@ Layout Make(const Fixture& f, int threads = 1) {
 
 void CheckInvariants(const Fixture& f, const Layout& layout) {
   SCOPED_TRACE(std::string("fixture ") + f.name + " seed " + std::to_string(f.seed));
-  ASSERT_FALSE(layout.cells.empty());
+  ASSERT_FALSE(layout.subdivision.empty());
   double sum = 0;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const Cell& c = layout.cells[id];
-    sum += c.area;
-    ASSERT_GE(c.polygon.size(), 3u) << "cell " << id;
+  for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
+    const CellView c = layout.subdivision.cell(static_cast<int>(id));
+    sum += c.area();
+    ASSERT_GE(c.polygon().size(), 3u) << "cell " << id;
     // Convex and counter-clockwise, in lattice units so tolerances are scale-free.
     Polygon lat;
-    for (Vec2 v : c.polygon) lat.push_back(layout.lattice.FromMm(v));
+    for (Vec2 v : c.polygon()) lat.push_back(layout.lattice.FromMm(v));
     EXPECT_TRUE(IsConvexCcw(lat, 1e-9)) << "cell " << id;
     // No repeated vertices (closed, no zero-length edges).
     for (size_t k = 0; k < lat.size(); ++k) EXPECT_FALSE(lat[k] == lat[(k + 1) % lat.size()]) << "cell " << id;
     // The site lies in its own cell when it lies in the window.
-    Vec2 site = layout.lattice.FromMm(c.site);
+    Vec2 site = layout.lattice.FromMm(c.site());
     Polygon win;
     for (Vec2 v : layout.outline.polygon) win.push_back(layout.lattice.FromMm(v));
     if (ContainsConvex(win, site, 1e-9)) {
       EXPECT_TRUE(ContainsConvex(lat, site, 1e-9)) << "cell " << id;
     }
     // Symmetric neighbour relation.
-    for (int n : c.neighbors) {
-      const auto& nn = layout.cells[static_cast<size_t>(n)].neighbors;
+    for (int n : c.Neighbors()) {
+      const auto& nn = layout.subdivision.cell(static_cast<int>(static_cast<size_t>(n))).Neighbors();
       EXPECT_TRUE(std::binary_search(nn.begin(), nn.end(), static_cast<int>(id))) << id << " -> " << n;
     }
   }
@@ -90,7 +90,7 @@ TEST_P(HardCases, AgreesWithCgal) {
   Layout layout = Make(f);
   VerifyReport r = VerifyLayout(layout, 1e-9);
   EXPECT_TRUE(r.Ok(1e-9)) << "fixture " << f.name << ": " << r.first_problem << " (max dev " << r.max_vertex_dev << ")";
-  EXPECT_EQ(r.cells_compared, layout.cells.size());
+  EXPECT_EQ(r.cells_compared, layout.subdivision.sites.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(Cells, HardCases, ::testing::ValuesIn(kFixtures),
@@ -104,12 +104,12 @@ INSTANTIATE_TEST_SUITE_P(Cells, HardCases, ::testing::ValuesIn(kFixtures),
 TEST(Cells, JitterZeroIsTheRegularGrid) {
   Fixture f{"grid", OutlineKind::Rect, 500, 400, 50, 50, 0, 3, 0, 0};
   Layout layout = Make(f);
-  ASSERT_EQ(layout.cells.size(), 80u);
-  for (const Cell& c : layout.cells) {
-    ASSERT_EQ(c.polygon.size(), 4u);  // cocircular corners give one vertex
-    EXPECT_DOUBLE_EQ(c.area, 2500.0);
-    EXPECT_DOUBLE_EQ(c.site.x, (c.i + 0.5) * 50);
-    EXPECT_LE(c.neighbors.size(), 4u);  // diagonal cells touch at a point only
+  ASSERT_EQ(layout.subdivision.sites.size(), 80u);
+  for (CellView c : layout.subdivision.cells()) {
+    ASSERT_EQ(c.polygon().size(), 4u);  // cocircular corners give one vertex
+    EXPECT_DOUBLE_EQ(c.area(), 2500.0);
+    EXPECT_DOUBLE_EQ(c.site().x, (c.index().i + 0.5) * 50);
+    EXPECT_LE(c.Neighbors().size(), 4u);  // diagonal cells touch at a point only
   }
 }
 
@@ -118,20 +118,20 @@ TEST(Cells, SeedIsAHashInputNotAnOffset) {
   Fixture b = a;
   b.seed = 2;
   Layout la = Make(a), lb = Make(b);
-  size_t moved = 0, n = std::min(la.cells.size(), lb.cells.size());
-  for (size_t k = 0; k < n; ++k) moved += !(la.cells[k].site == lb.cells[k].site);
+  size_t moved = 0, n = std::min(la.subdivision.sites.size(), lb.subdivision.sites.size());
+  for (size_t k = 0; k < n; ++k) moved += !(la.subdivision.cell(static_cast<int>(k)).site() == lb.subdivision.cell(static_cast<int>(k)).site());
   EXPECT_GT(moved, n * 95 / 100);
 }
 
 TEST(Cells, SameResultForAnyThreadCount) {
   Fixture f{"threads", OutlineKind::Rose, 900, 900, 20, 20, 1, 21, 0, 0};
   Layout a = Make(f, 1), b = Make(f, 2), c = Make(f, 3);
-  ASSERT_EQ(a.cells.size(), b.cells.size());
-  ASSERT_EQ(a.cells.size(), c.cells.size());
-  for (size_t k = 0; k < a.cells.size(); ++k) {
-    EXPECT_EQ(a.cells[k].polygon, b.cells[k].polygon);
-    EXPECT_EQ(a.cells[k].polygon, c.cells[k].polygon);
-    EXPECT_EQ(a.cells[k].neighbors, c.cells[k].neighbors);
+  ASSERT_EQ(a.subdivision.sites.size(), b.subdivision.sites.size());
+  ASSERT_EQ(a.subdivision.sites.size(), c.subdivision.sites.size());
+  for (size_t k = 0; k < a.subdivision.sites.size(); ++k) {
+    EXPECT_EQ(a.subdivision.cell(static_cast<int>(k)).polygon(), b.subdivision.cell(static_cast<int>(k)).polygon());
+    EXPECT_EQ(a.subdivision.cell(static_cast<int>(k)).polygon(), c.subdivision.cell(static_cast<int>(k)).polygon());
+    EXPECT_EQ(a.subdivision.cell(static_cast<int>(k)).Neighbors(), c.subdivision.cell(static_cast<int>(k)).Neighbors());
   }
 }
 

@@ -87,8 +87,8 @@ TEST(Udn, NeighboursRelatedHashIndependent) {
   o.source = ColorSource::Hash;
   CellColors c = ComputeColors(layout, o);
   double h_xy = 0, h_xx = 0;
-  for (size_t id = 0; id < layout.cells.size(); ++id)
-    for (int nb : layout.cells[id].neighbors) {
+  for (size_t id = 0; id < layout.subdivision.sites.size(); ++id)
+    for (int nb : layout.subdivision.cell(static_cast<int>(id)).Neighbors()) {
       h_xy += (c.values[id] - 0.5) * (c.values[static_cast<size_t>(nb)] - 0.5);
       h_xx += (c.values[id] - 0.5) * (c.values[id] - 0.5);
     }
@@ -101,12 +101,12 @@ TEST(Udn, ComputeColorsUsesUdnAtEachSite) {
   ColorOptions o;
   o.seed = 5;
   CellColors c = ComputeColors(layout, o);
-  ASSERT_EQ(c.values.size(), layout.cells.size());
+  ASSERT_EQ(c.values.size(), layout.subdivision.sites.size());
   const uint64_t key = ColorKey(5, 0, 1);
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const Cell& cell = layout.cells[id];
-    Vec2 off = layout.lattice.SiteOffset(cell.i, cell.j);
-    EXPECT_EQ(c.values[id], UdnValue(17 + cell.i, -4 + cell.j, off.x, off.y, key)) << id;
+  for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
+    const CellView cell = layout.subdivision.cell(static_cast<int>(id));
+    Vec2 off = layout.lattice.SiteOffset(cell.index().i, cell.index().j);
+    EXPECT_EQ(c.values[id], UdnValue(17 + cell.index().i, -4 + cell.index().j, off.x, off.y, key)) << id;
     EXPECT_EQ(c.colors[id], PaletteLookup(LoadPalette("--palette", "medieval"), c.values[id]).srgb);
   }
 }
@@ -114,7 +114,7 @@ TEST(Udn, ComputeColorsUsesUdnAtEachSite) {
 // Colour of each lattice index (i, j) present in the window.
 std::map<std::pair<int64_t, int64_t>, uint32_t> ColorsByIndex(const Layout& layout, const CellColors& c) {
   std::map<std::pair<int64_t, int64_t>, uint32_t> m;
-  for (size_t id = 0; id < layout.cells.size(); ++id) m[{layout.cells[id].i, layout.cells[id].j}] = c.colors[id];
+  for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) m[{layout.subdivision.cell(static_cast<int>(id)).index().i, layout.subdivision.cell(static_cast<int>(id)).index().j}] = c.colors[id];
   return m;
 }
 
@@ -166,9 +166,9 @@ TEST(Colors, DistinctNeighborsNeverShareAnEntry) {
       CellColors c = ComputeColors(layout, o);
       Palette p = LoadPalette("--palette", pal);
       size_t clashes_before = 0;
-      for (size_t id = 0; id < layout.cells.size(); ++id) {
+      for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
         ASSERT_TRUE(c.values[id] >= 0 && c.values[id] < 1);
-        for (int nb : layout.cells[id].neighbors) {
+        for (int nb : layout.subdivision.cell(static_cast<int>(id)).Neighbors()) {
           EXPECT_NE(c.codes[id], c.codes[static_cast<size_t>(nb)]) << pal << " seed " << seed << " cells " << id << ", " << nb;
           EXPECT_NE(c.colors[id], c.colors[static_cast<size_t>(nb)]);
           clashes_before += plain.codes[id] == plain.codes[static_cast<size_t>(nb)];
@@ -250,9 +250,9 @@ TEST(Colors, ImageMeanColourPerCell) {
   o.source = ColorSource::Image, o.image_path = path;
   CellColors c = ComputeColors(layout, o);
   int checked = 0;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
+  for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
     double x0 = 1e9, x1 = -1e9, y1 = -1e9;
-    for (Vec2 v : layout.cells[id].polygon) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+    for (Vec2 v : layout.subdivision.cell(static_cast<int>(id)).polygon()) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
     if (y1 > 155) continue;  // touches the grey band (top 40 mm)
     if (x1 < 199) {
       EXPECT_EQ(c.colors[id], 0xdc0a0au) << id;

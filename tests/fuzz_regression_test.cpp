@@ -69,7 +69,7 @@ TEST(FuzzChecks, CatchBrokenInvariants) {
   glassgen::Lattice l;
   l.cell_w = l.cell_h = 50, l.jitter = 0;
   auto layout = glassgen::ComputeCells(glassgen::MakeOutline(glassgen::OutlineKind::Rect, 200, 150, 0.1), l);
-  EXPECT_EQ(layout.cells.size(), 12u);
+  EXPECT_EQ(layout.subdivision.sites.size(), 12u);
 }
 
 }  // namespace

@@ -82,9 +82,9 @@ TEST(Layers, IdEqualsPointInPolygonAtEveryTexelCentre) {
     Layout layout = MakeLayout(w);
     Layers L = RasterizeLayers(layout, {}, {}, SizeFor(layout, w.ppm), LayerOptions{}, LayerMask{false});
     Grid g(layout.outline.width, layout.outline.height, w.cell);
-    for (size_t id = 0; id < layout.cells.size(); ++id) {
+    for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
       double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
-      for (Vec2 v : layout.cells[id].polygon) x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+      for (Vec2 v : layout.subdivision.cell(static_cast<int>(id)).polygon()) x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
       g.Add(static_cast<int>(id), x0, y0, x1, y1);
     }
     const double eps = 1e-9 * w.cell;
@@ -95,10 +95,10 @@ TEST(Layers, IdEqualsPointInPolygonAtEveryTexelCentre) {
         const int id = L.id[static_cast<size_t>(r) * L.width + c];
         if (id >= 0) {
           ++inside;
-          if (InsideDistance(layout.cells[static_cast<size_t>(id)].polygon, p) < -eps) ++mismatches;
+          if (InsideDistance(layout.subdivision.cell(static_cast<int>(static_cast<size_t>(id))).polygon(), p) < -eps) ++mismatches;
         } else {
           for (int k : g.At(p))
-            if (InsideDistance(layout.cells[static_cast<size_t>(k)].polygon, p) > eps) ++mismatches;
+            if (InsideDistance(layout.subdivision.cell(static_cast<int>(static_cast<size_t>(k))).polygon(), p) > eps) ++mismatches;
         }
       }
     EXPECT_EQ(mismatches, 0u) << L.width << "x" << L.height;
@@ -122,11 +122,11 @@ TEST(Layers, LeadCoverageMatchesSupersampledReference) {
     Layers L = RasterizeLayers(layout, {}, {}, SizeFor(layout, w.ppm), o, LayerMask{false});
     struct Seg { Vec2 a, b; bool border; };
     std::vector<Seg> segs;
-    for (const Cell& c : layout.cells)
-      for (size_t k = 0; k < c.polygon.size(); ++k) {
-        int nb = c.edge_neighbors[k];
-        if (nb != kBorder && nb < static_cast<int>(&c - &layout.cells[0])) continue;  // each shared edge once
-        segs.push_back({c.polygon[k], c.polygon[(k + 1) % c.polygon.size()], nb == kBorder});
+    for (CellView c : layout.subdivision.cells())
+      for (size_t k = 0; k < c.polygon().size(); ++k) {
+        int nb = c.across(static_cast<int>(k));
+        if (nb != kBorder && nb < c.id()) continue;  // each shared edge once
+        segs.push_back({c.polygon()[k], c.polygon()[(k + 1) % c.polygon().size()], nb == kBorder});
       }
     for (size_t k = 0; k < layout.outline.polygon.size(); ++k)
       segs.push_back({layout.outline.polygon[k], layout.outline.polygon[(k + 1) % layout.outline.polygon.size()], true});
@@ -202,12 +202,12 @@ TEST(Layers, LeadWidthSameAtMidpointsAndNextToVertices) {
     return std::acos(std::clamp(Dot(a - b, c - b) / (Length(a - b) * Length(c - b)), -1.0, 1.0));
   };
   std::vector<double> mid, near;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const Cell& c = layout.cells[id];
-    const size_t n = c.polygon.size();
+  for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
+    const CellView c = layout.subdivision.cell(static_cast<int>(id));
+    const size_t n = c.polygon().size();
     for (size_t k = 0; k < n; ++k) {
-      if (c.edge_neighbors[k] == kBorder) continue;
-      Vec2 a = c.polygon[k], b = c.polygon[(k + 1) % n];
+      if (c.across(static_cast<int>(k)) == kBorder) continue;
+      Vec2 a = c.polygon()[k], b = c.polygon()[(k + 1) % n];
       const double len = Length(b - a);
       if (len < 4 * o.came) continue;
       Vec2 u = (1 / len) * (b - a), in{-u.y, u.x};
@@ -218,13 +218,13 @@ TEST(Layers, LeadWidthSameAtMidpointsAndNextToVertices) {
       auto alone = [&](Vec2 q) {
         Vec2 p = q + (o.came / 2) * in;
         for (size_t e = 0; e < n; ++e)
-          if (e != k && SegmentDistance(p, c.polygon[e], c.polygon[(e + 1) % n]) < o.came / 2 + 2 * sx) return false;
+          if (e != k && SegmentDistance(p, c.polygon()[e], c.polygon()[(e + 1) % n]) < o.came / 2 + 2 * sx) return false;
         return true;
       };
       Vec2 qm = a + 0.5 * len * u, qa = a + o.came * u, qb = b - o.came * u;
       if (alone(qm)) mid.push_back(half_width(qm, in));
-      if (angle_at(c.polygon, k) >= M_PI / 2 && alone(qa)) near.push_back(half_width(qa, in));
-      if (angle_at(c.polygon, (k + 1) % n) >= M_PI / 2 && alone(qb)) near.push_back(half_width(qb, in));
+      if (angle_at(c.polygon(), k) >= M_PI / 2 && alone(qa)) near.push_back(half_width(qa, in));
+      if (angle_at(c.polygon(), (k + 1) % n) >= M_PI / 2 && alone(qb)) near.push_back(half_width(qb, in));
     }
   }
   ASSERT_GT(mid.size(), 50u);
@@ -311,7 +311,7 @@ TEST(Layers, CameZeroBlendsColoursSmoothly) {
       }
       const int id = L.id[t];
       if (id < 0) continue;
-      if (InsideDistance(layout.cells[static_cast<size_t>(id)].polygon, p) > 5.5) {
+      if (InsideDistance(layout.subdivision.cell(static_cast<int>(static_cast<size_t>(id))).polygon(), p) > 5.5) {
         ++far;
         uint32_t px = static_cast<uint32_t>(L.color[3 * t]) << 16 | L.color[3 * t + 1] << 8 | L.color[3 * t + 2];
         far_ok += px == cc.colors[static_cast<size_t>(id)];

@@ -73,9 +73,9 @@ class Classifier {
  public:
   Classifier(const Layout& layout, const CameGeometry& geo) : layout_(layout), geo_(geo) {
     bins_.resize(kBins * kBins);
-    for (size_t id = 0; id < layout.cells.size(); ++id) {
+    for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
       double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-      for (Vec2 v : layout.cells[id].polygon)
+      for (Vec2 v : layout.subdivision.cell(static_cast<int>(id)).polygon())
         x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
       for (int j = Bin(y0, layout.outline.height); j <= Bin(y1, layout.outline.height); ++j)
         for (int i = Bin(x0, layout.outline.width); i <= Bin(x1, layout.outline.width); ++i)
@@ -86,7 +86,7 @@ class Classifier {
   Kind At(Vec2 p, int* cell = nullptr) const {
     if (p.x < 0 || p.y < 0 || p.x > layout_.outline.width || p.y > layout_.outline.height) return Outside;
     for (int id : bins_[static_cast<size_t>(Bin(p.y, layout_.outline.height) * kBins + Bin(p.x, layout_.outline.width))]) {
-      if (!ContainsConvex(layout_.cells[static_cast<size_t>(id)].polygon, p, 0)) continue;
+      if (!ContainsConvex(layout_.subdivision.cell(static_cast<int>(static_cast<size_t>(id))).polygon(), p, 0)) continue;
       if (cell) *cell = id;
       const Polygon& inset = geo_.cells[static_cast<size_t>(id)].inset;
       return !inset.empty() && ContainsConvex(inset, p, 0) ? Glass : Lead;
@@ -262,9 +262,9 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   EXPECT_EQ(dark_glass, 0) << "glass pixels not showing the glass (came over them?):" << first_leak;
   // Along edges: every edge midpoint is lead-dark.
   long edges = 0;
-  for (const Cell& c : r.layout.cells)
-    for (size_t k = 0; k < c.polygon.size(); ++k) {
-      Vec2 m = 0.5 * (c.polygon[k] + c.polygon[(k + 1) % c.polygon.size()]);
+  for (CellView c : r.layout.subdivision.cells())
+    for (size_t k = 0; k < c.polygon().size(); ++k) {
+      Vec2 m = 0.5 * (c.polygon()[k] + c.polygon()[(k + 1) % c.polygon().size()]);
       int x, y;
       if (!pixel_of(m, x, y)) continue;
       ++edges;
@@ -280,7 +280,7 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   // (the glass look's clear patches): residual of the best mix < 0.1.
   // Without image layers: the known filter colour of the test texture.
   int checked = 0;
-  for (size_t id = 0; id < r.layout.cells.size(); ++id) {
+  for (size_t id = 0; id < r.layout.subdivision.sites.size(); ++id) {
     const Polygon& inset = geo.cells[id].inset;
     if (inset.empty()) continue;
     Vec2 c = Centroid(inset);

@@ -233,15 +233,15 @@ TEST_P(PatternGeometry, CutIsCellInsetByHalfHeartExactly) {
   po.heart = 1.6;
   po.border_came = 12.7;
   PieceSet set = BuildPieces(layout, po);
-  ASSERT_EQ(set.pieces.size(), layout.cells.size());
+  ASSERT_EQ(set.pieces.size(), layout.subdivision.sites.size());
   const double allowance = 0.5 * (12.7 + 1.6);
   EXPECT_DOUBLE_EQ(set.border_allowance, allowance);
   int checked = 0, interior_exact = 0;
-  for (size_t c = 0; c < layout.cells.size(); ++c) {
-    const Cell& cell = layout.cells[c];
+  for (size_t c = 0; c < layout.subdivision.sites.size(); ++c) {
+    const CellView cell = layout.subdivision.cell(static_cast<int>(c));
     const Piece& p = set.pieces[c];
     Polygon ref = HalfPlaneIntersection(
-        CutConstraints(cell.polygon, cell.edge_neighbors, layout.outline.polygon, 0.8, allowance));
+        CutConstraints(cell.polygon(), cell.Across(), layout.outline.polygon, 0.8, allowance));
     if (ref.empty()) {
       EXPECT_TRUE(p.covered) << "cell " << c << " should be all under lead";
       continue;
@@ -252,14 +252,14 @@ TEST_P(PatternGeometry, CutIsCellInsetByHalfHeartExactly) {
     EXPECT_NEAR(p.cut_area, SignedArea(ref), 1e-6 * (1 + Length({f.w, f.h}))) << "cell " << c;
     // Every cut vertex keeps exactly half the heart from the cell's interior edges (at least).
     for (Vec2 v : p.cut)
-      for (size_t k = 0; k < cell.polygon.size(); ++k)
-        if (cell.edge_neighbors[k] != kBorder) {
-          EXPECT_GE(Inside(cell.polygon[k], cell.polygon[(k + 1) % cell.polygon.size()], v), 0.8 - 1e-6);
+      for (size_t k = 0; k < cell.polygon().size(); ++k)
+        if (cell.across(static_cast<int>(k)) != kBorder) {
+          EXPECT_GE(Inside(cell.polygon()[k], cell.polygon()[(k + 1) % cell.polygon().size()], v), 0.8 - 1e-6);
         }
     // Cells away from the border: the classic inset, each edge moved in by 0.8 mm.
     bool interior = true;
-    for (int nb : cell.edge_neighbors) interior = interior && nb != kBorder;
-    for (Vec2 v : cell.polygon)
+    for (int nb : cell.Across()) interior = interior && nb != kBorder;
+    for (Vec2 v : cell.polygon())
       for (size_t k = 0; k < layout.outline.polygon.size(); ++k)
         interior = interior && Inside(layout.outline.polygon[k],
                                       layout.outline.polygon[(k + 1) % layout.outline.polygon.size()], v) > allowance;
@@ -269,8 +269,8 @@ TEST_P(PatternGeometry, CutIsCellInsetByHalfHeartExactly) {
       for (size_t k = 0; k < p.cut.size(); ++k) {
         Vec2 m = 0.5 * (p.cut[k] + p.cut[(k + 1) % p.cut.size()]);
         double best = 1e300;
-        for (size_t e = 0; e < cell.polygon.size(); ++e)
-          best = std::min(best, std::fabs(Inside(cell.polygon[e], cell.polygon[(e + 1) % cell.polygon.size()], m) - 0.8));
+        for (size_t e = 0; e < cell.polygon().size(); ++e)
+          best = std::min(best, std::fabs(Inside(cell.polygon()[e], cell.polygon()[(e + 1) % cell.polygon().size()], m) - 0.8));
         EXPECT_LT(best, 1e-6) << "cell " << c << " cut edge " << k;
       }
     }
@@ -294,32 +294,32 @@ TEST_P(PatternGeometry, GlassAndLeadPartitionTheWindow) {
   long window = 0, lead = 0, both = 0, neither = 0, multi = 0;
   double cut_sum = 0;
   for (const Piece& p : set.pieces) cut_sum += p.cut_area;
-  for (size_t c = 0; c < layout.cells.size(); ++c) {
-    const Cell& cell = layout.cells[c];
+  for (size_t c = 0; c < layout.subdivision.sites.size(); ++c) {
+    const CellView cell = layout.subdivision.cell(static_cast<int>(c));
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (Vec2 v : cell.polygon) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+    for (Vec2 v : cell.polygon()) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
     // Distance to a convex outline is concave inside it: a cell whose vertices
     // all keep the allowance keeps it everywhere.
     bool near_outline = false;
-    for (Vec2 v : cell.polygon)
+    for (Vec2 v : cell.polygon())
       for (size_t k = 0; k < out.size(); ++k)
         near_outline = near_outline || Inside(out[k], out[(k + 1) % out.size()], v) < allowance;
     for (double y = (std::floor(y0 / step) + 0.5) * step; y < y1; y += step)
       for (double x = (std::floor(x0 / step) + 0.5) * step; x < x1; x += step) {
         Vec2 s{x, y};
-        if (!ContainsConvex(cell.polygon, s)) continue;
+        if (!ContainsConvex(cell.polygon(), s)) continue;
         // Skip the measure-zero boundary of the cell (shared samples).
         double dmin = 1e300;
-        for (size_t k = 0; k < cell.polygon.size(); ++k)
-          dmin = std::min(dmin, Inside(cell.polygon[k], cell.polygon[(k + 1) % cell.polygon.size()], s));
+        for (size_t k = 0; k < cell.polygon().size(); ++k)
+          dmin = std::min(dmin, Inside(cell.polygon()[k], cell.polygon()[(k + 1) % cell.polygon().size()], s));
         if (dmin < 1e-9) continue;
         ++window;
         // Lead, from segment distances: within half the heart of an interior edge
         // or within the allowance of the outline.
         bool in_lead = false;
-        for (size_t k = 0; k < cell.polygon.size(); ++k)
-          if (cell.edge_neighbors[k] != kBorder &&
-              SegmentDistance(cell.polygon[k], cell.polygon[(k + 1) % cell.polygon.size()], s) < half)
+        for (size_t k = 0; k < cell.polygon().size(); ++k)
+          if (cell.across(static_cast<int>(k)) != kBorder &&
+              SegmentDistance(cell.polygon()[k], cell.polygon()[(k + 1) % cell.polygon().size()], s) < half)
             in_lead = true;
         if (near_outline)
           for (size_t k = 0; k < out.size() && !in_lead; ++k)
@@ -328,7 +328,7 @@ TEST_P(PatternGeometry, GlassAndLeadPartitionTheWindow) {
         int in_cuts = 0;
         bool own = false;
         std::vector<size_t> near = {c};
-        for (int nb : cell.neighbors) near.push_back(static_cast<size_t>(nb));
+        for (int nb : cell.Neighbors()) near.push_back(static_cast<size_t>(nb));
         for (size_t q : near) {
           const Polygon& cut = set.pieces[q].cut;
           if (cut.size() < 3) continue;
@@ -369,7 +369,7 @@ TEST_P(PatternGeometry, NumberingIsAPathOfNeighbours) {
     if (set.pieces[pi].number) by_number[static_cast<size_t>(set.pieces[pi].number)] = static_cast<int>(pi);
   int good = 0;
   for (size_t n = 2; n < by_number.size(); ++n) {
-    const auto& nb = layout.cells[static_cast<size_t>(by_number[n - 1])].neighbors;
+    const auto& nb = layout.subdivision.cell(static_cast<int>(static_cast<size_t>(by_number[n - 1]))).Neighbors();
     good += std::binary_search(nb.begin(), nb.end(), by_number[n]);
   }
   const double share = static_cast<double>(good) / static_cast<double>(numbers.size() - 1);
@@ -392,11 +392,11 @@ TEST_P(PatternGeometry, BomTotalsMatchTheLayout) {
   Bom bom = ComputeBom(layout, set, codes, colors, 6.35, 0, 0.25);
   double shared = 0, cut = 0;
   int live = 0;
-  for (size_t c = 0; c < layout.cells.size(); ++c) {
-    const Cell& cell = layout.cells[c];
-    for (size_t k = 0; k < cell.polygon.size(); ++k)
-      if (cell.edge_neighbors[k] > static_cast<int>(c))
-        shared += Length(cell.polygon[(k + 1) % cell.polygon.size()] - cell.polygon[k]);
+  for (size_t c = 0; c < layout.subdivision.sites.size(); ++c) {
+    const CellView cell = layout.subdivision.cell(static_cast<int>(c));
+    for (size_t k = 0; k < cell.polygon().size(); ++k)
+      if (cell.across(static_cast<int>(k)) > static_cast<int>(c))
+        shared += Length(cell.polygon()[(k + 1) % cell.polygon().size()] - cell.polygon()[k]);
     if (!set.pieces[c].covered) ++live, cut += set.pieces[c].cut_area;
   }
   EXPECT_NEAR(bom.inner_came_m, shared * 1e-3, 1e-9);
@@ -498,7 +498,7 @@ TEST(Cuttability, FullJitterUnionsAreNeverConvexSoNothingMerges) {
   po.merge_small = true;
   PieceSet set = BuildPieces(layout, po);
   EXPECT_TRUE(set.changes.empty());
-  EXPECT_EQ(set.pieces.size(), layout.cells.size());
+  EXPECT_EQ(set.pieces.size(), layout.subdivision.sites.size());
 }
 
 TEST(Cuttability, FixSmallMergesIntoConvexUnions) {
@@ -519,10 +519,10 @@ TEST(Cuttability, FixSmallMergesIntoConvexUnions) {
   EXPECT_EQ(small_after, 0);
   EXPECT_EQ(after.changes.size(), 8u);
   // Every cell belongs to exactly one piece; merged polygons are convex and keep the area.
-  std::vector<int> seen(layout.cells.size(), 0);
+  std::vector<int> seen(layout.subdivision.sites.size(), 0);
   for (const Piece& p : after.pieces) {
     double area = 0;
-    for (int c : p.cells) ++seen[static_cast<size_t>(c)], area += layout.cells[static_cast<size_t>(c)].area;
+    for (int c : p.cells) ++seen[static_cast<size_t>(c)], area += layout.subdivision.cell(static_cast<int>(static_cast<size_t>(c))).area();
     EXPECT_TRUE(IsConvexCcw(p.polygon, 1e-9));
     EXPECT_NEAR(SignedArea(p.polygon), area, 1e-6);
     if (p.cells.size() > 1) {

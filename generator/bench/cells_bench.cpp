@@ -96,23 +96,23 @@ struct AgreeResult {
   bool Ok() const { return cells_a == cells_b && missing == 0 && neighbor_mismatch == 0; }
 };
 
-AgreeResult Compare(const Layout& a, const Layout& b) {
+AgreeResult Compare(const Layout& a, const std::vector<ReferenceCell>& b) {
   AgreeResult r;
-  r.cells_a = a.cells.size();
-  r.cells_b = b.cells.size();
+  const Subdivision& sa = a.subdivision;
+  r.cells_a = sa.sites.size();
+  r.cells_b = b.size();
   using Key = std::pair<int64_t, int64_t>;
   std::map<Key, size_t> idx;
-  for (size_t k = 0; k < b.cells.size(); ++k) idx[{b.cells[k].i, b.cells[k].j}] = k;
-  for (const Cell& c : a.cells) {
-    auto it = idx.find({c.i, c.j});
+  for (size_t k = 0; k < b.size(); ++k) idx[{b[k].index.i, b[k].index.j}] = k;
+  for (CellView c : sa.cells()) {
+    auto it = idx.find({c.index().i, c.index().j});
     if (it == idx.end()) {
       ++r.missing;
       continue;
     }
-    const Cell& d = b.cells[it->second];
     std::set<Key> na, nb;
-    for (int n : c.neighbors) na.insert({a.cells[static_cast<size_t>(n)].i, a.cells[static_cast<size_t>(n)].j});
-    for (int n : d.neighbors) nb.insert({b.cells[static_cast<size_t>(n)].i, b.cells[static_cast<size_t>(n)].j});
+    for (int n : c.Neighbors()) na.insert({sa.index[static_cast<size_t>(n)].i, sa.index[static_cast<size_t>(n)].j});
+    for (int n : b[it->second].neighbors) nb.insert({b[static_cast<size_t>(n)].index.i, b[static_cast<size_t>(n)].index.j});
     if (na != nb) ++r.neighbor_mismatch;
   }
   return r;
@@ -127,20 +127,20 @@ struct CellError {
 CellError CompareThreeByThree(const Layout& exact, const Layout& three) {
   CellError e;
   double sum_e = 0, sum_t = 0;
-  for (const Cell& c : exact.cells) sum_e += c.area;
-  for (const Cell& c : three.cells) sum_t += c.area;
+  for (CellView c : exact.subdivision.cells()) sum_e += c.area();
+  for (CellView c : three.subdivision.cells()) sum_t += c.area();
   e.overlap_share = (sum_t - sum_e) / exact.outline.Area();
   using Key = std::pair<int64_t, int64_t>;
-  std::map<Key, const Cell*> idx;
-  for (const Cell& c : exact.cells) idx[{c.i, c.j}] = &c;
+  std::map<Key, int> idx;
+  for (CellView c : exact.subdivision.cells()) idx[{c.index().i, c.index().j}] = c.id();
   size_t differ = 0;
-  for (const Cell& c : three.cells) {
-    auto it = idx.find({c.i, c.j});
-    if (it == idx.end() || it->second->polygon.size() != c.polygon.size() ||
-        std::fabs(it->second->area - c.area) > 1e-9 * (1 + c.area))
+  for (CellView c : three.subdivision.cells()) {
+    auto it = idx.find({c.index().i, c.index().j});
+    if (it == idx.end() || exact.subdivision.cell(it->second).size() != c.size() ||
+        std::fabs(exact.subdivision.cell(it->second).area() - c.area()) > 1e-9 * (1 + c.area()))
       ++differ;
   }
-  e.cells_differ = static_cast<double>(differ) / static_cast<double>(three.cells.size());
+  e.cells_differ = static_cast<double>(differ) / static_cast<double>(three.subdivision.sites.size());
   return e;
 }
 
@@ -244,8 +244,8 @@ int Run(int argc, char** argv) {
     for (int threads : {1, 2}) {
       Layout keep;
       Timing s = TimeBest(a.reps, [&] { keep = ComputeCells(outline, lat, CellOptions{threads, NeighborSearch::Exact}); });
-      std::snprintf(line, sizeof line, "%.0f,%zu,glassgen,%d,%.6f,%.6g,%.6f,\n", n, keep.cells.size(), threads, s.wall,
-                    static_cast<double>(keep.cells.size()) / s.wall, s.cpu);
+      std::snprintf(line, sizeof line, "%.0f,%zu,glassgen,%d,%.6f,%.6g,%.6f,\n", n, keep.subdivision.sites.size(), threads, s.wall,
+                    static_cast<double>(keep.subdivision.sites.size()) / s.wall, s.cpu);
       cells_csv += line;
       std::fputs(line, stdout);
       std::fflush(stdout);
@@ -257,24 +257,24 @@ int Run(int argc, char** argv) {
       Timing s = TimeBest(a.reps, [&] {
         three = ComputeCells(outline, lat, CellOptions{threads, NeighborSearch::ThreeByThree});
       });
-      std::snprintf(line, sizeof line, "%.0f,%zu,glassgen-3x3,%d,%.6f,%.6g,%.6f,\n", n, three.cells.size(), threads,
-                    s.wall, static_cast<double>(three.cells.size()) / s.wall, s.cpu);
+      std::snprintf(line, sizeof line, "%.0f,%zu,glassgen-3x3,%d,%.6f,%.6g,%.6f,\n", n, three.subdivision.sites.size(), threads,
+                    s.wall, static_cast<double>(three.subdivision.sites.size()) / s.wall, s.cpu);
       cells_csv += line;
       std::fputs(line, stdout);
       if (threads == 1) {
         CellError e = CompareThreeByThree(exact, three);
-        std::snprintf(line, sizeof line, "%.0f,%zu,%.6g,%.6g\n", n, three.cells.size(), e.overlap_share, e.cells_differ);
+        std::snprintf(line, sizeof line, "%.0f,%zu,%.6g,%.6g\n", n, three.subdivision.sites.size(), e.overlap_share, e.cells_differ);
         three_csv += line;
       }
     }
     // CGAL.
     {
-      Layout cgal;
+      std::vector<ReferenceCell> cgal;
       Timing s = TimeBest(a.reps, [&] { cgal = ComputeCellsCgal(outline, lat); });
       AgreeResult ag = Compare(exact, cgal);
       all_agree = all_agree && ag.Ok();
-      std::snprintf(line, sizeof line, "%.0f,%zu,cgal,1,%.6f,%.6g,%.6f,%s\n", n, cgal.cells.size(), s.wall,
-                    static_cast<double>(cgal.cells.size()) / s.wall, s.cpu, ag.Ok() ? "yes" : "NO");
+      std::snprintf(line, sizeof line, "%.0f,%zu,cgal,1,%.6f,%.6g,%.6f,%s\n", n, cgal.size(), s.wall,
+                    static_cast<double>(cgal.size()) / s.wall, s.cpu, ag.Ok() ? "yes" : "NO");
       cells_csv += line;
       std::fputs(line, stdout);
       if (!ag.Ok())

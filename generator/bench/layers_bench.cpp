@@ -58,7 +58,7 @@ void SetCounters(benchmark::State& state, const Fixture& f) {
   // Seconds per texel of CPU time (one thread; robust on a shared machine),
   // printed with an SI prefix: "12.3n" is 12.3 ns per texel.
   state.counters["s/texel"] = benchmark::Counter(texels, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["cells"] = static_cast<double>(f.layout.cells.size());
+  state.counters["cells"] = static_cast<double>(f.layout.subdivision.sites.size());
 }
 
 void RunLayers(benchmark::State& state, bool colour, double amount, bool png) {

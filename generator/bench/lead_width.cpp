@@ -105,8 +105,8 @@ LabelImage FromLayout(const std::string& path, double ppm, double came) {
   for (int y = 0; y < im.h; ++y)
     for (int x = 0; x < im.w; ++x)
       if (ContainsConvex(layout.outline.polygon, centre(x, y))) im.at(x, y) = kLead;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    Polygon glass = InsetConvex(layout.cells[id].polygon, came / 2);
+  for (size_t id = 0; id < layout.subdivision.sites.size(); ++id) {
+    Polygon glass = InsetConvex(layout.subdivision.cell(static_cast<int>(id)).polygon(), came / 2);
     if (glass.size() < 3) continue;
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     for (Vec2 v : glass) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);

@@ -124,15 +124,15 @@ inline std::string CheckLayout(const uint8_t* data, size_t size) {
   // Written back and read again, it is the same layout.
   try {
     Layout again = ParseLayoutJson(LayoutToJson(layout), "again.json");
-    if (again.cells.size() != layout.cells.size()) return "round trip changed the cell count";
+    if (again.subdivision.sites.size() != layout.subdivision.sites.size()) return "round trip changed the cell count";
   } catch (const std::exception& e) {
     return std::string("a layout read from JSON does not read back: ") + e.what();
   }
   // verify on small windows must not crash (the budget guards large ones).
   const double est = (layout.outline.width / layout.lattice.cell_w + 4) * (layout.outline.height / layout.lattice.cell_h + 4);
   size_t verts = layout.outline.polygon.size();
-  for (const auto& c : layout.cells) verts += c.polygon.size();
-  if (est <= 400 && layout.cells.size() <= 400 && verts <= 4000) {
+  verts += layout.subdivision.ring.size();
+  if (est <= 400 && layout.subdivision.sites.size() <= 400 && verts <= 4000) {
     try {
       (void)VerifyLayout(layout, 1e-9);
     } catch (const InputError&) {
@@ -178,19 +178,19 @@ inline std::string CheckCells(const uint8_t* data, size_t size) {
                 ToString(kind).c_str(), w, h, l.cell_w, l.cell_h, l.jitter, static_cast<unsigned long long>(l.seed),
                 static_cast<long long>(l.origin_i), static_cast<long long>(l.origin_j));
   const std::string where = ctx;
-  if (layout.cells.empty()) return where + "no cells";
+  if (layout.subdivision.empty()) return where + "no cells";
   Polygon win;
   for (Vec2 v : outline.polygon) win.push_back(l.FromMm(v));
   double sum = 0;
-  const int n = static_cast<int>(layout.cells.size());
+  const int n = static_cast<int>(layout.subdivision.sites.size());
   for (int id = 0; id < n; ++id) {
-    const Cell& c = layout.cells[id];
+    const CellView c = layout.subdivision.cell(static_cast<int>(id));
     const std::string cid = where + "cell " + std::to_string(id) + ": ";
-    sum += c.area;
-    if (c.polygon.size() < 3) return cid + "fewer than 3 vertices";
-    if (c.edge_neighbors.size() != c.polygon.size()) return cid + "edge_neighbors and polygon differ in size";
+    sum += c.area();
+    if (c.polygon().size() < 3) return cid + "fewer than 3 vertices";
+    if (c.Across().size() != c.polygon().size()) return cid + "edge_neighbors and polygon differ in size";
     Polygon lat;
-    for (Vec2 v : c.polygon) {
+    for (Vec2 v : c.polygon()) {
       if (!std::isfinite(v.x) || !std::isfinite(v.y)) return cid + "non-finite vertex";
       lat.push_back(l.FromMm(v));
     }
@@ -199,29 +199,30 @@ inline std::string CheckCells(const uint8_t* data, size_t size) {
       if (lat[k] == lat[(k + 1) % lat.size()]) return cid + "repeated vertex";
     for (Vec2 v : lat)
       if (!ContainsConvex(win, v, 1e-7)) return cid + "vertex outside the window";
-    if (!std::is_sorted(c.neighbors.begin(), c.neighbors.end())) return cid + "neighbours not sorted";
-    for (int k : c.neighbors) {
+    const std::vector<int> nbs = c.Neighbors();
+    if (!std::is_sorted(nbs.begin(), nbs.end())) return cid + "neighbours not sorted";
+    for (int k : nbs) {
       if (k < 0 || k >= n || k == id) return cid + "bad neighbour id " + std::to_string(k);
-      const auto& nn = layout.cells[k].neighbors;
+      const auto& nn = layout.subdivision.cell(static_cast<int>(k)).Neighbors();
       if (!std::binary_search(nn.begin(), nn.end(), id)) return cid + "asymmetric neighbour " + std::to_string(k);
     }
-    for (int k : c.edge_neighbors)
-      if (k != kBorder && !std::binary_search(c.neighbors.begin(), c.neighbors.end(), k))
+    for (int k : c.Across())
+      if (k != kBorder && !std::binary_search(nbs.begin(), nbs.end(), k))
         return cid + "edge neighbour " + std::to_string(k) + " not in neighbours";
-    Vec2 site = l.FromMm(c.site);
+    Vec2 site = l.FromMm(c.site());
     if (ContainsConvex(win, site, -1e-9) && !ContainsConvex(lat, site, 1e-9)) return cid + "site outside its cell";
   }
   if (!(std::fabs(sum / outline.Area() - 1.0) <= 1e-9))
     return where + "cell areas sum to " + std::to_string(sum / outline.Area()) + " of the window";
   if (two_threads) {
     Layout again = ComputeCells(outline, l, CellOptions{2});
-    if (again.cells.size() != layout.cells.size()) return where + "threads 2 gives another cell count";
+    if (again.subdivision.sites.size() != layout.subdivision.sites.size()) return where + "threads 2 gives another cell count";
     for (int id = 0; id < n; ++id) {
-      const Cell &a = layout.cells[id], &c = again.cells[id];
-      if (a.neighbors != c.neighbors || a.edge_neighbors != c.edge_neighbors || a.polygon.size() != c.polygon.size())
+      const CellView a = layout.subdivision.cell(static_cast<int>(id)); const CellView c = again.subdivision.cell(static_cast<int>(id));
+      if (a.Neighbors() != c.Neighbors() || a.Across() != c.Across() || a.polygon().size() != c.polygon().size())
         return where + "threads 2 differs at cell " + std::to_string(id);
-      for (size_t k = 0; k < a.polygon.size(); ++k)
-        if (!(a.polygon[k] == c.polygon[k])) return where + "threads 2 moves a vertex of cell " + std::to_string(id);
+      for (size_t k = 0; k < a.polygon().size(); ++k)
+        if (!(a.polygon()[k] == c.polygon()[k])) return where + "threads 2 moves a vertex of cell " + std::to_string(id);
     }
   }
   return "";

@@ -164,11 +164,12 @@ void CheckCameFitsCells(const CoreOptions& o) {
 std::vector<int> PiecesUnderCame(const CoreOptions& o, const Layout& layout) {
   std::vector<int> gone;
   if (!(o.came > 0) || o.came_style == "none") return gone;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const auto& en = layout.cells[id].edge_neighbors;
-    if (std::find(en.begin(), en.end(), kBorder) != en.end()) continue;
-    Polygon glass = InsetConvex(layout.cells[id].polygon, o.came / 2);
-    if (glass.size() < 3 || !(SignedArea(glass) > 0)) gone.push_back(static_cast<int>(id));
+  for (CellView c : layout.subdivision.cells()) {
+    bool border = false;
+    for (int k = 0; k < c.size(); ++k) border = border || c.across(k) == kBorder;
+    if (border) continue;
+    Polygon glass = InsetConvex(c.polygon(), o.came / 2);
+    if (glass.size() < 3 || !(SignedArea(glass) > 0)) gone.push_back(c.id());
   }
   return gone;
 }
@@ -183,9 +184,10 @@ std::string IdList(const std::vector<int>& ids, size_t most) {
 // More than 5% of the pieces under lead is refused; fewer are kept in the
 // layout, listed in NAME.json ("covered_by_came") and named in a warning.
 void CheckPiecesUnderCame(const CoreOptions& o, const Layout& layout, const std::vector<int>& gone) {
-  if (gone.size() * 20 <= layout.cells.size()) return;
+  const size_t cells = static_cast<size_t>(layout.subdivision.cell_count());
+  if (gone.size() * 20 <= cells) return;
   throw InputError("--came: the " + Approx2(o.came) + " mm came face covers " + std::to_string(gone.size()) +
-                   " of " + std::to_string(layout.cells.size()) + " pieces entirely (cells " + IdList(gone, 5) +
+                   " of " + std::to_string(cells) + " pieces entirely (cells " + IdList(gone, 5) +
                    "): lower --came, raise --cell or lower --jitter");
 }
 
@@ -319,7 +321,7 @@ int RunWindow(CoreOptions& o, long long max_memory_mb) {
   std::unique_ptr<OutputSet> out;
   if (!o.formats.empty()) out = std::make_unique<OutputSet>(o.out);
   Layout layout = ComputeCells(outline, lattice, co);
-  if (layout.cells.empty()) throw InputError("--size/--cell: the window has no cells");
+  if (layout.subdivision.empty()) throw InputError("--size/--cell: the window has no cells");
   const std::vector<int> under_came = PiecesUnderCame(o, layout);
   CheckPiecesUnderCame(o, layout, under_came);
   const auto t_cells = std::chrono::steady_clock::now();
@@ -342,7 +344,7 @@ int RunWindow(CoreOptions& o, long long max_memory_mb) {
   if (!o.quiet) {
     std::string extra;
     for (const auto& s : ctx.summary) extra += ", " + s;
-    std::printf("glassgen: %s: %zu cells (%.3f s cells, %.3f s total)%s\n", o.name.c_str(), layout.cells.size(),
+    std::printf("glassgen: %s: %zu cells (%.3f s cells, %.3f s total)%s\n", o.name.c_str(), static_cast<size_t>(layout.subdivision.cell_count()),
                 std::chrono::duration<double>(t_cells - t0).count(), std::chrono::duration<double>(t1 - t0).count(),
                 extra.c_str());
   }

@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <tuple>
-#include <unordered_map>
 
 #include <CLI/CLI.hpp>
 
@@ -139,6 +137,8 @@ void TriangulateRing(const Polygon& P, const Polygon& I, double min_area, std::v
     if (outer_step) {
       Vec2 p0 = P[a % n], p1 = P[(a + 1) % n], v = inner(q);
       f.poly = {p0, p1, v};
+      f.from[0] = static_cast<int>(a % n), f.from[1] = static_cast<int>((a + 1) % n);
+      f.from[2] = -1 - static_cast<int>((b0 + q) % m);
       f.ridge = 2;
       f.inward = InwardNormal(p0, p1);
       f.edge = static_cast<int>(a % n);
@@ -146,6 +146,8 @@ void TriangulateRing(const Polygon& P, const Polygon& I, double min_area, std::v
     } else {
       Vec2 o = P[a % n], v0 = inner(q), v1 = inner(q + 1);
       f.poly = {o, v1, v0};
+      f.from[0] = static_cast<int>(a % n);
+      f.from[1] = -1 - static_cast<int>((b0 + q + 1) % m), f.from[2] = -1 - static_cast<int>((b0 + q) % m);
       f.ridge = 1;
       f.inward = InwardNormal(v0, v1);
       f.edge = -1;
@@ -164,7 +166,8 @@ void TriangulateRing(const Polygon& P, const Polygon& I, double min_area, std::v
 
 CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
   CameGeometry geo;
-  geo.cells.resize(layout.cells.size());
+  const Subdivision& sub = layout.subdivision;
+  geo.cells.resize(static_cast<size_t>(sub.cell_count()));
   const double face = params.face > 0 ? params.face : 0;
   // The outline carries at least half a came (every piece is leaded all
   // round), as the image layers' lead does: max(border_came, came / 2).
@@ -183,13 +186,13 @@ CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
       Vec2 nrm{e.y / len, -e.x / len};
       band.push_back({nrm, Dot(nrm, a) - border});
     }
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const Cell& c = layout.cells[id];
+  for (size_t id = 0; id < geo.cells.size(); ++id) {
+    const CellView c = sub.cell(static_cast<int>(id));
     CameCell& out = geo.cells[id];
-    const Polygon& P = c.polygon;
+    const Polygon P = c.polygon();
     const size_t n = P.size();
     std::vector<double> dist(n);
-    for (size_t k = 0; k < n; ++k) dist[k] = c.edge_neighbors[k] == kBorder ? border : face / 2;
+    for (size_t k = 0; k < n; ++k) dist[k] = c.across(static_cast<int>(k)) == kBorder ? border : face / 2;
     LabeledPolygon in = detail::InsetPerEdge(P, dist);
     for (const auto& [nrm, off] : band) {
       if (in.vertices.empty()) break;
@@ -202,6 +205,7 @@ CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
       for (size_t k = 0; k < n; ++k) {
         CameFacet f;
         f.poly = {P[k], P[(k + 1) % n], ctr};
+        f.from[0] = static_cast<int>(k), f.from[1] = static_cast<int>((k + 1) % n), f.from[2] = kCentroid;
         f.ridge = 3;
         f.inward = InwardNormal(P[k], P[(k + 1) % n]);
         f.edge = static_cast<int>(k);
@@ -262,95 +266,138 @@ void Tri(std::string& s, size_t a, size_t b, size_t c) {
   s.append(buf, static_cast<size_t>(len));
 }
 
-// One mesh2 of the facets of cells [first, last).
-std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const Num& num,
-                    size_t first, size_t last) {
-  const double zr = p.depth / 2, zf = zr * (1 - kFlangeDrop);
+// A mesh2 under construction. Vertices are named, not matched: a cell's
+// ring vertex by its subdivision id (so neighbouring cells' facets share it
+// and the mesh is watertight by construction), inset vertices and the
+// centroid per cell; each at one of four heights.
+class Mesh {
+ public:
+  Mesh(const Layout& layout, const CameParams& p)
+      : sub_(layout.subdivision), zr_(p.depth / 2), zf_(p.depth / 2 * (1 - kFlangeDrop)),
+        ring_slot_(2 * static_cast<size_t>(layout.subdivision.vertex_count()), -1) {}
+
+  void AddCell(int id, const CameCell& cc);
+  std::string Sdl(const Num& num) const;
+
+ private:
   struct V3 { double x, y, z; };
-  std::vector<V3> verts, normals = {{0, 0, -1}, {0, 0, 1}};
   struct Face { size_t v[3], n[3]; };
-  std::vector<Face> faces;
-  // Vertices are shared between facets (and cells) when bit-identical.
-  struct KeyHash {
-    size_t operator()(const std::tuple<double, double, double>& k) const {
-      std::hash<double> h;
-      return h(std::get<0>(k)) * 0x9E3779B97F4A7C15ull ^ h(std::get<1>(k)) * 0xC2B2AE3D27D4EB4Full ^ h(std::get<2>(k));
-    }
-  };
-  std::unordered_map<std::tuple<double, double, double>, size_t, KeyHash> index;
-  auto vert = [&](Vec2 q, double z) {
-    auto [it, fresh] = index.emplace(std::make_tuple(q.x, q.y, z), verts.size());
-    if (fresh) verts.push_back({q.x, q.y, z});
-    return it->second;
-  };
-  auto normal = [&](double x, double y, double z) {
-    double l = std::sqrt(x * x + y * y + z * z);
-    normals.push_back({x / l, y / l, z / l});
-    return normals.size() - 1;
-  };
-  for (size_t id = first; id < last; ++id) {
-    const CameCell& cc = geo.cells[id];
-    if (cc.facets.empty()) continue;
-    for (const CameFacet& f : cc.facets) {
-      // Front and back copies of the facet; ridge vertices first, then flange.
-      // Rounding: the normal is vertical on the ridge and tilted twice the
-      // facet's slope on the flange edge.
-      const bool flat = f.ridge >= 3 || !(f.width > 0);
-      const double k = flat ? 0 : 2 * (zr - zf) / f.width;
-      const size_t nf = flat ? 0 : normal(k * f.inward.x, k * f.inward.y, -1);
-      const size_t nb = flat ? 1 : normal(k * f.inward.x, k * f.inward.y, 1);
-      size_t front[3], back[3], nfront[3], nback[3];
-      for (size_t q = 0; q < 3; ++q) {
-        bool ridge = static_cast<int>(q) < f.ridge;
-        front[q] = vert(f.poly[q], ridge ? -zr : -zf);
-        back[q] = vert(f.poly[q], ridge ? zr : zf);
-        nfront[q] = ridge ? 0 : nf;
-        nback[q] = ridge ? 1 : nb;
-      }
-      faces.push_back({{front[0], front[1], front[2]}, {nfront[0], nfront[1], nfront[2]}});
-      faces.push_back({{back[0], back[2], back[1]}, {nback[0], nback[2], nback[1]}});
-    }
-    // Flange walls down to the glass, facing into the opening.
-    const Polygon& in = cc.inset;
-    for (size_t q = 0; q < in.size(); ++q) {
-      Vec2 v0 = in[q], v1 = in[(q + 1) % in.size()];
-      Vec2 nv = InwardNormal(v0, v1);
-      if (nv.x == 0 && nv.y == 0) continue;
-      const size_t w = normal(nv.x, nv.y, 0);
-      size_t a0 = vert(v0, -zf), a1 = vert(v1, -zf), b0 = vert(v0, zf), b1 = vert(v1, zf);
-      faces.push_back({{a0, a1, b1}, {w, w, w}});
-      faces.push_back({{a0, b1, b0}, {w, w, w}});
-    }
-    // Outline walls: the outside of the border came.
-    const Cell& c = layout.cells[id];
-    for (size_t e = 0; e < c.polygon.size(); ++e) {
-      if (c.edge_neighbors[e] != kBorder) continue;
-      Vec2 p0 = c.polygon[e], p1 = c.polygon[(e + 1) % c.polygon.size()];
-      Vec2 nv = InwardNormal(p0, p1);
-      if (nv.x == 0 && nv.y == 0) continue;
-      const size_t w = normal(-nv.x, -nv.y, 0);
-      size_t a0 = vert(p0, -zr), a1 = vert(p1, -zr), b0 = vert(p0, zr), b1 = vert(p1, zr);
-      faces.push_back({{a0, b1, a1}, {w, w, w}});
-      faces.push_back({{a0, b0, b1}, {w, w, w}});
-    }
+  // Vertex `from` (CameFacet::from) of cell c on the front (back = false) or back.
+  size_t Vertex(const CellView& c, const CameCell& cc, int from, bool back);
+  size_t Normal(double x, double y, double z) {
+    const double l = std::sqrt(x * x + y * y + z * z);
+    normals_.push_back({x / l, y / l, z / l});
+    return normals_.size() - 1;
   }
-  std::string s = "mesh2 {\n  vertex_vectors { " + std::to_string(verts.size()) + ",\n";
-  for (const V3& v : verts) {
+  void AddFacet(const CellView& c, const CameCell& cc, const CameFacet& f);
+  void AddWall(size_t a0, size_t a1, size_t b0, size_t b1, size_t normal) {
+    faces_.push_back({{a0, a1, b1}, {normal, normal, normal}});
+    faces_.push_back({{a0, b1, b0}, {normal, normal, normal}});
+  }
+
+  const Subdivision& sub_;
+  double zr_, zf_;
+  std::vector<V3> verts_, normals_ = {{0, 0, -1}, {0, 0, 1}};
+  std::vector<Face> faces_;
+  std::vector<int64_t> ring_slot_;   // subdivision vertex * 2 + back -> mesh vertex
+  std::vector<int64_t> cell_slot_;   // this cell's inset vertices (2 per), then the centroid (2)
+};
+
+size_t Mesh::Vertex(const CellView& c, const CameCell& cc, int from, bool back) {
+  int64_t* slot;
+  Vec2 q;
+  double z;
+  if (from >= 0) {
+    const size_t v = static_cast<size_t>(c.vertex_id(from));
+    slot = &ring_slot_[2 * v + back];
+    q = c.vertex(from), z = zr_;
+  } else if (from == kCentroid) {
+    slot = &cell_slot_[2 * cc.inset.size() + back];
+    q = Centroid(c.polygon()), z = zr_;
+  } else {
+    const size_t i = static_cast<size_t>(-1 - from);
+    slot = &cell_slot_[2 * i + back];
+    q = cc.inset[i], z = zf_;
+  }
+  if (*slot < 0) {
+    *slot = static_cast<int64_t>(verts_.size());
+    verts_.push_back({q.x, q.y, back ? z : -z});
+  }
+  return static_cast<size_t>(*slot);
+}
+
+// Front and back copies of a facet; ridge vertices first, then flange.
+// Rounding: the normal is vertical on the ridge and tilted twice the facet's
+// slope on the flange edge.
+void Mesh::AddFacet(const CellView& c, const CameCell& cc, const CameFacet& f) {
+  const bool flat = f.ridge >= 3 || !(f.width > 0);
+  const double k = flat ? 0 : 2 * (zr_ - zf_) / f.width;
+  const size_t nf = flat ? 0 : Normal(k * f.inward.x, k * f.inward.y, -1);
+  const size_t nb = flat ? 1 : Normal(k * f.inward.x, k * f.inward.y, 1);
+  size_t front[3], back[3], nfront[3], nback[3];
+  for (size_t q = 0; q < 3; ++q) {
+    const bool ridge = static_cast<int>(q) < f.ridge;
+    front[q] = Vertex(c, cc, f.from[q], false);
+    back[q] = Vertex(c, cc, f.from[q], true);
+    nfront[q] = ridge ? 0 : nf;
+    nback[q] = ridge ? 1 : nb;
+  }
+  faces_.push_back({{front[0], front[1], front[2]}, {nfront[0], nfront[1], nfront[2]}});
+  faces_.push_back({{back[0], back[2], back[1]}, {nback[0], nback[2], nback[1]}});
+}
+
+void Mesh::AddCell(int id, const CameCell& cc) {
+  const CellView c = sub_.cell(id);
+  cell_slot_.assign(2 * cc.inset.size() + 2, -1);
+  for (const CameFacet& f : cc.facets) AddFacet(c, cc, f);
+  // Flange walls down to the glass, facing into the opening.
+  const int m = static_cast<int>(cc.inset.size());
+  for (int q = 0; q < m; ++q) {
+    const int q1 = (q + 1) % m;
+    const Vec2 nv = InwardNormal(cc.inset[static_cast<size_t>(q)], cc.inset[static_cast<size_t>(q1)]);
+    if (nv.x == 0 && nv.y == 0) continue;
+    const size_t w = Normal(nv.x, nv.y, 0);
+    AddWall(Vertex(c, cc, -1 - q, false), Vertex(c, cc, -1 - q1, false), Vertex(c, cc, -1 - q, true),
+            Vertex(c, cc, -1 - q1, true), w);
+  }
+  // Outline walls: the outside of the border came.
+  for (int e = 0; e < c.size(); ++e) {
+    if (c.across(e) != kBorder) continue;
+    const int e1 = (e + 1) % c.size();
+    const Vec2 nv = InwardNormal(c.vertex(e), c.vertex(e1));
+    if (nv.x == 0 && nv.y == 0) continue;
+    const size_t w = Normal(-nv.x, -nv.y, 0);
+    AddWall(Vertex(c, cc, e, false), Vertex(c, cc, e, true), Vertex(c, cc, e1, false), Vertex(c, cc, e1, true), w);
+  }
+}
+
+std::string Mesh::Sdl(const Num& num) const {
+  std::string s = "mesh2 {\n  vertex_vectors { " + std::to_string(verts_.size()) + ",\n";
+  for (const V3& v : verts_) {
     num.Vec(s, v.x, v.y, v.z);
     s += ",\n";
   }
-  s += "  }\n  normal_vectors { " + std::to_string(normals.size()) + ",\n";
-  for (const V3& v : normals) {
+  s += "  }\n  normal_vectors { " + std::to_string(normals_.size()) + ",\n";
+  for (const V3& v : normals_) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "<%.6f,%.6f,%.6f>,\n", v.x, v.y, v.z);
     s += buf;
   }
-  s += "  }\n  face_indices { " + std::to_string(faces.size()) + ",\n";
-  for (const Face& f : faces) Tri(s, f.v[0], f.v[1], f.v[2]);
-  s += "  }\n  normal_indices { " + std::to_string(faces.size()) + ",\n";
-  for (const Face& f : faces) Tri(s, f.n[0], f.n[1], f.n[2]);
+  s += "  }\n  face_indices { " + std::to_string(faces_.size()) + ",\n";
+  for (const Face& f : faces_) Tri(s, f.v[0], f.v[1], f.v[2]);
+  s += "  }\n  normal_indices { " + std::to_string(faces_.size()) + ",\n";
+  for (const Face& f : faces_) Tri(s, f.n[0], f.n[1], f.n[2]);
   s += "  }\n";
   return s;
+}
+
+// One mesh2 of the facets of cells [first, last).
+std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const Num& num,
+                    size_t first, size_t last) {
+  Mesh mesh(layout, p);
+  for (size_t id = first; id < last; ++id)
+    if (!geo.cells[id].facets.empty()) mesh.AddCell(static_cast<int>(id), geo.cells[id]);
+  return mesh.Sdl(num);
 }
 
 std::string PrismSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const Num& num, size_t& objects) {
@@ -359,7 +406,7 @@ std::string PrismSdl(const Layout& layout, const CameGeometry& geo, const CamePa
   for (size_t id = 0; id < geo.cells.size(); ++id) {
     const CameCell& cc = geo.cells[id];
     if (cc.facets.empty()) continue;
-    const Polygon& clean = layout.cells[id].polygon;
+    const Polygon clean = layout.subdivision.cell(static_cast<int>(id)).polygon();
     const size_t count = clean.size() + 1 + (cc.inset.empty() ? 0 : cc.inset.size() + 1);
     s += "  prism { linear_sweep linear_spline ";
     num.Put(s, -zr);
@@ -382,13 +429,12 @@ std::string PrismSdl(const Layout& layout, const CameGeometry& geo, const CamePa
 std::string BoxSdl(const Layout& layout, const CameParams& p, const Num& num, size_t& objects) {
   const double zr = p.depth / 2, w = p.face, b = p.face > 0 ? std::max(p.border, p.face / 2) : 0;
   std::string s;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const Cell& c = layout.cells[id];
-    const size_t n = c.polygon.size();
-    for (size_t k = 0; k < n; ++k) {
-      const int nb = c.edge_neighbors[k];
-      if (nb != kBorder && nb < static_cast<int>(id)) continue;  // each shared edge once
-      Vec2 a = c.polygon[k], e = c.polygon[(k + 1) % n] - a;
+  for (CellView c : layout.subdivision.cells()) {
+    const int n = c.size();
+    for (int k = 0; k < n; ++k) {
+      const int nb = c.across(k);
+      if (nb != kBorder && nb < c.id()) continue;  // each shared edge once
+      Vec2 a = c.vertex(k), e = c.vertex((k + 1) % n) - a;
       double len = Length(e);
       if (len == 0) continue;
       double cs = e.x / len, sn = e.y / len, y0, y1, x0 = 0, x1 = len;
@@ -399,8 +445,8 @@ std::string BoxSdl(const Layout& layout, const CameParams& p, const Num& num, si
         if (!(w > 0)) continue;
         y0 = -w / 2, y1 = w / 2;
         // Extend into joints, not past the outline.
-        if (c.edge_neighbors[(k + n - 1) % n] != kBorder) x0 = -w / 2;
-        if (c.edge_neighbors[(k + 1) % n] != kBorder) x1 = len + w / 2;
+        if (c.across((k + n - 1) % n) != kBorder) x0 = -w / 2;
+        if (c.across((k + 1) % n) != kBorder) x1 = len + w / 2;
       }
       s += "  box { ";
       num.Vec(s, x0, y0, -zr);

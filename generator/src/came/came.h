@@ -54,7 +54,12 @@ struct CameFacet {
   Vec2 inward;      // unit normal of the edge the facet slopes from, pointing toward the glass
   double width = 0; // ridge-to-flange distance across the facet, mm
   int edge = -1;    // cell edge index the facet stands on, or -1
+  // Where each vertex of `poly` comes from, so meshes share vertices by id:
+  // k >= 0 the cell's ring vertex k (shared with the neighbours), -1 - q the
+  // inset vertex q, kCentroid the cell's centroid (flat fan).
+  int from[3] = {0, 0, 0};
 };
+constexpr int kCentroid = -1000000;
 
 struct CameCell {
   Polygon inset;                   // the visible glass (empty when the cell is all lead)

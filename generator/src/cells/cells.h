@@ -5,11 +5,15 @@
 // predicate on exactly represented local coordinates, so the neighbour
 // relation equals that of the true diagram, four or more cocircular sites
 // give one vertex (no zero-length edges), and cells computed in different
-// local frames agree. Vertices are rounded circumcentres (error ~1e-15
-// lattice units). Cells are ordered by lattice row, then column; ids are
-// their indices.
+// local frames agree. Every vertex is computed once, from its canonical
+// generators in one frame, so cells that share it share its id and double:
+// Voronoi vertices are rounded circumcentres (error ~1e-15 lattice units) of
+// the three smallest lattice labels of the sites there, clip vertices are
+// interpolated along the edge as the lower cell sees it. Cells are ordered
+// by lattice row, then column; ids are their indices.
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "geom/geometry.h"
@@ -23,19 +27,13 @@ namespace glassgen {
 // the vertex accuracy verify checks, and glassgen and verify both apply it.
 extern const double kMinEdge;
 
-struct Cell {
-  int64_t i = 0, j = 0;             // lattice index, window-relative (absolute = origin + i)
-  Vec2 site;                         // mm, window frame
-  Polygon polygon;                   // mm, counter-clockwise, clipped to the outline
-  std::vector<int> edge_neighbors;   // per edge k (vertex k -> k+1): neighbour id or kBorder
-  std::vector<int> neighbors;        // sorted ids sharing an edge of positive length
-  double area = 0;                   // mm^2
-};
-
+// The window's cells: outline, lattice and the subdivision (cell ids in
+// lattice row order, then column; index[c] is the window-relative lattice
+// index; vertices each once, shared by exact key).
 struct Layout {
   Outline outline;
   Lattice lattice;
-  std::vector<Cell> cells;
+  Subdivision subdivision;
 };
 
 enum class NeighborSearch {

@@ -22,8 +22,8 @@ using Key = std::pair<int64_t, int64_t>;  // (i, j) window-relative
 
 }  // namespace
 
-Layout ComputeCellsCgal(const Outline& outline, const Lattice& lattice) {
-  Layout out{outline, lattice, {}};
+std::vector<ReferenceCell> ComputeCellsCgal(const Outline& outline, const Lattice& lattice) {
+  std::vector<ReferenceCell> out;
   const int64_t nx = static_cast<int64_t>(std::ceil(outline.width / lattice.cell_w));
   const int64_t ny = static_cast<int64_t>(std::ceil(outline.height / lattice.cell_h));
   // Sites of cells that can reach the window lie within 2 lattice cells of
@@ -89,89 +89,99 @@ Layout ComputeCellsCgal(const Outline& outline, const Lattice& lattice) {
   int next_id = 0;
   for (size_t k = 0; k < pts.size(); ++k)
     if (has[k]) id_of[k] = next_id++;
-  out.cells.reserve(static_cast<size_t>(next_id));
+  out.reserve(static_cast<size_t>(next_id));
   for (size_t k = 0; k < pts.size(); ++k) {
     if (!has[k]) continue;
     const LabeledPolygon& p = raw[k];
-    Cell c;
-    c.i = static_cast<int64_t>(k % static_cast<size_t>(gw)) - m;
-    c.j = static_cast<int64_t>(k / static_cast<size_t>(gw)) - m;
-    c.site = lattice.ToMm(lattice.Site(c.i, c.j));
+    ReferenceCell c;
+    c.index.i = static_cast<int64_t>(k % static_cast<size_t>(gw)) - m;
+    c.index.j = static_cast<int64_t>(k / static_cast<size_t>(gw)) - m;
     for (size_t e = 0; e < p.vertices.size(); ++e) {
       c.polygon.push_back(lattice.ToMm(p.vertices[e]));
-      int nb = p.labels[e] >= 0 ? id_of[static_cast<size_t>(p.labels[e])] : kBorder;
-      c.edge_neighbors.push_back(nb);
+      const int nb = p.labels[e] >= 0 ? id_of[static_cast<size_t>(p.labels[e])] : kBorder;
       if (nb >= 0) c.neighbors.push_back(nb);
     }
     std::sort(c.neighbors.begin(), c.neighbors.end());
     c.neighbors.erase(std::unique(c.neighbors.begin(), c.neighbors.end()), c.neighbors.end());
     c.area = SignedArea(c.polygon);
-    out.cells.push_back(std::move(c));
+    out.push_back(std::move(c));
   }
   return out;
 }
 
+namespace {
+
+// Same vertices up to a cyclic shift; the largest deviation (lattice units).
+double VertexDeviation(const Polygon& a, const Polygon& b, double sx, double sy) {
+  const size_t n = a.size();
+  auto dist = [&](Vec2 p, Vec2 q) { return std::hypot((p.x - q.x) * sx, (p.y - q.y) * sy); };
+  size_t shift = 0;
+  double best = INFINITY;
+  for (size_t k = 0; k < n; ++k) {
+    const double d = dist(a[0], b[k]);
+    if (d < best) best = d, shift = k;
+  }
+  double dev = 0;
+  for (size_t k = 0; k < n; ++k) dev = std::max(dev, dist(a[k], b[(k + shift) % n]));
+  return dev;
+}
+
+}  // namespace
+
 VerifyReport VerifyLayout(const Layout& layout, double tol) {
   VerifyReport r;
   const Lattice& L = layout.lattice;
-  Layout ref = ComputeCellsCgal(layout.outline, L);
+  const Subdivision& sub = layout.subdivision;
+  const std::vector<ReferenceCell> ref = ComputeCellsCgal(layout.outline, L);
   auto note = [&](const std::string& s) {
     if (r.first_problem.empty()) r.first_problem = s;
   };
-  std::map<Key, int> ref_id;
-  for (size_t k = 0; k < ref.cells.size(); ++k) ref_id[{ref.cells[k].i, ref.cells[k].j}] = static_cast<int>(k);
-  std::map<Key, int> lay_id;
-  for (size_t k = 0; k < layout.cells.size(); ++k) lay_id[{layout.cells[k].i, layout.cells[k].j}] = static_cast<int>(k);
+  r.topology = CheckSubdivision(sub);
+  if (!r.topology.empty()) note("topology: " + r.topology);
+  std::map<Key, int> ref_id, lay_id;
+  for (size_t k = 0; k < ref.size(); ++k) ref_id[{ref[k].index.i, ref[k].index.j}] = static_cast<int>(k);
+  for (CellView c : sub.cells()) lay_id[{c.index().i, c.index().j}] = c.id();
   auto key_name = [](Key k) { return "(" + std::to_string(k.first) + ", " + std::to_string(k.second) + ")"; };
   for (auto& [k, id] : ref_id)
     if (!lay_id.count(k)) ++r.missing_cells, note("cell at lattice " + key_name(k) + " is missing from the layout");
   double area_sum = 0;
   const double sx = 1 / L.cell_w, sy = 1 / L.cell_h;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const Cell& c = layout.cells[id];
-    const Key key{c.i, c.j};
-    area_sum += c.area * sx * sy;
+  for (CellView c : sub.cells()) {
+    const std::string cell = "cell " + std::to_string(c.id());
+    const Key key{c.index().i, c.index().j};
+    area_sum += c.area() * sx * sy;
     auto it = ref_id.find(key);
     if (it == ref_id.end()) {
       ++r.missing_cells;
-      note("layout cell " + std::to_string(id) + " at lattice " + key_name(key) + " has no CGAL cell");
+      note("layout " + cell + " at lattice " + key_name(key) + " has no CGAL cell");
       continue;
     }
-    const Cell& rc = ref.cells[static_cast<size_t>(it->second)];
+    const ReferenceCell& rc = ref[static_cast<size_t>(it->second)];
     ++r.cells_compared;
-    Vec2 s = L.Site(c.i, c.j);
-    if (std::fabs(c.site.x * sx - s.x) > tol || std::fabs(c.site.y * sy - s.y) > tol)
-      ++r.site_mismatches, note("cell " + std::to_string(id) + ": site differs from the lattice's");
+    const Vec2 s = L.Site(key.first, key.second);
+    if (std::fabs(c.site().x * sx - s.x) > tol || std::fabs(c.site().y * sy - s.y) > tol)
+      ++r.site_mismatches, note(cell + ": site differs from the lattice's");
     // Neighbours by lattice index.
     std::vector<Key> a, b;
-    for (int n : c.neighbors) {
-      if (n < 0 || static_cast<size_t>(n) >= layout.cells.size()) { a.push_back({INT64_MIN, n}); continue; }
-      a.push_back({layout.cells[static_cast<size_t>(n)].i, layout.cells[static_cast<size_t>(n)].j});
+    for (int n : c.Neighbors()) {
+      if (n < 0 || n >= sub.cell_count()) { a.push_back({INT64_MIN, n}); continue; }
+      a.push_back({sub.index[static_cast<size_t>(n)].i, sub.index[static_cast<size_t>(n)].j});
     }
-    for (int n : rc.neighbors) b.push_back({ref.cells[static_cast<size_t>(n)].i, ref.cells[static_cast<size_t>(n)].j});
+    for (int n : rc.neighbors) b.push_back({ref[static_cast<size_t>(n)].index.i, ref[static_cast<size_t>(n)].index.j});
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
-    if (a != b) ++r.neighbor_mismatches, note("cell " + std::to_string(id) + " at lattice " + key_name(key) + ": neighbour sets differ");
+    if (a != b) ++r.neighbor_mismatches, note(cell + " at lattice " + key_name(key) + ": neighbour sets differ");
     // Vertices: same count, matched cyclically from the nearest start.
-    if (c.polygon.size() != rc.polygon.size()) {
+    const Polygon poly = c.polygon();
+    if (poly.size() != rc.polygon.size()) {
       ++r.vertex_count_mismatches;
-      note("cell " + std::to_string(id) + ": " + std::to_string(c.polygon.size()) + " vertices, CGAL " +
-           std::to_string(rc.polygon.size()));
+      note(cell + ": " + std::to_string(poly.size()) + " vertices, CGAL " + std::to_string(rc.polygon.size()));
       continue;
     }
-    const size_t n = c.polygon.size();
-    auto dist = [&](Vec2 p, Vec2 q) { return std::hypot((p.x - q.x) * sx, (p.y - q.y) * sy); };
-    size_t shift = 0;
-    double best = INFINITY;
-    for (size_t k = 0; k < n; ++k) {
-      double d = dist(c.polygon[0], rc.polygon[k]);
-      if (d < best) best = d, shift = k;
-    }
-    double dev = 0;
-    for (size_t k = 0; k < n; ++k) dev = std::max(dev, dist(c.polygon[k], rc.polygon[(k + shift) % n]));
+    const double dev = VertexDeviation(poly, rc.polygon, sx, sy);
     r.max_vertex_dev = std::max(r.max_vertex_dev, dev);
-    if (dev > tol) note("cell " + std::to_string(id) + ": vertex deviation " + std::to_string(dev));
-    r.max_area_error = std::max(r.max_area_error, std::fabs(c.area - rc.area) * sx * sy);
+    if (dev > tol) note(cell + ": vertex deviation " + std::to_string(dev));
+    r.max_area_error = std::max(r.max_area_error, std::fabs(c.area() - rc.area) * sx * sy);
   }
   const double outline_area = layout.outline.Area() * sx * sy;
   r.area_sum_rel_error = std::fabs(area_sum - outline_area) / outline_area;

@@ -90,9 +90,10 @@ std::vector<uint32_t> ImageColors(const Layout& layout, const std::string& path)
     for (int k = 0; k < 3; ++k) out[k] = lin(p[nch >= 3 ? k : 0]);
   };
   const double W = layout.outline.width, H = layout.outline.height;
-  std::vector<uint32_t> colors(layout.cells.size());
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const Polygon& poly = layout.cells[id].polygon;
+  const Subdivision& sub = layout.subdivision;
+  std::vector<uint32_t> colors(static_cast<size_t>(sub.cell_count()));
+  for (size_t id = 0; id < colors.size(); ++id) {
+    const Polygon poly = sub.cell(static_cast<int>(id)).polygon();
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300, cx = 0, cy = 0;
     for (Vec2 v : poly) {
       x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
@@ -124,11 +125,12 @@ std::vector<uint32_t> ImageColors(const Layout& layout, const std::string& path)
 // Smallest-last order: planar graphs have degeneracy <= 5, so greedy colouring
 // in the reverse of this order needs at most 6 bands.
 std::vector<int> SmallestLastOrder(const Layout& layout) {
-  const size_t n = layout.cells.size();
+  const Subdivision& sub = layout.subdivision;
+  const size_t n = static_cast<size_t>(sub.cell_count());
   std::vector<int> deg(n);
   std::set<std::pair<int, int>> queue;
   for (size_t k = 0; k < n; ++k) {
-    deg[k] = static_cast<int>(layout.cells[k].neighbors.size());
+    deg[k] = static_cast<int>(sub.cell(static_cast<int>(k)).Neighbors().size());
     queue.insert({deg[k], static_cast<int>(k)});
   }
   std::vector<char> removed(n, 0);
@@ -139,7 +141,7 @@ std::vector<int> SmallestLastOrder(const Layout& layout) {
     queue.erase(queue.begin());
     removed[static_cast<size_t>(v)] = 1;
     order.push_back(v);
-    for (int u : layout.cells[static_cast<size_t>(v)].neighbors) {
+    for (int u : sub.cell(v).Neighbors()) {
       if (removed[static_cast<size_t>(u)]) continue;
       queue.erase({deg[static_cast<size_t>(u)], u});
       queue.insert({--deg[static_cast<size_t>(u)], u});
@@ -180,7 +182,8 @@ double UdnValue(int64_t I, int64_t J, double u, double v, uint64_t key) {
 }
 
 CellColors ComputeColors(const Layout& layout, const ColorOptions& o) {
-  const size_t n = layout.cells.size();
+  const Subdivision& sub = layout.subdivision;
+  const size_t n = static_cast<size_t>(sub.cell_count());
   CellColors out;
   out.values.resize(n);
   out.colors.resize(n);
@@ -201,7 +204,7 @@ CellColors ComputeColors(const Layout& layout, const ColorOptions& o) {
     return out;
   }
   for (size_t id = 0; id < n; ++id) {
-    const Cell& c = layout.cells[id];
+    const CellIndex c = sub.index[id];
     const int64_t I = l.origin_i + c.i, J = l.origin_j + c.j;
     if (o.source == ColorSource::Udn) {
       Vec2 off = l.SiteOffset(c.i, c.j);
@@ -221,7 +224,7 @@ CellColors ComputeColors(const Layout& layout, const ColorOptions& o) {
       for (int k = 0; k < bands && chosen < 0; ++k) {
         int b = (b0 + k) % bands;
         bool used = false;
-        for (int u : layout.cells[id].neighbors) used = used || band[static_cast<size_t>(u)] == b;
+        for (int u : sub.cell(static_cast<int>(id)).Neighbors()) used = used || band[static_cast<size_t>(u)] == b;
         if (!used) chosen = k;
       }
       if (chosen < 0)

@@ -27,6 +27,12 @@ Polygon CellView::polygon() const {
   return p;
 }
 
+std::vector<int> CellView::Across() const {
+  std::vector<int> out(static_cast<size_t>(n_));
+  for (int k = 0; k < n_; ++k) out[static_cast<size_t>(k)] = across(k);
+  return out;
+}
+
 std::vector<int> CellView::Neighbors() const {
   std::vector<int> out;
   for (int k = 0; k < n_; ++k)
@@ -273,9 +279,11 @@ Kept CollapseRuns(const std::vector<uint32_t>& begin, const std::vector<int>& vi
   return out;
 }
 
+}  // namespace detail
+
 // Twin of every interior half-edge: the half-edge of the cell across that
 // points back (two convex cells share at most one edge).
-void FindTwins(Subdivision& s) {
+void LinkTwins(Subdivision& s) {
   s.twin.assign(s.ring.size(), -1);
   for (int c = 0; c < s.cell_count(); ++c)
     for (int h = s.ring_begin[static_cast<size_t>(c)]; h < s.ring_begin[static_cast<size_t>(c) + 1]; ++h) {
@@ -288,8 +296,6 @@ void FindTwins(Subdivision& s) {
         }
     }
 }
-
-}  // namespace detail
 
 Subdivision SubdivisionBuilder::Finish(const SubdivisionOptions& opt) && {
   const LabelIndex lookup(labels_);
@@ -325,7 +331,7 @@ Subdivision SubdivisionBuilder::Finish(const SubdivisionOptions& opt) && {
   }
   s.areas.resize(s.sites.size());
   for (int c = 0; c < s.cell_count(); ++c) s.areas[static_cast<size_t>(c)] = SignedArea(s.cell(c).polygon());
-  detail::FindTwins(s);
+  LinkTwins(s);
   *this = {};
   return s;
 }

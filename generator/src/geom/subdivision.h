@@ -54,6 +54,7 @@ class CellView {
   double area() const;
   Polygon polygon() const;          // a copy of the vertex positions, CCW
   std::vector<int> Neighbors() const;  // sorted distinct cells across an edge
+  std::vector<int> Across() const;     // across(k) for every edge, a copy
 
  private:
   const Subdivision* s_;
@@ -95,6 +96,10 @@ class Subdivision {
   };
   Range cells() const { return {this}; }
 };
+
+// Sets twin[] from across[] (readers that get rings and neighbours from a
+// file use it; the builder does it itself).
+void LinkTwins(Subdivision& s);
 
 // Checks the structure's own invariants (offsets, ids in range, twins
 // pointing back, no vertex repeated in a ring). Returns "" or the first

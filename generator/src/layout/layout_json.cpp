@@ -15,7 +15,7 @@ std::string LayoutToJson(const Layout& layout, const LayoutJsonExtras& extras) {
   JsonWriter w;
   const Outline& o = layout.outline;
   const Lattice& l = layout.lattice;
-  w.str().reserve(layout.cells.size() * 400 + 4096);
+  w.str().reserve(static_cast<size_t>(layout.subdivision.cell_count()) * 440 + 4096);
   w.Raw("{").Key("format", false).String("glassgen-layout");
   w.Key("version").Int(1).Key("units").String("mm");
   w.Raw(",\n ").Key("window", false).Raw("{").Key("outline", false).String(ToString(o.kind));
@@ -30,29 +30,44 @@ std::string LayoutToJson(const Layout& layout, const LayoutJsonExtras& extras) {
   w.Key("jitter").Number(l.jitter).Key("seed").Int(static_cast<int64_t>(l.seed));
   w.Key("origin").Raw("[").Int(l.origin_i).Raw(", ").Int(l.origin_j).Raw("]}");
   for (const auto& [key, value] : extras.top_level) w.Raw(",\n ").Key(key.c_str(), false).Raw(value);
+  const Subdivision& sub = layout.subdivision;
+  // The shared vertex table; each cell's ring indexes it, and its polygon
+  // repeats the same doubles (polygon[k] == vertices[ring[k]]).
+  w.Raw(",\n ").Key("vertices", false).Raw("[");
+  for (int v = 0; v < sub.vertex_count(); ++v) {
+    if (v) w.Raw(v % 4 ? ", " : ",\n  ");
+    w.Point(sub.vertices[static_cast<size_t>(v)].x, sub.vertices[static_cast<size_t>(v)].y);
+  }
+  w.Raw("]");
   w.Raw(",\n ").Key("cells", false).Raw("[");
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const Cell& c = layout.cells[id];
-    w.Raw(id ? ",\n  {" : "\n  {").Key("id", false).Int(static_cast<int64_t>(id));
-    w.Key("lattice").Raw("[").Int(l.origin_i + c.i).Raw(", ").Int(l.origin_j + c.j).Raw("]");
-    w.Key("site").Point(c.site.x, c.site.y);
+  for (CellView c : sub.cells()) {
+    const int id = c.id();
+    w.Raw(id ? ",\n  {" : "\n  {").Key("id", false).Int(id);
+    w.Key("lattice").Raw("[").Int(l.origin_i + c.index().i).Raw(", ").Int(l.origin_j + c.index().j).Raw("]");
+    w.Key("site").Point(c.site().x, c.site().y);
     w.Key("polygon").Raw("[");
-    for (size_t k = 0; k < c.polygon.size(); ++k) {
+    for (int k = 0; k < c.size(); ++k) {
       if (k) w.Raw(", ");
-      w.Point(c.polygon[k].x, c.polygon[k].y);
+      w.Point(c.vertex(k).x, c.vertex(k).y);
     }
-    w.Raw("]").Key("area").Number(c.area).Key("neighbors").Raw("[");
-    for (size_t k = 0; k < c.neighbors.size(); ++k) {
+    w.Raw("]").Key("ring").Raw("[");
+    for (int k = 0; k < c.size(); ++k) {
       if (k) w.Raw(", ");
-      w.Int(c.neighbors[k]);
+      w.Int(c.vertex_id(k));
+    }
+    w.Raw("]").Key("area").Number(c.area()).Key("neighbors").Raw("[");
+    const std::vector<int> nb = c.Neighbors();
+    for (size_t k = 0; k < nb.size(); ++k) {
+      if (k) w.Raw(", ");
+      w.Int(nb[k]);
     }
     w.Raw("]").Key("edge_neighbors").Raw("[");
-    for (size_t k = 0; k < c.edge_neighbors.size(); ++k) {
+    for (int k = 0; k < c.size(); ++k) {
       if (k) w.Raw(", ");
-      w.Int(c.edge_neighbors[k]);
+      w.Int(c.across(k));
     }
     w.Raw("]");
-    if (extras.per_cell) extras.per_cell(static_cast<int>(id), w);
+    if (extras.per_cell) extras.per_cell(id, w);
     w.Raw("}");
   }
   w.Raw("\n]}\n");
@@ -65,6 +80,77 @@ Polygon ReadPolygon(const nlohmann::json& j) {
   Polygon p;
   for (const auto& v : j) p.push_back({v.at(0).get<double>(), v.at(1).get<double>()});
   return p;
+}
+
+std::string CellError(const std::string& path, size_t id, const std::string& why) {
+  return path + ": cell " + std::to_string(id) + ": " + why;
+}
+
+bool Finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+// One cell's ring: the file's shared vertex ids when it has them (checked
+// against the polygon bit for bit), else fresh vertices (older files).
+void ReadRing(const nlohmann::json& jc, const std::vector<Vec2>& table, size_t id, const std::string& path,
+              Subdivision& s) {
+  const Polygon poly = ReadPolygon(jc.at("polygon"));
+  for (Vec2 v : poly)
+    if (!Finite(v)) throw InputError(CellError(path, id, "non-finite polygon vertex"));
+  if (jc.contains("ring")) {
+    const auto ring = jc.at("ring").get<std::vector<int64_t>>();
+    if (ring.size() != poly.size()) throw InputError(CellError(path, id, "ring and polygon differ in length"));
+    for (size_t k = 0; k < ring.size(); ++k) {
+      if (ring[k] < 0 || ring[k] >= static_cast<int64_t>(table.size()))
+        throw InputError(CellError(path, id, "ring vertex id " + std::to_string(ring[k]) + " out of range"));
+      if (!(table[static_cast<size_t>(ring[k])] == poly[k]))
+        throw InputError(CellError(path, id, "polygon vertex " + std::to_string(k) + " is not vertices[ring[k]]"));
+      s.ring.push_back(static_cast<int32_t>(ring[k]));
+    }
+  } else {
+    for (Vec2 v : poly) {
+      s.ring.push_back(static_cast<int32_t>(s.vertices.size()));
+      s.vertices.push_back(v);
+    }
+  }
+  std::vector<int> en(poly.size(), kBorder);
+  if (jc.contains("edge_neighbors")) en = jc.at("edge_neighbors").get<std::vector<int>>();
+  if (en.size() != poly.size()) throw InputError(CellError(path, id, "edge_neighbors and polygon differ in length"));
+  s.across.insert(s.across.end(), en.begin(), en.end());
+  s.ring_begin.push_back(static_cast<int32_t>(s.ring.size()));
+}
+
+Subdivision ReadCells(const nlohmann::json& j, const Lattice& lattice, const std::string& path) {
+  Subdivision s;
+  std::vector<Vec2> table;
+  if (j.contains("vertices")) table = ReadPolygon(j.at("vertices"));
+  for (Vec2 v : table)
+    if (!Finite(v)) throw InputError(path + ": non-finite vertex in \"vertices\"");
+  s.vertices = table;
+  const int64_t kMaxIndex = int64_t(1) << 61;
+  for (const auto& jc : j.at("cells")) {
+    const size_t id = s.sites.size();
+    // Window-relative index, without signed overflow for hostile files.
+    const int64_t ai = jc.at("lattice").at(0).get<int64_t>(), aj = jc.at("lattice").at(1).get<int64_t>();
+    if (ai > kMaxIndex || ai < -kMaxIndex || aj > kMaxIndex || aj < -kMaxIndex)
+      throw InputError(CellError(path, id, "lattice index out of range"));
+    s.index.push_back({ai - lattice.origin_i, aj - lattice.origin_j});
+    const Vec2 site{jc.at("site").at(0).get<double>(), jc.at("site").at(1).get<double>()};
+    if (!Finite(site)) throw InputError(CellError(path, id, "non-finite site"));
+    s.sites.push_back(site);
+    s.areas.push_back(jc.at("area").get<double>());
+    for (int k : jc.at("neighbors").get<std::vector<int>>())
+      if (k < 0 || static_cast<size_t>(k) >= j.at("cells").size()) throw InputError(CellError(path, id, "neighbour id " + std::to_string(k) + " out of range"));
+    ReadRing(jc, table, id, path, s);
+  }
+  // Ids refer to cells of this file.
+  const int n = s.cell_count();
+  for (int c = 0; c < n; ++c)
+    for (int k = 0; k < s.cell(c).size(); ++k) {
+      const int nb = s.cell(c).across(k);
+      if (nb != kBorder && (nb < 0 || nb >= n || nb == c))
+        throw InputError(CellError(path, static_cast<size_t>(c), "edge neighbour id " + std::to_string(nb) + " out of range"));
+    }
+  LinkTwins(s);
+  return s;
 }
 
 }  // namespace
@@ -116,35 +202,7 @@ Layout ParseLayoutJson(const std::string& text, const std::string& path) {
       if (v > kMaxOrigin || v < -kMaxOrigin) throw InputError(path + ": lattice origin beyond 2^60 in magnitude");
     if (layout.outline.polygon.size() < 3 || !IsConvexCcw(layout.outline.polygon))
       throw InputError(path + ": window polygon must be convex and counter-clockwise");
-    for (const auto& jc : j.at("cells")) {
-      Cell c;
-      // Window-relative index, without signed overflow for hostile files.
-      const int64_t ai = jc.at("lattice").at(0).get<int64_t>(), aj = jc.at("lattice").at(1).get<int64_t>();
-      if (ai > kMaxOrigin * 2 || ai < -kMaxOrigin * 2 || aj > kMaxOrigin * 2 || aj < -kMaxOrigin * 2)
-        throw InputError(path + ": cell " + std::to_string(layout.cells.size()) + ": lattice index out of range");
-      c.i = ai - layout.lattice.origin_i;
-      c.j = aj - layout.lattice.origin_j;
-      c.site = {jc.at("site").at(0).get<double>(), jc.at("site").at(1).get<double>()};
-      c.polygon = ReadPolygon(jc.at("polygon"));
-      c.area = jc.at("area").get<double>();
-      c.neighbors = jc.at("neighbors").get<std::vector<int>>();
-      if (jc.contains("edge_neighbors")) c.edge_neighbors = jc.at("edge_neighbors").get<std::vector<int>>();
-      for (Vec2 v : c.polygon)
-        if (!(std::isfinite(v.x) && std::isfinite(v.y)))
-          throw InputError(path + ": cell " + std::to_string(layout.cells.size()) + ": non-finite polygon vertex");
-      if (!(std::isfinite(c.site.x) && std::isfinite(c.site.y)))
-        throw InputError(path + ": cell " + std::to_string(layout.cells.size()) + ": non-finite site");
-      layout.cells.push_back(std::move(c));
-    }
-    // Ids refer to cells of this file.
-    const int n = static_cast<int>(layout.cells.size());
-    for (size_t id = 0; id < layout.cells.size(); ++id) {
-      for (int k : layout.cells[id].neighbors)
-        if (k < 0 || k >= n) throw InputError(path + ": cell " + std::to_string(id) + ": neighbour id " + std::to_string(k) + " out of range");
-      for (int k : layout.cells[id].edge_neighbors)
-        if (k != kBorder && (k < 0 || k >= n))
-          throw InputError(path + ": cell " + std::to_string(id) + ": edge neighbour id " + std::to_string(k) + " out of range");
-    }
+    layout.subdivision = ReadCells(j, layout.lattice, path);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": malformed layout: " + e.what());
   }

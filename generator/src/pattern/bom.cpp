@@ -48,20 +48,22 @@ Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std:
   b.border_came_m = border_face > 0 ? perimeter * 1e-3 : 0;
   b.inner_lengths = static_cast<int>(std::ceil(b.inner_came_m / kSixFeetM - 1e-12));
   b.border_lengths = static_cast<int>(std::ceil(b.border_came_m / kSixFeetM - 1e-12));
-  // Joints: every lead-network vertex that an interior edge reaches, plus sharp outline corners.
+  // Joints: every lead-network vertex an interior edge reaches (by id: the
+  // subdivision shares them), plus sharp outline corners the lead does not
+  // already end on.
   std::vector<char> used(set.vertices.size(), 0);
   for (const LeadEdge& l : set.lead) used[static_cast<size_t>(l.va)] = used[static_cast<size_t>(l.vb)] = 1;
-  detail::VertexWelder weld(1e-6 * std::max(1.0, std::max(layout.outline.width, layout.outline.height)));
-  for (size_t v = 0; v < set.vertices.size(); ++v)
-    if (used[v]) weld.Id(set.vertices[v]);
-  const size_t n_lead = weld.points().size();
+  int joints = 0;
+  for (char u : used) joints += u;
   const double cos15 = std::cos(15 * M_PI / 180);
   for (size_t k = 0; k < out.size(); ++k) {
     Vec2 u = out[k] - out[(k + out.size() - 1) % out.size()], w = out[(k + 1) % out.size()] - out[k];
-    if (Dot(u, w) < cos15 * Length(u) * Length(w)) weld.Id(out[k]);
+    if (!(Dot(u, w) < cos15 * Length(u) * Length(w))) continue;
+    bool on_lead = false;
+    for (size_t v = 0; v < set.vertices.size() && !on_lead; ++v) on_lead = used[v] && set.vertices[v] == out[k];
+    joints += !on_lead;
   }
-  b.joints = static_cast<int>(weld.points().size());
-  (void)n_lead;
+  b.joints = joints;
   return b;
 }
 

@@ -88,25 +88,6 @@ bool ClipSegmentConvex(Vec2& a, Vec2& b, const Polygon& poly) {
 
 namespace detail {
 
-int VertexWelder::Id(Vec2 p) {
-  const int64_t kx = static_cast<int64_t>(std::floor(p.x / eps_));
-  const int64_t ky = static_cast<int64_t>(std::floor(p.y / eps_));
-  auto key = [](int64_t x, int64_t y) {
-    return static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull ^ (static_cast<uint64_t>(y) + 0x632BE59BD9B4E019ull);
-  };
-  for (int64_t dx = -1; dx <= 1; ++dx)
-    for (int64_t dy = -1; dy <= 1; ++dy) {
-      auto it = buckets_.find(key(kx + dx, ky + dy));
-      if (it == buckets_.end()) continue;
-      for (int id : it->second)
-        if (Length(points_[static_cast<size_t>(id)] - p) < eps_) return id;
-    }
-  int id = static_cast<int>(points_.size());
-  points_.push_back(p);
-  buckets_[key(kx, ky)].push_back(id);
-  return id;
-}
-
 std::vector<int> NumberingPath(const std::vector<std::vector<int>>& adjacency, const std::vector<Vec2>& pos,
                                Vec2 centre) {
   const int n = static_cast<int>(adjacency.size());
@@ -160,6 +141,11 @@ std::vector<double> EdgeInsets(const Piece& p, double half_heart, double allowan
   return d;
 }
 
+void Recut(Piece& p, double half_heart, double allowance, const Polygon& outline) {
+  p.cut = InsetPiece(p.polygon, EdgeInsets(p, half_heart, allowance), outline, allowance);
+  p.cut_area = p.cut.size() >= 3 ? SignedArea(p.cut) : 0;
+}
+
 // Union of single-cell piece p and piece q across their one shared edge, or
 // false when they share not exactly one edge or the union is not convex.
 bool ConvexUnion(const Piece& p, const Piece& q, const std::vector<int>& piece_of_cell, int qi, Polygon& poly,
@@ -189,111 +175,104 @@ bool ConvexUnion(const Piece& p, const Piece& q, const std::vector<int>& piece_o
 
 }  // namespace
 
-PieceSet BuildPieces(const Layout& layout, const PieceOptions& o) {
-  PieceSet set;
+namespace {
+
+// One piece per cell, each cut.
+void MakeCellPieces(const Layout& layout, const PieceOptions& o, PieceSet& set, std::vector<Piece>& pieces) {
+  const Subdivision& sub = layout.subdivision;
   const double half = 0.5 * o.heart;
-  set.border_allowance = 0.5 * (o.border_came + o.heart);
-  set.inner_outline = o.border_came > 0 ? InsetConvex(layout.outline.polygon, 0.5 * o.border_came)
-                                        : layout.outline.polygon;
-  const size_t nc = layout.cells.size();
-  std::vector<Piece> pieces(nc);
-  std::vector<int> piece_of_cell(nc);
-  auto recut = [&](Piece& p) {
-    p.cut = InsetPiece(p.polygon, EdgeInsets(p, half, set.border_allowance), layout.outline.polygon,
-                       set.border_allowance);
-    p.cut_area = p.cut.size() >= 3 ? SignedArea(p.cut) : 0;
-  };
-  for (size_t c = 0; c < nc; ++c) {
-    const Cell& cell = layout.cells[c];
+  pieces.resize(static_cast<size_t>(sub.cell_count()));
+  for (CellView cell : sub.cells()) {
+    Piece& p = pieces[static_cast<size_t>(cell.id())];
+    p.cells = {cell.id()};
+    p.polygon = cell.polygon();
+    p.edge_neighbors.resize(static_cast<size_t>(cell.size()));
+    for (int k = 0; k < cell.size(); ++k) p.edge_neighbors[static_cast<size_t>(k)] = cell.across(k);
+    Recut(p, half, set.border_allowance, layout.outline.polygon);
+  }
+}
+
+// --fix-small merge: small single cells into a neighbour, longest shared edge
+// first. piece_of_cell maps cells to (uncompacted) pieces; alive marks the
+// pieces left.
+void MergeSmallPieces(const Layout& layout, const PieceOptions& o, PieceSet& set, std::vector<Piece>& pieces,
+                      std::vector<int>& piece_of_cell, std::vector<char>& alive) {
+  const double half = 0.5 * o.heart;
+  for (size_t c = 0; c < pieces.size(); ++c) {
     Piece& p = pieces[c];
-    p.cells = {static_cast<int>(c)};
-    p.polygon = cell.polygon;
-    p.edge_neighbors = cell.edge_neighbors;
-    if (p.edge_neighbors.size() != p.polygon.size()) p.edge_neighbors.assign(p.polygon.size(), kBorder);
-    piece_of_cell[c] = static_cast<int>(c);
-    recut(p);
-  }
-  // --fix-small merge: small single cells into a neighbour, longest shared edge first.
-  std::vector<char> alive(nc, 1);
-  if (o.merge_small) {
-    for (size_t c = 0; c < nc; ++c) {
-      Piece& p = pieces[c];
-      // Cells all under lead have no glass to save: leave them.
-      if (!alive[c] || p.cells.size() != 1 || p.cut.size() < 3 || p.cut_area >= o.min_piece) continue;
-      std::vector<std::pair<double, int>> cand;
-      for (size_t e = 0; e < p.polygon.size(); ++e) {
-        int nb = p.edge_neighbors[e];
-        if (nb == kBorder) continue;
-        cand.push_back({-Length(p.polygon[(e + 1) % p.polygon.size()] - p.polygon[e]), nb});
-      }
-      std::sort(cand.begin(), cand.end());
-      for (const auto& [neg_len, nb] : cand) {
-        int qi = piece_of_cell[static_cast<size_t>(nb)];
-        Piece& q = pieces[static_cast<size_t>(qi)];
-        Polygon u;
-        std::vector<int> labels;
-        if (!ConvexUnion(p, q, piece_of_cell, qi, u, labels)) continue;
-        double before = p.cut_area;
-        q.polygon = std::move(u);
-        q.edge_neighbors = std::move(labels);
-        q.cells.push_back(p.cells[0]);
-        piece_of_cell[c] = qi;
-        alive[c] = 0;
-        recut(q);
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "cell %zu (cut %.1f mm2) merged into cell %d (now %.1f mm2)", c, before,
-                      q.cells[0], q.cut_area);
-        set.changes.push_back(buf);
-        break;
-      }
-    }
-  }
-  // Compact the surviving pieces.
-  std::vector<int> new_index(nc, -1);
-  for (size_t c = 0; c < nc; ++c)
-    if (alive[c]) {
-      new_index[c] = static_cast<int>(set.pieces.size());
-      set.pieces.push_back(std::move(pieces[c]));
-    }
-  set.piece_of_cell.resize(nc);
-  for (size_t c = 0; c < nc; ++c) set.piece_of_cell[c] = new_index[static_cast<size_t>(piece_of_cell[c])];
-
-  for (Piece& p : set.pieces) p.covered = p.cut.size() < 3;
-
-  // Lead network: each shared edge once (from the lower piece index), clipped
-  // to the border came's heart line, with welded vertices.
-  const double scale = std::max(layout.outline.width, layout.outline.height);
-  const double eps = std::max(1e-12, 1e-9 * scale);
-  detail::VertexWelder weld(eps);
-  std::vector<std::vector<int>> adj(set.pieces.size());
-  for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
-    const Piece& p = set.pieces[pi];
-    const size_t n = p.polygon.size();
-    for (size_t e = 0; e < n; ++e) {
+    // Cells all under lead have no glass to save: leave them.
+    if (!alive[c] || p.cells.size() != 1 || p.cut.size() < 3 || p.cut_area >= o.min_piece) continue;
+    std::vector<std::pair<double, int>> cand;
+    for (size_t e = 0; e < p.polygon.size(); ++e) {
       int nb = p.edge_neighbors[e];
       if (nb == kBorder) continue;
-      int qi = set.piece_of_cell[static_cast<size_t>(nb)];
-      GLASSGEN_CHECK(qi != static_cast<int>(pi));
-      if (!p.covered && !set.pieces[static_cast<size_t>(qi)].covered) adj[pi].push_back(qi);
-      if (static_cast<int>(pi) > qi) continue;
-      Vec2 a = p.polygon[e], b = p.polygon[(e + 1) % n];
-      if (!ClipSegmentConvex(a, b, set.inner_outline) || Length(b - a) <= eps) continue;
-      set.lead.push_back({a, b, weld.Id(a), weld.Id(b), static_cast<int>(pi), qi});
+      cand.push_back({-Length(p.polygon[(e + 1) % p.polygon.size()] - p.polygon[e]), nb});
+    }
+    std::sort(cand.begin(), cand.end());
+    for (const auto& [neg_len, nb] : cand) {
+      int qi = piece_of_cell[static_cast<size_t>(nb)];
+      Piece& q = pieces[static_cast<size_t>(qi)];
+      Polygon u;
+      std::vector<int> labels;
+      if (!ConvexUnion(p, q, piece_of_cell, qi, u, labels)) continue;
+      double before = p.cut_area;
+      q.polygon = std::move(u);
+      q.edge_neighbors = std::move(labels);
+      q.cells.push_back(p.cells[0]);
+      piece_of_cell[c] = qi;
+      alive[c] = 0;
+      Recut(q, half, set.border_allowance, layout.outline.polygon);
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "cell %zu (cut %.1f mm2) merged into cell %d (now %.1f mm2)", c, before,
+                    q.cells[0], q.cut_area);
+      set.changes.push_back(buf);
+      break;
     }
   }
-  set.vertices = weld.points();
+}
+
+// Lead network: each shared edge of two different pieces once (from the
+// lower cell of the pair, across > cell), clipped to the border came's heart
+// line. Its vertices are the subdivision's (shared by id); an end moved by
+// the clip is a new vertex on the heart line, its own. Without a border came
+// the heart line is the outline, and the outline's own vertices meet it.
+void BuildLeadNetwork(const Layout& layout, bool heart_is_outline, PieceSet& set, std::vector<std::vector<int>>& adj) {
+  const Subdivision& sub = layout.subdivision;
+  const double min_lead = 1e-9 * std::max(layout.outline.width, layout.outline.height);  // shorter: no lead
+  set.vertices = sub.vertices;
   set.on_border.assign(set.vertices.size(), false);
-  const Polygon& in = set.inner_outline;
-  for (size_t v = 0; v < set.vertices.size(); ++v) {
-    double d = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < in.size(); ++k) {
-      Vec2 a = in[k], e = in[(k + 1) % in.size()] - a;
-      double len = Length(e);
-      if (len > 0) d = std::min(d, std::fabs(Cross(e, set.vertices[v] - a)) / len);
+  if (heart_is_outline)
+    for (CellView c : sub.cells())
+      for (int k = 0; k < c.size(); ++k)
+        if (c.across(k) == kBorder)
+          set.on_border[static_cast<size_t>(c.vertex_id(k))] = set.on_border[static_cast<size_t>(c.vertex_id((k + 1) % c.size()))] = true;
+  auto end_id = [&](Vec2 clipped, int vid) {
+    if (clipped == sub.vertices[static_cast<size_t>(vid)]) return vid;
+    set.vertices.push_back(clipped);
+    set.on_border.push_back(true);
+    return static_cast<int>(set.vertices.size()) - 1;
+  };
+  for (CellView c : sub.cells()) {
+    const int pi = set.piece_of_cell[static_cast<size_t>(c.id())];
+    for (int k = 0; k < c.size(); ++k) {
+      const int nb = c.across(k);
+      if (nb == kBorder) continue;
+      const int qi = set.piece_of_cell[static_cast<size_t>(nb)];
+      if (qi == pi) continue;  // inside a merged piece: no lead
+      if (!set.pieces[static_cast<size_t>(pi)].covered && !set.pieces[static_cast<size_t>(qi)].covered)
+        adj[static_cast<size_t>(pi)].push_back(qi);
+      if (nb < c.id()) continue;
+      const int k1 = (k + 1) % c.size();
+      Vec2 a = c.vertex(k), b = c.vertex(k1);
+      if (!ClipSegmentConvex(a, b, set.inner_outline) || Length(b - a) <= min_lead) continue;
+      set.lead.push_back({a, b, end_id(a, c.vertex_id(k)), end_id(b, c.vertex_id(k1)), std::min(pi, qi),
+                          std::max(pi, qi)});
     }
-    set.on_border[v] = d <= 1e3 * eps;
   }
-  // Numbering over the pieces that have glass.
+}
+
+// The numbering path over the pieces that have glass.
+void NumberPieces(const Layout& layout, PieceSet& set, std::vector<std::vector<int>>& adj) {
   std::vector<int> live;
   std::vector<int> live_index(set.pieces.size(), -1);
   for (size_t pi = 0; pi < set.pieces.size(); ++pi)
@@ -318,6 +297,35 @@ PieceSet BuildPieces(const Layout& layout, const PieceOptions& o) {
       if (std::binary_search(nb.begin(), nb.end(), set.order[k])) ++set.neighbor_steps;
     }
   }
+}
+
+}  // namespace
+
+PieceSet BuildPieces(const Layout& layout, const PieceOptions& o) {
+  PieceSet set;
+  set.border_allowance = 0.5 * (o.border_came + o.heart);
+  set.inner_outline = o.border_came > 0 ? InsetConvex(layout.outline.polygon, 0.5 * o.border_came)
+                                        : layout.outline.polygon;
+  std::vector<Piece> pieces;
+  MakeCellPieces(layout, o, set, pieces);
+  const size_t nc = pieces.size();
+  std::vector<int> piece_of_cell(nc);
+  std::iota(piece_of_cell.begin(), piece_of_cell.end(), 0);
+  std::vector<char> alive(nc, 1);
+  if (o.merge_small) MergeSmallPieces(layout, o, set, pieces, piece_of_cell, alive);
+  // Compact the surviving pieces.
+  std::vector<int> new_index(nc, -1);
+  for (size_t c = 0; c < nc; ++c)
+    if (alive[c]) {
+      new_index[c] = static_cast<int>(set.pieces.size());
+      set.pieces.push_back(std::move(pieces[c]));
+    }
+  set.piece_of_cell.resize(nc);
+  for (size_t c = 0; c < nc; ++c) set.piece_of_cell[c] = new_index[static_cast<size_t>(piece_of_cell[c])];
+  for (Piece& p : set.pieces) p.covered = p.cut.size() < 3;
+  std::vector<std::vector<int>> adj(set.pieces.size());
+  BuildLeadNetwork(layout, !(o.border_came > 0), set, adj);
+  NumberPieces(layout, set, adj);
   return set;
 }
 

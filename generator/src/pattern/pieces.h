@@ -47,7 +47,7 @@ struct Piece {
 // to the border came's heart line, where it ends under the border came.
 struct LeadEdge {
   Vec2 a, b;        // the clipped cell edge, mm
-  int va = 0, vb = 0;  // welded vertex ids
+  int va = 0, vb = 0;  // PieceSet::vertices ids: the subdivision's, or an end on the border heart line
   int piece_a = 0, piece_b = 0;
 };
 
@@ -55,8 +55,8 @@ struct PieceSet {
   std::vector<Piece> pieces;        // in cell order of their first cell
   std::vector<int> piece_of_cell;   // cell id -> piece index
   std::vector<LeadEdge> lead;       // interior lead, each shared edge once
-  std::vector<Vec2> vertices;       // welded lead-network vertices
-  std::vector<bool> on_border;      // vertex lies on inner_outline (meets the border came)
+  std::vector<Vec2> vertices;       // the subdivision's vertices (same ids), then clipped ends
+  std::vector<bool> on_border;      // vertex is a lead end clipped to inner_outline (meets the border came)
   Polygon inner_outline;            // outline inset by border_came / 2 (the border heart's centre line)
   double border_allowance = 0;      // mm
   std::vector<std::string> changes; // what MergeSmall did, one line each
@@ -78,19 +78,6 @@ bool ClipSegmentConvex(Vec2& a, Vec2& b, const Polygon& convex);
 Vec2 Centroid(const Polygon& poly);
 
 namespace detail {
-// Welds points closer than `eps` into one id (grid hash, 3x3 lookup).
-class VertexWelder {
- public:
-  explicit VertexWelder(double eps) : eps_(eps) {}
-  int Id(Vec2 p);
-  const std::vector<Vec2>& points() const { return points_; }
-
- private:
-  double eps_;
-  std::vector<Vec2> points_;
-  std::unordered_map<uint64_t, std::vector<int>> buckets_;
-};
-
 // Greedy path through a graph: Warnsdorff's rule (fewest unvisited
 // neighbours first, ties to the vertex farther from `centre`), jumping to the
 // nearest unvisited vertex when stuck. Returns the visiting order.

@@ -125,7 +125,7 @@ Bodies MakeBodies(const PatternDoc& d, const Sheet& s) {
   // colours: every cell of the piece, with the piece's colour.
   for (size_t pi = 0; pi < set.pieces.size(); ++pi)
     for (int c : set.pieces[pi].cells) {
-      const Polygon& poly = d.layout->cells[static_cast<size_t>(c)].polygon;
+      const Polygon poly = d.layout->subdivision.cell(c).polygon();
       b.colours.Add(box_of(poly, 0), "<path fill=\"" + Hex(d.colors[pi]) + "\" d=\"" + PathD(poly, f, false) + "\"/>\n");
     }
   // cartoon: one element per lead edge (style on the layer), the border heart line and the outer edge.

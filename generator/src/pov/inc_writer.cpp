@@ -27,7 +27,7 @@ void WriteInclude(RunContext& ctx) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "#declare %s_Width = %.17g;\n#declare %s_Height = %.17g;\n#declare %s_Cells = %zu;\n",
                 n.c_str(), ctx.layout.outline.width, n.c_str(), ctx.layout.outline.height, n.c_str(),
-                ctx.layout.cells.size());
+                static_cast<size_t>(ctx.layout.subdivision.cell_count()));
   s += buf;
   for (const auto& sec : sections) s += "\n// ---- " + sec.title + "\n" + sec.text;
   s += "\n#version " + n + "_Inc_Temp;\n#end\n";

@@ -148,7 +148,8 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
     L.color.assign(nt * 3, 0);
   }
   const bool lead = o.came > 0;
-  const size_t nc = layout.cells.size();
+  const Subdivision& sub = layout.subdivision;
+  const size_t nc = static_cast<size_t>(sub.cell_count());
   // Half-widths: interior edges came / 2; the outline max(border_came, came / 2)
   // (its edges are cell edges too). With rb >= ri the half-plane glass is exact.
   const double ri = lead ? 0.5 * o.came : 0.0, rb = std::max(o.border_came, ri);
@@ -157,19 +158,19 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
   std::vector<CellGeom> geom(nc);
   auto to_tex = [&](Vec2 p) { return Vec2{p.x / sx, (Hmm - p.y) / sy}; };
   ParallelFor(static_cast<int>(nc), o.threads, [&](int id) {
-    const Cell& c = layout.cells[static_cast<size_t>(id)];
+    const CellView c = sub.cell(id);
     CellGeom& g = geom[static_cast<size_t>(id)];
-    const size_t n = c.polygon.size();
+    const int n = c.size();
     Vec2 a[kMaxVerts], b[kMaxVerts];
-    int m = static_cast<int>(std::min<size_t>(n, kMaxVerts / 2));
-    std::copy(c.polygon.begin(), c.polygon.begin() + m, a);
-    g.edges.reserve(n);
-    for (size_t k = 0; k < n; ++k) {
-      const Vec2 p = c.polygon[k], q = c.polygon[(k + 1) % n];
+    int m = std::min(n, kMaxVerts / 2);
+    for (int k = 0; k < m; ++k) a[k] = c.vertex(k);
+    g.edges.reserve(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      const Vec2 p = c.vertex(k), q = c.vertex((k + 1) % n);
       const double len = std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
       if (!(len > 0)) continue;
       const double nx = -(q.y - p.y) / len, ny = (q.x - p.x) / len;  // inward (CCW)
-      const int nb = k < c.edge_neighbors.size() ? c.edge_neighbors[k] : kBorder;
+      const int nb = c.across(k);
       const double r = nb == kBorder ? rb : ri;
       g.edges.push_back({nx, ny, -(nx * p.x + ny * p.y), r, nb});
       // Glass: d >= r  <=>  -n.x <= -(n.p) - r... written as a x + b y <= c.
@@ -188,15 +189,15 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
         if (!(len > 0)) continue;
         const double nx = -(q.y - p.y) / len, ny = (q.x - p.x) / len;
         double dmin = 1e300;
-        for (Vec2 v : c.polygon) dmin = std::min(dmin, nx * (v.x - p.x) + ny * (v.y - p.y));
+        for (int k2 = 0; k2 < n; ++k2) dmin = std::min(dmin, nx * (c.vertex(k2).x - p.x) + ny * (c.vertex(k2).y - p.y));
         if (dmin >= rb) continue;
         g.outline.push_back({nx, ny, -(nx * p.x + ny * p.y), rb, kBorder});
         m = ClipLe(a, m, b, -nx, -ny, -(nx * p.x + ny * p.y) - rb);
         std::copy(b, b + m, a);
       }
     }
-    g.tex.reserve(n);
-    for (Vec2 p : c.polygon) g.tex.push_back(to_tex(p));
+    g.tex.reserve(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) g.tex.push_back(to_tex(c.vertex(k)));
     if (m >= 3) {
       g.glass.reserve(static_cast<size_t>(m));
       for (int k = 0; k < m; ++k) g.glass.push_back(to_tex(a[k]));
@@ -351,11 +352,14 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
           if (s_own < 0.5 * o.blend) {
             const double w_own = std::min(1.0, 0.5 + s_own / o.blend);
             double acc[3] = {w_own * col[0], w_own * col[1], w_own * col[2]}, acc_rho = w_own * rho, wsum = w_own;
-            for (int nb : layout.cells[static_cast<size_t>(id)].neighbors) {
-              const Polygon& q = layout.cells[static_cast<size_t>(nb)].polygon;
+            const CellView own = sub.cell(id);
+            for (int e = 0; e < own.size(); ++e) {
+              const int nb = own.across(e);
+              if (nb == kBorder) continue;
+              const CellView q = sub.cell(nb);
               double d2 = 1e300;
-              for (size_t k = 0; k < q.size(); ++k) {
-                const Vec2 a = q[k], ab = q[(k + 1) % q.size()] - a;
+              for (int k = 0; k < q.size(); ++k) {
+                const Vec2 a = q.vertex(k), ab = q.vertex((k + 1) % q.size()) - a;
                 const double t = std::clamp(((x - a.x) * ab.x + (y - a.y) * ab.y) / Dot(ab, ab), 0.0, 1.0);
                 const double dx = x - a.x - t * ab.x, dy = y - a.y - t * ab.y;
                 d2 = std::min(d2, dx * dx + dy * dy);
@@ -545,9 +549,9 @@ void Run(RunContext& ctx) {
   const std::string& n = ctx.core.name;
   LayerSize size = ChooseLayerSize(ctx.layout.outline.width, ctx.layout.outline.height, p.px_per_mm, p.max_screen_px, p.max_mb);
   if (png) {
-    if (ctx.layout.cells.size() > 65534)
+    if (ctx.layout.subdivision.cell_count() > 65534)
       throw InputError("--formats: png: the 16-bit id layer holds at most 65534 cells (this window has " +
-                       std::to_string(ctx.layout.cells.size()) + "); raise --cell or drop png");
+                       std::to_string(ctx.layout.subdivision.cell_count()) + "); raise --cell or drop png");
     Layers L = RasterizeLayers(ctx.layout, ctx.colors, ctx.densities, size, p.opt);
     WriteColorPng(L, ctx.out->Stage(n + "_color.png"));
     WriteGreyPng(L, L.filter, ctx.out->Stage(n + "_filter.png"));
