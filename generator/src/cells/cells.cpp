@@ -333,7 +333,7 @@ Layout ComputeCells(const Outline& outline, const Lattice& lattice, const CellOp
     for (int64_t c = 0; c < g.gnx; ++c)
       g.offsets[static_cast<size_t>(r * g.gnx + c)] = lattice.SiteOffset(g.g0i + c, g.g0j + r);
   });
-  const Topology topo = ComputeTopology(g, options.search, threads);
+  Topology topo = ComputeTopology(g, options.search, threads);
 
   std::vector<SubdivisionBuilder> rows(static_cast<size_t>(g.j1 - g.j0));
   ParallelRows(threads, g.j1 - g.j0, [&](int64_t r) {
@@ -347,8 +347,9 @@ Layout ComputeCells(const Outline& outline, const Lattice& lattice, const CellOp
       AddWindowCell(g, topo, band, i, j, work, rows[static_cast<size_t>(r)]);
     }
   });
+  topo = {}, g.offsets = {};
   SubdivisionBuilder all;
-  for (auto& row : rows) all.Append(std::move(row));
+  all.Append(std::move(rows));
   SubdivisionOptions so;
   so.to_mm = {lattice.cell_w, lattice.cell_h};
   so.min_edge = kMinEdge;

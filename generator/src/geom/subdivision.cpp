@@ -122,7 +122,16 @@ void SubdivisionBuilder::Append(SubdivisionBuilder&& o) {
   keys_.insert(keys_.end(), o.keys_.begin(), o.keys_.end());
   pos_.insert(pos_.end(), o.pos_.begin(), o.pos_.end());
   across_.insert(across_.end(), o.across_.begin(), o.across_.end());
-  o = {};
+  o = SubdivisionBuilder();
+}
+
+void SubdivisionBuilder::Append(std::vector<SubdivisionBuilder>&& parts) {
+  size_t cells = labels_.size(), corners = keys_.size();
+  for (const SubdivisionBuilder& p : parts) cells += p.labels_.size(), corners += p.keys_.size();
+  labels_.reserve(cells), sites_.reserve(cells), index_.reserve(cells), begin_.reserve(cells + 1);
+  keys_.reserve(corners), pos_.reserve(corners), across_.reserve(corners);
+  for (SubdivisionBuilder& p : parts) Append(std::move(p));
+  parts.clear();
 }
 
 namespace {
@@ -301,14 +310,18 @@ Subdivision SubdivisionBuilder::Finish(const SubdivisionOptions& opt) && {
   const LabelIndex lookup(labels_);
   std::vector<size_t> first_corner;
   std::vector<int> vid = detail::DedupByKey(labels_, begin_, keys_, lookup, &first_corner);
+  keys_ = {};  // the keys have done their work: free them before the next arrays
   std::vector<Vec2> vpos(first_corner.size());
   for (size_t v = 0; v < vpos.size(); ++v) vpos[v] = pos_[first_corner[v]];
+  pos_ = {}, first_corner = {};
   detail::MergeShortEdges(begin_, vpos, opt.min_edge, vid);
   const detail::Kept kept = detail::CollapseRuns(begin_, vid, across_, vpos, opt.min_area);
+  vid = {}, across_ = {}, begin_ = {};
 
   // Final vertex ids in first-use order over the kept rings; positions to mm.
   Subdivision s;
   std::vector<int> final_id(vpos.size(), -1);
+  s.vertices.reserve(vpos.size());
   s.ring.reserve(kept.vid.size());
   for (int v : kept.vid) {
     int& f = final_id[static_cast<size_t>(v)];
@@ -325,12 +338,18 @@ Subdivision SubdivisionBuilder::Finish(const SubdivisionOptions& opt) && {
     s.across.push_back(d < 0 ? kBorder : kept.cell_id[static_cast<size_t>(d)]);
   }
   s.ring_begin.assign(kept.begin.begin(), kept.begin.end());
+  s.sites.reserve(kept.cells.size()), s.index.reserve(kept.cells.size());
   for (size_t c : kept.cells) {
     s.sites.push_back({sites_[c].x * opt.to_mm.x, sites_[c].y * opt.to_mm.y});
     s.index.push_back(index_[c]);
   }
   s.areas.resize(s.sites.size());
-  for (int c = 0; c < s.cell_count(); ++c) s.areas[static_cast<size_t>(c)] = SignedArea(s.cell(c).polygon());
+  for (int c = 0; c < s.cell_count(); ++c) {
+    const CellView v = s.cell(c);
+    double a = 0;  // SignedArea without a copy
+    for (int k = 0; k < v.size(); ++k) a += Cross(v.vertex(k), v.vertex((k + 1) % v.size()));
+    s.areas[static_cast<size_t>(c)] = 0.5 * a;
+  }
   LinkTwins(s);
   *this = {};
   return s;

@@ -144,6 +144,9 @@ class SubdivisionBuilder {
   // Drops the current cell (e.g. it came out empty).
   void CancelCell();
   void Append(SubdivisionBuilder&& other);
+  // Appends all of `parts` in order, freeing each as it goes (one copy of the
+  // data at a time).
+  void Append(std::vector<SubdivisionBuilder>&& parts);
   size_t cell_count() const { return labels_.size(); }
 
   // Dedups by key, merges edges shorter than min_edge (the same way in every
