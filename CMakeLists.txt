@@ -32,6 +32,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+# Portable SIMD with runtime dispatch (cells/fast_cells_simd.cpp).
+find_package(hwy REQUIRED)
+# PNG layers are written on zlib alone (image/png_file.cpp).
+find_package(ZLIB REQUIRED)
 find_package(benchmark QUIET)
 
 # The libraries, one per folder of generator/src (generator/src/CMakeLists.txt).
@@ -40,6 +44,8 @@ add_subdirectory(generator/src)
 
 add_executable(glassgen ${CMAKE_SOURCE_DIR}/generator/cmd/glassgen.cpp)
 target_link_libraries(glassgen PRIVATE glassgen_app)
+# OpenImageIO is loaded on first use from bin/libglassgen_image.so (image/image_io.h).
+add_dependencies(glassgen glassgen_image_oiio)
 
 # stitch: assembles tiled renders (scripts/render_tiles.sh); OpenImageIO only.
 add_executable(stitch ${CMAKE_SOURCE_DIR}/generator/tools/stitch.cpp)
@@ -82,12 +88,20 @@ if(TARGET tiles_test)
 endif()
 endif()
 
+# The bench anchor (issue 13): plain CGAL on glassgen's sites; links CGAL
+# and the header-only lattice, nothing of glassgen's libraries.
+add_executable(cgal_minimal ${CMAKE_SOURCE_DIR}/generator/bench/cgal_minimal.cpp)
+target_include_directories(cgal_minimal PRIVATE ${CMAKE_SOURCE_DIR}/generator/src)
+target_link_libraries(cgal_minimal PRIVATE CGAL::CGAL)
+
 # Benchmarks: generator/bench/*.cpp, each a Google Benchmark binary.
 if(benchmark_FOUND)
   file(GLOB GLASSGEN_BENCHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/generator/bench/*.cpp)
+  list(REMOVE_ITEM GLASSGEN_BENCHES ${CMAKE_SOURCE_DIR}/generator/bench/cgal_minimal.cpp)
   foreach(src ${GLASSGEN_BENCHES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE glassgen_app PkgConfig::OIIO benchmark::benchmark)
+    add_dependencies(${name} glassgen_image_oiio)
   endforeach()
 endif()
