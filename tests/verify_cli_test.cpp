@@ -90,14 +90,44 @@ void ExpectVerifyCatches(const std::function<void(nlohmann::json&)>& edit, const
 }
 
 TEST(VerifyCli, CatchesAMovedVertex) {
+  // The shared vertex moves in the table and in every polygon that uses it.
   ExpectVerifyCatches([](nlohmann::json& j) {
-    auto& v = j["cells"][5]["polygon"][0];
+    const int id = j["cells"][5]["ring"][0].get<int>();
+    auto& v = j["vertices"][static_cast<size_t>(id)];
     v[0] = v[0].get<double>() + 1e-6;  // 3e-8 lattice units: above the 1e-9 tolerance
+    for (auto& c : j["cells"])
+      for (size_t k = 0; k < c["ring"].size(); ++k)
+        if (c["ring"][k].get<int>() == id) c["polygon"][k] = v;
   }, "moved vertex");
 }
 
 TEST(VerifyCli, CatchesAMissingNeighbour) {
-  ExpectVerifyCatches([](nlohmann::json& j) { j["cells"][7]["neighbors"].erase(0); }, "missing neighbour");
+  // Cell 7 forgets a neighbour (in both its neighbour lists); that cell still names 7.
+  ExpectVerifyCatches([](nlohmann::json& j) {
+    auto& c = j["cells"][7];
+    const int gone = c["neighbors"][0].get<int>();
+    c["neighbors"].erase(0);
+    for (auto& e : c["edge_neighbors"])
+      if (e.get<int>() == gone) e = -1;
+  }, "missing neighbour");
+}
+
+TEST(VerifyCli, RefusesNeighboursThatDisagreeWithEdges) {
+  std::string dir = TempDir(), out;
+  ASSERT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " window -q --name T --size 300x300 --cell 30 --out " + dir), 0);
+  nlohmann::json j;
+  {
+    std::ifstream in(dir + "/T.json");
+    in >> j;
+  }
+  j["cells"][7]["neighbors"].erase(0);
+  {
+    std::ofstream o(dir + "/T.json");
+    o << j.dump();
+  }
+  EXPECT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " verify " + dir + "/T.json", &out), 2) << out;
+  EXPECT_NE(out.find("disagrees with \"edge_neighbors\""), std::string::npos) << out;
+  std::system(("rm -rf " + dir).c_str());
 }
 
 TEST(VerifyCli, CatchesADroppedCell) {

@@ -137,9 +137,13 @@ Subdivision ReadCells(const nlohmann::json& j, const Lattice& lattice, const std
     if (!Finite(site)) throw InputError(CellError(path, id, "non-finite site"));
     s.sites.push_back(site);
     s.areas.push_back(jc.at("area").get<double>());
-    for (int k : jc.at("neighbors").get<std::vector<int>>())
+    const auto neighbors = jc.at("neighbors").get<std::vector<int>>();
+    for (int k : neighbors)
       if (k < 0 || static_cast<size_t>(k) >= j.at("cells").size()) throw InputError(CellError(path, id, "neighbour id " + std::to_string(k) + " out of range"));
     ReadRing(jc, table, id, path, s);
+    // "neighbors" repeats what "edge_neighbors" says; a file where they differ is not a layout.
+    if (jc.contains("edge_neighbors") && s.cell(static_cast<int>(id)).Neighbors() != neighbors)
+      throw InputError(CellError(path, id, "\"neighbors\" disagrees with \"edge_neighbors\""));
   }
   // Ids refer to cells of this file.
   const int n = s.cell_count();
