@@ -1,0 +1,105 @@
+# Every tests/*_test.cpp is one GoogleTest binary; each test is one ctest
+# case named Suite.Test[/param] (NO_PRETTY_VALUES: the name generators give
+# readable names, so ctest must not append "# GetParam() = <bytes>").
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# ctest labels: `ctest -L unit` (library calls, no subprocess), `-L cli` (runs
+# bin/glassgen), `-L render` (POV-Ray), `-L cluster` (GNU parallel, ssh,
+# Slurm). A binary is labelled by the list it is in; suites named in
+# GLASSGEN_CLI_SUITES inside a unit binary run the command and are labelled cli.
+set(GLASSGEN_UNIT_TESTS cells_test colors_test layers_test came_test pattern_test fuzz_regression_test
+  fast_cells_test subdivision_test)
+set(GLASSGEN_CLI_TESTS bad_input_test determinism_test signal_test verify_cli_test bench_quick_test dxf_test
+  reentrant_test image_io_test shared_vertices_test)
+set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test pov_library_test)
+set(GLASSGEN_CLUSTER_TESTS tiles_test)
+set(GLASSGEN_CLI_SUITES CameCommand PatternCli LayersCli)
+# Slow labels first, so that -j2 does not end on one long test (ctest keeps
+# measured costs after the first run).
+set(GLASSGEN_COST_unit 1)
+set(GLASSGEN_COST_cli 2)
+set(GLASSGEN_COST_render 5)
+set(GLASSGEN_COST_cluster 5)
+
+# Helpers every test may use (tests/support/): images, subprocesses, scratch folders, files.
+file(GLOB GLASSGEN_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(glassgen_test_support STATIC ${GLASSGEN_TEST_SUPPORT})
+target_include_directories(glassgen_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glassgen_test_support PUBLIC GTest::gtest PkgConfig::OIIO)
+target_compile_definitions(glassgen_test_support PUBLIC
+  GLASSGEN_BIN="$<TARGET_FILE:glassgen>"
+  GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# What a unit test links: its folder's library (and what it reads files
+# with). Tests not listed (the black-box ones run bin/glassgen) get the
+# whole pipeline.
+set(cells_test_LIBS glassgen_cells)
+set(subdivision_test_LIBS glassgen_geom)
+set(came_test_LIBS glassgen_came)
+set(colors_test_LIBS glassgen_color PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(layers_test_LIBS glassgen_raster PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(pattern_test_LIBS glassgen_pattern PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(pane_render_test_LIBS glassgen_came glassgen_layout PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(texture_render_test_LIBS glassgen_color PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(fuzz_regression_test_LIBS glassgen_app)
+set(reentrant_test_LIBS glassgen_app)
+
+# Suites that run as ONE ctest test each (named after the suite): tables
+# whose rows take milliseconds in-process, where a process per row (~0.25 s
+# of CPU to start a test binary) would cost 50x the rows themselves. gtest
+# still names each failing row; `bin/bad_input_test --gtest_filter=...` runs one.
+set(bad_input_test_GROUPED "Table/BadInput.*")
+
+function(glassgen_discover name label filter)
+  gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
+                       PROPERTIES TIMEOUT 600 LABELS ${label} COST ${GLASSGEN_COST_${label}})
+endfunction()
+
+file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src ${GLASSGEN_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  if(NOT DEFINED ${name}_LIBS)
+    set(${name}_LIBS glassgen_app PkgConfig::OIIO nlohmann_json::nlohmann_json)
+  endif()
+  target_link_libraries(${name} PRIVATE ${${name}_LIBS} glassgen_test_support GTest::gtest_main)
+  # bin/glassgen, and bin/libglassgen_image.so that it (and in-process image reading) loads on first use.
+  add_dependencies(${name} glassgen glassgen_image_oiio)
+  set(label "")
+  foreach(l unit cli render cluster)
+    string(TOUPPER ${l} L)
+    if(name IN_LIST GLASSGEN_${L}_TESTS)
+      set(label ${l})
+    endif()
+  endforeach()
+  if(NOT label)
+    message(WARNING "tests/${name}.cpp has no label: add it to a list in tests/CMakeLists.txt (unit for now)")
+    set(label unit)
+  endif()
+  # Grouped suites: one ctest test each, and left out of the per-test discovery.
+  set(exclude "")
+  foreach(group ${${name}_GROUPED})
+    string(REGEX REPLACE "\\.\\*$" "" group_name "${group}")
+    add_test(NAME ${group_name} COMMAND ${name} --gtest_filter=${group})
+    set_tests_properties(${group_name} PROPERTIES LABELS ${label} TIMEOUT 600 COST ${GLASSGEN_COST_${label}})
+    string(APPEND exclude ":${group}")
+  endforeach()
+  if(label STREQUAL unit)
+    list(TRANSFORM GLASSGEN_CLI_SUITES APPEND ".*" OUTPUT_VARIABLE cli)
+    list(JOIN cli ":" cli)
+    glassgen_discover(${name} unit "-${cli}")
+    glassgen_discover(${name} cli "${cli}")
+  else()
+    if(exclude)
+      string(SUBSTRING "${exclude}" 1 -1 exclude)
+      glassgen_discover(${name} ${label} "-${exclude}")
+    else()
+      glassgen_discover(${name} ${label} "*")
+    endif()
+  endif()
+endforeach()
+# tiles_test runs bin/stitch through scripts/render_tiles.sh.
+if(TARGET tiles_test)
+  add_dependencies(tiles_test stitch)
+endif()
