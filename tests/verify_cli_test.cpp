@@ -107,7 +107,9 @@ TEST(VerifyCli, CatchesAMissingNeighbour) {
 }
 
 TEST(VerifyCli, RefusesNeighboursThatDisagreeWithEdges) {
-  std::string dir = TempDir(), out;
+  Scratch scratch("verify");
+  const std::string dir = scratch.path();
+  std::string out;
   ASSERT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " window -q --name T --size 300x300 --cell 30 --out " + dir), 0);
   nlohmann::json j;
   {
@@ -121,7 +123,6 @@ TEST(VerifyCli, RefusesNeighboursThatDisagreeWithEdges) {
   }
   EXPECT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " verify " + dir + "/T.json", &out), 2) << out;
   EXPECT_NE(out.find("disagrees with \"edge_neighbors\""), std::string::npos) << out;
-  std::system(("rm -rf " + dir).c_str());
 }
 
 TEST(VerifyCli, CatchesADroppedCell) {
