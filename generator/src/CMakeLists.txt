@@ -33,3 +33,14 @@ glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern PRIVATE
 foreach(m pattern pov app)
   target_compile_definitions(glassgen_${m} PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")
 endforeach()
+
+# A new folder needs its own glassgen_module line above (with what it uses),
+# or its sources would silently be left out of every binary.
+file(GLOB folders LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${folders})
+  get_filename_component(name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND NOT TARGET glassgen_${name})
+    message(FATAL_ERROR "generator/src/${name}/ has no library: add glassgen_module(${name} PUBLIC <folders it uses>) "
+                        "to generator/src/CMakeLists.txt and link it from the folders that use it")
+  endif()
+endforeach()

@@ -3,10 +3,8 @@
 #include "raster/layers.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <thread>
 
 #include <OpenImageIO/imageio.h>
 
@@ -14,6 +12,7 @@
 #include "color/palette.h"
 #include "util/error.h"
 #include "util/output_set.h"
+#include "util/parallel.h"
 
 namespace glassgen {
 namespace detail {
@@ -90,20 +89,132 @@ struct SrgbLut {
   uint8_t operator()(double c) const { return t[static_cast<int>(std::clamp(c, 0.0, 1.0) * 4096 + 0.5)]; }
 };
 
-template <class F>
-void ParallelFor(int n, int threads, F&& fn) {
-  threads = std::max(1, std::min(threads, n));
-  if (threads == 1) {
-    for (int k = 0; k < n; ++k) fn(k);
-    return;
+// Cells by band of `rows` texel rows, in id order.
+std::vector<std::vector<int>> CellsByBand(const std::vector<CellGeom>& geom, int nbands, int rows) {
+  std::vector<std::vector<int>> bands(static_cast<size_t>(nbands));
+  for (size_t id = 0; id < geom.size(); ++id) {
+    int b0 = std::clamp(static_cast<int>(std::floor(geom[id].y0)) / rows, 0, nbands - 1);
+    int b1 = std::clamp(static_cast<int>(std::ceil(geom[id].y1)) / rows, 0, nbands - 1);
+    for (int b = b0; b <= b1; ++b) bands[static_cast<size_t>(b)].push_back(static_cast<int>(id));
   }
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      for (int k; (k = next.fetch_add(1)) < n;) fn(k);
-    });
-  for (auto& th : pool) th.join();
+  return bands;
+}
+
+// Glass-look turbulence: each octave's |noise| on its own grid, points a
+// fifth of its wavelength apart (at least one texel), bilinearly interpolated.
+class Turbulence {
+ public:
+  // W x H texels of sx x sy mm over a window Hmm tall.
+  Turbulence(const GlassLook& look, int W, int H, double sx, double sy, double Hmm, int threads) {
+    double amp = 1, norm = 0, f = 1 / look.scale;
+    for (int oc = 0; oc < look.octaves; ++oc) norm += std::ldexp(1.0, -oc);
+    for (int oc = 0; oc < look.octaves; ++oc, amp *= 0.5, f *= 2) {
+      OctaveGrid g;
+      const double wavelength_px = 1 / f / std::max(sx, sy);
+      g.step = std::max(1, static_cast<int>(wavelength_px / 5));
+      g.gw = (W - 1) / g.step + 2, g.gh = (H - 1) / g.step + 2;
+      g.weight = 2 * amp / norm;  // |noise| has mean ~0.25: an even mix (0.5) is typical
+      g.v.resize(static_cast<size_t>(g.gw) * g.gh);
+      const uint64_t key = look.seed + static_cast<uint64_t>(oc) * 0x9E3779B97F4A7C15ull;
+      ParallelFor(g.gh, threads, [&](int64_t j) {
+        for (int i = 0; i < g.gw; ++i) {
+          const double X = (i * g.step + 0.5) * sx * f, Y = (Hmm - (static_cast<double>(j) * g.step + 0.5) * sy) * f;
+          const double fx = std::floor(X), fy = std::floor(Y);
+          g.v[static_cast<size_t>(j) * g.gw + i] = static_cast<float>(
+              std::fabs(GradientNoise(static_cast<int64_t>(fx), static_cast<int64_t>(fy), X - fx, Y - fy, key)));
+        }
+      });
+      octaves_.push_back(std::move(g));
+    }
+  }
+
+  // In [0, 1] at texel (c, r).
+  double operator()(int c, int r) const {
+    double T = 0;
+    for (const OctaveGrid& g : octaves_) {
+      const int gi = c / g.step, gj = r / g.step;
+      const double fx = static_cast<double>(c - gi * g.step) / g.step, fy = static_cast<double>(r - gj * g.step) / g.step;
+      const float* t0 = &g.v[static_cast<size_t>(gj) * g.gw + gi];
+      T += g.weight * ((1 - fy) * ((1 - fx) * t0[0] + fx * t0[1]) + fy * ((1 - fx) * t0[g.gw] + fx * t0[g.gw + 1]));
+    }
+    return std::min(1.0, T);
+  }
+
+ private:
+  struct OctaveGrid { int step = 1, gw = 0, gh = 0; double weight = 0; std::vector<float> v; };
+  std::vector<OctaveGrid> octaves_;
+};
+
+// The glass look at turbulence T on a texel's linear colour and density.
+inline void ApplyGlassLook(const GlassLook& look, double T, double col[3], double& rho) {
+  const double m = look.amount * T, half = 0.5 * look.amount;
+  const double w = look.clouding * (2 * T - 1) * (2 * T - 1);
+  // Composite with clear (white) glass, then pull extremes toward the even mix.
+  const double mm = (1 - w) * m + w * half;
+  // The filter layer blends toward clear glass in POV-Ray as well, so
+  // the colour takes half the mix (whole would whiten twice).
+  for (int k = 0; k < 3; ++k) col[k] = col[k] + 0.5 * mm * (1 - col[k]);
+  rho *= 1 - mm;
+}
+
+// Cell `id` into the id layer: texel centres inside its polygon, rows [r0, r1).
+void RasterizeId(const CellGeom& g, int id, int r0, int r1, int W, int32_t* ids) {
+  const int ra = std::max(r0, static_cast<int>(std::ceil(g.y0 - 0.5))), rb = std::min(r1 - 1, static_cast<int>(std::floor(g.y1 - 0.5)));
+  for (int r = ra; r <= rb; ++r) {
+    double xl, xr;
+    if (!SpanAt(g.tex, r + 0.5, xl, xr)) continue;
+    const int c0 = std::max(0, static_cast<int>(std::ceil(xl - 0.5))), c1 = std::min(W - 1, static_cast<int>(std::floor(xr - 0.5)));
+    int32_t* row = &ids[static_cast<size_t>(r) * W];
+    for (int c = c0; c <= c1; ++c) row[c] = id;
+  }
+}
+
+// Adds the cell's glass area to every texel of rows [r0, r1), exactly:
+// strips of the glass polygon, cut at every column.
+void AddGlassArea(const CellGeom& g, int r0, int r1, int W, float* glass) {
+  if (g.glass.size() < 3) return;
+  Vec2 qa[kMaxVerts], qb[kMaxVerts], qc[kMaxVerts];
+  double gy0 = 1e300, gy1 = -1e300;
+  for (Vec2 p : g.glass) gy0 = std::min(gy0, p.y), gy1 = std::max(gy1, p.y);
+  const int sa = std::max(r0, static_cast<int>(std::floor(gy0))), sb = std::min(r1 - 1, static_cast<int>(std::ceil(gy1)) - 1);
+  const int ng = static_cast<int>(g.glass.size());
+  for (int r = sa; r <= sb; ++r) {
+    int m = ClipLe(g.glass.data(), ng, qa, 0, -1, -r);
+    m = ClipLe(qa, m, qb, 0, 1, r + 1);
+    if (m < 3) continue;
+    double qx0 = 1e300, qx1 = -1e300;
+    for (int k = 0; k < m; ++k) qx0 = std::min(qx0, qb[k].x), qx1 = std::max(qx1, qb[k].x);
+    int f0 = 0, f1 = 0;  // fully covered columns [f0, f1)
+    double la, lb, ra_, rb_;
+    if (r >= gy0 && r + 1 <= gy1 && SpanAt(g.glass, r, la, ra_) && SpanAt(g.glass, r + 1, lb, rb_)) {
+      f0 = static_cast<int>(std::ceil(std::max(la, lb)));
+      f1 = static_cast<int>(std::floor(std::min(ra_, rb_)));
+      if (f1 < f0) f0 = f1 = 0;
+    }
+    float* grow = &glass[static_cast<size_t>(r) * W];
+    const int ca = std::max(0, static_cast<int>(std::floor(qx0))), cb = std::min(W, static_cast<int>(std::ceil(qx1)));
+    auto left_area = [&](double x) {  // area of the strip polygon left of x
+      int k = ClipLe(qb, m, qc, 1, 0, x);
+      return k >= 3 ? AbsArea(qc, k) : 0.0;
+    };
+    const double total = AbsArea(qb, m);
+    auto partial = [&](int from, int to) {
+      double prev = from <= qx0 ? 0.0 : left_area(from);
+      for (int c = from; c < to; ++c) {
+        double next = c + 1 >= qx1 ? total : left_area(c + 1);
+        grow[c] += static_cast<float>(next - prev);
+        prev = next;
+      }
+    };
+    if (f1 > f0) {
+      const int fa = std::max(ca, f0), fb = std::min(cb, f1);
+      partial(ca, fa);
+      for (int c = fa; c < fb; ++c) grow[c] += 1.0f;
+      partial(std::max(fa, fb), cb);
+    } else {
+      partial(ca, cb);
+    }
+  }
 }
 
 }  // namespace detail
@@ -206,50 +317,11 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
   // Cells by band of rows, in id order.
   const int kBand = 32;
   const int nbands = (H + kBand - 1) / kBand;
-  std::vector<std::vector<int>> bands(static_cast<size_t>(nbands));
-  for (size_t id = 0; id < nc; ++id) {
-    int b0 = std::clamp(static_cast<int>(std::floor(geom[id].y0)) / kBand, 0, nbands - 1);
-    int b1 = std::clamp(static_cast<int>(std::ceil(geom[id].y1)) / kBand, 0, nbands - 1);
-    for (int b = b0; b <= b1; ++b) bands[static_cast<size_t>(b)].push_back(static_cast<int>(id));
-  }
-
-  // Glass-look turbulence: each octave's |noise| on its own grid, points a
-  // fifth of its wavelength apart (at least one texel), bilinearly interpolated.
+  const std::vector<std::vector<int>> bands = CellsByBand(geom, nbands, kBand);
   const bool look = mask.color && o.look.amount > 0 && o.look.octaves > 0;
-  struct OctaveGrid { int step = 1, gw = 0, gh = 0; double weight = 0; std::vector<float> v; };
-  std::vector<OctaveGrid> octaves;
-  if (look) {
-    double amp = 1, norm = 0, f = 1 / o.look.scale;
-    for (int oc = 0; oc < o.look.octaves; ++oc) norm += std::ldexp(1.0, -oc);
-    for (int oc = 0; oc < o.look.octaves; ++oc, amp *= 0.5, f *= 2) {
-      OctaveGrid g;
-      const double wavelength_px = 1 / f / std::max(sx, sy);
-      g.step = std::max(1, static_cast<int>(wavelength_px / 5));
-      g.gw = (W - 1) / g.step + 2, g.gh = (H - 1) / g.step + 2;
-      g.weight = 2 * amp / norm;  // |noise| has mean ~0.25: an even mix (0.5) is typical
-      g.v.resize(static_cast<size_t>(g.gw) * g.gh);
-      const uint64_t key = o.look.seed + static_cast<uint64_t>(oc) * 0x9E3779B97F4A7C15ull;
-      ParallelFor(g.gh, o.threads, [&](int j) {
-        for (int i = 0; i < g.gw; ++i) {
-          const double X = (i * g.step + 0.5) * sx * f, Y = (Hmm - (j * g.step + 0.5) * sy) * f;
-          const double fx = std::floor(X), fy = std::floor(Y);
-          g.v[static_cast<size_t>(j) * g.gw + i] = static_cast<float>(
-              std::fabs(GradientNoise(static_cast<int64_t>(fx), static_cast<int64_t>(fy), X - fx, Y - fy, key)));
-        }
-      });
-      octaves.push_back(std::move(g));
-    }
-  }
-  auto turbulence = [&](int c, int r) {
-    double T = 0;
-    for (const OctaveGrid& g : octaves) {
-      const int gi = c / g.step, gj = r / g.step;
-      const double fx = static_cast<double>(c - gi * g.step) / g.step, fy = static_cast<double>(r - gj * g.step) / g.step;
-      const float* t0 = &g.v[static_cast<size_t>(gj) * g.gw + gi];
-      T += g.weight * ((1 - fy) * ((1 - fx) * t0[0] + fx * t0[1]) + fy * ((1 - fx) * t0[g.gw] + fx * t0[g.gw + 1]));
-    }
-    return std::min(1.0, T);
-  };
+  GlassLook grids = o.look;
+  if (!look) grids.octaves = 0;
+  const Turbulence turbulence(grids, W, H, sx, sy, Hmm, o.threads);
 
   // Linear colours per cell.
   std::vector<std::array<double, 3>> lin(nc, {0.5, 0.5, 0.5});
@@ -262,61 +334,9 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
 
   ParallelFor(nbands, o.threads, [&](int band) {
     const int r0 = band * kBand, r1 = std::min(H, r0 + kBand);
-    Vec2 qa[kMaxVerts], qb[kMaxVerts], qc[kMaxVerts];
     for (int id : bands[static_cast<size_t>(band)]) {
-      const CellGeom& g = geom[static_cast<size_t>(id)];
-      // Id: texel centres inside the polygon.
-      const int ra = std::max(r0, static_cast<int>(std::ceil(g.y0 - 0.5))), rb = std::min(r1 - 1, static_cast<int>(std::floor(g.y1 - 0.5)));
-      for (int r = ra; r <= rb; ++r) {
-        double xl, xr;
-        if (!SpanAt(g.tex, r + 0.5, xl, xr)) continue;
-        const int c0 = std::max(0, static_cast<int>(std::ceil(xl - 0.5))), c1 = std::min(W - 1, static_cast<int>(std::floor(xr - 0.5)));
-        int32_t* row = &L.id[static_cast<size_t>(r) * W];
-        for (int c = c0; c <= c1; ++c) row[c] = id;
-      }
-      // Glass area per texel, exact: strips of the glass polygon.
-      if (g.glass.size() < 3) continue;
-      double gy0 = 1e300, gy1 = -1e300;
-      for (Vec2 p : g.glass) gy0 = std::min(gy0, p.y), gy1 = std::max(gy1, p.y);
-      const int sa = std::max(r0, static_cast<int>(std::floor(gy0))), sb = std::min(r1 - 1, static_cast<int>(std::ceil(gy1)) - 1);
-      const int ng = static_cast<int>(g.glass.size());
-      for (int r = sa; r <= sb; ++r) {
-        int m = ClipLe(g.glass.data(), ng, qa, 0, -1, -r);
-        m = ClipLe(qa, m, qb, 0, 1, r + 1);
-        if (m < 3) continue;
-        double qx0 = 1e300, qx1 = -1e300;
-        for (int k = 0; k < m; ++k) qx0 = std::min(qx0, qb[k].x), qx1 = std::max(qx1, qb[k].x);
-        int f0 = 0, f1 = 0;  // fully covered columns [f0, f1)
-        double la, lb, ra_, rb_;
-        if (r >= gy0 && r + 1 <= gy1 && SpanAt(g.glass, r, la, ra_) && SpanAt(g.glass, r + 1, lb, rb_)) {
-          f0 = static_cast<int>(std::ceil(std::max(la, lb)));
-          f1 = static_cast<int>(std::floor(std::min(ra_, rb_)));
-          if (f1 < f0) f0 = f1 = 0;
-        }
-        float* grow = &glass[static_cast<size_t>(r) * W];
-        const int ca = std::max(0, static_cast<int>(std::floor(qx0))), cb = std::min(W, static_cast<int>(std::ceil(qx1)));
-        auto left_area = [&](double x) {  // area of the strip polygon left of x
-          int k = ClipLe(qb, m, qc, 1, 0, x);
-          return k >= 3 ? AbsArea(qc, k) : 0.0;
-        };
-        const double total = AbsArea(qb, m);
-        auto partial = [&](int from, int to) {
-          double prev = from <= qx0 ? 0.0 : left_area(from);
-          for (int c = from; c < to; ++c) {
-            double next = c + 1 >= qx1 ? total : left_area(c + 1);
-            grow[c] += static_cast<float>(next - prev);
-            prev = next;
-          }
-        };
-        if (f1 > f0) {
-          const int fa = std::max(ca, f0), fb = std::min(cb, f1);
-          partial(ca, fa);
-          for (int c = fa; c < fb; ++c) grow[c] += 1.0f;
-          partial(std::max(fa, fb), cb);
-        } else {
-          partial(ca, cb);
-        }
-      }
+      RasterizeId(geom[static_cast<size_t>(id)], id, r0, r1, W, L.id.data());
+      AddGlassArea(geom[static_cast<size_t>(id)], r0, r1, W, glass);
     }
     // Per texel: lead, blend, glass look, colour.
     for (int r = r0; r < r1; ++r) {
@@ -368,17 +388,7 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
             rho = acc_rho / wsum;
           }
         }
-        if (look) {
-          const double T = turbulence(c, r);
-          const double m = o.look.amount * T, half = 0.5 * o.look.amount;
-          const double w = o.look.clouding * (2 * T - 1) * (2 * T - 1);
-          // Composite with clear (white) glass, then pull extremes toward the even mix.
-          const double mm = (1 - w) * m + w * half;
-          // The filter layer blends toward clear glass in POV-Ray as well, so
-          // the colour takes half the mix (whole would whiten twice).
-          for (int k = 0; k < 3; ++k) col[k] = col[k] + 0.5 * mm * (1 - col[k]);
-          rho *= 1 - mm;
-        }
+        if (look) ApplyGlassLook(o.look, turbulence(c, r), col, rho);
         L.filter[t] = static_cast<float>(rho);
         uint8_t* px = &L.color[t * 3];
         px[0] = lut(col[0]), px[1] = lut(col[1]), px[2] = lut(col[2]);
