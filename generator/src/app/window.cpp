@@ -145,16 +145,44 @@ bool WantsPattern(const WindowOptions& o) {
   return o.Wants("svg") || o.Wants("dxf") || o.Wants("bom") || !o.pattern.print.empty();
 }
 
+// -v: each stage's time on stderr as it ends ("glassgen: NAME: colours 0.012 s").
+class StageClock {
+ public:
+  StageClock(const CoreOptions& o, std::ostream& err) : o_(o), err_(err), t_(std::chrono::steady_clock::now()) {}
+  void Done(const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    if (o_.verbose) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " %.3f s", std::chrono::duration<double>(now - t_).count());
+      err_ << "glassgen: " << o_.name << ": " << stage << buf << "\n" << std::flush;
+    }
+    t_ = now;
+  }
+
+ private:
+  const CoreOptions& o_;
+  std::ostream& err_;
+  std::chrono::steady_clock::time_point t_;
+};
+
 // Colours, then what the formats need of image layers, came and pieces.
-void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::ostream& out) {
+void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::ostream& out, StageClock& clock) {
   r.colors = ComputeColors(r.layout, o.color);
+  clock.Done("colours");
   if (o.Wants("png") || o.Wants("inc"))
     r.image_size = ImageSize(o, r.layout.outline.width, r.layout.outline.height);
-  if (o.Wants("png")) WriteImageLayers(RasterizeWindow(o, r), o.core.name, files);
+  if (o.Wants("png")) {
+    WriteImageLayers(RasterizeWindow(o, r), o.core.name, files);
+    clock.Done("image layers");
+  }
   // Model only what is written: the came geometry goes into NAME.inc alone.
-  if (o.came.geometry && o.Wants("inc")) r.came = BuildCame(r.layout, o.came.params);
+  if (o.came.geometry && o.Wants("inc")) {
+    r.came = BuildCame(r.layout, o.came.params);
+    clock.Done("came geometry");
+  }
   if (WantsPattern(o)) {
     r.pattern = BuildPattern(r.layout, r.colors.codes, r.colors.colors, o.pattern);
+    clock.Done("pieces");
     if (!o.core.quiet)
       for (const auto& c : r.pattern->set.changes) out << "glassgen: " << o.core.name << ": --fix-small: " << c << "\n";
   }
@@ -181,15 +209,18 @@ void RunWindow(const WindowOptions& o, std::ostream& out, std::ostream& err) {
   // Outputs are staged before any computing so an unwritable --out fails fast.
   std::unique_ptr<OutputSet> files;
   if (!o.core.formats.empty()) files = std::make_unique<OutputSet>(o.core.out);
+  StageClock clock(o.core, err);
   WindowResults r;
   r.layout = ComputeWindowCells(o.core);
   r.under_came = CheckPiecesUnderCame(o.core, r.layout, err);
   const double cells_s = SecondsSince(t0);
+  clock.Done("cells");
   // --formats none computes the cells only (benchmarks): no stage runs.
   if (files) {
-    RunStages(o, r, *files, out);
+    RunStages(o, r, *files, out, clock);
     WriteWindowFiles(o, r, *files);
     files->Commit();
+    clock.Done("files");
   }
   if (o.core.quiet) return;
   std::string extra;
