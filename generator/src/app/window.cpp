@@ -172,7 +172,7 @@ void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::
   if (o.Wants("png") || o.Wants("inc"))
     r.image_size = ImageSize(o, r.layout.outline.width, r.layout.outline.height);
   if (o.Wants("png")) {
-    WriteImageLayers(RasterizeWindow(o, r), o.core.name, files);
+    WriteImageLayers(RasterizeWindow(o, r), o.core.name, files, o.images.layer.threads);
     clock.Done("image layers");
   }
   // Model only what is written: the came geometry goes into NAME.inc alone.

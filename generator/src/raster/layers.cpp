@@ -1,16 +1,15 @@
 // Image layers: scanline rasterisation of the exact cells, analytic lead
-// coverage, the glass look, PNG output with OpenImageIO (layers.h).
+// coverage, the glass look (layers.h); PNG files in raster/layer_png.h.
 #include "raster/layers.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include <OpenImageIO/imageio.h>
-
 #include "color/colors.h"
 #include "color/palette.h"
 #include "util/error.h"
+#include "raster/layer_png.h"
 #include "util/output_set.h"
 #include "util/parallel.h"
 
@@ -125,15 +124,18 @@ class Turbulence {
         }
       });
       octaves_.push_back(std::move(g));
+      cols_.push_back(MakeAxis(W, octaves_.back().step));
+      rows_.push_back(MakeAxis(H, octaves_.back().step));
     }
   }
 
   // In [0, 1] at texel (c, r).
   double operator()(int c, int r) const {
     double T = 0;
-    for (const OctaveGrid& g : octaves_) {
-      const int gi = c / g.step, gj = r / g.step;
-      const double fx = static_cast<double>(c - gi * g.step) / g.step, fy = static_cast<double>(r - gj * g.step) / g.step;
+    for (size_t k = 0; k < octaves_.size(); ++k) {
+      const OctaveGrid& g = octaves_[k];
+      const int gi = cols_[k].cell[static_cast<size_t>(c)], gj = rows_[k].cell[static_cast<size_t>(r)];
+      const double fx = cols_[k].frac[static_cast<size_t>(c)], fy = rows_[k].frac[static_cast<size_t>(r)];
       const float* t0 = &g.v[static_cast<size_t>(gj) * g.gw + gi];
       T += g.weight * ((1 - fy) * ((1 - fx) * t0[0] + fx * t0[1]) + fy * ((1 - fx) * t0[g.gw] + fx * t0[g.gw + 1]));
     }
@@ -142,7 +144,22 @@ class Turbulence {
 
  private:
   struct OctaveGrid { int step = 1, gw = 0, gh = 0; double weight = 0; std::vector<float> v; };
+  // Grid cell and fraction of every column (or row) per octave, computed once
+  // (the same expressions as per texel, so the same doubles): the divisions
+  // were most of the per-texel cost.
+  struct Axis { std::vector<int> cell; std::vector<double> frac; };
+  static Axis MakeAxis(int n, int step) {
+    Axis a;
+    a.cell.resize(static_cast<size_t>(n));
+    a.frac.resize(static_cast<size_t>(n));
+    for (int c = 0; c < n; ++c) {
+      a.cell[static_cast<size_t>(c)] = c / step;
+      a.frac[static_cast<size_t>(c)] = static_cast<double>(c - (c / step) * step) / step;
+    }
+    return a;
+  }
   std::vector<OctaveGrid> octaves_;
+  std::vector<Axis> cols_, rows_;
 };
 
 // The glass look at turbulence T on a texel's linear colour and density.
@@ -398,42 +415,6 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
   return L;
 }
 
-// ---- PNG output.
-namespace {
-
-void WritePng(const std::string& path, OIIO::ImageSpec spec, const void* data) {
-  // zlib level 2: several times faster than the default 6, files ~10-20% larger.
-  spec.attribute("png:compressionLevel", 2);
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out) throw OutputError(path + ": no PNG writer (" + OIIO::geterror() + ")");
-  if (!out->open(path, spec) || !out->write_image(spec.format, data) || !out->close())
-    throw OutputError(path + ": cannot write PNG (" + out->geterror() + ")");
-}
-
-}  // namespace
-
-void WriteColorPng(const Layers& l, const std::string& path) {
-  OIIO::ImageSpec spec(l.width, l.height, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  WritePng(path, spec, l.color.data());
-}
-
-void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path) {
-  std::vector<uint8_t> px(layer.size());
-  for (size_t k = 0; k < layer.size(); ++k) px[k] = static_cast<uint8_t>(std::lround(std::clamp(layer[k], 0.0f, 1.0f) * 255));
-  OIIO::ImageSpec spec(l.width, l.height, 1, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "Linear");  // gAMA 1.0: data, not colour
-  WritePng(path, spec, px.data());
-}
-
-void WriteIdPng(const Layers& l, const std::string& path) {
-  std::vector<uint16_t> px(l.id.size());
-  for (size_t k = 0; k < l.id.size(); ++k) px[k] = static_cast<uint16_t>(l.id[k] + 1);
-  OIIO::ImageSpec spec(l.width, l.height, 1, OIIO::TypeDesc::UINT16);
-  spec.attribute("oiio:ColorSpace", "Linear");
-  WritePng(path, spec, px.data());
-}
-
 // ---- NAME.inc section.
 std::string TextureInc(const std::string& n, const LayerSize& size, bool with_images) {
   std::string s;
@@ -473,11 +454,9 @@ std::string TextureInc(const std::string& n, const LayerSize& size, bool with_im
 }
 
 // ---- The stage's files and its NAME.json section.
-void WriteImageLayers(const Layers& l, const std::string& name, OutputSet& out) {
-  WriteColorPng(l, out.Stage(name + "_color.png"));
-  WriteGreyPng(l, l.filter, out.Stage(name + "_filter.png"));
-  WriteGreyPng(l, l.lead, out.Stage(name + "_lead.png"));
-  WriteIdPng(l, out.Stage(name + "_id.png"));
+void WriteImageLayers(const Layers& l, const std::string& name, OutputSet& out, int threads) {
+  WriteLayerPngs(l, {out.Stage(name + "_color.png"), out.Stage(name + "_filter.png"), out.Stage(name + "_lead.png"),
+                     out.Stage(name + "_id.png")}, threads);
 }
 
 std::string ImagesJson(const std::string& name, const LayerSize& size) {

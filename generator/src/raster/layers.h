@@ -96,16 +96,11 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
                        const std::vector<double>& densities, const LayerSize& size,
                        const LayerOptions& options, LayerMask mask = {});
 
-// Writes a layer as PNG with OpenImageIO to `path`: 8-bit RGB tagged sRGB;
-// 8-bit grey filter/lead tagged linear (gAMA 1.0); 16-bit grey id + 1.
-// Throws OutputError naming the file.
-void WriteColorPng(const Layers& l, const std::string& path);
-void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path);
-void WriteIdPng(const Layers& l, const std::string& path);
+// PNG files of the layers: raster/layer_png.h.
 
 // The four PNG layers as NAME_color.png, NAME_filter.png, NAME_lead.png and
-// NAME_id.png, staged in `out`.
-void WriteImageLayers(const Layers& l, const std::string& name, OutputSet& out);
+// NAME_id.png, staged in `out`, encoded in parallel on up to `threads`.
+void WriteImageLayers(const Layers& l, const std::string& name, OutputSet& out, int threads);
 // NAME.json's "images" section (file names, resolution, size).
 std::string ImagesJson(const std::string& name, const LayerSize& size);
 

@@ -17,9 +17,12 @@ void ParallelFor(int64_t n, int threads, const std::function<void(int64_t)>& fn)
     return;
   }
   std::atomic<int64_t> next{0};
-  // The first exception stops the handing out and is rethrown in the caller
-  // (an InputError from a worker reaches the command like any other).
+  // A failure stops the handing out; the failure of the lowest item is
+  // rethrown in the caller. Every item below a failed one was handed out
+  // before it and runs to the end, so that is the lowest failing item of
+  // all: the same error whatever the thread count and timing.
   std::exception_ptr error;
+  int64_t error_item = n;
   std::mutex error_mutex;
   auto work = [&] {
     for (int64_t k; (k = next.fetch_add(1)) < n;) {
@@ -27,7 +30,7 @@ void ParallelFor(int64_t n, int threads, const std::function<void(int64_t)>& fn)
         fn(k);
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
+        if (k < error_item) error = std::current_exception(), error_item = k;
         next = n;
       }
     }

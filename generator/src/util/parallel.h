@@ -4,7 +4,8 @@
 // most `threads` threads (the caller's among them), handing items out one
 // at a time so uneven items balance. Items must be independent and write
 // only their own results: then the output does not depend on the thread
-// count, which glassgen guarantees (same bytes whatever --threads).
+// count, which glassgen guarantees (same bytes whatever --threads). If
+// items throw, the exception of the lowest failing item is rethrown.
 #pragma once
 #include <cstdint>
 #include <functional>
