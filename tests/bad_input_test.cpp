@@ -1,9 +1,14 @@
-// Bad input gets a clear error and loses nothing (issue 8). Each row runs the
-// real binary in a fresh temp directory whose output folder already holds
+// Bad input gets a clear error and loses nothing (issue 8). Each row runs
+// the command in a fresh temp directory whose output folder already holds
 // files; it must exit with the row's code, print exactly ONE line on stderr
 // ("glassgen: ...") naming the flag or file with the row's words, create no
 // file or directory anywhere in the temp directory, and leave the files that
 // were there byte-identical.
+//
+// The table runs in-process (RunCommand, app/cli.h: the entry point is
+// re-entrant and answers as a fresh process would); a handful of rows, one
+// per kind of failure, also run the real binary (kProcessRows) to check the
+// exit status and files a process leaves.
 //
 // Rows for options of other stages (colours, layers, came, patterns) say
 // which option they need; they are skipped, saying so, when the binary does
@@ -13,16 +18,19 @@
 #include <unistd.h>
 
 #include <functional>
+#include <iterator>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
-#include "glassgen_run.h"
+#include "app/cli.h"
+#include "support/support.h"
 
 namespace {
 
-using glassgen_test::ReadAll;
-using glassgen_test::WriteAll;
+using glassgen_test::Slurp;
+using glassgen_test::WriteFile;
 
 constexpr int kBadInput = 2, kOutputFailed = 3;
 
@@ -51,43 +59,43 @@ std::string HugePngHeader() {
 // $OUT the output folder in it.
 void Populate(const std::string& d) {
   mkdir((d + "/out").c_str(), 0755);
-  WriteAll(d + "/out/Window.json", "{\"precious\": \"an earlier layout\"}\n");
-  WriteAll(d + "/out/Window.inc", "// an earlier include\n");
-  WriteAll(d + "/out/Window_color.png", "not really a png, but the user's\n");
-  WriteAll(d + "/out/notes.txt", "keep me\n");
-  WriteAll(d + "/afile", "a plain file\n");
+  WriteFile(d + "/out/Window.json", "{\"precious\": \"an earlier layout\"}\n");
+  WriteFile(d + "/out/Window.inc", "// an earlier include\n");
+  WriteFile(d + "/out/Window_color.png", "not really a png, but the user's\n");
+  WriteFile(d + "/out/notes.txt", "keep me\n");
+  WriteFile(d + "/afile", "a plain file\n");
   mkdir((d + "/adir").c_str(), 0755);
-  WriteAll(d + "/notimage.png", "this is text, not a PNG\n");
-  WriteAll(d + "/empty.png", "");
-  WriteAll(d + "/huge.png", HugePngHeader());
-  WriteAll(d + "/notjson.json", "this is not json\n");
-  WriteAll(d + "/truncated.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"window\": {\"outl");
-  WriteAll(d + "/wrongformat.json", "{\"format\": \"something-else\", \"version\": 1}\n");
-  WriteAll(d + "/version2.json", "{\"format\": \"glassgen-layout\", \"version\": 2}\n");
+  WriteFile(d + "/notimage.png", "this is text, not a PNG\n");
+  WriteFile(d + "/empty.png", "");
+  WriteFile(d + "/huge.png", HugePngHeader());
+  WriteFile(d + "/notjson.json", "this is not json\n");
+  WriteFile(d + "/truncated.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"window\": {\"outl");
+  WriteFile(d + "/wrongformat.json", "{\"format\": \"something-else\", \"version\": 1}\n");
+  WriteFile(d + "/version2.json", "{\"format\": \"glassgen-layout\", \"version\": 2}\n");
   const std::string win =
       "\"window\": {\"outline\": \"rect\", \"width\": 100, \"height\": 100, \"area\": 10000, "
       "\"polygon\": [[0, 0], [100, 0], [100, 100], [0, 100]]}";
-  WriteAll(d + "/negcell.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", " + win +
+  WriteFile(d + "/negcell.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", " + win +
                                     ", \"lattice\": {\"cell\": [-5, 50], \"jitter\": 1, \"seed\": 1, "
                                     "\"origin\": [0, 0]}, \"cells\": []}\n");
-  WriteAll(d + "/concave.json",
+  WriteFile(d + "/concave.json",
            "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", \"window\": {\"outline\": \"rect\", "
            "\"width\": 100, \"height\": 100, \"area\": 10000, \"polygon\": [[0, 0], [100, 0], [50, 20], [100, 100], "
            "[0, 100]]}, \"lattice\": {\"cell\": [50, 50], \"jitter\": 1, \"seed\": 1, \"origin\": [0, 0]}, "
            "\"cells\": []}\n");
-  WriteAll(d + "/hugewindow.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", "
+  WriteFile(d + "/hugewindow.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", "
                                    "\"window\": {\"outline\": \"rect\", \"width\": 1000000, \"height\": 1000000, "
                                    "\"polygon\": [[0, 0], [1000000, 0], [1000000, 1000000], [0, 1000000]]}, "
                                    "\"lattice\": {\"cell\": [0.01, 0.01], \"jitter\": 1, \"seed\": 1, "
                                    "\"origin\": [0, 0]}, \"cells\": []}\n");
-  WriteAll(d + "/nancell.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", " + win +
+  WriteFile(d + "/nancell.json", "{\"format\": \"glassgen-layout\", \"version\": 1, \"units\": \"mm\", " + win +
                                     ", \"lattice\": {\"cell\": [50, 50], \"jitter\": 1, \"seed\": 1, "
                                     "\"origin\": [0, 0]}, \"cells\": [{\"lattice\": [0, 0], \"site\": [1e999, 1], "
                                     "\"polygon\": [], \"area\": 0, \"neighbors\": []}]}\n");
-  WriteAll(d + "/badpalette.pal", "glassgen-palette 1\nR1 #9b111e 1.0 ruby\nB2 blue\n");
-  WriteAll(d + "/emptypalette.pal", "");
-  WriteAll(d + "/noheader.pal", "R1 #9b111e\n");
-  WriteAll(d + "/baddensity.pal", "glassgen-palette 1\nR1 #9b111e 7 ruby\n");
+  WriteFile(d + "/badpalette.pal", "glassgen-palette 1\nR1 #9b111e 1.0 ruby\nB2 blue\n");
+  WriteFile(d + "/emptypalette.pal", "");
+  WriteFile(d + "/noheader.pal", "R1 #9b111e\n");
+  WriteFile(d + "/baddensity.pal", "glassgen-palette 1\nR1 #9b111e 7 ruby\n");
 }
 
 struct Row {
@@ -98,6 +106,8 @@ struct Row {
   const char* needs = nullptr;     // an option of another stage the row needs
   bool default_out = true;         // append --out $D/out to `window` rows
 };
+// gtest prints a parameter with PrintTo in failure messages (not its bytes).
+void PrintTo(const Row& r, std::ostream* os) { *os << r.what; }
 
 std::vector<std::string> W(std::initializer_list<std::string> a) {
   std::vector<std::string> v = {"window"};
@@ -290,28 +300,36 @@ std::string Substitute(std::string s, const std::string& d, const std::string& r
   return s;
 }
 
+// `glassgen ARGS` in this process, in `cwd` (relative paths and the
+// command line in file headers are then a subprocess's).
+glassgen_test::RunResult RunInProcess(const std::vector<std::string>& args, const std::string& cwd) {
+  char old[4096];
+  EXPECT_NE(getcwd(old, sizeof old), nullptr);
+  EXPECT_EQ(chdir(cwd.c_str()), 0);
+  std::ostringstream out, err;
+  glassgen_test::RunResult r;
+  r.code = glassgen::RunCommand(args, out, err);
+  r.out = out.str(), r.err = err.str();
+  EXPECT_EQ(chdir(old), 0);
+  return r;
+}
+
 // Whether `glassgen window` has an option (hidden ones included): CLI11
 // answers an unknown one with "... not expected".
 bool HasOption(const std::string& option) {
   static std::map<std::string, bool> cache;
   auto it = cache.find(option);
   if (it != cache.end()) return it->second;
-  std::string cap = glassgen_test::MakeTempDir("help");
-  auto r = glassgen_test::Run({"window", option}, cap, cap);
-  glassgen_test::RemoveTree(cap);
+  auto r = RunInProcess({"window", option}, "/");
   return cache[option] = r.err.find("not expected") == std::string::npos;
 }
 
-class BadInput : public ::testing::TestWithParam<Row> {};
-
-TEST_P(BadInput, OneLineNoFilesTouched) {
-  const Row& row = GetParam();
+// One row, in-process or as a process; every assertion either way.
+void CheckRow(const Row& row, bool process) {
   if (row.needs && !HasOption(row.needs))
     GTEST_SKIP() << "glassgen has no " << row.needs << " option (yet)";
-  const std::string d = glassgen_test::MakeTempDir("bad");
-  const std::string cap = glassgen_test::MakeTempDir("badcap");
+  const std::string d = glassgen_test::ScratchDir("bad");
   ASSERT_FALSE(d.empty());
-  ASSERT_FALSE(cap.empty());
   Populate(d);
   // A folder nobody may write to: root ignores permission bits, so root
   // gets a pseudo-file-system folder instead.
@@ -327,13 +345,13 @@ TEST_P(BadInput, OneLineNoFilesTouched) {
     args.push_back(d + "/out");
   }
   const auto before = glassgen_test::TakeSnapshot(d);
-  auto r = glassgen_test::Run(args, d, cap, 120);
+  auto r = process ? glassgen_test::Glassgen(args, {d, 120}) : RunInProcess(args, d);
   const auto after = glassgen_test::TakeSnapshot(d);
   const std::string cmd = glassgen_test::Join(args);
 
   EXPECT_FALSE(r.timed_out) << row.what << ": " << cmd;
   EXPECT_EQ(r.signal, 0) << row.what << ": " << cmd << " died of signal " << r.signal << "\n" << r.err;
-  EXPECT_EQ(r.exit_code, row.exit_code) << row.what << ": " << cmd << "\nstderr: " << r.err;
+  EXPECT_EQ(r.code, row.exit_code) << row.what << ": " << cmd << "\nstderr: " << r.err;
   // Exactly one line, "glassgen: ...".
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << row.what << ": " << cmd << "\nstderr: " << r.err;
   EXPECT_TRUE(!r.err.empty() && r.err.back() == '\n') << row.what << ": " << r.err;
@@ -347,16 +365,49 @@ TEST_P(BadInput, OneLineNoFilesTouched) {
   // Nothing created, nothing changed, nothing removed.
   EXPECT_EQ(glassgen_test::DiffSnapshots(before, after), "") << row.what << ": " << cmd;
   glassgen_test::RemoveTree(d);
-  glassgen_test::RemoveTree(cap);
 }
 
-std::string RowName(const ::testing::TestParamInfo<Row>& info) {
+class BadInput : public ::testing::TestWithParam<Row> {};
+TEST_P(BadInput, OneLineNoFilesTouched) { CheckRow(GetParam(), false); }
+
+// One row per kind of failure, as a real process: exit status, stderr, files.
+const char* const kProcessRows[] = {
+    "negative size",                 // an option's value (2)
+    "unknown option",                // CLI11's own refusal (2)
+    "image that is text",            // an input file (2)
+    "output directory not writable", // the output (3)
+    "verify: not JSON",              // the other subcommand (2)
+    "huge window (cell budget)",     // a budget, refused before any work (2)
+};
+const std::vector<Row>& ProcessRows() {
+  static const std::vector<Row> rows = [] {
+    std::vector<Row> v;
+    for (const Row& r : Rows())
+      for (const char* w : kProcessRows)
+        if (r.what == std::string(w)) v.push_back(r);
+    return v;
+  }();
+  return rows;
+}
+class BadInputProcess : public ::testing::TestWithParam<Row> {};
+TEST_P(BadInputProcess, ExitCodeOneLineNoFilesTouched) { CheckRow(GetParam(), true); }
+
+// The test name is the row's description, so it stays the same when rows are
+// added or moved (ctest --rerun-failed, -R); a repeated description gets _2, _3.
+std::string RowName(const std::vector<Row>& rows, const ::testing::TestParamInfo<Row>& info) {
   std::string n;
   for (char c : std::string(info.param.what)) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return std::to_string(info.index) + "_" + n;
+  int seen = 0;
+  for (size_t k = 0; k < info.index; ++k) seen += rows[k].what == std::string(info.param.what);
+  return seen ? n + "_" + std::to_string(seen + 1) : n;
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(Rows()), RowName);
+INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(Rows()),
+                         [](const auto& info) { return RowName(Rows(), info); });
+INSTANTIATE_TEST_SUITE_P(Process, BadInputProcess, ::testing::ValuesIn(ProcessRows()),
+                         [](const auto& info) { return RowName(ProcessRows(), info); });
+
+TEST(BadInputTable, ProcessRowsAreInTheTable) { EXPECT_EQ(ProcessRows().size(), std::size(kProcessRows)); }
 
 // The table is the issue's: at least 40 cases of the core options alone.
 TEST(BadInputTable, HasAtLeastFortyCoreCases) {
@@ -368,14 +419,15 @@ TEST(BadInputTable, HasAtLeastFortyCoreCases) {
 // The good invocation the rows are variations of does succeed, so a row
 // fails for its own reason only.
 TEST(BadInputTable, BaselineSucceeds) {
-  const std::string d = glassgen_test::MakeTempDir("good");
-  const std::string cap = glassgen_test::MakeTempDir("goodcap");
-  auto r = glassgen_test::Run({"window", "--out", d + "/out", "-q"}, d, cap);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err, "");
-  EXPECT_FALSE(ReadAll(d + "/out/Window.json").empty());
-  glassgen_test::RemoveTree(d);
-  glassgen_test::RemoveTree(cap);
+  for (bool process : {false, true}) {
+    const std::string d = glassgen_test::ScratchDir("good");
+    const std::vector<std::string> args = {"window", "--out", d + "/out", "-q"};
+    auto r = process ? glassgen_test::Glassgen(args, {d}) : RunInProcess(args, d);
+    EXPECT_EQ(r.code, 0) << (process ? "process: " : "in-process: ") << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_FALSE(Slurp(d + "/out/Window.json").empty());
+    glassgen_test::RemoveTree(d);
+  }
 }
 
 }  // namespace

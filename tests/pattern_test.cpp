@@ -27,35 +27,21 @@
 #include "pattern/dxf.h"
 #include "pattern/svg.h"
 #include "pattern/pieces.h"
+#include "support/support.h"
 
 namespace glassgen {
 namespace {
 
 // ---- helpers
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using glassgen_test::Exists;
+using glassgen_test::Slurp;
 
-bool Exists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
-
-std::string TempDir(const std::string& tag) {
-  std::string d = ::testing::TempDir() + "glassgen-pattern-" + tag + "-" + std::to_string(getpid());
-  std::system(("rm -rf '" + d + "'").c_str());
-  return d;
-}
+// A fresh empty folder for one test's outputs (its log goes next to it).
+std::string TempDir(const std::string& tag) { return glassgen_test::ScratchDir("pattern-" + tag); }
 
 // Runs a shell command; returns its exit status.
-int Sh(const std::string& cmd) {
-  int s = std::system(cmd.c_str());
-  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-}
+int Sh(const std::string& cmd) { return glassgen_test::Shell(cmd).code; }
 
 int Glassgen(const std::string& args, const std::string& log) {
   return Sh(std::string(GLASSGEN_BIN) + " " + args + " >'" + log + "' 2>&1");
@@ -217,6 +203,8 @@ struct Fixture {
   double w, h, cell, jitter;
   uint64_t seed;
 };
+// gtest prints a parameter with PrintTo in failure messages (not its bytes).
+void PrintTo(const Fixture& f, std::ostream* os) { *os << f.name; }
 const Fixture kFixtures[] = {
     {"rect", OutlineKind::Rect, 300, 400, 40, 1, 3},
     {"arch", OutlineKind::Arch, 300, 500, 35, 1, 7},
@@ -632,7 +620,8 @@ TEST(PatternCli, SvgIsValidWithLayersAndPrintsAtOneToOne) {
   // It renders.
   EXPECT_EQ(Sh("rsvg-convert -w 300 '" + svg_path + "' -o '" + dir + "/preview.png'"), 0);
   EXPECT_GT(Slurp(dir + "/preview.png").size(), 1000u);
-  std::system(("rm -rf '" + dir + "' '" + dir + ".log'").c_str());
+  glassgen_test::RemoveTree(dir);
+  glassgen_test::RemoveTree(dir + ".log");
 }
 
 // Colours layer alone, rasterised at the id layer's resolution, names at every
@@ -728,7 +717,8 @@ void CheckColoursAgainstIds(bool want_png) {
   EXPECT_GT(checked, tw * th / 2);
   EXPECT_EQ(wrong, 0);
   EXPECT_EQ(far_off, 0);
-  std::system(("rm -rf '" + dir + "' '" + dir + ".log'").c_str());
+  glassgen_test::RemoveTree(dir);
+  glassgen_test::RemoveTree(dir + ".log");
 }
 
 TEST(PatternCli, ColoursLayerMatchesTheIdLayer) { CheckColoursAgainstIds(true); }
@@ -757,7 +747,8 @@ TEST(PatternCli, InkscapeReadsTheLayersAtOneToOne) {
   ASSERT_TRUE(boxes.count("colours"));
   EXPECT_NEAR(boxes["colours"][2], 300 * 96 / 25.4, 0.1);
   EXPECT_NEAR(boxes["colours"][3], 400 * 96 / 25.4, 0.1);
-  std::system(("rm -rf '" + dir + "' '" + dir + ".log'").c_str());
+  glassgen_test::RemoveTree(dir);
+  glassgen_test::RemoveTree(dir + ".log");
 }
 
 TEST(PatternCli, SameBytesWhateverThreads) {
@@ -770,7 +761,7 @@ TEST(PatternCli, SameBytesWhateverThreads) {
     EXPECT_FALSE(x.empty()) << f;
     EXPECT_TRUE(x == Slurp(b + f)) << f;
   }
-  std::system(("rm -rf '" + a + "' '" + b + "' '" + a + ".log' '" + b + ".log'").c_str());
+  for (const std::string& p : {a, b, a + ".log", b + ".log"}) glassgen_test::RemoveTree(p);
 }
 
 TEST(PatternCli, BadOptionsNameTheFlagAndWriteNothing) {
@@ -788,7 +779,8 @@ TEST(PatternCli, BadOptionsNameTheFlagAndWriteNothing) {
     EXPECT_FALSE(Exists(dir + "/Pane.svg"));
     EXPECT_FALSE(Exists(dir + "/Pane_bom.csv"));
   }
-  std::system(("rm -rf '" + dir + "' '" + dir + ".log'").c_str());
+  glassgen_test::RemoveTree(dir);
+  glassgen_test::RemoveTree(dir + ".log");
 }
 
 }  // namespace
