@@ -158,4 +158,4 @@ animate: build-tiles
 
 # Every build folder the targets make: build, build-san (SANITIZE), build-fuzz.
 clean:
-	rm -rf build build-san build-fuzz $(BUILD)
+	rm -rf $(sort build build-san build-fuzz $(BUILD))

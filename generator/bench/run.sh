@@ -16,9 +16,9 @@ out=${BENCH_OUT:-$build/bench}
 quick=()
 case "${QUICK:-}" in ""|0|no|false) ;; *) quick=(--quick) ;; esac
 for tool in python3 gnuplot povray /usr/bin/time; do
-  command -v "$tool" >/dev/null || { echo "run.sh: $tool: not installed (make deps)" >&2; exit 1; }
+  command -v "$tool" >/dev/null || { echo "glassgen: $tool: not installed (make deps-bench)" >&2; exit 2; }
 done
 for b in glassgen cells_bench lead_width cgal_minimal; do
-  [ -x "$build/bin/$b" ] || { echo "run.sh: $build/bin/$b: not built (make build, or set BUILD)" >&2; exit 1; }
+  [ -x "$build/bin/$b" ] || { echo "glassgen: $build/bin/$b: not built (make bench, or set BUILD)" >&2; exit 2; }
 done
 exec python3 "$root/generator/bench/report.py" --root "$root" --build "$build" --out "$out" "${quick[@]}"
