@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
-#include <thread>
 
 #include "geom/predicates.h"
 #include "util/error.h"
+#include "util/parallel.h"
 
 namespace glassgen {
 namespace detail {
@@ -358,13 +358,7 @@ Layout ComputeCells(const Outline& outline, const Lattice& lattice, const CellOp
   };
   const int nthreads = std::max(1, options.threads);
   auto parallel_rows = [&](int64_t nrows, const std::function<void(int64_t)>& body) {
-    auto run = [&](int t) {
-      for (int64_t r = t; r < nrows; r += nthreads) body(r);
-    };
-    if (nthreads == 1) return run(0);
-    std::vector<std::thread> pool;
-    for (int t = 0; t < nthreads; ++t) pool.emplace_back(run, t);
-    for (auto& th : pool) th.join();
+    ParallelFor(nrows, nthreads, body);
   };
   parallel_rows(gny, [&](int64_t r) {
     for (int64_t c = 0; c < gnx; ++c)
