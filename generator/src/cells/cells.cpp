@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
-#include <thread>
 
 #include "cells/local_cell.h"
 #include "geom/predicates.h"
 #include "util/error.h"
+#include "util/parallel.h"
 
 namespace glassgen {
 LocalCell ComputeLocalCell(const Lattice& lattice, int64_t i, int64_t j, NeighborSearch search) {
@@ -107,16 +107,10 @@ Grid MakeGrid(const Outline& outline, const Lattice& lattice) {
   return g;
 }
 
-// Rows are independent: thread t takes every T-th row; results are kept per
-// row and joined in row order, so nothing depends on the thread count.
+// Rows are independent (util's one pool hands them out); results are kept
+// per row and joined in row order, so nothing depends on the thread count.
 void ParallelRows(int threads, int64_t nrows, const std::function<void(int64_t)>& body) {
-  auto run = [&](int t) {
-    for (int64_t r = t; r < nrows; r += threads) body(r);
-  };
-  if (threads <= 1) return run(0);
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(run, t);
-  for (auto& th : pool) th.join();
+  ParallelFor(nrows, threads, body);
 }
 
 // ---- Topology: every cell's neighbour labels, CCW --------------------------
