@@ -105,7 +105,7 @@ Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
   CellOptions co;
   co.threads = ThreadCount(o);
   Layout layout = ComputeCells(outline, lattice, co);
-  if (layout.cells.empty()) throw InputError("--size/--cell: the window has no cells");
+  if (layout.subdivision.empty()) throw InputError("--size/--cell: the window has no cells");
   return layout;
 }
 
@@ -114,11 +114,11 @@ Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
 std::vector<int> PiecesUnderCame(const CoreOptions& o, const Layout& layout) {
   std::vector<int> gone;
   if (!(o.came > 0) || o.came_style == "none") return gone;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const auto& en = layout.cells[id].edge_neighbors;
+  for (CellView c : layout.subdivision.cells()) {
+    const std::vector<int> en = c.Across();
     if (std::find(en.begin(), en.end(), kBorder) != en.end()) continue;
-    Polygon glass = InsetConvex(layout.cells[id].polygon, o.came / 2);
-    if (glass.size() < 3 || !(SignedArea(glass) > 0)) gone.push_back(static_cast<int>(id));
+    Polygon glass = InsetConvex(c.polygon(), o.came / 2);
+    if (glass.size() < 3 || !(SignedArea(glass) > 0)) gone.push_back(c.id());
   }
   return gone;
 }
@@ -127,9 +127,10 @@ std::vector<int> PiecesUnderCame(const CoreOptions& o, const Layout& layout) {
 // layout, listed in NAME.json ("covered_by_came") and named in a warning.
 std::vector<int> CheckPiecesUnderCame(const CoreOptions& o, const Layout& layout, std::ostream& err) {
   std::vector<int> gone = PiecesUnderCame(o, layout);
-  if (gone.size() * 20 > layout.cells.size())
+  const size_t cells = layout.subdivision.sites.size();
+  if (gone.size() * 20 > cells)
     throw InputError("--came: the " + Shortest(o.came) + " mm came face covers " + std::to_string(gone.size()) +
-                     " of " + std::to_string(layout.cells.size()) + " pieces entirely (cells " + IdList(gone, 5) +
+                     " of " + std::to_string(cells) + " pieces entirely (cells " + IdList(gone, 5) +
                      "): lower --came, raise --cell or lower --jitter");
   if (!gone.empty())
     PrintMessage(err, "warning: --came: the " + Shortest(o.came) + " mm came face covers " +
@@ -144,9 +145,9 @@ LayerSize ImageSize(const WindowOptions& o, double width_mm, double height_mm) {
 }
 
 Layers RasterizeWindow(const WindowOptions& o, const WindowResults& r) {
-  if (r.layout.cells.size() > 65534)
+  if (r.layout.subdivision.cell_count() > 65534)
     throw InputError("--formats: png: the 16-bit id layer holds at most 65534 cells (this window has " +
-                     std::to_string(r.layout.cells.size()) + "); raise --cell or drop png");
+                     std::to_string(r.layout.subdivision.cell_count()) + "); raise --cell or drop png");
   return RasterizeLayers(r.layout, r.colors.colors, r.colors.densities, *r.image_size, o.images.layer);
 }
 
@@ -154,17 +155,45 @@ bool WantsPattern(const WindowOptions& o) {
   return o.Wants("svg") || o.Wants("dxf") || o.Wants("bom") || !o.pattern.print.empty();
 }
 
+// -v: each stage's time on stderr as it ends ("glassgen: NAME: colours 0.012 s").
+class StageClock {
+ public:
+  StageClock(const CoreOptions& o, std::ostream& err) : o_(o), err_(err), t_(std::chrono::steady_clock::now()) {}
+  void Done(const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    if (o_.verbose) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " %.3f s", std::chrono::duration<double>(now - t_).count());
+      err_ << "glassgen: " << o_.name << ": " << stage << buf << "\n" << std::flush;
+    }
+    t_ = now;
+  }
+
+ private:
+  const CoreOptions& o_;
+  std::ostream& err_;
+  std::chrono::steady_clock::time_point t_;
+};
+
 // Colours, then what the formats need of image layers, came and pieces.
-void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::ostream& out) {
+void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::ostream& out, StageClock& clock) {
   r.colors = o.color.source == ColorSource::Photo ? PhotoColors(r.layout, *r.photo, o.photo.framing, o.color)
                                                   : ComputeColors(r.layout, o.color);
+  clock.Done("colours");
   if (o.Wants("png") || o.Wants("inc"))
     r.image_size = ImageSize(o, r.layout.outline.width, r.layout.outline.height);
-  if (o.Wants("png")) WriteImageLayers(RasterizeWindow(o, r), o.core.name, files, o.images.layer.threads);
+  if (o.Wants("png")) {
+    WriteImageLayers(RasterizeWindow(o, r), o.core.name, files, o.images.layer.threads);
+    clock.Done("image layers");
+  }
   // Model only what is written: the came geometry goes into NAME.inc alone.
-  if (o.came.geometry && o.Wants("inc")) r.came = BuildCame(r.layout, o.came.params);
+  if (o.came.geometry && o.Wants("inc")) {
+    r.came = BuildCame(r.layout, o.came.params);
+    clock.Done("came geometry");
+  }
   if (WantsPattern(o)) {
     r.pattern = BuildPattern(r.layout, r.colors.codes, r.colors.colors, o.pattern);
+    clock.Done("pieces");
     if (!o.core.quiet)
       for (const auto& c : r.pattern->set.changes) out << "glassgen: " << o.core.name << ": --fix-small: " << c << "\n";
   }
@@ -195,21 +224,24 @@ void RunWindow(const WindowOptions& o, std::ostream& out, std::ostream& err) {
   // Outputs are staged before any computing so an unwritable --out fails fast.
   std::unique_ptr<OutputSet> files;
   if (!o.core.formats.empty()) files = std::make_unique<OutputSet>(o.core.out);
+  StageClock clock(o.core, err);
   WindowResults r;
   r.layout = ComputeWindowCells(o, r);
   r.under_came = CheckPiecesUnderCame(o.core, r.layout, err);
   const double cells_s = SecondsSince(t0);
+  clock.Done("cells");
   // --formats none computes the cells only (benchmarks): no stage runs.
   if (files) {
-    RunStages(o, r, *files, out);
+    RunStages(o, r, *files, out, clock);
     WriteWindowFiles(o, r, *files);
     files->Commit();
+    clock.Done("files");
   }
   if (o.core.quiet) return;
   std::string extra;
   for (const auto& s : WindowSummary(o, r)) extra += ", " + s;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%zu cells (%.3f s cells, %.3f s total)", r.layout.cells.size(), cells_s,
+  std::snprintf(buf, sizeof buf, "%zu cells (%.3f s cells, %.3f s total)", r.layout.subdivision.sites.size(), cells_s,
                 SecondsSince(t0));
   out << "glassgen: " << o.core.name << ": " << buf << extra << "\n" << std::flush;
 }

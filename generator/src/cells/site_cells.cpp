@@ -29,42 +29,60 @@ void CheckSites(const std::vector<Vec2>& sites) {
 
 }  // namespace
 
+namespace {
+
+// The key of the clipped cell's vertex between edges labelled prev and next
+// (labels: sites; -1 - e outline edge e): a Voronoi vertex keeps the raw
+// cell's key and position, a clip vertex is named by its two cells and the
+// outline edge, an outline corner by its two outline edges.
+VertexKey KeyOf(int64_t cell, int64_t prev, int64_t next, const SiteDelaunay::RawCell& raw, Vec2* pos) {
+  if (prev >= 0 && next >= 0) {
+    const size_t n = raw.across.size();
+    for (size_t j = 0; j < n; ++j)
+      if (raw.across[(j + n - 1) % n] == prev && raw.across[j] == next) {
+        *pos = raw.vertices[j];
+        const auto& k = raw.keys[j];
+        return VertexKey::Of(k[0], k[1], k[2]);
+      }
+    GLASSGEN_CHECK(false);  // clipping only adds vertices on the outline
+  }
+  if (prev < 0 && next < 0) return VertexKey::Of(prev, next, kNoLabel);
+  return VertexKey::Of(cell, prev, next);
+}
+
+}  // namespace
+
 Layout ComputeSiteCells(const Outline& outline, const std::vector<Vec2>& sites) {
   CheckSites(sites);
-  Layout layout{outline, Lattice{}, {}, {}};
-  layout.sites = sites;
+  Layout layout{outline, Lattice{}, {}, sites};
   if (sites.empty()) return layout;
   const double unit = SiteSpacing(outline, sites.size());
   const SiteDelaunay dt(sites, outline.polygon);
   SiteDelaunay::RawCell raw;
   LabeledPolygon poly;
   const double eps = 1e-13 * std::max({1.0, outline.width, outline.height});
-  std::vector<int> id_of(sites.size(), -1);
+  SubdivisionBuilder builder;
   for (size_t k = 0; k < sites.size(); ++k) {
     dt.Cell(static_cast<int>(k), raw);
     poly.vertices = raw.vertices;
     poly.labels.assign(raw.across.begin(), raw.across.end());
+    // Outline edge e becomes label -1 - e = OutlineEdgeLabel(e).
     ClipConvex(poly, outline.polygon, -1, eps);
-    MergeShortEdges(poly, kSiteMinEdge * unit);
-    if (poly.vertices.size() < 3 || SignedArea(poly.vertices) <= 1e-12 * unit * unit) continue;
-    Cell c;
-    c.i = static_cast<int64_t>(k);
-    c.site = sites[k];
-    c.polygon = poly.vertices;
-    // Site labels for now; >= sites.size() are the virtual sites (never in the window).
-    for (long long l : poly.labels) c.edge_neighbors.push_back(l >= 0 && static_cast<size_t>(l) < sites.size() ? static_cast<int>(l) : kBorder);
-    c.area = SignedArea(c.polygon);
-    id_of[k] = static_cast<int>(layout.cells.size());
-    layout.cells.push_back(std::move(c));
-  }
-  for (Cell& c : layout.cells) {
-    for (int& nb : c.edge_neighbors) {
-      if (nb != kBorder) nb = id_of[static_cast<size_t>(nb)];  // -1 = kBorder: a neighbour with no area here
-      if (nb >= 0) c.neighbors.push_back(nb);
+    const size_t m = poly.vertices.size();
+    if (m < 3) continue;
+    builder.BeginCell(static_cast<int64_t>(k), sites[k], {static_cast<int64_t>(k), 0});
+    for (size_t v = 0; v < m; ++v) {
+      const int64_t prev = poly.labels[(v + m - 1) % m], next = poly.labels[v];
+      Vec2 pos = poly.vertices[v];
+      const VertexKey key = KeyOf(static_cast<int64_t>(k), prev, next, raw, &pos);
+      // Labels >= sites.size() are the virtual sites: they name no kept cell (border).
+      builder.AddVertex(key, pos, next);
     }
-    std::sort(c.neighbors.begin(), c.neighbors.end());
-    c.neighbors.erase(std::unique(c.neighbors.begin(), c.neighbors.end()), c.neighbors.end());
   }
+  SubdivisionOptions so;
+  so.min_edge = kSiteMinEdge * unit;
+  so.min_area = 1e-12 * unit * unit;
+  layout.subdivision = std::move(builder).Finish(so);
   return layout;
 }
 

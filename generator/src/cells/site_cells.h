@@ -1,8 +1,11 @@
 // Exact Voronoi cells of arbitrary sites (e.g. placed on a photo), clipped
 // to the window outline: the layout's "sites" mode (Layout::sites).
 //
-// Contract: cells are in site order; cell.i is the site's index (j = 0); a
-// site whose cell has no area in the window is left out. Topology comes
+// Contract: cells are in site order; index[c] = {k, 0}, k the site's index;
+// a site whose cell has no area in the window is left out. Vertices are
+// keyed exactly (VertexKey): a Voronoi vertex by the three smallest site
+// indices on its circle, a clip vertex by its two cells and the outline
+// edge, an outline corner by its two outline edges. Topology comes
 // from CGAL's Delaunay triangulation with exact predicates (cells/delaunay.h):
 // neighbours are those of the true diagram, four or more cocircular sites
 // give one vertex. Positions are rounded circumcentres (computed in one

@@ -106,11 +106,12 @@ VerifyReport VerifySiteCells(const Layout& layout, double tol) {
   };
   std::vector<int> seen(sites.size(), 0);
   double area_sum = 0;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const Cell& c = layout.cells[id];
-    const int64_t k = c.i;
+  const Subdivision& sub = layout.subdivision;
+  for (CellView c : sub.cells()) {
+    const int id = c.id();
+    const int64_t k = c.index().i;
     const std::string name = "cell " + std::to_string(id) + " (site " + std::to_string(k) + ")";
-    area_sum += c.area;
+    area_sum += c.area();
     if (k < 0 || static_cast<size_t>(k) >= sites.size() || ref[size_t(k)].polygon.empty() || seen[size_t(k)]) {
       ++r.missing_cells, note(name + " has no cell by clipping");
       continue;
@@ -118,17 +119,16 @@ VerifyReport VerifySiteCells(const Layout& layout, double tol) {
     seen[size_t(k)] = 1;
     ++r.cells_compared;
     const ClippedCell& rc = ref[size_t(k)];
-    if (Length(c.site - sites[size_t(k)]) > tol * unit) ++r.site_mismatches, note(name + ": site differs from the sites list");
+    if (Length(c.site() - sites[size_t(k)]) > tol * unit) ++r.site_mismatches, note(name + ": site differs from the sites list");
     std::vector<long long> a, b;
-    for (int nb : c.neighbors)
-      a.push_back(nb >= 0 && static_cast<size_t>(nb) < layout.cells.size() ? layout.cells[size_t(nb)].i : -1);
+    for (int nb : c.Neighbors()) a.push_back(sub.index[size_t(nb)].i);
     for (long long l : rc.across)
       if (l >= 0) b.push_back(l);
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
     b.erase(std::unique(b.begin(), b.end()), b.end());
     if (a != b) ++r.neighbor_mismatches, note(name + ": neighbour sets differ");
-    const Polygon& poly = c.polygon;
+    const Polygon poly = c.polygon();
     if (poly.size() != rc.polygon.size()) {
       ++r.vertex_count_mismatches;
       note(name + ": " + std::to_string(poly.size()) + " vertices, clipping gives " + std::to_string(rc.polygon.size()));
@@ -143,7 +143,7 @@ VerifyReport VerifySiteCells(const Layout& layout, double tol) {
     for (size_t v = 0; v < n; ++v) dev = std::max(dev, Length(poly[v] - rc.polygon[(v + shift) % n]) / unit);
     r.max_vertex_dev = std::max(r.max_vertex_dev, dev);
     if (dev > tol) note(name + ": vertex deviation " + std::to_string(dev));
-    r.max_area_error = std::max(r.max_area_error, std::fabs(c.area - SignedArea(rc.polygon)) / (unit * unit));
+    r.max_area_error = std::max(r.max_area_error, std::fabs(c.area() - SignedArea(rc.polygon)) / (unit * unit));
   }
   for (size_t k = 0; k < sites.size(); ++k)
     if (!seen[k] && !ref[k].polygon.empty())

@@ -56,16 +56,15 @@ Lab SrgbToLab(uint32_t srgb) {
 }
 
 std::vector<Lab> PieceMeans(const Photo& photo, const PhotoFrame& fr, const Layout& layout) {
-  const size_t n = layout.cells.size();
+  const Subdivision& sub = layout.subdivision;
+  const size_t n = static_cast<size_t>(sub.cell_count());
   const Outline& outline = layout.outline;
   std::vector<Lab> sum(n, {0, 0, 0});
   std::vector<double> count(n, 0);
   if (n == 0) return sum;
   // Cells are the sites' Voronoi cells in the window: a pixel centre's
   // nearest site names its cell (sites without a cell here are never nearest).
-  std::vector<Vec2> sites;
-  for (const Cell& c : layout.cells) sites.push_back(c.site);
-  const SiteDelaunay dt(sites, outline.polygon);
+  const SiteDelaunay dt(sub.sites, outline.polygon);
   int hint = 0;
   for (int v = 0; v < photo.height; ++v) {
     const double y = (v + 0.5 - fr.v0) / fr.vy;
@@ -85,7 +84,7 @@ std::vector<Lab> PieceMeans(const Photo& photo, const PhotoFrame& fr, const Layo
     }
     // No pixel centre inside (a piece smaller than a pixel, or contain's padding).
     Vec2 m{0, 0};
-    const Polygon& poly = layout.cells[c].polygon;
+    const Polygon poly = sub.cell(static_cast<int>(c)).polygon();
     for (Vec2 q : poly) m = m + (1.0 / static_cast<double>(poly.size())) * q;
     const double u = std::clamp(fr.U(m.x), 0.0, photo.width - 1e-9), v = std::clamp(fr.V(m.y), 0.0, photo.height - 1e-9);
     const bool outside = fr.U(m.x) < 0 || fr.U(m.x) > photo.width || fr.V(m.y) < 0 || fr.V(m.y) > photo.height;
@@ -160,9 +159,9 @@ Glasses SnapToPalette(const std::vector<Lab>& means, const Palette& pal) {
 int MakeNeighborsDistinct(const Layout& layout, const std::vector<Lab>& means, Glasses& g) {
   int changed = 0;
   if (g.glass.size() < 2) return 0;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
+  for (size_t id = 0; id < static_cast<size_t>(layout.subdivision.cell_count()); ++id) {
     std::set<int> taken;
-    for (int nb : layout.cells[id].neighbors)
+    for (int nb : layout.subdivision.cell(static_cast<int>(id)).Neighbors())
       if (static_cast<size_t>(nb) < id) taken.insert(g.of_piece[size_t(nb)]);
     int& mine = g.of_piece[id];
     if (!taken.count(mine)) continue;

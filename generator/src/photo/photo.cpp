@@ -57,10 +57,10 @@ std::vector<int> FlaggedSites(const Outline& outline, const std::vector<Vec2>& s
   std::vector<int> bad;
   for (size_t p = 0; p < set.pieces.size(); ++p)
     if (report.pieces[p].flags)
-      for (int c : set.pieces[p].cells) bad.push_back(static_cast<int>(layout.cells[size_t(c)].i));
+      for (int c : set.pieces[p].cells) bad.push_back(static_cast<int>(layout.subdivision.index[size_t(c)].i));
   // A site without a cell in the window is as bad as a flagged one.
   std::vector<char> has(sites.size(), 0);
-  for (const Cell& c : layout.cells) has[size_t(c.i)] = 1;
+  for (const CellIndex& c : layout.subdivision.index) has[size_t(c.i)] = 1;
   for (size_t k = 0; k < sites.size(); ++k)
     if (!has[k]) bad.push_back(static_cast<int>(k));
   std::sort(bad.begin(), bad.end());
@@ -108,7 +108,7 @@ CellColors PhotoColors(const Layout& layout, const Photo& photo, const Framing& 
   Glasses g;
   if (o.glasses > 0) {
     std::vector<double> w;
-    for (const Cell& c : layout.cells) w.push_back(c.area);
+    w = layout.subdivision.areas;
     g = QuantizeKMeans(means, w, o.glasses, ColorKey(o.seed, o.color_seed, 7));
   } else if (o.palette_given) {
     g = SnapToPalette(means, LoadPalette("--palette", o.palette));
@@ -117,7 +117,7 @@ CellColors PhotoColors(const Layout& layout, const Photo& photo, const Framing& 
   }
   if (o.distinct_neighbors) MakeNeighborsDistinct(layout, means, g);
   CellColors c;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
+  for (size_t id = 0; id < static_cast<size_t>(layout.subdivision.cell_count()); ++id) {
     const Lab& lab = g.glass[size_t(g.of_piece[id])];
     c.colors.push_back(LabToSrgb(lab));
     c.codes.push_back(g.code[size_t(g.of_piece[id])]);

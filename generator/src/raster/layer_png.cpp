@@ -5,9 +5,9 @@
 #include <cstring>
 #include <exception>
 #include <functional>
-#include <thread>
 
 #include "util/error.h"
+#include "util/parallel.h"
 
 namespace glassgen {
 namespace {
@@ -60,24 +60,8 @@ void WriteLayerPngs(const Layers& l, const LayerPngPaths& paths, int threads) {
   if (!paths.filter.empty()) jobs.push_back([&] { WriteGreyPng(l, l.filter, paths.filter); });
   if (!paths.lead.empty()) jobs.push_back([&] { WriteGreyPng(l, l.lead, paths.lead); });
   if (!paths.id.empty()) jobs.push_back([&] { WriteIdPng(l, paths.id); });
-  // Job k runs on thread k % n; errors are rethrown in job order.
-  const size_t n = std::max<size_t>(1, std::min<size_t>(jobs.size(), static_cast<size_t>(std::max(1, threads))));
-  std::vector<std::exception_ptr> errors(jobs.size());
-  auto run = [&](size_t t) {
-    for (size_t k = t; k < jobs.size(); k += n) {
-      try {
-        jobs[k]();
-      } catch (...) {
-        errors[k] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (size_t t = 1; t < n; ++t) pool.emplace_back(run, t);
-  run(0);
-  for (auto& th : pool) th.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  // One job per file; the first failing file (in this order) is reported.
+  ParallelFor(static_cast<int64_t>(jobs.size()), threads, [&](int64_t k) { jobs[static_cast<size_t>(k)](); });
 }
 
 }  // namespace glassgen
