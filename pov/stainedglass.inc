@@ -8,9 +8,11 @@
 //
 // Contents:
 //   SG_F_Glass, SG_F_Cathedral          finishes for the pane (single surface)
+//   SG_C_Clear                          the clear glass mixed into the colours
 //   SG_N_Cathedral, SG_N_Seedy, SG_N_Hammered   surface normals (mm scale)
 //   SG_I_Glass                          interior for solid (closed) glass
-//   SG_T_Lead                           lead came: dull, slightly patinated metal
+//   SG_C_Lead, SG_F_Lead, SG_T_Lead     lead: colour and finish (painted), texture (came)
+//   SG_Came_Mesh(Vs, Ns, Fs, FNs)       a window's came mesh from NAME_came.inc
 //   SG_Surface(Outline, Nrm)            a clear skin with a glass surface normal
 //   SG_Place(Obj, W, H, Units, Rot, Pos)   place a window: scale, rotate, move
 //   SG_Place_Metres(Obj, W, H, Pos)     the same, upright, mm -> metres
@@ -18,8 +20,10 @@
 //   SG_Opening(Name, Depth)             the window's outline as a solid, to cut its wall opening
 //   SG_Register_Window(Name, Points)    called by NAME.inc: makes its outline known to SG_Opening
 //
-// Declare SG_T_Lead (or NAME_Came_Texture) before including NAME.inc to give
-// the came this material; NAME.inc falls back to a plain dark lead without it.
+// NAME.inc includes this file and takes its materials from it. To restyle
+// every window, declare any SG_C_, SG_F_ or SG_T_ material before the first
+// include; to restyle one window, declare its NAME_ materials before its
+// NAME.inc (the list is in NAME.inc's header).
 // Suggested test render: see scenes/pane.pov.
 
 #ifndef(Stainedglass_Inc_Temp)
@@ -31,19 +35,28 @@
 #end
 
 // ---- Glass finishes (the pane's colour comes from NAME_Pigment's filter).
+// Every material here is declared only if the scene has not declared it
+// first, so a scene can restyle all its windows before including this file.
 // Backlit glass is seen mostly by transmitted light: little diffuse, a
 // sharp specular for the sky or lamp, a weak reflection.
+#ifndef(SG_F_Glass)
 #declare SG_F_Glass = finish {
-  ambient 0 emission 0 diffuse 0.04
-  specular 0.6 roughness 0.003
-  reflection { 0.02, 0.06 }
+  ambient 0 emission 0 diffuse 0.06
+  specular 0.6 roughness 0.004
+  reflection { 0.03, 0.06 }
 }
+#end
 // Cathedral glass: a little more sheen and scatter on its rolled surface.
+#ifndef(SG_F_Cathedral)
 #declare SG_F_Cathedral = finish {
   ambient 0 emission 0 diffuse 0.08
   specular 0.45 roughness 0.008
   reflection { 0.03, 0.08 }
 }
+#end
+// The clear glass that a window's glass look mixes into its colours
+// (NAME_Clear_Color): white, letting almost everything through.
+#ifndef(SG_C_Clear) #declare SG_C_Clear = rgbf <1, 1, 1, 0.96>; #end
 
 // ---- Glass surfaces, in millimetres (scale them with the window).
 // Cathedral: long gentle undulations from the rollers.
@@ -62,20 +75,43 @@
 // surface pane ignores it.
 #declare SG_I_Glass = interior { ior 1.52 }
 
-// ---- Lead came: dark grey, slightly patinated, a soft broad highlight.
+// ---- Lead: dark grey, slightly patinated, a soft broad highlight. One
+// material for came geometry (SG_T_Lead) and for lead painted by the image
+// layers (SG_C_Lead with SG_F_Lead, a texture_map entry of NAME_Texture).
+#ifndef(SG_F_Lead)
+#declare SG_F_Lead = finish { ambient 0 emission 0 diffuse 0.55 specular 0.28 roughness 0.06 metallic 0.5 brilliance 1.2 }
+#end
+#ifndef(SG_C_Lead) #declare SG_C_Lead = rgb <0.042, 0.044, 0.046>; #end
+#ifndef(SG_T_Lead)
 #declare SG_T_Lead = texture {
   pigment {
     granite
     color_map {
-      [0.0 rgb <0.030, 0.032, 0.034>]
-      [0.6 rgb <0.045, 0.047, 0.048>]
-      [1.0 rgb <0.060, 0.066, 0.060>]  // greyish-green patina
+      [0.0 SG_C_Lead * 0.72]
+      [0.6 SG_C_Lead]
+      [1.0 SG_C_Lead * <1.3, 1.4, 1.25>]  // greyish-green patina
     }
     scale 4
   }
   normal { granite 0.08 scale 2 }
-  finish { ambient 0 diffuse 0.55 specular 0.28 roughness 0.06 metallic 0.5 brilliance 1.2 }
+  finish { SG_F_Lead }
 }
+#end
+
+// SG_Came_Mesh(Vs, Ns, Fs, FNs)
+// Input:  a window's flat came mesh (NAME_came.inc: Vs vertices <x, y, z> mm,
+//         Ns normals, Fs and FNs the vertex and normal indices of each
+//         triangle).
+// Output: the mesh2 (no texture; NAME.inc declares NAME_Came with it).
+#macro SG_Came_Mesh(Vs, Ns, Fs, FNs)
+  #local NF = dimension_size(Fs, 1);
+  mesh2 {
+    vertex_vectors { dimension_size(Vs, 1), #for (I, 0, dimension_size(Vs, 1) - 1) Vs[I], #end }
+    normal_vectors { dimension_size(Ns, 1), #for (I, 0, dimension_size(Ns, 1) - 1) Ns[I], #end }
+    face_indices { NF, #for (I, 0, NF - 1) Fs[I], #end }
+    normal_indices { NF, #for (I, 0, NF - 1) FNs[I], #end }
+  }
+#end
 
 // SG_Surface(Outline, Nrm)
 // Input:  Outline, the window's untextured outline (NAME_Outline, mm);

@@ -109,7 +109,8 @@ union {
   // bulbs' light nor feeds radiosity).
   object {
     SG_Revolution_Mesh(Shade_Surface, 24, 96)
-    scale 0.97 translate y * 0.002
+    // 7 mm inside the glass everywhere: shrunk about the cap's centre.
+    translate y * Cap_R scale 0.97 translate -y * Cap_R
     texture {
       gradient y
       texture_map {

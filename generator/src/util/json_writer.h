@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "util/format.h"
+
 namespace glassgen {
 
 class JsonWriter {
@@ -13,9 +15,7 @@ class JsonWriter {
 
   JsonWriter& Raw(const std::string& s) { out_ += s; return *this; }
   JsonWriter& Number(double v) {
-    char buf[32];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    out_.append(buf, r.ptr);
+    AppendShortest(out_, v);
     return *this;
   }
   JsonWriter& Int(int64_t v) {
