@@ -368,6 +368,10 @@
   array[6] { Rp, Yp, DR, DY, array[4] { A, B, Mean, K }, S }
 #end
 #ifndef(SG_Meridians) #declare SG_Meridians = 180; #end
+// Rings and meridians of the smooth glass that NAME_On_Surface builds for a
+// window with painted lead (SG_Revolution_Mesh).
+#ifndef(SG_Mesh_Rings) #declare SG_Mesh_Rings = 48; #end
+#ifndef(SG_Mesh_Meridians) #declare SG_Mesh_Meridians = 192; #end
 
 // SG_Surface_Frame(Surf, U, V, P, N, Tr, Tp, Phi)
 // Input:  Surf (SG_Revolution), U, V the chart point (the window's x / W,

@@ -277,8 +277,16 @@ TEST(CameCommand, StylesAndRepresentations) {
   for (const char* repr : {"mesh2", "meshes", "prism", "box"}) {
     ShellResult r = Shell(kWindow + " --formats inc --out " + d + " --came-repr " + repr);
     ASSERT_EQ(r.code, 0) << r.out;
-    std::string inc = Slurp(d + "/Tw.inc");
-    EXPECT_NE(inc.find("#declare Tw_Came =\n" + std::string(repr == std::string("mesh2") ? "mesh2" : "union")), std::string::npos) << repr;
+    std::string inc = Slurp(d + "/Tw.inc"), data = Slurp(d + "/Tw_came.inc");
+    const bool mesh = repr == std::string("mesh2");
+    EXPECT_NE(inc.find("#declare Tw_Came =\n" + std::string(mesh ? "object {\n  SG_Came_Mesh(Tw_Came_Vertices" : "union")),
+              std::string::npos) << repr;
+    // The mesh's data, in Tw_came.inc whatever the representation (for Tw_On_Surface).
+    EXPECT_NE(inc.find("#include \"Tw_came.inc\""), std::string::npos) << repr;
+    for (const char* id : {"Tw_Came_Vertices", "Tw_Came_Normals", "Tw_Came_Faces", "Tw_Came_Face_Normals",
+                           "Tw_Glass_Vertices", "Tw_Glass_Faces"})
+      EXPECT_NE(data.find("#declare " + std::string(id) + " = array["), std::string::npos) << repr << " " << id;
+    EXPECT_EQ(inc.find("vertex_vectors"), std::string::npos) << repr << ": the mesh belongs in Tw_came.inc";
     EXPECT_NE(inc.find("#declare Tw_Has_Came = true;"), std::string::npos);
     EXPECT_NE(inc.find("#declare Tw_Came_Depth = 6;"), std::string::npos);
     EXPECT_NE(inc.find("#declare Tw_Outline = polygon {"), std::string::npos);
@@ -286,9 +294,12 @@ TEST(CameCommand, StylesAndRepresentations) {
     EXPECT_NE(inc.find("#declare Tw = union { object { Tw_Glass } object { Tw_Came } }"), std::string::npos);
   }
   for (const char* style : {"--came-style painted", "--came-style none", "--came 0"}) {
-    ShellResult r = Shell(kWindow + " --formats inc,json --out " + d + " " + style);
+    const std::string e = TempDir("styles_none");
+    ShellResult r = Shell(kWindow + " --formats inc,json --out " + e + " " + style);
     ASSERT_EQ(r.code, 0) << r.out;
-    std::string inc = Slurp(d + "/Tw.inc");
+    std::string inc = Slurp(e + "/Tw.inc");
+    EXPECT_EQ(inc.find("Tw_came.inc"), std::string::npos) << style;
+    EXPECT_NE(Shell("test -e " + e + "/Tw_came.inc").code, 0) << style << ": no came data to write";
     EXPECT_NE(inc.find("#declare Tw_Has_Came = false;"), std::string::npos) << style;
     EXPECT_EQ(inc.find("mesh2"), std::string::npos) << style;
     EXPECT_EQ(inc.find("prism"), std::string::npos) << style;

@@ -153,13 +153,14 @@ Rendered RenderWindow(const std::string& tag, const std::string& extra) {
   if (g.code != 0) return r;
   r.layout = ReadLayoutJson(r.dir + "/Tp.json");
   r.json = nlohmann::json::parse(Slurp(r.dir + "/Tp.json"));
-  // Without image layers the pane gets this known filter colour.
+  // Without image layers the pane gets this known filter colour (a scene's
+  // Tp_Texture overrides Tp.inc's).
   std::ofstream pov(r.dir + "/test.pov");
   pov << "#version 3.7;\n"
          "global_settings { assumed_gamma 1.0 ambient_light 0 }\n"
          "#include \"stainedglass.inc\"\n"
-         "#declare Tp_Texture = texture { pigment { rgbf <0.9, 0.45, 0.15, 1> } finish { ambient 0 diffuse 0 } }\n"
-         "#include \"Tp.inc\"\n"
+      << (r.layers ? "" : "#declare Tp_Texture = texture { pigment { rgbf <0.9, 0.45, 0.15, 1> } finish { ambient 0 diffuse 0 } }\n")
+      << "#include \"Tp.inc\"\n"
          "camera { orthographic location <Tp_Width / 2, Tp_Height / 2, -100> direction z\n"
          "  right Tp_Width * x up Tp_Height * y }\n"
          "background { rgb 1 }  // the backlight\n"

@@ -56,7 +56,7 @@ TEST(TextureRender, BacklitPaneShowsCellColoursAndLead) {
          "background { rgb 0 }\n";
   pov.close();
   const std::string render = "cd " + dir + " && povray +Ipane.pov +Opane.png +W" + std::to_string(W) + " +H" +
-                             std::to_string(H) + " -A -D +FN File_Gamma=sRGB +WT2 +L/usr/share/povray-3.7/include "
+                             std::to_string(H) + " -A -D +FN File_Gamma=sRGB +WT2 +L" GLASSGEN_SOURCE_DIR "/pov +L/usr/share/povray-3.7/include "
                              "> povray.log 2>&1";
   ASSERT_EQ(std::system(render.c_str()), 0) << Slurp(dir + "/povray.log");
   auto in = OIIO::ImageInput::open(dir + "/pane.png");

@@ -1,5 +1,6 @@
 // The window's files and summary as functions of the stages' results
 // (window.h): NAME.json, NAME.inc, the cutting-pattern files.
+#include <algorithm>
 #include <cstdio>
 
 #include "app/window.h"
@@ -36,10 +37,21 @@ std::string WindowJson(const WindowOptions& o, const WindowResults& r) {
 std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowResults& r) {
   const std::string& n = o.core.name;
   const std::string object = r.came ? CameObjectSdl(r.layout, *r.came, o.came.params, o.came.repr, n) : "";
+  const bool data = !object.empty();
+  const bool pieces = data && std::any_of(r.came->cells.begin(), r.came->cells.end(),
+                                          [](const CameCell& c) { return c.inset.size() >= 3; });
+  std::string data_ids;
+  if (data)
+    data_ids = ", from " + n + "_came.inc: " + n + "_Came_Vertices, " + n + "_Came_Normals, " + n + "_Came_Faces, " +
+               n + "_Came_Face_Normals" + (pieces ? ", " + n + "_Glass_Vertices, " + n + "_Glass_Faces" : std::string());
+  const std::string layer_ids = n + "_Px_Per_Mm, " + n + "_Finish, " + n + "_Lead_Finish, " + n + "_Lead_Color, " + n +
+                                "_Clear_Color, " + (o.Wants("png") ? n + "_Color_Pigment, " + n + "_Glass_Pigment, " : "") +
+                                n + "_Pigment, " + n + "_Texture";
   return {
-      {n + "_Pigment, " + n + "_Finish, " + n + "_Texture (image layers)", TextureInc(n, *r.image_size, o.Wants("png"))},
-      {n + "_Came_Depth, " + n + "_Has_Came, " + n + "_Came_Texture, " + n + "_Came", CameInc(n, o.came, object)},
-      {n + "_Outline, " + n + "_Glass, " + n, WindowInc(r.layout, n)},
+      {layer_ids, TextureInc(n, *r.image_size, o.Wants("png"))},
+      {n + "_Came_Depth, " + n + "_Has_Came, " + n + "_Came_Texture, " + n + "_Came" + data_ids, CameInc(n, o.came, object)},
+      {n + "_Outline, " + n + "_Outline_Points, " + n + "_Glass, " + n + ", " + n + "_On_Surface(Surf)",
+       WindowInc(r.layout, n, data, pieces)},
   };
 }
 
@@ -48,7 +60,11 @@ void WriteWindowFiles(const WindowOptions& o, WindowResults& r, OutputSet& files
   if (r.pattern)
     r.pages = WritePatternFiles(r.layout, *r.pattern, o.pattern, {o.Wants("svg"), o.Wants("dxf"), o.Wants("bom")}, n,
                                 files);
-  if (o.Wants("inc")) files.WriteFile(n + ".inc", IncludeFile(n, o.core.command_line, r.layout, WindowIncSections(o, r)));
+  if (o.Wants("inc")) {
+    files.WriteFile(n + ".inc", IncludeFile(n, o.core.command_line, r.layout, WindowIncSections(o, r)));
+    if (r.came && r.came->facet_count > 0)
+      files.WriteFile(n + "_came.inc", CameDataInc(r.layout, *r.came, o.came.params, n));
+  }
   if (o.Wants("json")) files.WriteFile(n + ".json", WindowJson(o, r));
 }
 

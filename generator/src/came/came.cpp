@@ -217,56 +217,16 @@ CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
 
 // ---- SDL writers
 
-namespace {
-
-// Fixed-point writer with a resolution tied to the window's size.
-struct Num {
-  int decimals;
-  explicit Num(const Layout& layout) {
-    double step = 1e-6 * std::max(1e-300, std::min(layout.lattice.cell_w, layout.lattice.cell_h));
-    decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step))), 2, 12);
-  }
-  void Put(std::string& s, double v) const {
-    char buf[64];
-    int len = std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    // Trim trailing zeros (and a bare point) to keep the include small.
-    while (len > 1 && buf[len - 1] == '0') --len;
-    if (len > 1 && buf[len - 1] == '.') --len;
-    if (len == 2 && buf[0] == '-' && buf[1] == '0') buf[0] = '0', len = 1;
-    s.append(buf, static_cast<size_t>(len));
-  }
-  void Vec(std::string& s, double x, double y, double z) const {
-    s += '<';
-    Put(s, x);
-    s += ',';
-    Put(s, y);
-    s += ',';
-    Put(s, z);
-    s += '>';
-  }
-  void Uv(std::string& s, Vec2 p) const {
-    s += '<';
-    Put(s, p.x);
-    s += ',';
-    Put(s, p.y);
-    s += '>';
-  }
-};
-
-void Tri(std::string& s, size_t a, size_t b, size_t c) {
-  char buf[80];
-  int len = std::snprintf(buf, sizeof buf, "<%zu,%zu,%zu>,\n", a, b, c);
-  s.append(buf, static_cast<size_t>(len));
-}
-
-// One mesh2 of the facets of cells [first, last).
-std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const Num& num,
-                    size_t first, size_t last) {
+CameMesh BuildCameMesh(const Layout& layout, const CameGeometry& geo, const CameParams& p, size_t first,
+                       size_t last) {
   const double zr = p.depth / 2, zf = zr * (1 - kFlangeDrop);
-  struct V3 { double x, y, z; };
-  std::vector<V3> verts, normals = {{0, 0, -1}, {0, 0, 1}};
-  struct Face { size_t v[3], n[3]; };
-  std::vector<Face> faces;
+  using V3 = CameMesh::V3;
+  CameMesh mesh;
+  std::vector<V3>& verts = mesh.vertices;
+  std::vector<V3>& normals = mesh.normals;
+  normals = {{0, 0, -1}, {0, 0, 1}};
+  using Face = CameMesh::Face;
+  std::vector<Face>& faces = mesh.faces;
   // Vertices are shared between facets (and cells) when bit-identical.
   struct KeyHash {
     size_t operator()(const std::tuple<double, double, double>& k) const {
@@ -331,26 +291,30 @@ std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CamePar
       faces.push_back({{a0, b0, b1}, {w, w, w}});
     }
   }
-  std::string s = "mesh2 {\n  vertex_vectors { " + std::to_string(verts.size()) + ",\n";
-  for (const V3& v : verts) {
-    num.Vec(s, v.x, v.y, v.z);
-    s += ",\n";
+  return mesh;
+}
+
+namespace {
+
+// One mesh2 of the facets of cells [first, last), without its closing brace.
+std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const detail::SdlNum& num,
+                    size_t first, size_t last) {
+  CameMesh m = BuildCameMesh(layout, geo, p, first, last);
+  using detail::MeshList;
+  std::string s = "mesh2 {\n";
+  const std::pair<const char*, MeshList> lists[] = {{"vertex_vectors", MeshList::Vertices},
+                                                    {"normal_vectors", MeshList::Normals},
+                                                    {"face_indices", MeshList::Faces},
+                                                    {"normal_indices", MeshList::FaceNormals}};
+  for (const auto& [block, list] : lists) {
+    s += "  " + std::string(block) + " { " + std::to_string(detail::MeshListSize(m, list)) + ",\n";
+    detail::AppendMeshList(s, m, list, num);
+    s += "  }\n";
   }
-  s += "  }\n  normal_vectors { " + std::to_string(normals.size()) + ",\n";
-  for (const V3& v : normals) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "<%.6f,%.6f,%.6f>,\n", v.x, v.y, v.z);
-    s += buf;
-  }
-  s += "  }\n  face_indices { " + std::to_string(faces.size()) + ",\n";
-  for (const Face& f : faces) Tri(s, f.v[0], f.v[1], f.v[2]);
-  s += "  }\n  normal_indices { " + std::to_string(faces.size()) + ",\n";
-  for (const Face& f : faces) Tri(s, f.n[0], f.n[1], f.n[2]);
-  s += "  }\n";
   return s;
 }
 
-std::string PrismSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const Num& num, size_t& objects) {
+std::string PrismSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const detail::SdlNum& num, size_t& objects) {
   const double zr = p.depth / 2;
   std::string s;
   for (size_t id = 0; id < geo.cells.size(); ++id) {
@@ -376,7 +340,7 @@ std::string PrismSdl(const Layout& layout, const CameGeometry& geo, const CamePa
   return s;
 }
 
-std::string BoxSdl(const Layout& layout, const CameParams& p, const Num& num, size_t& objects) {
+std::string BoxSdl(const Layout& layout, const CameParams& p, const detail::SdlNum& num, size_t& objects) {
   const double zr = p.depth / 2, w = p.face, b = p.face > 0 ? std::max(p.border, p.face / 2) : 0;
   std::string s;
   for (size_t id = 0; id < layout.cells.size(); ++id) {
@@ -417,11 +381,14 @@ std::string BoxSdl(const Layout& layout, const CameParams& p, const Num& num, si
 
 std::string CameObjectSdl(const Layout& layout, const CameGeometry& geo, const CameParams& params, CameRepr repr,
                           const std::string& name) {
-  const Num num(layout);
+  const detail::SdlNum num(layout);
   const std::string tex = "  texture { " + name + "_Came_Texture }\n";
   if (repr == CameRepr::Mesh2) {
+    // The mesh's data is in NAME_came.inc (CameDataInc).
     if (geo.facet_count == 0) return "";
-    return MeshSdl(layout, geo, params, num, 0, geo.cells.size()) + tex + "}\n";
+    const std::string& n = name;
+    return "object {\n  SG_Came_Mesh(" + n + "_Came_Vertices, " + n + "_Came_Normals, " + n + "_Came_Faces, " + n +
+           "_Came_Face_Normals)\n" + tex + "}\n";
   }
   if (repr == CameRepr::Meshes) {
     std::string body;
@@ -481,14 +448,9 @@ std::string CameInc(const std::string& n, const CameOptions& o, const std::strin
   s += "// (by the border width on the outline); ridge at z = -/+ " + n + "_Came_Depth / 2.\n";
   s += "#declare " + n + "_Came_Depth = " + Fmt(p.depth) + ";\n";
   s += "#declare " + n + "_Has_Came = " + (has ? "true" : "false") + ";\n";
-  s += "#ifndef(" + n + "_Came_Texture)\n";
-  s += "  #ifdef(SG_T_Lead)\n";
-  s += "    #declare " + n + "_Came_Texture = texture { SG_T_Lead }\n";
-  s += "  #else\n";
-  s += "    #declare " + n + "_Came_Texture = texture { pigment { rgb <0.035, 0.036, 0.04> }\n";
-  s += "      finish { diffuse 0.5 specular 0.35 roughness 0.02 metallic 0.6 } }\n";
-  s += "  #end\n#end\n";
+  s += "#ifndef(" + n + "_Came_Texture) #declare " + n + "_Came_Texture = texture { SG_T_Lead } #end\n";
   if (has) {
+    s += "#include \"" + n + "_came.inc\"  // the came mesh and glass pieces as data\n";
     s += "#declare " + n + "_Came =\n" + object;
   } else {
     s += "// No came geometry: " + std::string(o.style != "geometry" ? "--came-style " + o.style : "--came 0") +
@@ -498,18 +460,13 @@ std::string CameInc(const std::string& n, const CameOptions& o, const std::strin
   return s;
 }
 
-std::string WindowInc(const Layout& layout, const std::string& n) {
-  // The pane is one surface, so the colour filters once.
-  const Num num(layout);
+std::string WindowInc(const Layout& layout, const std::string& n, bool came_data, bool glass_pieces) {
+  const detail::SdlNum num(layout);
   const Polygon& outline = layout.outline.polygon;
   std::string g;
   g += "// The glass: one polygon at z = 0 (a single surface filters once; a box would\n";
-  g += "// filter twice). Without image layers it is plain clear glass. " + n + "_Outline is\n";
-  g += "// the same polygon untextured (e.g. for SG_Surface in stainedglass.inc).\n";
-  g += "#ifndef(" + n + "_Texture)\n";
-  g += "  #declare " + n + "_Texture = texture { pigment { rgbf <0.96, 0.97, 0.96, 0.92> }\n";
-  g += "    finish { ambient 0 diffuse 0.05 specular 0.5 roughness 0.005 reflection 0.04 } }\n";
-  g += "#end\n";
+  g += "// filter twice). " + n + "_Outline is the same polygon untextured (e.g. for\n";
+  g += "// SG_Surface in stainedglass.inc), " + n + "_Outline_Points its corners.\n";
   g += "#declare " + n + "_Outline = polygon { " + std::to_string(outline.size() + 1) + ",\n  ";
   for (size_t k = 0; k <= outline.size(); ++k) {
     Vec2 v = outline[k % outline.size()];
@@ -517,17 +474,35 @@ std::string WindowInc(const Layout& layout, const std::string& n) {
     g += k == outline.size() ? "\n" : (k % 6 == 5 ? ",\n  " : ", ");
   }
   g += "}\n";
-  // The same outline as points, so that stainedglass.inc's SG_Opening can
-  // build the closed solid that cuts the window's wall opening.
   g += "#declare " + n + "_Outline_Points = array[" + std::to_string(outline.size()) + "] {\n  ";
   for (size_t k = 0; k < outline.size(); ++k) {
     num.Uv(g, outline[k]);
     g += k + 1 == outline.size() ? "\n" : (k % 8 == 7 ? ",\n  " : ", ");
   }
   g += "}\n";
-  g += "#ifdef(SG_Register_Window) SG_Register_Window(\"" + n + "\", " + n + "_Outline_Points) #end\n";
+  g += "// SG_Opening(\"" + n + "\", Depth) cuts the window's opening in a wall.\n";
+  g += "SG_Register_Window(\"" + n + "\", " + n + "_Outline_Points)\n";
   g += "#declare " + n + "_Glass = object { " + n + "_Outline texture { " + n + "_Texture } }\n";
   g += "#declare " + n + " = union { object { " + n + "_Glass } object { " + n + "_Came } }\n";
+  // The window on a curved surface: the same came and glass, vertex by vertex.
+  const std::string size = n + "_Width, " + n + "_Height";
+  const std::string uv = "uv_mapping SG_Uv_Texture(" + n + "_Texture, " + size + ")";
+  g += "// " + n + "_On_Surface(Surf): the window on a surface of revolution Surf\n";
+  g += "// (SG_Revolution in glass_surfaces.inc, which must be included), its centre\n";
+  g += "// at the apex; " + std::string(came_data ? "the came follows the surface." : "lead painted.") + "\n";
+  g += "#macro " + n + "_On_Surface(Surf)\n";
+  if (!came_data) {
+    g += "  object { SG_Revolution_Mesh(Surf, SG_Mesh_Rings, SG_Mesh_Meridians) " + uv + " }\n";
+  } else {
+    g += "  union {\n";
+    if (glass_pieces)
+      g += "    object { SG_Glass_On_Surface(Surf, " + n + "_Glass_Vertices, " + n + "_Glass_Faces, " + size + ")\n" +
+           "      " + uv + " }\n";
+    g += "    object { SG_Came_On_Surface(Surf, " + n + "_Came_Vertices, " + n + "_Came_Normals, " + n + "_Came_Faces,\n";
+    g += "        " + n + "_Came_Face_Normals, " + size + ") texture { " + n + "_Came_Texture } }\n";
+    g += "  }\n";
+  }
+  g += "#end\n";
   return g;
 }
 

@@ -92,11 +92,49 @@ std::string CameJson(const CameOptions& options, const CameGeometry* geo);
 // NAME_Came_Texture and NAME_Came; `object` is CameObjectSdl's text, or ""
 // for an invisible placeholder (no geometry).
 std::string CameInc(const std::string& name, const CameOptions& options, const std::string& object);
-// The NAME.inc section declaring NAME_Outline, NAME_Glass and NAME (the
-// glass polygon and the came in one union).
-std::string WindowInc(const Layout& layout, const std::string& name);
+// The NAME.inc section declaring NAME_Outline, NAME_Outline_Points,
+// NAME_Glass, NAME (the glass polygon and the came in one union) and the
+// macro NAME_On_Surface(Surf); `came_data`: NAME_came.inc holds the came
+// (else the lead is painted), `glass_pieces`: and glass pieces.
+std::string WindowInc(const Layout& layout, const std::string& name, bool came_data, bool glass_pieces);
+
+// The came as one triangle mesh (what NAME_came.inc holds): vertices in mm
+// (x, y in the window, z the height: the front ridge at -depth/2), unit
+// normals, and per triangle its vertex and normal indices. Vertices are
+// shared between facets and cells (bit-identical positions), so the mesh is
+// watertight at every joint.
+struct CameMesh {
+  struct V3 { double x, y, z; };
+  struct Face { size_t v[3], n[3]; };
+  std::vector<V3> vertices, normals;
+  std::vector<Face> faces;
+};
+// The mesh of the facets of cells [first, last).
+CameMesh BuildCameMesh(const Layout& layout, const CameGeometry& geo, const CameParams& params, size_t first,
+                       size_t last);
+
+// NAME_came.inc: the came mesh and the glass pieces (each cell's visible
+// glass, a fan of triangles) as SDL arrays, from which NAME.inc builds
+// NAME_Came and NAME_On_Surface maps the window onto curved surfaces.
+std::string CameDataInc(const Layout& layout, const CameGeometry& geo, const CameParams& params,
+                        const std::string& name);
 
 namespace detail {
+// Fixed-point numbers for SDL with a resolution tied to the window's cells
+// (1e-6 of a cell), trailing zeros trimmed.
+struct SdlNum {
+  int decimals;
+  explicit SdlNum(const Layout& layout);
+  void Put(std::string& s, double v) const;
+  void Vec(std::string& s, double x, double y, double z) const;
+  void Uv(std::string& s, Vec2 p) const;
+};
+
+// Appends one of the mesh's lists as SDL items, one per line, comma-separated.
+enum class MeshList { Vertices, Normals, Faces, FaceNormals };
+size_t MeshListSize(const CameMesh& m, MeshList list);
+void AppendMeshList(std::string& s, const CameMesh& m, MeshList list, const SdlNum& num);
+
 // Polygon inset by a distance per edge (convex CCW in/out); labels[k] of the
 // result is the input edge whose moved line produced result edge k.
 LabeledPolygon InsetPerEdge(const Polygon& poly, const std::vector<double>& dist);

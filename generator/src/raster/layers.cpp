@@ -12,6 +12,7 @@
 
 #include "color/colors.h"
 #include "color/palette.h"
+#include "util/format.h"
 #include "util/error.h"
 #include "util/output_set.h"
 
@@ -426,20 +427,22 @@ void WriteIdPng(const Layers& l, const std::string& path) {
 
 // ---- NAME.inc section.
 std::string TextureInc(const std::string& n, const LayerSize& size, bool with_images) {
+  // Each material is the scene's when it declared one first, else the
+  // library's (stainedglass.inc, which NAME.inc includes).
+  auto guarded = [&n](const std::string& id, const std::string& value) {
+    return "#ifndef(" + n + id + ") #declare " + n + id + " = " + value + " #end\n";
+  };
   std::string s;
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "#declare %s_Px_Per_Mm = %.17g;\n", n.c_str(), size.px_per_mm);
-  s += buf;
-  s += "// The seed's plastic model: little diffuse (the glass is lit through), a\n"
-       "// sharp highlight and a faint reflection.\n";
-  s += "#declare " + n + "_Finish = finish { ambient 0 emission 0 diffuse 0.1 specular 0.6 roughness 0.004 reflection { 0.04 } }\n";
-  s += "#declare " + n + "_Lead_Finish = finish { ambient 0 emission 0 diffuse 0.5 specular 0.15 roughness 0.05 metallic }\n";
-  s += "#declare " + n + "_Lead_Color = rgb <0.025, 0.025, 0.028>;\n";
-  s += "#declare " + n + "_Clear_Color = rgbf <1, 1, 1, 0.96>;  // clear glass (filter layer 0)\n";
+  s += "#declare " + n + "_Px_Per_Mm = " + Shortest(size.px_per_mm) + ";  // image-layer texels per mm\n";
+  s += "// The glass is lit through: little diffuse, a sharp highlight, a faint reflection.\n";
+  s += guarded("_Finish", "finish { SG_F_Glass }");
+  s += guarded("_Lead_Finish", "finish { SG_F_Lead }");
+  s += guarded("_Lead_Color", "SG_C_Lead;");
+  s += guarded("_Clear_Color", "SG_C_Clear;");
   if (!with_images) {
     s += "// No image layers were written (--formats without png): plain glass.\n";
     s += "#declare " + n + "_Pigment = pigment { rgbf <0.8, 0.8, 0.8, 0.95> }\n";
-    s += "#declare " + n + "_Texture = texture { pigment { " + n + "_Pigment } finish { " + n + "_Finish } }\n";
+    s += guarded("_Texture", "texture { pigment { " + n + "_Pigment } finish { " + n + "_Finish } }");
     return s;
   }
   const std::string col = n + "_color.png", fil = n + "_filter.png", lea = n + "_lead.png";
@@ -449,16 +452,15 @@ std::string TextureInc(const std::string& n, const LayerSize& size, bool with_im
   s += "#declare " + n + "_Color_Pigment = pigment { image_map { png \"" + col + "\" gamma srgb map_type 0 once filter all 1 } }\n";
   s += "#declare " + n + "_Glass_Pigment = pigment {\n  image_pattern { png \"" + fil + "\" gamma 1.0 map_type 0 once }\n"
        "  pigment_map { [0 " + n + "_Clear_Color] [1 " + n + "_Color_Pigment] }\n}\n";
-  std::snprintf(buf, sizeof buf, "  scale <%s_Width, %s_Height, 1>\n", n.c_str(), n.c_str());
-  const std::string scale = buf;
+  const std::string scale = "  scale <" + n + "_Width, " + n + "_Height, 1>\n";
   const std::string lead_pattern = "  image_pattern { png \"" + lea + "\" gamma 1.0 map_type 0 once }\n";
   s += "// Colour and filter per texel, lead dark; x in [0, " + n + "_Width], y in [0, " + n + "_Height].\n";
-  s += "#declare " + n + "_Pigment = pigment {\n" + lead_pattern + "  pigment_map { [0 " + n + "_Glass_Pigment] [1 " + n +
-       "_Lead_Color] }\n" + scale + "}\n";
+  s += "#declare " + n + "_Pigment = pigment {\n" + lead_pattern + "  pigment_map { [0 " + n + "_Glass_Pigment] [1 " +
+       n + "_Lead_Color] }\n" + scale + "}\n";
   s += "// For a single-surface pane: glass finish on the glass, lead finish on the lead.\n";
-  s += "#declare " + n + "_Texture = texture {\n" + lead_pattern + "  texture_map {\n    [0 pigment { " + n +
-       "_Glass_Pigment } finish { " + n + "_Finish }]\n    [1 pigment { " + n + "_Lead_Color } finish { " + n +
-       "_Lead_Finish }]\n  }\n" + scale + "}\n";
+  s += guarded("_Texture", "texture {\n" + lead_pattern + "  texture_map {\n    [0 pigment { " + n +
+                               "_Glass_Pigment } finish { " + n + "_Finish }]\n    [1 pigment { " + n +
+                               "_Lead_Color } finish { " + n + "_Lead_Finish }]\n  }\n" + scale + "}");
   return s;
 }
 

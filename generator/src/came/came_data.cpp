@@ -1,0 +1,130 @@
+// NAME_came.inc: the came mesh and the glass pieces as SDL arrays (came.h).
+// Data only: NAME.inc builds the flat NAME_Came from it with stainedglass.inc's
+// SG_Came_Mesh, and NAME_On_Surface maps the same arrays onto a curved
+// surface (glass_surfaces.inc), so the flat and the curved window are one
+// model.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "came/came.h"
+
+namespace glassgen {
+
+namespace detail {
+
+SdlNum::SdlNum(const Layout& layout) {
+  double step = 1e-6 * std::max(1e-300, std::min(layout.lattice.cell_w, layout.lattice.cell_h));
+  decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step))), 2, 12);
+}
+
+void SdlNum::Put(std::string& s, double v) const {
+  char buf[64];
+  int len = std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  // Trim trailing zeros (and a bare point) to keep the include small.
+  while (len > 1 && buf[len - 1] == '0') --len;
+  if (len > 1 && buf[len - 1] == '.') --len;
+  if (len == 2 && buf[0] == '-' && buf[1] == '0') buf[0] = '0', len = 1;
+  s.append(buf, static_cast<size_t>(len));
+}
+
+void SdlNum::Vec(std::string& s, double x, double y, double z) const {
+  s += '<';
+  Put(s, x);
+  s += ',';
+  Put(s, y);
+  s += ',';
+  Put(s, z);
+  s += '>';
+}
+
+void SdlNum::Uv(std::string& s, Vec2 p) const {
+  s += '<';
+  Put(s, p.x);
+  s += ',';
+  Put(s, p.y);
+  s += '>';
+}
+
+size_t MeshListSize(const CameMesh& m, MeshList list) {
+  return list == MeshList::Vertices ? m.vertices.size() : list == MeshList::Normals ? m.normals.size() : m.faces.size();
+}
+
+void AppendMeshList(std::string& s, const CameMesh& m, MeshList list, const SdlNum& num) {
+  const size_t count = MeshListSize(m, list);
+  for (size_t k = 0; k < count; ++k) {
+    char buf[96];
+    switch (list) {
+      case MeshList::Vertices: num.Vec(s, m.vertices[k].x, m.vertices[k].y, m.vertices[k].z); break;
+      case MeshList::Normals:
+        std::snprintf(buf, sizeof buf, "<%.6f,%.6f,%.6f>", m.normals[k].x, m.normals[k].y, m.normals[k].z);
+        s += buf;
+        break;
+      case MeshList::Faces:
+      case MeshList::FaceNormals: {
+        const size_t* i = list == MeshList::Faces ? m.faces[k].v : m.faces[k].n;
+        std::snprintf(buf, sizeof buf, "<%zu,%zu,%zu>", i[0], i[1], i[2]);
+        s += buf;
+        break;
+      }
+    }
+    s += k + 1 == count ? "\n" : ",\n";
+  }
+}
+
+}  // namespace detail
+
+namespace {
+
+std::string ArrayHead(const std::string& id, size_t count) {
+  return "#declare " + id + " = array[" + std::to_string(count) + "] {\n";
+}
+
+}  // namespace
+
+std::string CameDataInc(const Layout& layout, const CameGeometry& geo, const CameParams& params,
+                        const std::string& n) {
+  const detail::SdlNum num(layout);
+  const CameMesh m = BuildCameMesh(layout, geo, params, 0, geo.cells.size());
+  // The glass pieces: each cell's inset (convex) as a fan from its first vertex.
+  std::vector<Vec2> gv;
+  std::vector<size_t> gf;
+  for (const CameCell& cc : geo.cells) {
+    const size_t base = gv.size(), k = cc.inset.size();
+    gv.insert(gv.end(), cc.inset.begin(), cc.inset.end());
+    for (size_t q = 1; q + 1 < k; ++q) gf.insert(gf.end(), {base, base + q, base + q + 1});
+  }
+  std::string s;
+  s += "// " + n + "_came.inc: the came and glass pieces of window " + n + " as data, included\n";
+  s += "// by " + n + ".inc (millimetres, the window's frame; came heights in z, the\n";
+  s += "// front ridge at -" + n + "_Came_Depth / 2; glass pieces at z = 0).\n";
+  s += "// Contents:\n";
+  s += "//   " + n + "_Came_Vertices, " + n + "_Came_Normals   came mesh points <x, y, z> and normals\n";
+  s += "//   " + n + "_Came_Faces, " + n + "_Came_Face_Normals  per triangle: point and normal indices\n";
+  s += "//   " + n + "_Glass_Vertices, " + n + "_Glass_Faces   glass pieces: points <x, y>, triangles\n";
+  using detail::MeshList;
+  const std::pair<const char*, MeshList> lists[] = {{"_Came_Vertices", MeshList::Vertices},
+                                                    {"_Came_Normals", MeshList::Normals},
+                                                    {"_Came_Faces", MeshList::Faces},
+                                                    {"_Came_Face_Normals", MeshList::FaceNormals}};
+  for (const auto& [id, list] : lists) {
+    s += ArrayHead(n + id, detail::MeshListSize(m, list));
+    detail::AppendMeshList(s, m, list, num);
+    s += "}\n";
+  }
+  if (!gf.empty()) {
+    s += ArrayHead(n + "_Glass_Vertices", gv.size());
+    for (size_t k = 0; k < gv.size(); ++k) num.Uv(s, gv[k]), s += k + 1 == gv.size() ? "\n" : ",\n";
+    s += "}\n" + ArrayHead(n + "_Glass_Faces", gf.size() / 3);
+    for (size_t k = 0; k < gf.size(); k += 3) {
+      char buf[80];
+      std::snprintf(buf, sizeof buf, "<%zu,%zu,%zu>%s\n", gf[k], gf[k + 1], gf[k + 2], k + 3 == gf.size() ? "" : ",");
+      s += buf;
+    }
+    s += "}\n";
+  }
+  return s;
+}
+
+}  // namespace glassgen
