@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -113,6 +114,86 @@ difference {
   EXPECT_GT(hole, 0.15 * W * H);
   // Only pixel centres within rounding of the outline may differ.
   EXPECT_LE(wrong, 0.01 * hole) << wrong << " pixels disagree with the outline";
+}
+
+// Every declaration a scene may make before NAME.inc (its header's override
+// list) takes effect: one render per override against the same view without
+// it. The window is backlit by a white sky and lit from the front; a red
+// wall behind the camera is what a reflective glass would show.
+struct OverrideView {
+  std::string dir;
+  RgbImage base, base_glass;  // whole window, glass only (painted lead)
+  Render With(const std::string& tag, const std::string& decl, bool glass_only) const {
+    const std::string pov = "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n" + decl +
+                            "\n#include \"stainedglass.inc\"\n#include \"Ov.inc\"\n"
+                            "camera { orthographic location <100, 150, -300> direction z right 200 * x up 300 * y }\n"
+                            "background { rgb 1 }\n"
+                            "light_source { <100, 150, -1000>, rgb 1 }\n"
+                            "plane { z, -2000 pigment { rgb <1, 0, 0> } finish { ambient 0 diffuse 0 emission 1 } no_shadow }\n"
+                            "object { " + std::string(glass_only ? "Ov_Glass" : "Ov") + " }\n";
+    return RenderPov(dir, tag, pov, "-A +W100 +H150");
+  }
+};
+
+// Mean of channel `ch` (3: the largest) over pixels where `mask` holds.
+template <typename M>
+double MeanWhere(const RgbImage& im, M mask, int ch) {
+  double sum = 0;
+  long n = 0;
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 0; x < im.w; ++x)
+      if (mask(x, y)) sum += ch == 3 ? im.Max(x, y) : im.At(x, y)[ch], ++n;
+  return n ? sum / n : -1;
+}
+
+TEST(IncOverrides, EveryDeclarationAScenesMayMakeFirstTakesEffect) {
+  if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+  OverrideView v;
+  v.dir = ScratchDir("inc_overrides");
+  Generate(v.dir, "--name Ov --size 200x300 --cell 50 --came 8 --glass-amount 1 --formats inc,png --px-per-mm 1");
+  Render base = v.With("base", "", false), glass = v.With("base_glass", "", true);
+  ASSERT_EQ(base.image.w, 100);
+  ASSERT_EQ(glass.image.w, 100);
+  EXPECT_EQ(base.warnings + glass.warnings, 0) << base.log << glass.log;
+  const RgbImage& b = base.image;
+  const RgbImage& g = glass.image;
+  // Lead (came or painted) is grey in the front light, the glass bright.
+  auto came = [&](int x, int y) { return b.Max(x, y) < 0.55; };
+  auto clear = [&](int x, int y) { return b.Max(x, y) > 0.7; };
+  auto painted = [&](int x, int y) { return g.Max(x, y) < 0.55; };
+  auto lit = [&](int x, int y) { return g.Max(x, y) > 0.7; };
+  struct Case {
+    const char* decl;
+    bool glass_only;
+    std::function<bool(int, int)> where;
+    int ch;
+    double min_change;  // of the mean of channel ch there, against the base
+  };
+  const Case cases[] = {
+      {"#declare Ov_Texture = texture { pigment { rgb <0, 1, 0> } finish { ambient 0 diffuse 0 emission 1 } }", false,
+       clear, 0, -0.5},
+      {"#declare Ov_Came_Texture = texture { pigment { rgb <1, 0, 0> } finish { ambient 0 diffuse 0 emission 1 } }",
+       false, came, 0, 0.5},
+      {"#declare SG_T_Lead = texture { pigment { rgb <0, 0, 1> } finish { ambient 0 diffuse 0 emission 1 } }", false,
+       came, 2, 0.5},
+      {"#declare Ov_Lead_Color = rgb <1, 0, 1>;", true, painted, 0, 0.2},
+      {"#declare Ov_Lead_Finish = finish { ambient 0 diffuse 20 }", true, painted, 3, 0.2},
+      {"#declare Ov_Finish = finish { ambient 0 diffuse 0 reflection 1 }", false, clear, 1, -0.1},
+      {"#declare Ov_Clear_Color = rgb 0;", true, lit, 3, -0.1},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    Render r = v.With("override" + std::to_string(k++), c.decl, c.glass_only);
+    ASSERT_EQ(r.image.w, 100) << c.decl;
+    EXPECT_EQ(r.warnings, 0) << c.decl << "\n" << r.log;
+    const double before = MeanWhere(c.glass_only ? g : b, c.where, c.ch), after = MeanWhere(r.image, c.where, c.ch);
+    std::printf("%s: channel %d %.3f -> %.3f\n", c.decl, c.ch, before, after);
+    ASSERT_GE(before, 0) << c.decl << ": no pixels to compare";
+    if (c.min_change > 0)
+      EXPECT_GT(after - before, c.min_change) << c.decl;
+    else
+      EXPECT_LT(after - before, c.min_change) << c.decl;
+  }
 }
 
 }  // namespace
