@@ -99,11 +99,8 @@ union {
 #declare Shade_Rim = Prof_Y[K_Cap + K_Skirt];       // rim, below the apex (negative)
 
 union {
-  // The shade's glass, with the lead painted on.
-  object {
-    SG_Revolution_Mesh(Shade_Surface, 40, 160)
-    uv_mapping SG_Uv_Texture(Shade_Texture, Shade_Width, Shade_Height)
-  }
+  // The shade: its glass pieces and came, mapped onto the surface.
+  Shade_On_Surface(Shade_Surface)
   // A frosted inner shell that glows where the bulbs light it, so the
   // pieces read as lit glass (seen through them; it neither blocks the
   // bulbs' light nor feeds radiosity).

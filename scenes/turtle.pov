@@ -1,9 +1,10 @@
 // turtle.pov: a turtle with a mosaiced stained-glass shell, close up.
 // The turtle is modelled here from primitives (scenes/turtle_parts.inc);
-// its domed shell is a mesh2 (scenes/glass_surfaces.inc) that carries one
-// glassgen rose window seamlessly: the window's centre is the shell's apex
-// and its rim the shell's rim, so cells and lead run coherently over the
-// whole dome. Low sun through the shell throws its colours on the sand.
+// its domed shell carries one glassgen rose window seamlessly (pov/
+// glass_surfaces.inc): the window's centre is the shell's apex and its rim
+// the shell's rim, so the glass pieces and their came, modelled and
+// following the dome, run coherently over the whole shell. Low sun through
+// the shell throws its colours on the sand.
 //
 // Render: make scene SCENE=turtle QUALITY=draft|preview|final
 // Declares read: Quality (0 draft, 1 preview, 2 final).
@@ -31,8 +32,9 @@ global_settings {
   #end
 }
 
-#include "turtle_parts.inc"
+#include "stainedglass.inc"
 #include "glass_surfaces.inc"
+#include "turtle_parts.inc"
 #include "Shell.inc"
 
 #default { finish { ambient 0.06 diffuse 0.7 } }
@@ -94,9 +96,7 @@ union {
   object { TP_Rim }
   // The glass shell.
   object {
-    SG_Dome_Mesh(TP_Shell_A, TP_Shell_B, TP_Shell_C, TP_Shell_Pw,
-                 (Quality > 1 ? 56 : 40), (Quality > 1 ? 192 : 144))
-    uv_mapping SG_Uv_Texture(Shell_Texture, Shell_Width, Shell_Height)
+    Shell_On_Surface(SG_Revolution(SG_Profile_Dome(TP_Shell_C, TP_Shell_Pw, 64), TP_Shell_A, TP_Shell_B))
     translate y * TP_Rim_Y
   }
   rotate y * -28

@@ -7,6 +7,7 @@
 // Each test generates a small window with glassgen into its own folder.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -195,5 +196,107 @@ TEST(IncOverrides, EveryDeclarationAScenesMayMakeFirstTakesEffect) {
       EXPECT_LT(after - before, c.min_change) << c.decl;
   }
 }
+
+// A window on a surface of revolution (Win_On_Surface), backlit by a white
+// disc filling the surface's rim, seen from above against black: with the
+// glass and came both opaque black, any light seen is a leak through the
+// mesh. With clear glass the came must show as a dark network over the lit
+// pieces. Two cameras: straight down and at 35 degrees.
+struct SurfaceCase {
+  const char* name;
+  const char* window;   // glassgen window arguments
+  const char* surface;  // SG_Revolution(...) in metres
+  double rim_y, rim_a, rim_b;  // rim height and half axes (x, z)
+};
+
+std::string SurfaceScene(const SurfaceCase& c, bool clear_glass, bool oblique) {
+  char rim[256];
+  std::snprintf(rim, sizeof rim, "disc { 0, y, 1 scale <%g, 1, %g> translate y * %g\n", c.rim_a * 0.999, c.rim_b * 0.999,
+                c.rim_y - 1e-4);
+  const double r = std::max(c.rim_a, c.rim_b) * 1.1;
+  char cam[256];
+  if (oblique)
+    std::snprintf(cam, sizeof cam, "camera { orthographic location <0, %g, %g> look_at <0, %g, 0> right %g * x up %g * y }\n",
+                  c.rim_y + 2 * std::sin(0.61), -2 * std::cos(0.61), c.rim_y, 2 * r, 2 * r);
+  else
+    std::snprintf(cam, sizeof cam, "camera { orthographic location <0, 2, 0> sky z look_at 0 right %g * x up %g * z }\n", 2 * r,
+                  2 * r);
+  return std::string("#version 3.7;\nglobal_settings { assumed_gamma 1 }\n") +
+         "#declare Win_Came_Texture = texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 } }\n" +
+         (clear_glass ? "#declare Win_Texture = texture { pigment { rgbt 1 } finish { ambient 0 diffuse 0 } }\n"
+                      : "#declare Win_Texture = texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 } }\n") +
+         "#include \"stainedglass.inc\"\n#include \"glass_surfaces.inc\"\n#include \"Win.inc\"\n" + cam +
+         "background { rgb 0 }\n"
+         "object { Win_On_Surface(" + c.surface + ") }\n" + rim +
+         "  pigment { rgb 1 } finish { ambient 0 diffuse 0 emission 1 } no_shadow }\n";
+}
+
+class CameOnSurface : public ::testing::TestWithParam<SurfaceCase> {};
+
+TEST_P(CameOnSurface, ShowsItsCameAndLeaksNoLightThroughTheJoints) {
+  if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+  const SurfaceCase& c = GetParam();
+  const std::string dir = ScratchDir(std::string("surface_") + c.name);
+  Generate(dir, std::string("--name Win ") + c.window + " --formats inc");
+  const std::string opts = "+W96 +H96 +A0.0 +AM2 +R2";
+  for (bool oblique : {false, true}) {
+    SCOPED_TRACE(oblique ? "oblique view" : "top view");
+    const std::string tag = oblique ? "_oblique" : "_top";
+    Render dark = RenderPov(dir, "dark" + tag, SurfaceScene(c, false, oblique), opts);
+    Render lit = RenderPov(dir, "lit" + tag, SurfaceScene(c, true, oblique), opts);
+    ASSERT_EQ(dark.image.w, 96);
+    ASSERT_EQ(lit.image.w, 96);
+    EXPECT_EQ(dark.warnings + lit.warnings, 0) << dark.log << lit.log;
+    int leaks = 0, bright = 0;
+    float worst = 0;
+    for (int y = 0; y < 96; ++y)
+      for (int x = 0; x < 96; ++x) {
+        const float d = dark.image.Max(x, y);
+        worst = std::max(worst, d);
+        leaks += d > 1.5f / 255;
+        bright += lit.image.Max(x, y) > 0.5f;
+      }
+    // Came with clear glass: dark pixels between the lit pieces, in (nearly)
+    // every row and column the lit surface spans.
+    auto spans = [&](bool by_row, int& lines, int& crossed, int& inside, int& dark_inside) {
+      for (int a = 0; a < 96; ++a) {
+        int first = -1, last = -1;
+        for (int b = 0; b < 96; ++b)
+          if ((by_row ? lit.image.Max(b, a) : lit.image.Max(a, b)) > 0.5f) last = b, first = first < 0 ? b : first;
+        if (last - first < 8) continue;
+        ++lines;
+        int dark_here = 0;
+        for (int b = first; b <= last; ++b) dark_here += (by_row ? lit.image.Max(b, a) : lit.image.Max(a, b)) < 0.3f;
+        crossed += dark_here > 0;
+        inside += last - first + 1, dark_inside += dark_here;
+      }
+    };
+    int rows = 0, rows_crossed = 0, cols = 0, cols_crossed = 0, inside = 0, dark_inside = 0, i2 = 0, d2 = 0;
+    spans(true, rows, rows_crossed, inside, dark_inside);
+    spans(false, cols, cols_crossed, i2, d2);
+    const double came_share = inside ? double(dark_inside) / inside : 0;
+    std::printf("%s%s: %d leaking pixels (brightest %.4f); clear glass: %d lit pixels, came in %d of %d rows, %d of %d "
+                "columns, %.0f%% of the surface\n",
+                c.name, tag.c_str(), leaks, worst, bright, rows_crossed, rows, cols_crossed, cols, 100 * came_share);
+    EXPECT_EQ(leaks, 0) << "light through the came or between came and glass";
+    EXPECT_GT(bright, 0.15 * 96 * 96) << "the clear glass should show the backlight";
+    EXPECT_GE(rows_crossed, 0.8 * rows) << "came lines should cross the rows of the lit surface";
+    EXPECT_GE(cols_crossed, 0.8 * cols) << "came lines should cross the columns of the lit surface";
+    EXPECT_GT(came_share, 0.05);
+    EXPECT_LT(came_share, 0.6);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Surfaces, CameOnSurface,
+    ::testing::Values(
+        SurfaceCase{"sphere_cap", "--outline rose --size 560 --cell 45 --came 10 --seed 2",
+                    "SG_Revolution(SG_Profile_Ellipsoid(0.25, radians(70), 48), 0.25, 0.25)", 0.25 * 0.34202,
+                    0.25 * 0.93969, 0.25 * 0.93969},
+        SurfaceCase{"cone_band", "--outline rose --size 600 --cell 45 --came 10 --seed 3",
+                    "SG_Revolution(SG_Profile_Cone(0.06, 0, 0.2, -0.2, 40), 1, 1)", -0.2, 0.2, 0.2},
+        SurfaceCase{"turtle_dome", "--outline rose --size 1400 --cell 80x96 --came 24 --seed 7",
+                    "SG_Revolution(SG_Profile_Dome(0.3, 0.42, 64), 0.5, 0.39)", 0, 0.5, 0.39}),
+    [](const ::testing::TestParamInfo<SurfaceCase>& i) { return std::string(i.param.name); });
 
 }  // namespace
