@@ -150,7 +150,7 @@ void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::
   r.colors = ComputeColors(r.layout, o.color);
   if (o.Wants("png") || o.Wants("inc"))
     r.image_size = ImageSize(o, r.layout.outline.width, r.layout.outline.height);
-  if (o.Wants("png")) WriteImageLayers(RasterizeWindow(o, r), o.core.name, files);
+  if (o.Wants("png")) WriteImageLayers(RasterizeWindow(o, r), o.core.name, files, o.images.layer.threads);
   // Model only what is written: the came geometry goes into NAME.inc alone.
   if (o.came.geometry && o.Wants("inc")) r.came = BuildCame(r.layout, o.came.params);
   if (WantsPattern(o)) {
