@@ -66,7 +66,7 @@ scene: build
 	@QUALITY=$(QUALITY) SIZE=$(SIZE) BUILD=$(BUILD) scenes/render.sh $(SCENE)
 
 scenes: build
-	@for s in pane church turtle; do [ -f scenes/$$s.pov ] || continue; \
+	@for s in pane church turtle lamp; do [ -f scenes/$$s.pov ] || continue; \
 	  QUALITY=$(QUALITY) SIZE=$(SIZE) BUILD=$(BUILD) scenes/render.sh $$s || exit 1; done
 
 bench: build

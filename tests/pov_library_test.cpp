@@ -299,4 +299,33 @@ INSTANTIATE_TEST_SUITE_P(
                     "SG_Revolution(SG_Profile_Dome(0.3, 0.42, 64), 0.5, 0.39)", 0, 0.5, 0.39}),
     [](const ::testing::TestParamInfo<SurfaceCase>& i) { return std::string(i.param.name); });
 
+// README's "A window in your own scene": its glassgen command and its scene,
+// exactly as printed, render without warnings and show the coloured glass.
+TEST(Readme, TheTenLineSceneRenders) {
+  if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+  const std::string readme = Slurp(kSource + "/README.md");
+  const size_t sec = readme.find("### A window in your own scene");
+  ASSERT_NE(sec, std::string::npos);
+  const size_t cmd = readme.find("`glassgen window ", sec), cmd_end = readme.find('`', cmd + 1);
+  const size_t code = readme.find("```pov\n", sec), code_end = readme.find("```\n", code + 7);
+  ASSERT_NE(cmd, std::string::npos);
+  ASSERT_NE(code, std::string::npos);
+  const std::string args = readme.substr(cmd + 17, cmd_end - cmd - 17);
+  const std::string scene = readme.substr(code + 7, code_end - code - 7);
+  const std::string dir = ScratchDir("readme_scene");
+  Generate(dir, args + " --max-screen-px 160");
+  Render r = RenderPov(dir, "scene", scene, "+W160 +H120");
+  ASSERT_EQ(r.image.w, 160) << r.log;
+  EXPECT_EQ(r.warnings, 0) << r.log;
+  int coloured = 0;
+  for (int y = 0; y < r.image.h; ++y)
+    for (int x = 0; x < r.image.w; ++x) {
+      auto c = r.image.At(x, y);
+      const float mx = std::max({c[0], c[1], c[2]}), mn = std::min({c[0], c[1], c[2]});
+      coloured += mx > 0.3f && mx - mn > 0.25f * mx;
+    }
+  std::printf("README scene: %d of %d pixels coloured glass or its light\n", coloured, 160 * 120);
+  EXPECT_GT(coloured, 0.003 * 160 * 120);  // the rest of the scene is grey
+}
+
 }  // namespace
