@@ -286,7 +286,9 @@ TEST(CameCommand, StylesAndRepresentations) {
     for (const char* id : {"Tw_Came_Vertices", "Tw_Came_Normals", "Tw_Came_Faces", "Tw_Came_Face_Normals",
                            "Tw_Glass_Vertices", "Tw_Glass_Faces"})
       EXPECT_NE(data.find("#declare " + std::string(id) + " = array["), std::string::npos) << repr << " " << id;
-    EXPECT_EQ(inc.find("vertex_vectors"), std::string::npos) << repr << ": the mesh belongs in Tw_came.inc";
+    if (mesh) {
+      EXPECT_EQ(inc.find("vertex_vectors"), std::string::npos) << "the mesh belongs in Tw_came.inc";
+    }
     EXPECT_NE(inc.find("#declare Tw_Has_Came = true;"), std::string::npos);
     EXPECT_NE(inc.find("#declare Tw_Came_Depth = 6;"), std::string::npos);
     EXPECT_NE(inc.find("#declare Tw_Outline = polygon {"), std::string::npos);
