@@ -1,5 +1,5 @@
 // glass_surfaces.inc: curved stained-glass surfaces that carry ONE glassgen
-// window seamlessly (used by church.pov and turtle.pov).
+// window seamlessly (used by church.pov, turtle.pov and lamp.pov).
 //
 // Why: a closed or domed surface has no seam-free rectangular (u,v) chart,
 // so a window mapped with POV-Ray's spherical map or per-part coordinates
@@ -14,10 +14,18 @@
 // around the far pole that a metal fitting covers (ellipsoid).
 //
 // Contents:
+//   SG_Revolution(Profile, A, B)                            a surface of revolution
+//   SG_Profile_Ellipsoid(Ry, ThetaMax, K), SG_Profile_Dome(C, Pw, K),
+//   SG_Profile_Cone(Rt, Yt, Rb, Yb, K)                      meridian profiles for it
+//   SG_Surface_Frame(Surf, U, V, P, N, Tr, Tp, Phi)         chart point -> point, frame
+//   SG_Came_On_Surface(Surf, Vs, Ns, Fs, FNs, W, H)         a window's came on Surf
+//   SG_Glass_On_Surface(Surf, GVs, GFs, W, H)               its glass pieces on Surf
+//   SG_Revolution_Mesh(Surf, NRho, NPhi)                    smooth glass over Surf
+//   SG_Meridians, SG_Mesh_Rings, SG_Mesh_Meridians          resolutions (declare first)
 //   SG_Ellipsoid_Mesh(Rx, Ry, Rz, ThetaMax, NTheta, NPhi)  closed-top ellipsoid patch
 //   SG_Dome_Mesh(A, B, C, Pw, NRho, NPhi)                   domed shell over an ellipse
 //   SG_Uv_Texture(Win_Texture, Win_Width, Win_Height)       NAME_Texture in uv space
-//   SG_Chart_Scale                                          mm of window per scene unit
+//   SG_Chart_Power                                          radial chart exponent (SG_*_Mesh)
 //
 // All meshes are built in SDL at parse time (no external model), with
 // smooth normals; the apex is at +y.
@@ -25,6 +33,10 @@
 #ifndef(SG_Surfaces_Inc_Temp)
 #declare SG_Surfaces_Inc_Temp = version;
 #version 3.7;
+
+#ifdef(View_POV_Include_Stack)
+  #debug "including glass_surfaces.inc\n"
+#end
 
 // Radial profile of the chart: chart radius (S / L)^SG_Chart_Power for arc
 // length S along a meridian of length L. With 1 (arc length) cells keep
