@@ -3,7 +3,7 @@
 // stage writes what --came-style and --came-repr ask for.
 #include <gtest/gtest.h>
 
-#include "test_shell.h"
+#include "support/support.h"
 
 #include <sys/wait.h>
 
@@ -21,6 +21,10 @@
 
 namespace glassgen {
 namespace {
+
+using glassgen_test::ScratchDir;
+using glassgen_test::Shell;
+using glassgen_test::Slurp;
 
 struct Fixture {
   const char* name;
@@ -275,7 +279,7 @@ const std::string kWindow = std::string(GLASSGEN_BIN) + " window --name Tw --siz
 TEST(CameCommand, StylesAndRepresentations) {
   std::string d = TempDir("styles");
   for (const char* repr : {"mesh2", "meshes", "prism", "box"}) {
-    ShellResult r = Shell(kWindow + " --formats inc --out " + d + " --came-repr " + repr);
+    auto r = Shell(kWindow + " --formats inc --out " + d + " --came-repr " + repr);
     ASSERT_EQ(r.code, 0) << r.out;
     std::string inc = Slurp(d + "/Tw.inc"), data = Slurp(d + "/Tw_came.inc");
     const bool mesh = repr == std::string("mesh2");
@@ -297,7 +301,7 @@ TEST(CameCommand, StylesAndRepresentations) {
   }
   for (const char* style : {"--came-style painted", "--came-style none", "--came 0"}) {
     const std::string e = TempDir("styles_none");
-    ShellResult r = Shell(kWindow + " --formats inc,json --out " + e + " " + style);
+    auto r = Shell(kWindow + " --formats inc,json --out " + e + " " + style);
     ASSERT_EQ(r.code, 0) << r.out;
     std::string inc = Slurp(e + "/Tw.inc");
     EXPECT_EQ(inc.find("Tw_came.inc"), std::string::npos) << style;
@@ -308,10 +312,10 @@ TEST(CameCommand, StylesAndRepresentations) {
     EXPECT_NE(inc.find("#declare Tw_Came = box { <0, 0, 0>, <0, 0, 0> no_image"), std::string::npos) << style;
     EXPECT_LT(inc.size(), 6000u) << style << ": no geometry written";
   }
-  ShellResult bad = Shell(kWindow + " --formats inc --out " + d + " --came-repr sweep");
+  auto bad = Shell(kWindow + " --formats inc --out " + d + " --came-repr sweep");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.out.find("glassgen: --came-repr: unknown representation 'sweep'"), std::string::npos) << bad.out;
-  ShellResult flat = Shell(kWindow + " --formats inc --out " + d + " --came-depth 0");
+  auto flat = Shell(kWindow + " --formats inc --out " + d + " --came-depth 0");
   EXPECT_EQ(flat.code, 2);
   EXPECT_NE(flat.out.find("glassgen: --came-depth: must be positive"), std::string::npos) << flat.out;
   EXPECT_EQ(Shell(kWindow + " --formats inc --out " + d + " --came-depth 0 --came-style painted").code, 0);

@@ -5,28 +5,28 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <sys/stat.h>
+
 #include <cstdlib>
 #include <string>
 #include <vector>
 
-#include "glassgen_run.h"
+#include "support/support.h"
 #include "image/image_io.h"
 #include "image/png_file.h"
 
 namespace {
 
-using glassgen_test::MakeTempDir;
-using glassgen_test::ReadAll;
+using glassgen_test::Slurp;
 using glassgen_test::RemoveTree;
 using glassgen_test::RunResult;
 
 // Runs glassgen with the dynamic loader listing what it loads (LD_DEBUG=libs
 // writes "calling init: /path/lib.so" to stderr for every library).
 RunResult RunWithLoaderLog(const std::vector<std::string>& args, const std::string& dir) {
-  setenv("LD_DEBUG", "libs", 1);
-  RunResult r = glassgen_test::Run(args, dir, dir + "/..");
-  unsetenv("LD_DEBUG");
-  return r;
+  glassgen_test::RunOptions o(dir);
+  o.env = {"LD_DEBUG=libs"};
+  return glassgen_test::Glassgen(args, o);
 }
 
 bool Loaded(const RunResult& r, const std::string& lib) {
@@ -36,7 +36,7 @@ bool Loaded(const RunResult& r, const std::string& lib) {
 // First in the file: no other test of this process has loaded the library yet.
 TEST(ImageIo, FirstReadLoadsTheLibraryAndPixelsRoundTrip) {
   EXPECT_FALSE(glassgen::ImageLibraryLoaded());
-  const std::string root = MakeTempDir("imageio");
+  const std::string root = glassgen_test::ScratchDir("imageio");
   std::vector<uint16_t> px(37 * 11);
   for (size_t k = 0; k < px.size(); ++k) px[k] = static_cast<uint16_t>(k * 977);
   std::string error;
@@ -61,23 +61,23 @@ TEST(ImageIo, FirstReadLoadsTheLibraryAndPixelsRoundTrip) {
 }
 
 TEST(ImageIo, JsonRunDoesNotLoadOpenImageIo) {
-  const std::string root = MakeTempDir("imageio"), dir = root + "/out";
-  ASSERT_EQ(system(("mkdir -p '" + dir + "'").c_str()), 0);
+  const std::string root = glassgen_test::ScratchDir("imageio"), dir = root + "/out";
+  ASSERT_EQ(mkdir(dir.c_str(), 0755), 0);
   RunResult r = RunWithLoaderLog({"window", "--size", "100x100", "--cell", "50", "--formats", "json", "--out", dir}, dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
+  ASSERT_EQ(r.code, 0) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
   EXPECT_TRUE(Loaded(r, "libstdc++")) << "LD_DEBUG=libs gave no loader log";
   EXPECT_FALSE(Loaded(r, "libOpenImageIO")) << "a json-only run mapped OpenImageIO";
   EXPECT_FALSE(Loaded(r, "libglassgen_image"));
-  EXPECT_FALSE(ReadAll(dir + "/Window.json").empty());
+  EXPECT_FALSE(Slurp(dir + "/Window.json").empty());
   RemoveTree(root);
 }
 
 TEST(ImageIo, PngRunWritesPngsOpenImageIoReads) {
-  const std::string root = MakeTempDir("imageio"), dir = root + "/out";
-  ASSERT_EQ(system(("mkdir -p '" + dir + "'").c_str()), 0);
+  const std::string root = glassgen_test::ScratchDir("imageio"), dir = root + "/out";
+  ASSERT_EQ(mkdir(dir.c_str(), 0755), 0);
   RunResult r = RunWithLoaderLog(
       {"window", "--size", "200x300", "--cell", "50", "--formats", "png,json", "--px-per-mm", "0.5", "--out", dir}, dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
+  ASSERT_EQ(r.code, 0) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
   EXPECT_FALSE(Loaded(r, "libOpenImageIO")) << "writing PNGs mapped OpenImageIO";
   for (const char* layer : {"color", "filter", "lead", "id"}) {
     glassgen::ImageInfo info;

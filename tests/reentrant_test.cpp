@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/cli.h"
-#include "glassgen_run.h"
+#include "support/support.h"
 
 namespace {
 
@@ -43,7 +43,7 @@ const std::vector<std::string> kGood = {"window", "--out", "o", "--formats", "js
 class Reentrant : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = glassgen_test::MakeTempDir("reentrant");
+    dir_ = glassgen_test::ScratchDir("reentrant");
     ASSERT_FALSE(dir_.empty());
   }
   void TearDown() override { glassgen_test::RemoveTree(dir_); }
@@ -57,7 +57,7 @@ class Reentrant : public ::testing::Test {
 };
 
 TEST_F(Reentrant, BadThenGoodGivesWhatAFreshProcessGives) {
-  const std::string bad_dir = Fresh("bad"), here = Fresh("here"), sub = Fresh("sub"), cap = Fresh("cap");
+  const std::string bad_dir = Fresh("bad"), here = Fresh("here"), sub = Fresh("sub");
   std::vector<std::string> bad = kGood;
   bad.insert(bad.end(), {"--palette", "/nonexistent.pal"});
   InProcess b = RunHere(bad, bad_dir);
@@ -67,8 +67,8 @@ TEST_F(Reentrant, BadThenGoodGivesWhatAFreshProcessGives) {
 
   InProcess g = RunHere(kGood, here);
   ASSERT_EQ(g.code, 0) << g.err;
-  auto fresh = glassgen_test::Run(kGood, sub, cap);
-  ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
+  auto fresh = glassgen_test::Glassgen(kGood, {sub});
+  ASSERT_EQ(fresh.code, 0) << fresh.err;
   EXPECT_EQ(g.err, fresh.err);
   EXPECT_EQ(WithoutTimes(g.out), WithoutTimes(fresh.out));
   const auto in_process = glassgen_test::TakeSnapshot(here), subprocess = glassgen_test::TakeSnapshot(sub);
