@@ -131,7 +131,7 @@ difference {
 // wall behind the camera is what a reflective glass would show.
 struct OverrideView {
   std::string dir;
-  RgbImage base, base_glass;  // whole window, glass only (painted lead)
+  glassgen_test::Image base, base_glass;  // whole window, glass only (painted lead)
   Render With(const std::string& tag, const std::string& decl, bool glass_only) const {
     const std::string pov = "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n" + decl +
                             "\n#include \"stainedglass.inc\"\n#include \"Ov.inc\"\n"
@@ -146,12 +146,12 @@ struct OverrideView {
 
 // Mean of channel `ch` (3: the largest) over pixels where `mask` holds.
 template <typename M>
-double MeanWhere(const RgbImage& im, M mask, int ch) {
+double MeanWhere(const glassgen_test::Image& im, M mask, int ch) {
   double sum = 0;
   long n = 0;
   for (int y = 0; y < im.h; ++y)
     for (int x = 0; x < im.w; ++x)
-      if (mask(x, y)) sum += ch == 3 ? im.Max(x, y) : im.At(x, y)[ch], ++n;
+      if (mask(x, y)) sum += ch == 3 ? MaxChannel(im, x, y) : im.Rgb(x, y)[ch], ++n;
   return n ? sum / n : -1;
 }
 
@@ -164,13 +164,13 @@ TEST(IncOverrides, EveryDeclarationAScenesMayMakeFirstTakesEffect) {
   ASSERT_EQ(base.image.w, 100);
   ASSERT_EQ(glass.image.w, 100);
   EXPECT_EQ(base.warnings + glass.warnings, 0) << base.log << glass.log;
-  const RgbImage& b = base.image;
-  const RgbImage& g = glass.image;
+  const glassgen_test::Image& b = base.image;
+  const glassgen_test::Image& g = glass.image;
   // Lead (came or painted) is grey in the front light, the glass bright.
-  auto came = [&](int x, int y) { return b.Max(x, y) < 0.55; };
-  auto clear = [&](int x, int y) { return b.Max(x, y) > 0.7; };
-  auto painted = [&](int x, int y) { return g.Max(x, y) < 0.55; };
-  auto lit = [&](int x, int y) { return g.Max(x, y) > 0.7; };
+  auto came = [&](int x, int y) { return MaxChannel(b, x, y) < 0.55; };
+  auto clear = [&](int x, int y) { return MaxChannel(b, x, y) > 0.7; };
+  auto painted = [&](int x, int y) { return MaxChannel(g, x, y) < 0.55; };
+  auto lit = [&](int x, int y) { return MaxChannel(g, x, y) > 0.7; };
   struct Case {
     const char* decl;
     bool glass_only;
@@ -259,10 +259,10 @@ TEST_P(CameOnSurface, ShowsItsCameAndLeaksNoLightThroughTheJoints) {
     float worst = 0;
     for (int y = 0; y < 96; ++y)
       for (int x = 0; x < 96; ++x) {
-        const float d = dark.image.Max(x, y);
+        const float d = MaxChannel(dark.image, x, y);
         worst = std::max(worst, d);
         leaks += d > 1.5f / 255;
-        bright += lit.image.Max(x, y) > 0.5f;
+        bright += MaxChannel(lit.image, x, y) > 0.5f;
       }
     // Came with clear glass: dark pixels between the lit pieces, in (nearly)
     // every row and column the lit surface spans.
@@ -270,11 +270,11 @@ TEST_P(CameOnSurface, ShowsItsCameAndLeaksNoLightThroughTheJoints) {
       for (int a = 0; a < 96; ++a) {
         int first = -1, last = -1;
         for (int b = 0; b < 96; ++b)
-          if ((by_row ? lit.image.Max(b, a) : lit.image.Max(a, b)) > 0.5f) last = b, first = first < 0 ? b : first;
+          if ((by_row ? MaxChannel(lit.image, b, a) : MaxChannel(lit.image, a, b)) > 0.5f) last = b, first = first < 0 ? b : first;
         if (last - first < 8) continue;
         ++lines;
         int dark_here = 0;
-        for (int b = first; b <= last; ++b) dark_here += (by_row ? lit.image.Max(b, a) : lit.image.Max(a, b)) < 0.3f;
+        for (int b = first; b <= last; ++b) dark_here += (by_row ? MaxChannel(lit.image, b, a) : MaxChannel(lit.image, a, b)) < 0.3f;
         crossed += dark_here > 0;
         inside += last - first + 1, dark_inside += dark_here;
       }
@@ -328,7 +328,7 @@ TEST(Readme, TheTenLineSceneRenders) {
   int coloured = 0;
   for (int y = 0; y < r.image.h; ++y)
     for (int x = 0; x < r.image.w; ++x) {
-      auto c = r.image.At(x, y);
+      auto c = r.image.Rgb(x, y);
       const float mx = std::max({c[0], c[1], c[2]}), mn = std::min({c[0], c[1], c[2]});
       coloured += mx > 0.3f && mx - mn > 0.25f * mx;
     }
