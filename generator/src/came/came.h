@@ -64,7 +64,12 @@ struct CameFacet {
   Vec2 inward;      // unit normal of the edge the facet slopes from, pointing toward the glass
   double width = 0; // ridge-to-flange distance across the facet, mm
   int edge = -1;    // cell edge index the facet stands on, or -1
+  // Where each vertex of `poly` comes from, so meshes share vertices by id:
+  // k >= 0 the cell's ring vertex k (shared with the neighbours), -1 - q the
+  // inset vertex q, kCentroid the cell's centroid (flat fan).
+  int from[3] = {0, 0, 0};
 };
+constexpr int kCentroid = -1000000;
 
 struct CameCell {
   Polygon inset;                   // the visible glass (empty when the cell is all lead)
@@ -100,9 +105,9 @@ std::string WindowInc(const Layout& layout, const std::string& name, bool came_d
 
 // The came as one triangle mesh (what NAME_came.inc holds): vertices in mm
 // (x, y in the window, z the height: the front ridge at -depth/2), unit
-// normals, and per triangle its vertex and normal indices. Vertices are
-// shared between facets and cells (bit-identical positions), so the mesh is
-// watertight at every joint.
+// normals, and per triangle its vertex and normal indices. Ring vertices
+// are named by their subdivision vertex id, so neighbouring cells share them
+// and the mesh is watertight at every joint.
 struct CameMesh {
   struct V3 { double x, y, z; };
   struct Face { size_t v[3], n[3]; };

@@ -51,7 +51,7 @@ std::string IncludeFile(const std::string& n, const std::string& command_line, c
   s += "#include \"stainedglass.inc\"\n\n";
   s += "#declare " + n + "_Width = " + Shortest(layout.outline.width) + ";\n";
   s += "#declare " + n + "_Height = " + Shortest(layout.outline.height) + ";\n";
-  s += "#declare " + n + "_Cells = " + std::to_string(layout.cells.size()) + ";\n";
+  s += "#declare " + n + "_Cells = " + std::to_string(layout.subdivision.cell_count()) + ";\n";
   for (const auto& sec : sections) s += "\n" + CommentList("---- ", sec.title) + sec.text;
   s += "\n#version " + n + "_Inc_Temp;\n#end\n";
   return s;
