@@ -173,19 +173,12 @@ TEST_P(CameTiling, Mesh2IsWatertight) {
   SCOPED_TRACE(std::string("fixture ") + f.name);
   Layout layout = Make(f);
   CameGeometry geo = BuildCame(layout, f.came);
-  const std::string sdl = CameObjectSdl(layout, geo, f.came, CameRepr::Mesh2, "T");
-  size_t at = sdl.find("face_indices {");
-  ASSERT_NE(at, std::string::npos);
-  size_t faces = 0;
-  ASSERT_EQ(std::sscanf(sdl.c_str() + at, "face_indices { %zu,", &faces), 1);
-  at = sdl.find('<', at);
+  // The mesh NAME_came.inc holds (and NAME_Came and NAME_On_Surface build).
+  const CameMesh mesh = BuildCameMesh(layout, geo, f.came, 0, geo.cells.size());
+  ASSERT_FALSE(mesh.faces.empty());
   std::map<std::pair<size_t, size_t>, int> uses;
-  for (size_t t = 0; t < faces; ++t) {
-    size_t v[3];
-    ASSERT_EQ(std::sscanf(sdl.c_str() + at, "<%zu,%zu,%zu>", &v[0], &v[1], &v[2]), 3);
-    for (int k = 0; k < 3; ++k) ++uses[{std::min(v[k], v[(k + 1) % 3]), std::max(v[k], v[(k + 1) % 3])}];
-    at = sdl.find('<', at + 1);
-  }
+  for (const CameMesh::Face& t : mesh.faces)
+    for (int k = 0; k < 3; ++k) ++uses[{std::min(t.v[k], t.v[(k + 1) % 3]), std::max(t.v[k], t.v[(k + 1) % 3])}];
   size_t bad = 0;
   for (const auto& [edge, n] : uses) bad += n != 2;
   EXPECT_EQ(bad, 0u) << "of " << uses.size() << " mesh edges";
