@@ -131,6 +131,22 @@ TEST(FastCells, ManyFullJitterCellsIncludingOnesBeyondTheBlock) {
   EXPECT_GT(fallback, 0u);
 }
 
+TEST(FastCells, TopologyOnlyGivesTheSameRings) {
+  Lattice l;
+  l.seed = 5;
+  SiteGrid grid(l, 0, 300, 0, 40);
+  for (int64_t r = 0; r < grid.rows(); ++r) grid.FillRow(r);
+  RowCells a, b;
+  b.with_vertices = false;
+  for (int64_t j = 0; j < 40; ++j) {
+    ComputeRowCells(grid.Row(j), 300, a);
+    ComputeRowCells(grid.Row(j), 300, b);
+    ASSERT_EQ(a.start, b.start) << "row " << j;
+    ASSERT_EQ(a.gen, b.gen) << "row " << j;
+    EXPECT_TRUE(b.vertex.empty());
+  }
+}
+
 TEST(FastCells, JitterZeroGivesSquares) {
   Lattice l;
   l.jitter = 0;

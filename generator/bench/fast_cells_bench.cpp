@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   for (int64_t r = 0; r < grid.rows(); ++r) grid.FillRow(r);
   const double hash_s = Cpu() - t0;
   glassgen::RowCells rc;
+  rc.with_vertices = false;  // what ComputeCells asks for: the topology
   std::printf("target,cells,hash_s,kernel_s,fallback\n");
   const int64_t targets = hwy::SupportedTargets() & HWY_TARGETS;
   for (int64_t t = targets; t != 0; t &= t - 1) {

@@ -100,8 +100,10 @@ void ExactCell(const SiteRows& rows, int64_t c, RowCells& out) {
       if (b < 0 || Better(cand[a], cand[b], cand[k])) b = k;
     }
     GLASSGEN_CHECK(b >= 0 && ++steps < 64);
-    const Vec2 v = Circumcentre(cand[a], cand[b]);
-    out.vertex.push_back({px + v.x, py + v.y});
+    if (out.with_vertices) {
+      const Vec2 v = Circumcentre(cand[a], cand[b]);
+      out.vertex.push_back({px + v.x, py + v.y});
+    }
     out.gen.push_back(cand[b].gen);
     a = b;
   } while (a != first);
@@ -136,18 +138,18 @@ void FinishCell(const SiteRows& rows, int64_t c, LaneFlag flag, const LaneRing& 
     const double px = rows.row[3][c].x, py = rows.row[3][c].y;
     for (int s = 0; s < ring.n; ++s) {
       const size_t at = static_cast<size_t>(s) * ring.stride;
-      out.vertex.push_back({px + ring.vx[at], py + ring.vy[at]});
+      if (out.with_vertices) out.vertex.push_back({px + ring.vx[at], py + ring.vy[at]});
       const int k = static_cast<int>(ring.gen[at]);
       out.gen.push_back(PackOffset(kBlockDx[k], kBlockDy[k]));
     }
   }
-  out.start.push_back(static_cast<uint32_t>(out.vertex.size()));
+  out.start.push_back(static_cast<uint32_t>(out.gen.size()));
 }
 
 void FinishExactCell(const SiteRows& rows, int64_t c, RowCells& out) {
   ExactCell(rows, c, out);
   ++out.fallback_cells;
-  out.start.push_back(static_cast<uint32_t>(out.vertex.size()));
+  out.start.push_back(static_cast<uint32_t>(out.gen.size()));
 }
 
 }  // namespace detail

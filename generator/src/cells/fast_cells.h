@@ -56,9 +56,10 @@ class SiteGrid {
 // and is shared with the site at lattice offset UnpackOffset(gen[k]).
 struct RowCells {
   std::vector<uint32_t> start;
-  std::vector<Vec2> vertex;
+  std::vector<Vec2> vertex;     // left empty when !with_vertices
   std::vector<uint8_t> gen;
-  size_t fallback_cells = 0;  // cells that took the scalar path (statistics)
+  size_t fallback_cells = 0;    // cells that took the scalar path (statistics)
+  bool with_vertices = true;    // false: topology only (start and gen)
 };
 
 inline uint8_t PackOffset(int dx, int dy) { return static_cast<uint8_t>((dx + 3) + 7 * (dy + 3)); }
