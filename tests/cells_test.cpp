@@ -19,6 +19,8 @@ struct Fixture {
   uint64_t seed;
   int64_t oi, oj;
 };
+// gtest prints a parameter with PrintTo in failure messages (not its bytes).
+void PrintTo(const Fixture& f, std::ostream* os) { *os << f.name; }
 
 Layout Make(const Fixture& f, int threads = 1) {
   Lattice l;
