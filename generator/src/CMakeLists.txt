@@ -43,3 +43,14 @@ target_include_directories(glassgen_image_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(glassgen_image_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(glassgen_image_oiio PROPERTIES OUTPUT_NAME glassgen_image
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin CXX_VISIBILITY_PRESET hidden)
+
+# A new folder needs its own glassgen_module line above (with what it uses),
+# or its sources would silently be left out of every binary.
+file(GLOB folders LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${folders})
+  get_filename_component(name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND NOT TARGET glassgen_${name})
+    message(FATAL_ERROR "generator/src/${name}/ has no library: add glassgen_module(${name} PUBLIC <folders it uses>) "
+                        "to generator/src/CMakeLists.txt and link it from the folders that use it")
+  endif()
+endforeach()
