@@ -96,7 +96,7 @@ Layout ComputeWindowCells(const CoreOptions& o) {
   CellOptions co;
   co.threads = ThreadCount(o);
   Layout layout = ComputeCells(outline, lattice, co);
-  if (layout.cells.empty()) throw InputError("--size/--cell: the window has no cells");
+  if (layout.subdivision.empty()) throw InputError("--size/--cell: the window has no cells");
   return layout;
 }
 
@@ -105,11 +105,11 @@ Layout ComputeWindowCells(const CoreOptions& o) {
 std::vector<int> PiecesUnderCame(const CoreOptions& o, const Layout& layout) {
   std::vector<int> gone;
   if (!(o.came > 0) || o.came_style == "none") return gone;
-  for (size_t id = 0; id < layout.cells.size(); ++id) {
-    const auto& en = layout.cells[id].edge_neighbors;
+  for (CellView c : layout.subdivision.cells()) {
+    const std::vector<int> en = c.Across();
     if (std::find(en.begin(), en.end(), kBorder) != en.end()) continue;
-    Polygon glass = InsetConvex(layout.cells[id].polygon, o.came / 2);
-    if (glass.size() < 3 || !(SignedArea(glass) > 0)) gone.push_back(static_cast<int>(id));
+    Polygon glass = InsetConvex(c.polygon(), o.came / 2);
+    if (glass.size() < 3 || !(SignedArea(glass) > 0)) gone.push_back(c.id());
   }
   return gone;
 }
@@ -118,9 +118,10 @@ std::vector<int> PiecesUnderCame(const CoreOptions& o, const Layout& layout) {
 // layout, listed in NAME.json ("covered_by_came") and named in a warning.
 std::vector<int> CheckPiecesUnderCame(const CoreOptions& o, const Layout& layout, std::ostream& err) {
   std::vector<int> gone = PiecesUnderCame(o, layout);
-  if (gone.size() * 20 > layout.cells.size())
+  const size_t cells = layout.subdivision.sites.size();
+  if (gone.size() * 20 > cells)
     throw InputError("--came: the " + Shortest(o.came) + " mm came face covers " + std::to_string(gone.size()) +
-                     " of " + std::to_string(layout.cells.size()) + " pieces entirely (cells " + IdList(gone, 5) +
+                     " of " + std::to_string(cells) + " pieces entirely (cells " + IdList(gone, 5) +
                      "): lower --came, raise --cell or lower --jitter");
   if (!gone.empty())
     PrintMessage(err, "warning: --came: the " + Shortest(o.came) + " mm came face covers " +
@@ -135,9 +136,9 @@ LayerSize ImageSize(const WindowOptions& o, double width_mm, double height_mm) {
 }
 
 Layers RasterizeWindow(const WindowOptions& o, const WindowResults& r) {
-  if (r.layout.cells.size() > 65534)
+  if (r.layout.subdivision.cell_count() > 65534)
     throw InputError("--formats: png: the 16-bit id layer holds at most 65534 cells (this window has " +
-                     std::to_string(r.layout.cells.size()) + "); raise --cell or drop png");
+                     std::to_string(r.layout.subdivision.cell_count()) + "); raise --cell or drop png");
   return RasterizeLayers(r.layout, r.colors.colors, r.colors.densities, *r.image_size, o.images.layer);
 }
 
@@ -226,7 +227,7 @@ void RunWindow(const WindowOptions& o, std::ostream& out, std::ostream& err) {
   std::string extra;
   for (const auto& s : WindowSummary(o, r)) extra += ", " + s;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%zu cells (%.3f s cells, %.3f s total)", r.layout.cells.size(), cells_s,
+  std::snprintf(buf, sizeof buf, "%zu cells (%.3f s cells, %.3f s total)", r.layout.subdivision.sites.size(), cells_s,
                 SecondsSince(t0));
   out << "glassgen: " << o.core.name << ": " << buf << extra << "\n" << std::flush;
 }

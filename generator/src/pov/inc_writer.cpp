@@ -18,7 +18,7 @@ std::string IncludeFile(const std::string& n, const std::string& command_line, c
   s += "\n#ifndef(" + n + "_Inc_Temp)\n#declare " + n + "_Inc_Temp = version;\n#version 3.7;\n\n";
   char buf[256];
   std::snprintf(buf, sizeof buf, "#declare %s_Width = %.17g;\n#declare %s_Height = %.17g;\n#declare %s_Cells = %zu;\n",
-                n.c_str(), layout.outline.width, n.c_str(), layout.outline.height, n.c_str(), layout.cells.size());
+                n.c_str(), layout.outline.width, n.c_str(), layout.outline.height, n.c_str(), static_cast<size_t>(layout.subdivision.cell_count()));
   s += buf;
   for (const auto& sec : sections) s += "\n// ---- " + sec.title + "\n" + sec.text;
   s += "\n#version " + n + "_Inc_Temp;\n#end\n";
