@@ -100,14 +100,32 @@ Layout ComputeWindowCells(const CoreOptions& o) {
   return layout;
 }
 
+// Whether the site lies farther than d (plus a rounding margin) from every
+// edge line of its cell: then the inset by d holds a disc around the site, is
+// not empty, and InsetConvex (allocations, clipping) is not needed. Almost
+// every cell passes; the others take the exact inset below.
+bool SiteClearOfCame(const CellView& c, double d) {
+  const Vec2 s = c.site();
+  const double margin = 1e-9 * (1 + d + std::fabs(s.x) + std::fabs(s.y));
+  const int n = c.size();
+  for (int k = 0; k < n; ++k) {
+    const Vec2 a = c.vertex(k), e = c.vertex((k + 1) % n) - a;
+    const double len = Length(e);
+    if (len == 0) continue;
+    if (!(Cross(e, s - a) / len > d + margin)) return false;  // inward distance, CCW
+  }
+  return true;
+}
+
 // Interior pieces the came face covers entirely (their inset by half the
 // face is empty). Border pieces are left out: the border came covers them.
 std::vector<int> PiecesUnderCame(const CoreOptions& o, const Layout& layout) {
   std::vector<int> gone;
   if (!(o.came > 0) || o.came_style == "none") return gone;
   for (CellView c : layout.subdivision.cells()) {
-    const std::vector<int> en = c.Across();
-    if (std::find(en.begin(), en.end(), kBorder) != en.end()) continue;
+    bool border = false;
+    for (int k = 0; k < c.size() && !border; ++k) border = c.across(k) == kBorder;
+    if (border || SiteClearOfCame(c, o.came / 2)) continue;
     Polygon glass = InsetConvex(c.polygon(), o.came / 2);
     if (glass.size() < 3 || !(SignedArea(glass) > 0)) gone.push_back(c.id());
   }

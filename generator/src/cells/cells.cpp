@@ -6,6 +6,7 @@
 #include <cstring>
 #include <functional>
 
+#include "cells/fast_cells.h"
 #include "cells/local_cell.h"
 #include "geom/predicates.h"
 #include "util/error.h"
@@ -125,6 +126,33 @@ struct Topology {
   }
 };
 
+// Row j of the exact topology by the SIMD kernel (cells/fast_cells.h): the
+// band's columns are one run; the grid's margin of 6 covers the kernel's 3.
+void FastTopologyRow(const Grid& g, const RowBand& band, int64_t j, std::vector<int32_t>& labels,
+                     std::vector<std::pair<int64_t, int32_t>>& cells) {
+  int64_t ia = g.i0 - 3, ib = g.i1 + 3;
+  while (ia < ib && static_cast<double>(ia) + 2.5 < band.outer_lo) ++ia;
+  while (ib > ia && static_cast<double>(ib - 1) - 1.5 > band.outer_hi) --ib;
+  if (ia == ib) return;
+  SiteRows rows;
+  for (int dy = -3; dy <= 3; ++dy) rows.row[dy + 3] = &g.offsets[static_cast<size_t>(g.Label(ia, j + dy))];
+  thread_local RowCells rc;
+  rc.with_vertices = false;  // positions come from the canonical triples below
+  ComputeRowCells(rows, ib - ia, rc);
+  labels.reserve(labels.size() + rc.gen.size());
+  cells.reserve(cells.size() + static_cast<size_t>(ib - ia));
+  for (int64_t c = 0; c < ib - ia; ++c) {
+    const int64_t self = g.Label(ia + c, j);
+    const uint32_t k0 = rc.start[static_cast<size_t>(c)], k1 = rc.start[static_cast<size_t>(c) + 1];
+    for (uint32_t k = k0; k < k1; ++k) {
+      int dx, dy;
+      UnpackOffset(rc.gen[k], &dx, &dy);
+      labels.push_back(static_cast<int32_t>(self + dy * g.gnx + dx));
+    }
+    cells.push_back({self, static_cast<int32_t>(k1 - k0)});
+  }
+}
+
 Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
   auto site = [&](int64_t a, int64_t b) { return g.Offset(a, b); };
   const int64_t r0 = g.j0 - 3, nrows = g.j1 - g.j0 + 6;
@@ -134,6 +162,8 @@ Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
     const int64_t j = r0 + r;
     const RowBand band = MakeBand(g.clip, g.ymin - 3, g.ymax + 3, j, 3);
     if (!(band.outer_lo <= band.outer_hi)) return;
+    if (search == NeighborSearch::Exact) return FastTopologyRow(g, band, j, rows[static_cast<size_t>(r)],
+                                                                cells[static_cast<size_t>(r)]);
     detail::CellBuilder b({0, 0});
     for (int64_t i = g.i0 - 3; i < g.i1 + 3; ++i) {
       if (static_cast<double>(i) + 2.5 < band.outer_lo || static_cast<double>(i) - 1.5 > band.outer_hi) continue;
