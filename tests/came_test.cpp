@@ -173,19 +173,12 @@ TEST_P(CameTiling, Mesh2IsWatertight) {
   SCOPED_TRACE(std::string("fixture ") + f.name);
   Layout layout = Make(f);
   CameGeometry geo = BuildCame(layout, f.came);
-  const std::string sdl = CameObjectSdl(layout, geo, f.came, CameRepr::Mesh2, "T");
-  size_t at = sdl.find("face_indices {");
-  ASSERT_NE(at, std::string::npos);
-  size_t faces = 0;
-  ASSERT_EQ(std::sscanf(sdl.c_str() + at, "face_indices { %zu,", &faces), 1);
-  at = sdl.find('<', at);
+  // The mesh NAME_came.inc holds (and NAME_Came and NAME_On_Surface build).
+  const CameMesh mesh = BuildCameMesh(layout, geo, f.came, 0, geo.cells.size());
+  ASSERT_FALSE(mesh.faces.empty());
   std::map<std::pair<size_t, size_t>, int> uses;
-  for (size_t t = 0; t < faces; ++t) {
-    size_t v[3];
-    ASSERT_EQ(std::sscanf(sdl.c_str() + at, "<%zu,%zu,%zu>", &v[0], &v[1], &v[2]), 3);
-    for (int k = 0; k < 3; ++k) ++uses[{std::min(v[k], v[(k + 1) % 3]), std::max(v[k], v[(k + 1) % 3])}];
-    at = sdl.find('<', at + 1);
-  }
+  for (const CameMesh::Face& t : mesh.faces)
+    for (int k = 0; k < 3; ++k) ++uses[{std::min(t.v[k], t.v[(k + 1) % 3]), std::max(t.v[k], t.v[(k + 1) % 3])}];
   size_t bad = 0;
   for (const auto& [edge, n] : uses) bad += n != 2;
   EXPECT_EQ(bad, 0u) << "of " << uses.size() << " mesh edges";
@@ -311,8 +304,18 @@ TEST(CameCommand, StylesAndRepresentations) {
   for (const char* repr : {"mesh2", "meshes", "prism", "box"}) {
     auto r = Shell(kWindow + " --formats inc --out " + d + " --came-repr " + repr);
     ASSERT_EQ(r.code, 0) << r.out;
-    std::string inc = Slurp(d + "/Tw.inc");
-    EXPECT_NE(inc.find("#declare Tw_Came =\n" + std::string(repr == std::string("mesh2") ? "mesh2" : "union")), std::string::npos) << repr;
+    std::string inc = Slurp(d + "/Tw.inc"), data = Slurp(d + "/Tw_came.inc");
+    const bool mesh = repr == std::string("mesh2");
+    EXPECT_NE(inc.find("#declare Tw_Came =\n" + std::string(mesh ? "object {\n  SG_Came_Mesh(Tw_Came_Vertices" : "union")),
+              std::string::npos) << repr;
+    // The mesh's data, in Tw_came.inc whatever the representation (for Tw_On_Surface).
+    EXPECT_NE(inc.find("#include \"Tw_came.inc\""), std::string::npos) << repr;
+    for (const char* id : {"Tw_Came_Vertices", "Tw_Came_Normals", "Tw_Came_Faces", "Tw_Came_Face_Normals",
+                           "Tw_Glass_Vertices", "Tw_Glass_Faces"})
+      EXPECT_NE(data.find("#declare " + std::string(id) + " = array["), std::string::npos) << repr << " " << id;
+    if (mesh) {
+      EXPECT_EQ(inc.find("vertex_vectors"), std::string::npos) << "the mesh belongs in Tw_came.inc";
+    }
     EXPECT_NE(inc.find("#declare Tw_Has_Came = true;"), std::string::npos);
     EXPECT_NE(inc.find("#declare Tw_Came_Depth = 6;"), std::string::npos);
     EXPECT_NE(inc.find("#declare Tw_Outline = polygon {"), std::string::npos);
@@ -320,9 +323,12 @@ TEST(CameCommand, StylesAndRepresentations) {
     EXPECT_NE(inc.find("#declare Tw = union { object { Tw_Glass } object { Tw_Came } }"), std::string::npos);
   }
   for (const char* style : {"--came-style painted", "--came-style none", "--came 0"}) {
-    auto r = Shell(kWindow + " --formats inc,json --out " + d + " " + style);
+    const std::string e = TempDir("styles_none");
+    auto r = Shell(kWindow + " --formats inc,json --out " + e + " " + style);
     ASSERT_EQ(r.code, 0) << r.out;
-    std::string inc = Slurp(d + "/Tw.inc");
+    std::string inc = Slurp(e + "/Tw.inc");
+    EXPECT_EQ(inc.find("Tw_came.inc"), std::string::npos) << style;
+    EXPECT_NE(Shell("test -e " + e + "/Tw_came.inc").code, 0) << style << ": no came data to write";
     EXPECT_NE(inc.find("#declare Tw_Has_Came = false;"), std::string::npos) << style;
     EXPECT_EQ(inc.find("mesh2"), std::string::npos) << style;
     EXPECT_EQ(inc.find("prism"), std::string::npos) << style;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -122,6 +123,217 @@ difference {
   EXPECT_GT(hole, 0.15 * W * H);
   // Only pixel centres within rounding of the outline may differ.
   EXPECT_LE(wrong, 0.01 * hole) << wrong << " pixels disagree with the outline";
+}
+
+// Every declaration a scene may make before NAME.inc (its header's override
+// list) takes effect: one render per override against the same view without
+// it. The window is backlit by a white sky and lit from the front; a red
+// wall behind the camera is what a reflective glass would show.
+struct OverrideView {
+  std::string dir;
+  glassgen_test::Image base, base_glass;  // whole window, glass only (painted lead)
+  Render With(const std::string& tag, const std::string& decl, bool glass_only) const {
+    const std::string pov = "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n" + decl +
+                            "\n#include \"stainedglass.inc\"\n#include \"Ov.inc\"\n"
+                            "camera { orthographic location <100, 150, -300> direction z right 200 * x up 300 * y }\n"
+                            "background { rgb 1 }\n"
+                            "light_source { <100, 150, -1000>, rgb 1 }\n"
+                            "plane { z, -2000 pigment { rgb <1, 0, 0> } finish { ambient 0 diffuse 0 emission 1 } no_shadow }\n"
+                            "object { " + std::string(glass_only ? "Ov_Glass" : "Ov") + " }\n";
+    return RenderPov(dir, tag, pov, "-A +W100 +H150");
+  }
+};
+
+// Mean of channel `ch` (3: the largest) over pixels where `mask` holds.
+template <typename M>
+double MeanWhere(const glassgen_test::Image& im, M mask, int ch) {
+  double sum = 0;
+  long n = 0;
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 0; x < im.w; ++x)
+      if (mask(x, y)) sum += ch == 3 ? MaxChannel(im, x, y) : im.Rgb(x, y)[ch], ++n;
+  return n ? sum / n : -1;
+}
+
+TEST(IncOverrides, EveryDeclarationAScenesMayMakeFirstTakesEffect) {
+  if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+  OverrideView v;
+  v.dir = ScratchDir("inc_overrides");
+  Generate(v.dir, "--name Ov --size 200x300 --cell 50 --came 8 --glass-amount 1 --formats inc,png --px-per-mm 1");
+  Render base = v.With("base", "", false), glass = v.With("base_glass", "", true);
+  ASSERT_EQ(base.image.w, 100);
+  ASSERT_EQ(glass.image.w, 100);
+  EXPECT_EQ(base.warnings + glass.warnings, 0) << base.log << glass.log;
+  const glassgen_test::Image& b = base.image;
+  const glassgen_test::Image& g = glass.image;
+  // Lead (came or painted) is grey in the front light, the glass bright.
+  auto came = [&](int x, int y) { return MaxChannel(b, x, y) < 0.55; };
+  auto clear = [&](int x, int y) { return MaxChannel(b, x, y) > 0.7; };
+  auto painted = [&](int x, int y) { return MaxChannel(g, x, y) < 0.55; };
+  auto lit = [&](int x, int y) { return MaxChannel(g, x, y) > 0.7; };
+  struct Case {
+    const char* decl;
+    bool glass_only;
+    std::function<bool(int, int)> where;
+    int ch;
+    double min_change;  // of the mean of channel ch there, against the base
+  };
+  const Case cases[] = {
+      {"#declare Ov_Texture = texture { pigment { rgb <0, 1, 0> } finish { ambient 0 diffuse 0 emission 1 } }", false,
+       clear, 0, -0.5},
+      {"#declare Ov_Came_Texture = texture { pigment { rgb <1, 0, 0> } finish { ambient 0 diffuse 0 emission 1 } }",
+       false, came, 0, 0.5},
+      {"#declare SG_T_Lead = texture { pigment { rgb <0, 0, 1> } finish { ambient 0 diffuse 0 emission 1 } }", false,
+       came, 2, 0.5},
+      {"#declare Ov_Lead_Color = rgb <1, 0, 1>;", true, painted, 0, 0.2},
+      {"#declare Ov_Lead_Finish = finish { ambient 0 diffuse 20 }", true, painted, 3, 0.2},
+      {"#declare Ov_Finish = finish { ambient 0 diffuse 0 reflection 1 }", false, clear, 1, -0.1},
+      {"#declare Ov_Clear_Color = rgb 0;", true, lit, 3, -0.1},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    Render r = v.With("override" + std::to_string(k++), c.decl, c.glass_only);
+    ASSERT_EQ(r.image.w, 100) << c.decl;
+    EXPECT_EQ(r.warnings, 0) << c.decl << "\n" << r.log;
+    const double before = MeanWhere(c.glass_only ? g : b, c.where, c.ch), after = MeanWhere(r.image, c.where, c.ch);
+    std::printf("%s: channel %d %.3f -> %.3f\n", c.decl, c.ch, before, after);
+    ASSERT_GE(before, 0) << c.decl << ": no pixels to compare";
+    if (c.min_change > 0)
+      EXPECT_GT(after - before, c.min_change) << c.decl;
+    else
+      EXPECT_LT(after - before, c.min_change) << c.decl;
+  }
+}
+
+// A window on a surface of revolution (Win_On_Surface), backlit by a white
+// disc filling the surface's rim, seen from above against black: with the
+// glass and came both opaque black, any light seen is a leak through the
+// mesh. With clear glass the came must show as a dark network over the lit
+// pieces. Two cameras: straight down and at 35 degrees.
+struct SurfaceCase {
+  const char* name;
+  const char* window;   // glassgen window arguments
+  const char* surface;  // SG_Revolution(...) in metres
+  double rim_y, rim_a, rim_b;  // rim height and half axes (x, z)
+};
+
+std::string SurfaceScene(const SurfaceCase& c, bool clear_glass, bool oblique) {
+  char rim[256];
+  std::snprintf(rim, sizeof rim, "disc { 0, y, 1 scale <%g, 1, %g> translate y * %g\n", c.rim_a * 0.999, c.rim_b * 0.999,
+                c.rim_y - 1e-4);
+  const double r = std::max(c.rim_a, c.rim_b) * 1.1;
+  char cam[256];
+  if (oblique)
+    std::snprintf(cam, sizeof cam, "camera { orthographic location <0, %g, %g> look_at <0, %g, 0> right %g * x up %g * y }\n",
+                  c.rim_y + 2 * std::sin(0.61), -2 * std::cos(0.61), c.rim_y, 2 * r, 2 * r);
+  else
+    std::snprintf(cam, sizeof cam, "camera { orthographic location <0, 2, 0> sky z look_at 0 right %g * x up %g * z }\n", 2 * r,
+                  2 * r);
+  return std::string("#version 3.7;\nglobal_settings { assumed_gamma 1 }\n") +
+         "#declare Win_Came_Texture = texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 } }\n" +
+         (clear_glass ? "#declare Win_Texture = texture { pigment { rgbt 1 } finish { ambient 0 diffuse 0 } }\n"
+                      : "#declare Win_Texture = texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 } }\n") +
+         "#include \"stainedglass.inc\"\n#include \"glass_surfaces.inc\"\n#include \"Win.inc\"\n" + cam +
+         "background { rgb 0 }\n"
+         "object { Win_On_Surface(" + c.surface + ") }\n" + rim +
+         "  pigment { rgb 1 } finish { ambient 0 diffuse 0 emission 1 } no_shadow }\n";
+}
+
+class CameOnSurface : public ::testing::TestWithParam<SurfaceCase> {};
+
+TEST_P(CameOnSurface, ShowsItsCameAndLeaksNoLightThroughTheJoints) {
+  if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+  const SurfaceCase& c = GetParam();
+  const std::string dir = ScratchDir(std::string("surface_") + c.name);
+  Generate(dir, std::string("--name Win ") + c.window + " --formats inc");
+  const std::string opts = "+W96 +H96 +A0.0 +AM2 +R2";
+  for (bool oblique : {false, true}) {
+    SCOPED_TRACE(oblique ? "oblique view" : "top view");
+    const std::string tag = oblique ? "_oblique" : "_top";
+    Render dark = RenderPov(dir, "dark" + tag, SurfaceScene(c, false, oblique), opts);
+    Render lit = RenderPov(dir, "lit" + tag, SurfaceScene(c, true, oblique), opts);
+    ASSERT_EQ(dark.image.w, 96);
+    ASSERT_EQ(lit.image.w, 96);
+    EXPECT_EQ(dark.warnings + lit.warnings, 0) << dark.log << lit.log;
+    int leaks = 0, bright = 0;
+    float worst = 0;
+    for (int y = 0; y < 96; ++y)
+      for (int x = 0; x < 96; ++x) {
+        const float d = MaxChannel(dark.image, x, y);
+        worst = std::max(worst, d);
+        leaks += d > 1.5f / 255;
+        bright += MaxChannel(lit.image, x, y) > 0.5f;
+      }
+    // Came with clear glass: dark pixels between the lit pieces, in (nearly)
+    // every row and column the lit surface spans.
+    auto spans = [&](bool by_row, int& lines, int& crossed, int& inside, int& dark_inside) {
+      for (int a = 0; a < 96; ++a) {
+        int first = -1, last = -1;
+        for (int b = 0; b < 96; ++b)
+          if ((by_row ? MaxChannel(lit.image, b, a) : MaxChannel(lit.image, a, b)) > 0.5f) last = b, first = first < 0 ? b : first;
+        if (last - first < 8) continue;
+        ++lines;
+        int dark_here = 0;
+        for (int b = first; b <= last; ++b) dark_here += (by_row ? MaxChannel(lit.image, b, a) : MaxChannel(lit.image, a, b)) < 0.3f;
+        crossed += dark_here > 0;
+        inside += last - first + 1, dark_inside += dark_here;
+      }
+    };
+    int rows = 0, rows_crossed = 0, cols = 0, cols_crossed = 0, inside = 0, dark_inside = 0, i2 = 0, d2 = 0;
+    spans(true, rows, rows_crossed, inside, dark_inside);
+    spans(false, cols, cols_crossed, i2, d2);
+    const double came_share = inside ? double(dark_inside) / inside : 0;
+    std::printf("%s%s: %d leaking pixels (brightest %.4f); clear glass: %d lit pixels, came in %d of %d rows, %d of %d "
+                "columns, %.0f%% of the surface\n",
+                c.name, tag.c_str(), leaks, worst, bright, rows_crossed, rows, cols_crossed, cols, 100 * came_share);
+    EXPECT_EQ(leaks, 0) << "light through the came or between came and glass";
+    EXPECT_GT(bright, 0.15 * 96 * 96) << "the clear glass should show the backlight";
+    EXPECT_GE(rows_crossed, 0.8 * rows) << "came lines should cross the rows of the lit surface";
+    EXPECT_GE(cols_crossed, 0.8 * cols) << "came lines should cross the columns of the lit surface";
+    EXPECT_GT(came_share, 0.05);
+    EXPECT_LT(came_share, 0.6);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Surfaces, CameOnSurface,
+    ::testing::Values(
+        SurfaceCase{"sphere_cap", "--outline rose --size 560 --cell 45 --came 10 --seed 2",
+                    "SG_Revolution(SG_Profile_Ellipsoid(0.25, radians(70), 48), 0.25, 0.25)", 0.25 * 0.34202,
+                    0.25 * 0.93969, 0.25 * 0.93969},
+        SurfaceCase{"cone_band", "--outline rose --size 600 --cell 45 --came 10 --seed 3",
+                    "SG_Revolution(SG_Profile_Cone(0.06, 0, 0.2, -0.2, 40), 1, 1)", -0.2, 0.2, 0.2},
+        SurfaceCase{"turtle_dome", "--outline rose --size 1400 --cell 80x96 --came 24 --seed 7",
+                    "SG_Revolution(SG_Profile_Dome(0.3, 0.42, 64), 0.5, 0.39)", 0, 0.5, 0.39}),
+    [](const ::testing::TestParamInfo<SurfaceCase>& i) { return std::string(i.param.name); });
+
+// README's "A window in your own scene": its glassgen command and its scene,
+// exactly as printed, render without warnings and show the coloured glass.
+TEST(Readme, TheTenLineSceneRenders) {
+  if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+  const std::string readme = Slurp(kSource + "/README.md");
+  const size_t sec = readme.find("### A window in your own scene");
+  ASSERT_NE(sec, std::string::npos);
+  const size_t cmd = readme.find("`glassgen window ", sec), cmd_end = readme.find('`', cmd + 1);
+  const size_t code = readme.find("```pov\n", sec), code_end = readme.find("```\n", code + 7);
+  ASSERT_NE(cmd, std::string::npos);
+  ASSERT_NE(code, std::string::npos);
+  const std::string args = readme.substr(cmd + 17, cmd_end - cmd - 17);
+  const std::string scene = readme.substr(code + 7, code_end - code - 7);
+  const std::string dir = ScratchDir("readme_scene");
+  Generate(dir, args + " --max-screen-px 160");
+  Render r = RenderPov(dir, "scene", scene, "+W160 +H120");
+  ASSERT_EQ(r.image.w, 160) << r.log;
+  EXPECT_EQ(r.warnings, 0) << r.log;
+  int coloured = 0;
+  for (int y = 0; y < r.image.h; ++y)
+    for (int x = 0; x < r.image.w; ++x) {
+      auto c = r.image.Rgb(x, y);
+      const float mx = std::max({c[0], c[1], c[2]}), mn = std::min({c[0], c[1], c[2]});
+      coloured += mx > 0.3f && mx - mn > 0.25f * mx;
+    }
+  std::printf("README scene: %d of %d pixels coloured glass or its light\n", coloured, 160 * 120);
+  EXPECT_GT(coloured, 0.003 * 160 * 120);  // the rest of the scene is grey
 }
 
 }  // namespace
