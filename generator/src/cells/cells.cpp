@@ -379,7 +379,7 @@ Layout ComputeCells(const Outline& outline, const Lattice& lattice, const CellOp
   so.min_edge = kMinEdge;
   so.min_area = 1e-12;  // lattice units^2: below this a clipped piece is dropped
   so.threads = threads;
-  return Layout{outline, lattice, std::move(all).Finish(so)};
+  return Layout{outline, lattice, std::move(all).Finish(so), {}};
 }
 
 }  // namespace glassgen
