@@ -12,6 +12,8 @@
 //   SG_N_Cathedral, SG_N_Seedy, SG_N_Hammered   surface normals (mm scale)
 //   SG_I_Glass                          interior for solid (closed) glass
 //   SG_C_Lead, SG_F_Lead, SG_T_Lead     lead: colour and finish (painted), texture (came)
+//   SG_C_Solder, SG_F_Solder, SG_T_Solder   solder bead of copper-foil work (--joining foil)
+//   SG_T_Solder_Patina                  the same bead darkened by black patina
 //   SG_Came_Mesh(Vs, Ns, Fs, FNs)       a window's came mesh from NAME_came.inc
 //   SG_Surface(Outline, Nrm)            a clear skin with a glass surface normal
 //   SG_Place(Obj, W, H, Units, Rot, Pos)   place a window: scale, rotate, move
@@ -95,6 +97,33 @@
   }
   normal { granite 0.08 scale 2 }
   finish { SG_F_Lead }
+}
+#end
+
+// ---- Solder: the bead over copper foil (NAME.inc of --joining foil picks
+// SG_T_Solder). Tin-lead solder is a bright, slightly warm silver, mottled
+// where the bead was laid in passes; black patina (SG_T_Solder_Patina) makes
+// it a dark, still metallic grey, the other usual finish.
+#ifndef(SG_F_Solder)
+#declare SG_F_Solder = finish { ambient 0 emission 0 diffuse 0.5 specular 0.75 roughness 0.012 metallic 0.8 brilliance 1.6 }
+#end
+#ifndef(SG_C_Solder) #declare SG_C_Solder = rgb <0.50, 0.50, 0.48>; #end
+#ifndef(SG_T_Solder)
+#declare SG_T_Solder = texture {
+  pigment {
+    granite
+    color_map { [0.0 SG_C_Solder * 0.8] [0.7 SG_C_Solder] [1.0 SG_C_Solder * 1.12] }
+    scale 3
+  }
+  normal { bumps 0.12 scale 0.8 }  // the ripples of a hand-run bead
+  finish { SG_F_Solder }
+}
+#end
+#ifndef(SG_T_Solder_Patina)
+#declare SG_T_Solder_Patina = texture {
+  pigment { granite color_map { [0.0 rgb 0.025] [1.0 rgb <0.06, 0.058, 0.055>] } scale 3 }
+  normal { bumps 0.12 scale 0.8 }
+  finish { SG_F_Solder specular 0.45 roughness 0.03 }
 }
 #end
 

@@ -25,7 +25,8 @@ global_settings {
 }
 
 #include "stainedglass.inc"
-// The lead: the library's patinated lead (Pane.inc picks SG_T_Lead up).
+// The lead: the library's patinated lead (Pane.inc picks SG_T_Lead up; with
+// scenes/foil.windows, --joining foil, the solder bead and SG_T_Solder).
 #include "Pane.inc"
 
 // ---- The window, upright in metres, bottom centre at the origin.

@@ -208,6 +208,8 @@ const std::vector<Row>& Rows() {
       {"negative came depth", W({"--came-depth", "-1"}), kBadInput, {"--came-depth"}},
       {"infinite border came", W({"--border-came", "inf"}), kBadInput, {"--border-came", "finite"}},
       {"unknown came style", W({"--came-style", "stained"}), kBadInput, {"--came-style", "unknown", "stained"}},
+      {"unknown joining", W({"--joining", "tape"}), kBadInput, {"--joining", "unknown", "tape"}},
+      {"joining in upper case", W({"--joining", "FOIL"}), kBadInput, {"--joining", "lead, foil"}},
       // Command line shape.
       {"unknown option", W({"--frobnicate", "1"}), kBadInput, {"--frobnicate"}},
       {"no subcommand", {}, kBadInput, {"subcommand"}, nullptr, false},

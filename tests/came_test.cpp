@@ -185,6 +185,38 @@ TEST_P(CameTiling, Mesh2IsWatertight) {
   EXPECT_GT(uses.size(), layout.subdivision.sites.size());
 }
 
+TEST(Came, CentroidOfAreaAndOfDegeneratePolygons) {
+  // The one Centroid (geom/geometry.h) that the came fans and the piece labels share.
+  const Polygon tri = {{0, 0}, {6, 0}, {0, 3}};
+  EXPECT_DOUBLE_EQ(Centroid(tri).x, 2);
+  EXPECT_DOUBLE_EQ(Centroid(tri).y, 1);
+  // No area: the vertex mean, not the first vertex.
+  const Polygon line = {{0, 0}, {1, 1}, {5, 5}};
+  EXPECT_DOUBLE_EQ(Centroid(line).x, 2);
+  EXPECT_DOUBLE_EQ(Centroid(line).y, 2);
+  EXPECT_DOUBLE_EQ(Centroid(Polygon{{4, 2}, {6, 4}}).x, 5);
+  EXPECT_DOUBLE_EQ(Centroid(Polygon{}).x, 0);
+}
+
+TEST(Came, SolderBeadIsRoundedMoreThanLead) {
+  // --joining foil: the bead's flange-edge normals tilt further from the
+  // vertical than lead's (a half-round profile), on the same window.
+  const Layout layout = Make({"foil", OutlineKind::Rect, 200, 200, 40, 1, 2, {}});
+  auto steepest = [&](const CameParams& p) {
+    CameMesh m = BuildCameMesh(layout, BuildCame(layout, p), p, 0, layout.subdivision.sites.size());
+    double most = 0;
+    for (const auto& n : m.normals)
+      if (n.z != 0) most = std::max(most, std::atan2(std::hypot(n.x, n.y), std::fabs(n.z)) * 180 / M_PI);
+    return most;
+  };
+  CameParams bead{kSolderBeadWidth, 12.7, kSolderBeadDepth};
+  bead.rounding = kSolderBeadRounding;
+  const double lead = steepest({6.35, 12.7, 6}), solder = steepest(bead);
+  EXPECT_GT(solder, 70);
+  EXPECT_LT(solder, 80);
+  EXPECT_LT(lead, 60);
+}
+
 TEST(Came, FourWayJointsOfAGridAreSquare) {
   // Jitter 0: every interior vertex is a 4-way cross. A square cell away
   // from the border has a square of glass W smaller, and its came is the

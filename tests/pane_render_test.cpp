@@ -96,16 +96,6 @@ class Classifier {
   std::vector<std::vector<int>> bins_;
 };
 
-Vec2 Centroid(const Polygon& p) {
-  double a = 0, cx = 0, cy = 0;
-  for (size_t k = 0; k < p.size(); ++k) {
-    Vec2 u = p[k], v = p[(k + 1) % p.size()];
-    double c = Cross(u, v);
-    a += c, cx += (u.x + v.x) * c, cy += (u.y + v.y) * c;
-  }
-  return {cx / (3 * a), cy / (3 * a)};
-}
-
 bool HasImageLayers() {
   return Shell(std::string(GLASSGEN_BIN) + " window --help").out.find("--max-screen-px") != std::string::npos;
 }
@@ -118,20 +108,23 @@ struct Rendered {
   std::string dir, log;
   int code = -1;
   bool layers = false;
+  CameParams came;
   Layout layout;
   Image img;
   nlohmann::json json;
 };
 
-Rendered RenderWindow(const std::string& tag, const std::string& extra) {
+Rendered RenderWindow(const std::string& tag, const std::string& extra,
+                      const CameParams& came = {kCame, kBorder, kDepth}) {
   Rendered r;
   r.dir = TempDir(tag);
   r.layers = HasImageLayers();
+  r.came = came;
   char size[64];
   std::snprintf(size, sizeof size, "%gx%g", kW, kH);
   std::string cmd = std::string(GLASSGEN_BIN) + " window -q --name Tp --size " + size +
-                    " --cell 40 --jitter 0.9 --seed 5 --came " + std::to_string(kCame) + " --border-came " +
-                    std::to_string(kBorder) + " --came-depth " + std::to_string(kDepth) + " --out " + r.dir +
+                    " --cell 40 --jitter 0.9 --seed 5 --came " + std::to_string(came.face) + " --border-came " +
+                    std::to_string(came.border) + " --came-depth " + std::to_string(came.depth) + " --out " + r.dir +
                     (r.layers ? " --formats inc,json,png --px-per-mm 2" : " --formats inc,json") + " " + extra;
   auto g = Shell(cmd);
   EXPECT_EQ(g.code, 0) << cmd << "\n" << g.out;
@@ -181,7 +174,7 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   EXPECT_LT(mean, 0.95);
   EXPECT_GT(sd, 0.1);
 
-  CameGeometry geo = BuildCame(r.layout, {kCame, kBorder, kDepth});
+  CameGeometry geo = BuildCame(r.layout, r.came);
   Classifier cls(r.layout, geo);
   auto pixel_of = [&](Vec2 p, int& x, int& y) {
     x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(kH - p.y));
@@ -296,6 +289,15 @@ void CheckPicture(const Rendered& r, bool check_colours) {
 
 TEST(PaneRender, BacklitOrthographicMesh2) {
   Rendered r = RenderWindow("mesh2", "--came-repr mesh2");
+  CheckPicture(r, true);
+}
+
+TEST(PaneRender, BacklitOrthographicFoilSolderBead) {
+  // Copper foil: the narrow solder bead over every joint seals it as the
+  // lead does (no light at any joint), and the glass shows up to it.
+  Rendered r = RenderWindow("foil", "--joining foil --came-repr mesh2", {kSolderBeadWidth, kBorder, kSolderBeadDepth});
+  ASSERT_TRUE(r.json.contains("came"));
+  EXPECT_EQ(r.json["came"]["joining"], "foil");
   CheckPicture(r, true);
 }
 

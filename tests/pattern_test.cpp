@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -622,6 +623,155 @@ TEST(PatternCli, SvgIsValidWithLayersAndPrintsAtOneToOne) {
   EXPECT_GT(Slurp(dir + "/preview.png").size(), 1000u);
   glassgen_test::RemoveTree(dir);
   glassgen_test::RemoveTree(dir + ".log");
+}
+
+// ---- Copper foil (--joining foil)
+
+// A jittered window with the default border came, cut for copper foil.
+const char* kFoilWindow = "window --name Pane --size 300x400 --cell 50 --seed 4 --came-style none --joining foil";
+
+// How far `cut` is from the intersection of the constraint `lines`: the
+// largest violation of a constraint by a vertex, and the largest distance of
+// a cut edge's ends from the nearest constraint line it could lie on. Both
+// are 0 for the exact cut: a convex polygon whose vertices meet every
+// constraint and whose every edge lies on a constraint line IS their
+// intersection.
+struct InsetError {
+  double violation = 0, off_line = 0;
+  void Add(const Polygon& cut, const std::vector<Line>& lines) {
+    for (Vec2 v : cut)
+      for (const Line& l : lines) violation = std::max(violation, l.d - Inside(l.a, l.b, v));
+    for (size_t k = 0; k < cut.size(); ++k) {
+      const Vec2 p = cut[k], q = cut[(k + 1) % cut.size()];
+      double best = 1e300;
+      for (const Line& l : lines)
+        best = std::min(best, std::max(std::fabs(Inside(l.a, l.b, p) - l.d), std::fabs(Inside(l.a, l.b, q) - l.d)));
+      off_line = std::max(off_line, best);
+    }
+  }
+};
+
+// Runs kFoilWindow into dir with `formats` (and json); NAME.json, or null when the run failed.
+nlohmann::json RunFoilWindow(const std::string& dir, const std::string& formats) {
+  const int code = Glassgen(std::string(kFoilWindow) + " --out " + dir + " --formats json," + formats, dir + ".log");
+  EXPECT_EQ(code, 0) << Slurp(dir + ".log");
+  return code == 0 ? nlohmann::json::parse(Slurp(dir + "/Pane.json")) : nlohmann::json();
+}
+
+TEST(PatternCli, FoilCutsAreTheCellsInsetByTheFoilAllowance) {
+  const std::string dir = TempDir("foil-inset");
+  auto j = RunFoilWindow(dir, "svg,dxf");
+  ASSERT_FALSE(j.is_null());
+  const double H = j["window"]["height"].get<double>();
+  Polygon outline;
+  for (auto& v : j["window"]["polygon"]) outline.push_back({v[0].get<double>(), v[1].get<double>()});
+  auto svg = SvgCuts(Slurp(dir + "/Pane.svg"), H);
+  const Dxf dxf = ReadDxf(Slurp(dir + "/Pane.dxf"), "CUT");  // numbering order
+  ASSERT_EQ(dxf.polylines.size(), svg.size());
+  // Interior edges lose kFoilAllowance (0.4 mm), outline edges the border
+  // came's allowance (lead or zinc either way).
+  const double border = 0.5 * (12.7 + 1.6);
+  InsetError svg_error, dxf_error, interior_error;
+  int pieces = 0, interior = 0;
+  for (auto& c : j["cells"]) {
+    const int piece = c["piece"].get<int>();
+    if (piece == 0) continue;
+    Polygon poly;
+    for (auto& v : c["polygon"]) poly.push_back({v[0].get<double>(), v[1].get<double>()});
+    auto nb = c["edge_neighbors"].get<std::vector<int>>();
+    const auto lines = CutConstraints(poly, nb, outline, 0.4, border);
+    ASSERT_TRUE(svg.count(piece)) << "piece " << piece;
+    ASSERT_LE(static_cast<size_t>(piece), dxf.polylines.size());
+    svg_error.Add(svg[piece], lines);
+    dxf_error.Add(dxf.polylines[static_cast<size_t>(piece - 1)], lines);
+    ++pieces;
+    // Cells away from the outline: the plain inset, every edge 0.4 mm in.
+    if (lines.size() == poly.size() && std::count(nb.begin(), nb.end(), kBorder) == 0) {
+      interior_error.Add(svg[piece], lines);
+      ++interior;
+    }
+  }
+  EXPECT_GT(pieces, 30);
+  EXPECT_GT(interior, 10);
+  for (const auto& [what, e] : {std::pair<const char*, InsetError>{"svg", svg_error}, {"dxf", dxf_error},
+                                {"interior cells (svg)", interior_error}}) {
+    EXPECT_LT(e.violation, 1e-9) << what;
+    EXPECT_LT(e.off_line, 1e-9) << what;
+    std::printf("foil inset, %s: worst constraint violation %.3g mm, worst edge off its line %.3g mm\n", what,
+                e.violation, e.off_line);
+  }
+  glassgen_test::RemoveTree(dir);
+  glassgen_test::RemoveTree(dir + ".log");
+}
+
+double Perimeter(const Polygon& p) {
+  double s = 0;
+  for (size_t k = 0; k < p.size(); ++k) s += Length(p[(k + 1) % p.size()] - p[k]);
+  return s;
+}
+
+TEST(PatternCli, FoilBomListsFoilForEveryPieceAndNoInnerCame) {
+  const std::string dir = TempDir("foil-bom");
+  auto j = RunFoilWindow(dir, "svg");
+  ASSERT_FALSE(j.is_null());
+  const double H = j["window"]["height"].get<double>();
+  // The foil wraps every template once: the sum of the SVG cut paths' perimeters.
+  double mm = 0;
+  const auto cuts = SvgCuts(Slurp(dir + "/Pane.svg"), H);
+  for (const auto& [n, cut] : cuts) mm += Perimeter(cut);
+  const auto& bom = j["bom"];
+  ASSERT_TRUE(bom.contains("foil")) << bom.dump();
+  const auto& foil = bom["foil"];
+  // Exact coordinates (round-trip) on both sides: only the order of the sums differs.
+  EXPECT_NEAR(foil["length_m"].get<double>(), mm * 1e-3, 1e-9);
+  EXPECT_DOUBLE_EQ(foil["width_mm"].get<double>(), 7.0 / 32 * 25.4);
+  const double order_m = (mm + static_cast<double>(cuts.size()) * 6.35) * 1.1 * 1e-3;
+  EXPECT_NEAR(foil["order_m"].get<double>(), order_m, 1e-9);
+  EXPECT_EQ(foil["rolls"].get<int>(), static_cast<int>(std::ceil(order_m / 32.9184)));
+  std::printf("foil BOM: %zu pieces, perimeters %.6f m, BOM off by %.3g m, order %.3f m, %d x 36 yd rolls\n",
+              cuts.size(), mm * 1e-3, foil["length_m"].get<double>() - mm * 1e-3, foil["order_m"].get<double>(),
+              foil["rolls"].get<int>());
+  // No came sticks between pieces; the border came stays.
+  EXPECT_FALSE(bom["came"].contains("inner")) << bom["came"].dump();
+  EXPECT_GT(bom["came"]["border"]["length_m"].get<double>(), 1.3);
+  const std::string csv = Slurp(dir + "/Pane_bom.csv");
+  EXPECT_EQ(csv.find("inner H came"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("came,border came 12.7 mm"), std::string::npos) << csv;
+  char line[160];
+  std::snprintf(line, sizeof line, " mm) round every piece,,%zu,,,,%.4f,,\n", cuts.size(), mm * 1e-3);
+  EXPECT_NE(csv.find(line), std::string::npos) << csv << "\nwanted: " << line;  // 0.05 mm: the CSV's 4 decimals
+  EXPECT_NE(Slurp(dir + "/Pane.svg").find("copper foil"), std::string::npos) << "the legend names the foil";
+  glassgen_test::RemoveTree(dir);
+  glassgen_test::RemoveTree(dir + ".log");
+}
+
+TEST(PatternCli, JoiningLeadIsTheDefaultByteForByte) {
+  const std::string a = TempDir("lead-default"), b = TempDir("lead-given"), f = TempDir("foil-given");
+  const std::string args = "window --name Pane --size 300x400 --cell 50 --seed 4 --formats svg,dxf,bom,json,inc,png "
+                           "--max-screen-px 120";
+  ASSERT_EQ(Glassgen(args + " --out " + a, a + ".log"), 0) << Slurp(a + ".log");
+  ASSERT_EQ(Glassgen(args + " --joining lead --out " + b, b + ".log"), 0) << Slurp(b + ".log");
+  ASSERT_EQ(Glassgen(args + " --joining foil --out " + f, f + ".log"), 0) << Slurp(f + ".log");
+  // NAME.inc's header quotes the command line, which names --out and --joining.
+  auto body = [](const std::string& path) {
+    std::string s = Slurp(path);
+    if (path.size() > 4 && path.compare(path.size() - 4, 4, ".inc") == 0) {
+      size_t c = s.find("// Command: ");
+      if (c != std::string::npos) s.erase(c, s.find('\n', c) - c);
+    }
+    return s;
+  };
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(a)) {
+    const std::string name = e.path().filename().string();
+    ++files;
+    EXPECT_TRUE(body(a + "/" + name) == body(b + "/" + name)) << name;
+  }
+  EXPECT_GE(files, 10);
+  // And foil changes what it should.
+  for (const char* name : {"/Pane.svg", "/Pane.dxf", "/Pane_bom.csv", "/Pane_came.inc", "/Pane_lead.png"})
+    EXPECT_FALSE(body(a + name) == body(f + name)) << name;
+  for (const std::string& p : {a, b, f, a + ".log", b + ".log", f + ".log"}) glassgen_test::RemoveTree(p);
 }
 
 // Colours layer alone, rasterised at the id layer's resolution, names at every

@@ -52,9 +52,14 @@ void AddCoreOptions(CLI::App& cmd, RawCore& r) {
       ->type_name("N")->capture_default_str()->group(run);
   Opt(cmd, run, "--max-cells", r.max_cells, "refuse windows with more cells than this", "N");
   Opt(cmd, run, "--max-memory", r.max_memory, "refuse windows whose cells and layout need more memory than this, MB", "MB");
-  Opt(cmd, came, "--came", r.came, "lead came face width, mm (0: no lead, blended regions)", "MM");
-  Opt(cmd, came, "--heart", r.heart, "came heart (gap between pieces), mm", "MM");
-  Opt(cmd, came, "--came-depth", r.came_depth, "came depth (thickness across the glass), mm", "MM");
+  Opt(cmd, came, "--joining", r.joining,
+      "lead (H came between pieces) or foil (copper foil and a solder bead; pieces cut 0.4 mm per side)", "lead|foil");
+  Opt(cmd, came, "--came", r.came,
+      "face width, mm: lead came (auto 6.35 = 1/4\"), with foil the solder bead (auto 3.2); 0: no lead, blended regions",
+      "MM");
+  Opt(cmd, came, "--heart", r.heart, "came heart (gap between pieces; with foil the border came's only), mm", "MM");
+  Opt(cmd, came, "--came-depth", r.came_depth,
+      "depth across the glass, mm: lead came (auto 6), with foil the solder beads front to back (auto 5.4)", "MM");
   Opt(cmd, came, "--border-came", r.border_came, "border came face width, mm", "MM");
   Opt(cmd, came, "--came-style", r.came_style, "geometry (real came), painted (lead layer only), none", "STYLE");
   cmd.add_flag("-q,--quiet", r.quiet, "no summary line")->group(run);
@@ -193,13 +198,19 @@ void ParseLattice(const RawCore& raw, CoreOptions& o) {
 }
 
 void ParseCame(const RawCore& raw, CoreOptions& o) {
-  o.came = ParseDouble("--came", raw.came);
+  if (raw.joining != "lead" && raw.joining != "foil")
+    throw InputError("--joining: unknown joining '" + raw.joining + "' (lead, foil)");
+  o.joining = raw.joining;
+  const bool foil = o.joining == "foil";
+  o.came = raw.came == "auto" ? (foil ? kSolderBeadWidth : 6.35) : ParseDouble("--came", raw.came);
   CheckRange("--came", o.came, 0, 1000);
   o.heart = ParseDouble("--heart", raw.heart);
   CheckRange("--heart", o.heart, 0, 100);
-  if (o.came > 0 && o.heart > o.came)
-    throw InputError("--heart: the heart (" + raw.heart + " mm) is wider than the came face (--came " + raw.came + " mm)");
-  o.came_depth = ParseDouble("--came-depth", raw.came_depth);
+  // With foil the heart is the border came's: the bead has none.
+  if (!foil && o.came > 0 && o.heart > o.came)
+    throw InputError("--heart: the heart (" + raw.heart + " mm) is wider than the came face (--came " + Approx(o.came) +
+                     " mm)");
+  o.came_depth = raw.came_depth == "auto" ? (foil ? kSolderBeadDepth : 6.0) : ParseDouble("--came-depth", raw.came_depth);
   CheckRange("--came-depth", o.came_depth, 0, 1000);
   o.border_came = ParseDouble("--border-came", raw.border_came);
   CheckRange("--border-came", o.border_came, 0, 1000);
@@ -327,6 +338,8 @@ CameOptions ParseCameOptions(const RawCame& r, const CoreOptions& core) {
   if (!repr) throw InputError("--came-repr: unknown representation '" + r.repr + "' (mesh2, meshes, prism, box)");
   o.repr = *repr;
   o.params = CameParams{core.came, core.border_came, core.came_depth};
+  o.foil = core.joining == "foil";
+  if (o.foil) o.params.rounding = kSolderBeadRounding;
   o.heart = core.heart;
   o.style = core.came_style;
   o.geometry = core.came_style == "geometry" && core.came > 0;
@@ -360,7 +373,9 @@ PatternOptions ParsePatternOptions(const RawPattern& r, const CoreOptions& core)
   o.waste_factor = ParseDouble("--glass-waste", r.waste);
   CheckRange("--glass-waste", o.waste_factor, 0, 10);
   o.came = core.came;
+  o.foil = core.joining == "foil";
   o.pieces.heart = core.heart;
+  if (o.foil) o.pieces.joint_allowance = kFoilAllowance;
   o.pieces.border_came = core.border_came;
   o.pieces.merge_small = r.fix_small == "merge";
   o.pieces.min_piece = o.cut.min_piece;

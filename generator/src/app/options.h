@@ -40,6 +40,10 @@ struct CoreOptions {
   long long max_memory_mb = 8192;     // budget, --max-memory
   bool quiet = false, verbose = false;
   // Lead came, shared by image layers, came geometry and cutting patterns.
+  // With --joining foil (copper foil, the Tiffany technique) `came` and
+  // `came_depth` are the solder bead's, the pieces are cut for the foil and
+  // `heart` is the border came's alone.
+  std::string joining = "lead";  // lead | foil
   double came = 6.35;        // face width, mm (0: no lead)
   double heart = 1.6;        // heart (gap between pieces), mm
   double came_depth = 6.0;   // overall came depth, mm
@@ -63,9 +67,10 @@ extern const char* const kFormats[];
 
 // ---- The command line's text, bound by AddWindowOptions.
 struct RawCore {
-  std::string name = "Window", out = ".", came_style = "geometry";
+  std::string name = "Window", out = ".", came_style = "geometry", joining = "lead";
+  // came and came_depth "auto": the lead came's or the solder bead's (--joining).
   std::string outline = "rect", size = "600x900", cell = "50", jitter = "1", seed = "1", origin = "0,0",
-              tolerance = "0.1", formats = "json", came = "6.35", heart = "1.6", came_depth = "6",
+              tolerance = "0.1", formats = "json", came = "auto", heart = "1.6", came_depth = "auto",
               border_came = "12.7", max_cells = "20000000", max_memory = "8192";
   int threads = 0;
   bool quiet = false, verbose = false;

@@ -42,13 +42,30 @@ struct CameParams {
   double face = 6.35;     // H-came face width W, mm
   double border = 12.7;   // border came face width B, mm
   double depth = 6.0;     // overall depth, mm (front ridge at -depth/2, back at +depth/2)
+  // Normal tilt at the flange edge, in multiples of the facet's slope: 2
+  // rounds a lead came's face a little; a solder bead is nearly half-round.
+  double rounding = 2;
 };
+
+// The solder bead of copper-foil work (--joining foil), from the usual craft
+// figures: 7/32" foil on 1/8" (3 mm) glass laps ~1.2 mm onto each face of
+// each piece, so the bead over a joint is 2 x 1.2 mm + the 0.8 mm gap, about
+// 1/8" (3.2 mm) wide; a good bead stands ~1.2 mm proud of the glass, so
+// its ridge is 1.5 + 1.2 = 2.7 mm from the glass's mid-plane on each face
+// (depth 5.4 mm). Its face drops by kFlangeDrop of that to 1.49 mm: the
+// glass surface. A half-round profile of that width and height meets the
+// glass at ~74 degrees from the vertical: rounding 4 tilts the edge normal
+// by 72 (lead's 2 would give 57).
+constexpr double kSolderBeadWidth = 3.2;
+constexpr double kSolderBeadDepth = 5.4;
+constexpr double kSolderBeadRounding = 4;
 
 // The stage's options. The geometry is built only for NAME.inc, with
 // --came-style geometry and a face wider than 0.
 struct CameOptions {
   CameParams params;
   double heart = 1.6;               // mm, for NAME.json
+  bool foil = false;                // --joining foil: params are the solder bead's
   std::string style = "geometry";  // geometry | painted | none (--came-style)
   CameRepr repr = CameRepr::Mesh2;  // --came-repr
   bool geometry = true;             // style geometry and face > 0
@@ -139,6 +156,14 @@ struct SdlNum {
 enum class MeshList { Vertices, Normals, Faces, FaceNormals };
 size_t MeshListSize(const CameMesh& m, MeshList list);
 void AppendMeshList(std::string& s, const CameMesh& m, MeshList list, const SdlNum& num);
+
+// One mesh2 of the facets of cells [first, last), without its closing brace
+// (--came-repr meshes).
+std::string MeshSdl(const Layout& layout, const CameGeometry& geo, const CameParams& p, const SdlNum& num,
+                    size_t first, size_t last);
+
+// Unit normal of segment a-b pointing to its left (into a CCW polygon), 0 if a == b.
+Vec2 InwardNormal(Vec2 a, Vec2 b);
 
 // Polygon inset by a distance per edge (convex CCW in/out); labels[k] of the
 // result is the input edge whose moved line produced result edge k.

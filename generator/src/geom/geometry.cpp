@@ -1,6 +1,7 @@
 #include "geom/geometry.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace glassgen {
 
@@ -9,6 +10,22 @@ double SignedArea(const Polygon& poly) {
   const size_t n = poly.size();
   for (size_t k = 0; k < n; ++k) a += Cross(poly[k], poly[(k + 1) % n]);
   return 0.5 * a;
+}
+
+Vec2 Centroid(const Polygon& poly) {
+  double a = 0, cx = 0, cy = 0;
+  const size_t n = poly.size();
+  for (size_t k = 0; k < n; ++k) {
+    Vec2 p = poly[k], q = poly[(k + 1) % n];
+    double c = Cross(p, q);
+    a += c;
+    cx += (p.x + q.x) * c;
+    cy += (p.y + q.y) * c;
+  }
+  if (std::fabs(a) > 1e-300 && n >= 3) return {cx / (3 * a), cy / (3 * a)};
+  Vec2 m;
+  for (Vec2 p : poly) m = m + p;
+  return n ? (1.0 / static_cast<double>(n)) * m : m;
 }
 
 bool IsConvexCcw(const Polygon& poly, double eps) {

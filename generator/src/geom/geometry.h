@@ -22,6 +22,10 @@ using Polygon = std::vector<Vec2>;
 // Signed area (positive for counter-clockwise).
 double SignedArea(const Polygon& poly);
 
+// Area centroid; the vertex mean when the area vanishes (fewer than 3
+// vertices, or collinear ones), the origin for an empty polygon.
+Vec2 Centroid(const Polygon& poly);
+
 // Twice-signed-area test: every turn left (or straight within `eps`).
 bool IsConvexCcw(const Polygon& poly, double eps = 1e-12);
 

@@ -22,8 +22,31 @@ bool CodeLess(const std::string& a, const std::string& b) {
 }
 
 
+namespace {
+
+double Perimeter(const Polygon& p) {
+  double s = 0;
+  for (size_t k = 0; k < p.size(); ++k) s += Length(p[(k + 1) % p.size()] - p[k]);
+  return s;
+}
+
+// Copper foil instead of inner came: each piece's template wrapped once.
+void FoilBom(const PieceSet& set, Bom& b) {
+  double mm = 0;
+  int wrapped = 0;
+  for (const Piece& p : set.pieces)
+    if (!p.covered) mm += Perimeter(p.cut), ++wrapped;
+  b.foil = true;
+  b.inner_came_face = 0, b.inner_came_m = 0, b.inner_lengths = 0;
+  b.foil_m = mm * 1e-3;
+  b.foil_order_m = (mm + wrapped * kFoilOverlapMm) * (1 + kFoilWaste) * 1e-3;
+  b.foil_rolls = static_cast<int>(std::ceil(b.foil_order_m / kFoilRollM - 1e-12));
+}
+
+}  // namespace
+
 Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std::string>& codes,
-               const std::vector<uint32_t>& colors, double inner_face, double border_face, double waste) {
+               const std::vector<uint32_t>& colors, double inner_face, double border_face, double waste, bool foil) {
   Bom b;
   b.waste = waste;
   b.inner_came_face = inner_face;
@@ -42,12 +65,11 @@ Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std:
   double inner = 0;
   for (const LeadEdge& l : set.lead) inner += Length(l.b - l.a);
   const Polygon& out = layout.outline.polygon;
-  double perimeter = 0;
-  for (size_t k = 0; k < out.size(); ++k) perimeter += Length(out[(k + 1) % out.size()] - out[k]);
   b.inner_came_m = inner * 1e-3;
-  b.border_came_m = border_face > 0 ? perimeter * 1e-3 : 0;
+  b.border_came_m = border_face > 0 ? Perimeter(out) * 1e-3 : 0;
   b.inner_lengths = static_cast<int>(std::ceil(b.inner_came_m / kSixFeetM - 1e-12));
   b.border_lengths = static_cast<int>(std::ceil(b.border_came_m / kSixFeetM - 1e-12));
+  if (foil) FoilBom(set, b);
   // Joints: every lead-network vertex an interior edge reaches (by id: the
   // subdivision shares them), plus sharp outline corners the lead does not
   // already end on.
@@ -88,8 +110,15 @@ std::string BomToCsv(const Bom& b) {
          F("%.6f", g.area_mm2 * 1e-6 * (1 + b.waste)) + ",,,\n";
   s += "glass,total,," + std::to_string(b.pieces) + "," + F("%.6f", b.glass_area_mm2 * 1e-6) + "," +
        F("%.2f", b.waste) + "," + F("%.6f", b.glass_area_mm2 * 1e-6 * (1 + b.waste)) + ",,,\n";
-  s += "came,inner H came " + F("%g", b.inner_came_face) + " mm,,,,,," + F("%.3f", b.inner_came_m) + "," +
-       std::to_string(b.inner_lengths) + ",\n";
+  if (b.foil) {
+    s += "foil,copper foil 7/32 in (" + F("%.2f", kFoilWidthMm) + " mm) round every piece,," + std::to_string(b.pieces) +
+         ",,,," + F("%.4f", b.foil_m) + ",,\n";
+    s += "foil,order in 36 yd rolls (1/4 in lap per piece),,,," + F("%.2f", kFoilWaste) + ",," +
+         F("%.3f", b.foil_order_m) + ",," + std::to_string(b.foil_rolls) + "\n";
+  } else {
+    s += "came,inner H came " + F("%g", b.inner_came_face) + " mm,,,,,," + F("%.3f", b.inner_came_m) + "," +
+         std::to_string(b.inner_lengths) + ",\n";
+  }
   s += "came,border came " + F("%g", b.border_came_face) + " mm,,,,,," + F("%.3f", b.border_came_m) + "," +
        std::to_string(b.border_lengths) + ",\n";
   s += "solder,joints,,,,,,,," + std::to_string(b.joints) + "\n";
@@ -107,9 +136,17 @@ std::string BomToJson(const Bom& b) {
     w.Key("order_area_m2").Number(g.area_mm2 * 1e-6 * (1 + b.waste)).Raw("}");
   }
   w.Raw("]").Key("waste_factor").Number(b.waste).Key("glass_area_m2").Number(b.glass_area_mm2 * 1e-6);
-  w.Key("came").Raw("{").Key("inner", false).Raw("{").Key("face_mm", false).Number(b.inner_came_face);
-  w.Key("length_m").Number(b.inner_came_m).Key("lengths_6ft").Int(b.inner_lengths).Raw("}");
-  w.Key("border").Raw("{").Key("face_mm", false).Number(b.border_came_face);
+  if (b.foil) {
+    w.Key("foil").Raw("{").Key("width_mm", false).Number(kFoilWidthMm).Key("length_m").Number(b.foil_m);
+    w.Key("lap_mm").Number(kFoilOverlapMm).Key("waste_factor").Number(kFoilWaste);
+    w.Key("order_m").Number(b.foil_order_m).Key("roll_m").Number(kFoilRollM).Key("rolls").Int(b.foil_rolls).Raw("}");
+    w.Key("came").Raw("{").Key("border", false);  // no inner came
+  } else {
+    w.Key("came").Raw("{").Key("inner", false).Raw("{").Key("face_mm", false).Number(b.inner_came_face);
+    w.Key("length_m").Number(b.inner_came_m).Key("lengths_6ft").Int(b.inner_lengths).Raw("}");
+    w.Key("border");
+  }
+  w.Raw("{").Key("face_mm", false).Number(b.border_came_face);
   w.Key("length_m").Number(b.border_came_m).Key("lengths_6ft").Int(b.border_lengths).Raw("}}");
   w.Key("solder_joints").Int(b.joints).Key("pieces").Int(b.pieces).Raw("}");
   return std::move(w.str());

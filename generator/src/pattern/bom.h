@@ -12,6 +12,10 @@
 //   - 6 ft lengths = ceil(metres / 1.8288) per kind, whole sticks.
 //   - solder joints = lead-network vertices (junctions, and where lines meet
 //     the border) plus outline corners that turn by more than 15 degrees.
+//   - copper foil (--joining foil) instead of inner came: every piece with
+//     glass is wrapped once, so foil length = sum of the cut templates'
+//     perimeters; ordered in 36 yd rolls with kFoilOverlapMm per piece (the
+//     wrap's ends lap) and kFoilWaste. The border came is still came.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -37,13 +41,24 @@ struct Bom {
   double inner_came_m = 0, border_came_m = 0;
   int inner_lengths = 0, border_lengths = 0;  // 6 ft sticks
   int joints = 0;
+  bool foil = false;  // copper foil between pieces: no inner came
+  double foil_m = 0, foil_order_m = 0;
+  int foil_rolls = 0;
 };
 
 constexpr double kSixFeetM = 1.8288;
+// Copper foil: 7/32" is the usual width for 1/8" (3 mm) glass (5/32"-1/2"
+// are sold); rolls of 36 yd; the ends of each wrap lap by about 1/4"; 10%
+// for foil torn or trimmed at corners.
+constexpr double kFoilWidthMm = 5.55625;  // 7/32 in
+constexpr double kFoilRollM = 36 * 0.9144;
+constexpr double kFoilOverlapMm = 6.35;
+constexpr double kFoilWaste = 0.10;
 
 // codes/colors are per piece (PieceSet order).
 Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std::string>& codes,
-               const std::vector<uint32_t>& colors, double inner_came_face, double border_came_face, double waste);
+               const std::vector<uint32_t>& colors, double inner_came_face, double border_came_face, double waste,
+               bool foil = false);
 
 std::string BomToCsv(const Bom& bom);
 std::string BomToJson(const Bom& bom);  // raw JSON object for NAME.json "bom"

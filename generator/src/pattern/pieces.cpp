@@ -9,22 +9,6 @@
 
 namespace glassgen {
 
-Vec2 Centroid(const Polygon& poly) {
-  double a = 0, cx = 0, cy = 0;
-  const size_t n = poly.size();
-  for (size_t k = 0; k < n; ++k) {
-    Vec2 p = poly[k], q = poly[(k + 1) % n];
-    double c = Cross(p, q);
-    a += c;
-    cx += (p.x + q.x) * c;
-    cy += (p.y + q.y) * c;
-  }
-  if (std::fabs(a) > 1e-300 && n >= 3) return {cx / (3 * a), cy / (3 * a)};
-  Vec2 m;
-  for (Vec2 p : poly) m = m + p;
-  return n ? (1.0 / static_cast<double>(n)) * m : m;
-}
-
 Polygon InsetPiece(const Polygon& poly, const std::vector<double>& dist, const Polygon& outline,
                    double outline_dist) {
   LabeledPolygon work;
@@ -114,6 +98,8 @@ std::vector<int> NumberingPath(const std::vector<std::vector<int>>& adjacency, c
 
 namespace {
 
+double JointAllowance(const PieceOptions& o) { return o.joint_allowance >= 0 ? o.joint_allowance : 0.5 * o.heart; }
+
 std::vector<double> EdgeInsets(const Piece& p, double half_heart, double allowance) {
   std::vector<double> d(p.edge_neighbors.size());
   for (size_t k = 0; k < d.size(); ++k) d[k] = p.edge_neighbors[k] == kBorder ? allowance : half_heart;
@@ -159,7 +145,7 @@ namespace {
 // One piece per cell, each cut.
 void MakeCellPieces(const Layout& layout, const PieceOptions& o, PieceSet& set, std::vector<Piece>& pieces) {
   const Subdivision& sub = layout.subdivision;
-  const double half = 0.5 * o.heart;
+  const double half = JointAllowance(o);
   pieces.resize(static_cast<size_t>(sub.cell_count()));
   for (CellView cell : sub.cells()) {
     Piece& p = pieces[static_cast<size_t>(cell.id())];
@@ -176,7 +162,7 @@ void MakeCellPieces(const Layout& layout, const PieceOptions& o, PieceSet& set, 
 // pieces left.
 void MergeSmallPieces(const Layout& layout, const PieceOptions& o, PieceSet& set, std::vector<Piece>& pieces,
                       std::vector<int>& piece_of_cell, std::vector<char>& alive) {
-  const double half = 0.5 * o.heart;
+  const double half = JointAllowance(o);
   for (size_t c = 0; c < pieces.size(); ++c) {
     Piece& p = pieces[c];
     // Cells all under lead have no glass to save: leave them.

@@ -6,13 +6,16 @@
 // counter-clockwise without a repeated closing vertex (as in cells.h).
 //   - A piece is one cell, or with MergeSmall a small cell merged into a
 //     neighbour when the union stays convex (the lead between them is dropped).
-//   - piece.cut = { x in piece.polygon : dist(x, line of interior edge k) >= heart/2
+//   - piece.cut = { x in piece.polygon : dist(x, line of interior edge k) >= joint
 //                   for every interior edge, and dist(x, line of outline edge e)
 //                   >= border_allowance for every outline edge }.
 //     border_allowance = (border_came + heart) / 2: the pattern's outer edge
 //     is the outside of the border came, whose heart is centred border_came/2
 //     in, and the glass stops at that heart (glasscraft: 12 mm lead, 2 mm heart
 //     -> 7 mm). The cut may be empty (a piece entirely under lead).
+//     joint = heart/2 for lead came; with copper foil kFoilAllowance: foil
+//     pattern shears take ~0.75 mm between pieces (glasscraft notes), where
+//     lead shears take ~1.5 mm. The border came stays lead (or zinc) either way.
 //   - Numbers are 1..N, a permutation; consecutive numbers are neighbours
 //     wherever the greedy path (Warnsdorff's rule) finds one.
 #pragma once
@@ -25,8 +28,12 @@
 
 namespace glassgen {
 
+// Copper foil: what each piece loses at an interior edge, mm per side.
+constexpr double kFoilAllowance = 0.4;
+
 struct PieceOptions {
-  double heart = 1.6;         // mm, gap between pieces
+  double heart = 1.6;         // mm, gap between pieces (lead), the border came's heart
+  double joint_allowance = -1;  // mm per side at interior edges; < 0: heart / 2 (lead came)
   double border_came = 12.7;  // mm, border came face width (0: none)
   bool merge_small = false;   // --fix-small merge
   double min_piece = 0;       // mm^2, cut area below which a piece is merged (with merge_small)
@@ -70,9 +77,6 @@ PieceSet BuildPieces(const Layout& layout, const PieceOptions& options);
 // moved in by dist[k], then every edge of `outline` moved in by outline_dist.
 Polygon InsetPiece(const Polygon& poly, const std::vector<double>& dist, const Polygon& outline,
                    double outline_dist);
-
-// Centroid of a polygon (vertex mean when degenerate).
-Vec2 Centroid(const Polygon& poly);
 
 namespace detail {
 // Greedy path through a graph: Warnsdorff's rule (fewest unvisited

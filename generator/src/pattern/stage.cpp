@@ -24,7 +24,7 @@ Pattern BuildPattern(const Layout& layout, const std::vector<std::string>& cell_
     if (c < cell_codes.size() && !cell_codes[c].empty()) p.codes[pi] = cell_codes[c];
     if (c < cell_colors.size()) p.colors[pi] = cell_colors[c];
   }
-  p.bom = ComputeBom(layout, p.set, p.codes, p.colors, o.came, o.pieces.border_came, o.waste_factor);
+  p.bom = ComputeBom(layout, p.set, p.codes, p.colors, o.came, o.pieces.border_came, o.waste_factor, o.foil);
   return p;
 }
 
@@ -38,7 +38,9 @@ int WritePatternFiles(const Layout& layout, const Pattern& p, const PatternOptio
   doc.codes = p.codes;
   doc.colors = p.colors;
   doc.name = n;
-  doc.heart = o.pieces.heart;
+  // The cartoon draws the gap the shears leave: the heart, or with foil twice its allowance.
+  doc.heart = o.foil ? 2 * o.pieces.joint_allowance : o.pieces.heart;
+  doc.foil = o.foil;
   doc.border_came = o.pieces.border_came;
   if (files.svg) out.WriteFile(n + ".svg", PatternSvg(doc));
   if (files.svg || files.bom) out.WriteFile(n + "_bom.csv", BomToCsv(p.bom));

@@ -24,6 +24,7 @@ struct PatternOptions {
   PieceOptions pieces;       // heart, border came, --fix-small merge, --min-piece
   CutOptions cut;            // --min-piece, --min-width, --min-angle, --min-edge
   double came = 6.35;        // inner came face for the bill of materials, mm
+  bool foil = false;         // --joining foil: copper foil, not inner came (pieces.joint_allowance)
   double waste_factor = 0.25;  // --glass-waste
   std::string print;         // --print paper ("" : no pages)
   DxfOptions dxf;            // --dxf-version, --dxf-layers (codes and title are the run's)

@@ -159,17 +159,25 @@ Bodies MakeBodies(const PatternDoc& d, const Sheet& s) {
   Box legend_box;
   legend_box.Grow(0, s.H).Grow(s.width, s.height);
   char buf[400];
-  std::snprintf(buf, sizeof buf,
-                "%s: %d pieces, glass %.4f m2 (order %.4f m2 with %.0f%% waste); lead %.2f m inner H "
-                "(%d x 6 ft), %.2f m border (%d x 6 ft); %d solder joints",
-                d.name.c_str(), bom.pieces, bom.glass_area_mm2 * 1e-6, bom.glass_area_mm2 * 1e-6 * (1 + bom.waste),
-                bom.waste * 100, bom.inner_came_m, bom.inner_lengths, bom.border_came_m, bom.border_lengths,
-                bom.joints);
+  if (bom.foil)
+    std::snprintf(buf, sizeof buf,
+                  "%s: %d pieces, glass %.4f m2 (order %.4f m2 with %.0f%% waste); copper foil %.2f m "
+                  "(%d x 36 yd rolls), border came %.2f m (%d x 6 ft); %d solder joints",
+                  d.name.c_str(), bom.pieces, bom.glass_area_mm2 * 1e-6, bom.glass_area_mm2 * 1e-6 * (1 + bom.waste),
+                  bom.waste * 100, bom.foil_m, bom.foil_rolls, bom.border_came_m, bom.border_lengths, bom.joints);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "%s: %d pieces, glass %.4f m2 (order %.4f m2 with %.0f%% waste); lead %.2f m inner H "
+                  "(%d x 6 ft), %.2f m border (%d x 6 ft); %d solder joints",
+                  d.name.c_str(), bom.pieces, bom.glass_area_mm2 * 1e-6, bom.glass_area_mm2 * 1e-6 * (1 + bom.waste),
+                  bom.waste * 100, bom.inner_came_m, bom.inner_lengths, bom.border_came_m, bom.border_lengths,
+                  bom.joints);
   b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y) + "\" font-size=\"4\" font-weight=\"bold\">" + Escape(d.name) +
                                " cutting pattern, 1:1 (millimetres)</text>\n");
   b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y + 6) + "\" font-size=\"2.8\">" + Escape(buf) + "</text>\n");
   b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y + 11) + "\" font-size=\"2.8\">" + Escape(d.report->Summary()) +
-                               "; heart " + Fix(d.heart) + " mm, border came " + Fix(d.border_came) + " mm</text>\n");
+                               (d.foil ? "; foil gap " : "; heart ") + Fix(d.heart) + " mm, border came " +
+                               Fix(d.border_came) + " mm</text>\n");
   double y0 = s.H + kLegendHead - 4;
   for (size_t k = 0; k < bom.glass.size(); ++k) {
     const BomGlass& g = bom.glass[k];

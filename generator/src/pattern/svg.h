@@ -7,7 +7,7 @@
 // the SVG's top-left corner; the legend sits below the window (y > H).
 // Inkscape layers, bottom to top:
 //   colours   each cell filled with its piece's glass colour (preview only)
-//   cartoon   lead lines at heart width, each shared edge once, ending at the
+//   cartoon   lead lines at heart width (foil: the foil gap), each shared edge once, ending at the
 //             border came's heart line; that line and the outer edge
 //   cut       one closed path per piece, pure red rgb(255,0,0) 0.025 mm hairline
 //   labels    piece number and colour code
@@ -32,7 +32,8 @@ struct PatternDoc {
   std::vector<std::string> codes;  // per piece
   std::vector<uint32_t> colors;    // per piece, sRGB
   std::string name = "Window";
-  double heart = 1.6, border_came = 12.7;
+  double heart = 1.6, border_came = 12.7;  // heart: the cartoon's line width (foil: the foil gap)
+  bool foil = false;                       // copper foil between pieces (bom.foil)
 };
 
 std::string PatternSvg(const PatternDoc& doc);
