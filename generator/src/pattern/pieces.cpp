@@ -268,7 +268,9 @@ void NumberPieces(const Layout& layout, PieceSet& set, std::vector<std::vector<i
 
 PieceSet BuildPieces(const Layout& layout, const PieceOptions& o) {
   PieceSet set;
-  set.border_allowance = 0.5 * (o.border_came + o.heart);
+  // Without a border came the outline edge is joined like any other (lead:
+  // the same heart / 2; foil: foiled and tinned all round).
+  set.border_allowance = o.border_came > 0 ? 0.5 * (o.border_came + o.heart) : JointAllowance(o);
   set.inner_outline = o.border_came > 0 ? InsetConvex(layout.outline.polygon, 0.5 * o.border_came)
                                         : layout.outline.polygon;
   std::vector<Piece> pieces;

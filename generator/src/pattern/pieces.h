@@ -15,7 +15,8 @@
 //     -> 7 mm). The cut may be empty (a piece entirely under lead).
 //     joint = heart/2 for lead came; with copper foil kFoilAllowance: foil
 //     pattern shears take ~0.75 mm between pieces (glasscraft notes), where
-//     lead shears take ~1.5 mm. The border came stays lead (or zinc) either way.
+//     lead shears take ~1.5 mm. The border came stays lead (or zinc) either way;
+//     without one (border_came 0) border_allowance is the joint's.
 //   - Numbers are 1..N, a permutation; consecutive numbers are neighbours
 //     wherever the greedy path (Warnsdorff's rule) finds one.
 #pragma once
