@@ -7,8 +7,6 @@
 #include <iostream>
 #include <sstream>
 
-#include <CLI/CLI.hpp>
-
 #include "app/window.h"
 #include "cells/verify.h"
 #include "layout/layout_json.h"
@@ -65,13 +63,7 @@ std::string ApproxCount(double v) {
   return buf;
 }
 
-struct VerifyArgs {
-  std::string layout;
-  std::string tol = "1e-9";
-  std::string max_cells = "20000000";
-};
-
-int RunVerify(const VerifyArgs& v, std::ostream& out, std::ostream& err) {
+int RunVerify(const RawVerify& v, std::ostream& out, std::ostream& err) {
   double tol = ParseDouble("--tol", v.tol);
   if (!(tol >= 0)) throw InputError("--tol: must be non-negative");
   auto t0 = std::chrono::steady_clock::now();
@@ -103,48 +95,24 @@ int RunVerify(const VerifyArgs& v, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-void CheckVerifyArgs(const VerifyArgs& v) {
+void CheckVerifyArgs(const RawVerify& v) {
   double tol = ParseDouble("--tol", v.tol);
   if (!(tol >= 0)) throw InputError("--tol: must be non-negative");
   if (ParseInt("--max-cells", v.max_cells) <= 0) throw InputError("--max-cells: must be positive");
 }
 
-// What one call parses into; nothing of it outlives the call.
-struct Command {
-  CLI::App app{"glassgen " GLASSGEN_VERSION ": stained-glass patterns for POV-Ray and for cutting"};
-  CLI::App* window = nullptr;
-  CLI::App* verify = nullptr;
-  RawWindowOptions raw;
-  VerifyArgs verify_args;
-
-  Command() {
-    app.require_subcommand(1);
-    app.set_version_flag("--version", "glassgen " GLASSGEN_VERSION);
-    app.footer("Exit codes: 0 success, 1 verify disagreement, 2 bad arguments or input, 3 output cannot be written, "
-               "4 internal error.");
-    window = app.add_subcommand("window", "compute a window's cells and write its files");
-    AddWindowOptions(*window, raw);
-    verify = app.add_subcommand("verify", "recompute a layout's cells with CGAL and compare");
-    verify->add_option("layout", verify_args.layout, "layout file NAME.json")->required()->type_name("LAYOUT.json");
-    verify->add_option("--tol", verify_args.tol, "largest vertex deviation allowed, lattice units")
-        ->type_name("X")->capture_default_str();
-    verify->add_option("--max-cells", verify_args.max_cells, "refuse layouts whose window has more cells than this")
-        ->type_name("N")->capture_default_str();
-  }
-};
-
 // After parsing: runs the command, or with `dry_run` makes every check made
 // before computing and stops.
-int Execute(Command& c, const std::vector<std::string>& args, bool dry_run, WindowOptions* parsed, std::ostream& out,
-            std::ostream& err) {
-  if (*c.verify) {
+int Execute(const CommandLine& c, const std::vector<std::string>& args, bool dry_run, WindowOptions* parsed,
+            std::ostream& out, std::ostream& err) {
+  if (c.kind == CommandLine::Kind::Verify) {
     if (dry_run) {
-      CheckVerifyArgs(c.verify_args);
+      CheckVerifyArgs(c.verify);
       return 0;
     }
-    return RunVerify(c.verify_args, out, err);
+    return RunVerify(c.verify, out, err);
   }
-  WindowOptions o = ParseWindowOptions(c.raw, JoinCommandLine(args));
+  WindowOptions o = ParseWindowOptions(c.window, JoinCommandLine(args));
   if (!dry_run) {
     RunWindow(o, out, err);
     return 0;
@@ -160,24 +128,8 @@ int RunCommandImpl(const std::vector<std::string>& args, bool dry_run, WindowOpt
     PrintMessage(err, "unknown command '" + args[0] + "' (window, verify; see glassgen --help)");
     return static_cast<int>(ExitCode::BadInput);
   }
-  Command c;
-  std::vector<std::string> argv_text = {"glassgen"};
-  argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  try {
-    c.app.parse(static_cast<int>(argv_text.size()), argv.data());
-  } catch (const CLI::CallForHelp& e) {
-    return dry_run ? 0 : c.app.exit(e, out, err);
-  } catch (const CLI::CallForAllHelp& e) {
-    return dry_run ? 0 : c.app.exit(e, out, err);
-  } catch (const CLI::CallForVersion& e) {
-    return dry_run ? 0 : c.app.exit(e, out, err);
-  } catch (const CLI::ParseError& e) {
-    PrintMessage(err, e.what());
-    return static_cast<int>(ExitCode::BadInput);
-  }
+  const CommandLine c = ParseCommandLine(args, dry_run, out, err);
+  if (c.kind == CommandLine::Kind::Done) return c.exit_code;
   try {
     return Execute(c, args, dry_run, parsed, out, err);
   } catch (const InputError& e) {

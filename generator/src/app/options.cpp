@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <ostream>
 #include <sstream>
 #include <thread>
 
 #include <CLI/CLI.hpp>
 
+#include "app/window.h"
 #include "color/palette.h"
 #include "geom/outline.h"
 #include "pattern/svg.h"
@@ -233,8 +235,6 @@ void ParseRun(const RawCore& raw, CoreOptions& o) {
   if (raw.formats.empty()) throw InputError("--formats: empty list");
 }
 
-}  // namespace
-
 void AddWindowOptions(CLI::App& cmd, RawWindowOptions& raw) {
   AddCoreOptions(cmd, raw.core);
   AddColorOptions(cmd, raw.color);
@@ -243,6 +243,8 @@ void AddWindowOptions(CLI::App& cmd, RawWindowOptions& raw) {
   AddPatternOptions(cmd, raw.pattern);
   AddPhotoOptions(cmd, raw.photo);
 }
+
+}  // namespace
 
 CoreOptions ParseCoreOptions(const RawCore& raw) {
   CoreOptions o;
@@ -406,6 +408,52 @@ PhotoOptions ParsePhotoOptions(const RawPhoto& r, const CoreOptions& core) {
   o.framing.fit = ParseFit(r.fit);
   ParseFocus(r.focus, &o.framing.focus_x, &o.framing.focus_y);
   return o;
+}
+
+// ---- The command line: `glassgen window|verify ...`.
+
+namespace {
+
+// The subcommands bound to `c`'s fields; `c` must outlive the parse.
+void AddCommands(CLI::App& app, CommandLine& c, CLI::App** window, CLI::App** verify) {
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "glassgen " GLASSGEN_VERSION);
+  app.footer("Exit codes: 0 success, 1 verify disagreement, 2 bad arguments or input, 3 output cannot be written, "
+             "4 internal error.");
+  *window = app.add_subcommand("window", "compute a window's cells and write its files");
+  AddWindowOptions(**window, c.window);
+  *verify = app.add_subcommand("verify", "recompute a layout's cells with CGAL and compare");
+  (*verify)->add_option("layout", c.verify.layout, "layout file NAME.json")->required()->type_name("LAYOUT.json");
+  (*verify)->add_option("--tol", c.verify.tol, "largest vertex deviation allowed, lattice units")
+      ->type_name("X")->capture_default_str();
+  (*verify)->add_option("--max-cells", c.verify.max_cells, "refuse layouts whose window has more cells than this")
+      ->type_name("N")->capture_default_str();
+}
+
+}  // namespace
+
+CommandLine ParseCommandLine(const std::vector<std::string>& args, bool quiet, std::ostream& out, std::ostream& err) {
+  CommandLine c;
+  CLI::App app{"glassgen " GLASSGEN_VERSION ": stained-glass patterns for POV-Ray and for cutting"};
+  CLI::App *window = nullptr, *verify = nullptr;
+  AddCommands(app, c, &window, &verify);
+  std::vector<std::string> argv_text = {"glassgen"};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  try {
+    app.parse(static_cast<int>(argv_text.size()), argv.data());
+  } catch (const CLI::Success& e) {  // --help, --help-all, --version
+    c.exit_code = quiet ? 0 : app.exit(e, out, err);
+    return c;
+  } catch (const CLI::ParseError& e) {
+    PrintMessage(err, e.what());
+    c.exit_code = static_cast<int>(ExitCode::BadInput);
+    return c;
+  }
+  c.kind = *verify ? CommandLine::Kind::Verify : CommandLine::Kind::Window;
+  return c;
 }
 
 }  // namespace glassgen

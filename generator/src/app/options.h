@@ -8,8 +8,10 @@
 // than the text (files, budgets, the outline) are CheckWindow (window.h).
 #pragma once
 #include <cstdint>
+#include <iosfwd>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "came/came.h"
 #include "color/colors.h"
@@ -18,7 +20,6 @@
 #include "photo/photo.h"
 #include "raster/layers.h"
 
-namespace CLI { class App; }
 
 namespace glassgen {
 
@@ -98,9 +99,25 @@ struct RawWindowOptions {
   RawPhoto photo;
 };
 
-// Adds the options of `glassgen window` to `cmd`, grouped by stage in --help,
-// each bound to its field of `raw` (which must outlive the parse).
-void AddWindowOptions(CLI::App& cmd, RawWindowOptions& raw);
+// `glassgen verify`'s text.
+struct RawVerify {
+  std::string layout;
+  std::string tol = "1e-9";
+  std::string max_cells = "20000000";
+};
+
+// The command line split into its command and that command's text. CLI11
+// lives behind this call only (one translation unit pays for its templates).
+struct CommandLine {
+  enum class Kind { Window, Verify, Done } kind = Kind::Done;
+  int exit_code = 0;  // Done: 0 after --help/--version, 2 (bad input) after a parse error
+  RawWindowOptions window;
+  RawVerify verify;
+};
+
+// Parses `args` (without the program name). Help and version text go to
+// `out` unless `quiet`; a parse error is one line on `err`.
+CommandLine ParseCommandLine(const std::vector<std::string>& args, bool quiet, std::ostream& out, std::ostream& err);
 
 // The parsed options; `command_line` goes into file headers.
 WindowOptions ParseWindowOptions(const RawWindowOptions& raw, const std::string& command_line);

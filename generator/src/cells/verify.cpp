@@ -15,7 +15,9 @@ namespace glassgen {
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::pair<int64_t, int64_t>, K>;
+// The same types as cells/delaunay.cpp (each vertex's info is an int): the
+// two files are compiled as one unity file, so CGAL is instantiated once.
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb>;
 using DT = CGAL::Delaunay_triangulation_2<K, Tds>;
 
@@ -31,12 +33,15 @@ std::vector<ReferenceCell> ComputeCellsCgal(const Outline& outline, const Lattic
   // it; their neighbours within 3 more. A margin of 6 keeps every needed
   // cell off the convex hull.
   const int64_t m = 6;
-  std::vector<std::pair<K::Point_2, Key>> pts;
-  pts.reserve(static_cast<size_t>((nx + 2 * m) * (ny + 2 * m)));
+  // Each site's info is its packed index (row-major, as below).
+  const int64_t gw = nx + 2 * m;
+  GLASSGEN_CHECK(gw * (ny + 2 * m) < INT32_MAX);
+  std::vector<std::pair<K::Point_2, int>> pts;
+  pts.reserve(static_cast<size_t>(gw * (ny + 2 * m)));
   for (int64_t j = -m; j < ny + m; ++j)
     for (int64_t i = -m; i < nx + m; ++i) {
       Vec2 s = lattice.Site(i, j);
-      pts.push_back({K::Point_2(s.x, s.y), {i, j}});
+      pts.push_back({K::Point_2(s.x, s.y), static_cast<int>((j + m) * gw + (i + m))});
     }
   DT dt(pts.begin(), pts.end());
   GLASSGEN_CHECK(dt.number_of_vertices() == pts.size());
@@ -45,14 +50,12 @@ std::vector<ReferenceCell> ComputeCellsCgal(const Outline& outline, const Lattic
   for (Vec2 v : outline.polygon) clip.push_back(lattice.FromMm(v));
   const double eps = 1e-13 * std::max({1.0, static_cast<double>(nx), static_cast<double>(ny)});
   // Dense per-site storage (the reference should be fair to CGAL in benchmarks).
-  const int64_t gw = nx + 2 * m;
-  auto pack = [&](Key k) { return (k.second + m) * gw + (k.first + m); };
   std::vector<LabeledPolygon> raw(pts.size());
   std::vector<char> has(pts.size(), 0);
   for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
-    const Key key = v->info();
-    if (key.first < -3 || key.second < -3 || key.first > nx + 3 || key.second > ny + 3) continue;
-    LabeledPolygon& poly = raw[static_cast<size_t>(pack(key))];
+    const int64_t i = v->info() % gw - m, j = v->info() / gw - m;
+    if (i < -3 || j < -3 || i > nx + 3 || j > ny + 3) continue;
+    LabeledPolygon& poly = raw[static_cast<size_t>(v->info())];
     auto fc = dt.incident_faces(v), done = fc;
     bool infinite = false;
     do {
@@ -73,7 +76,7 @@ std::vector<ReferenceCell> ComputeCellsCgal(const Outline& outline, const Lattic
       if (!degenerate) {
         K::Point_2 c = dt.dual(fc);
         poly.vertices.push_back({c.x(), c.y()});
-        poly.labels.push_back(pack(b->info()));
+        poly.labels.push_back(b->info());
       }
     } while (++fc != done);
     GLASSGEN_CHECK(!infinite);
@@ -83,7 +86,7 @@ std::vector<ReferenceCell> ComputeCellsCgal(const Outline& outline, const Lattic
       poly = {};
       continue;
     }
-    has[static_cast<size_t>(pack(key))] = 1;
+    has[static_cast<size_t>(v->info())] = 1;
   }
   // Row-major order like ComputeCells: the packed index is row-major.
   std::vector<int> id_of(pts.size(), -1);

@@ -3,12 +3,17 @@
 #include <atomic>
 #include <cfloat>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+// The exact stage: CGAL's determinant predicates over GMP rationals, which
+// hold every double exactly (the same answers as Epick's filtered kernel,
+// whose header alone costs ~4x the compile time; this runs ~400 times per
+// million cells).
+#include <CGAL/Gmpq.h>
+#include <CGAL/predicates/kernel_ftC2.h>
 
 namespace glassgen {
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Exact = CGAL::Gmpq;
 std::atomic<long long> g_fallbacks{0};
 
 constexpr double kEps = DBL_EPSILON / 2;  // unit roundoff
@@ -38,8 +43,8 @@ int InCircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const double bound = kIccErrBoundA * permanent;
   if (det > bound || -det > bound) return Sign(det);
   g_fallbacks.fetch_add(1, std::memory_order_relaxed);
-  auto side = CGAL::side_of_oriented_circle(K::Point_2(a.x, a.y), K::Point_2(b.x, b.y),
-                                            K::Point_2(c.x, c.y), K::Point_2(d.x, d.y));
+  auto side = CGAL::side_of_oriented_circleC2(Exact(a.x), Exact(a.y), Exact(b.x), Exact(b.y), Exact(c.x), Exact(c.y),
+                                              Exact(d.x), Exact(d.y));
   return side == CGAL::ON_POSITIVE_SIDE ? 1 : side == CGAL::ON_NEGATIVE_SIDE ? -1 : 0;
 }
 
@@ -50,7 +55,7 @@ int Orient(Vec2 a, Vec2 b, Vec2 c) {
   const double bound = kCcwErrBoundA * (std::fabs(detleft) + std::fabs(detright));
   if (det > bound || -det > bound) return Sign(det);
   g_fallbacks.fetch_add(1, std::memory_order_relaxed);
-  auto o = CGAL::orientation(K::Point_2(a.x, a.y), K::Point_2(b.x, b.y), K::Point_2(c.x, c.y));
+  auto o = CGAL::orientationC2(Exact(a.x), Exact(a.y), Exact(b.x), Exact(b.y), Exact(c.x), Exact(c.y));
   return o == CGAL::LEFT_TURN ? 1 : o == CGAL::RIGHT_TURN ? -1 : 0;
 }
 
