@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <ostream>
@@ -119,9 +120,9 @@ bool SiteClearOfCame(const CellView& c, double d) {
   const int n = c.size();
   for (int k = 0; k < n; ++k) {
     const Vec2 a = c.vertex(k), e = c.vertex((k + 1) % n) - a;
-    const double len = Length(e);
-    if (len == 0) continue;
-    if (!(Cross(e, s - a) / len > d + margin)) return false;  // inward distance, CCW
+    const double len2 = Dot(e, e);  // sqrt, not hypot (Length): the margin covers its rounding
+    if (len2 == 0) continue;
+    if (!(Cross(e, s - a) > (d + margin) * std::sqrt(len2))) return false;  // inward distance, CCW
   }
   return true;
 }

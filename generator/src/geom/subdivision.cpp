@@ -136,14 +136,6 @@ void SubdivisionBuilder::Append(std::vector<SubdivisionBuilder>&& parts) {
 
 namespace {
 
-struct KeyHash {
-  size_t operator()(const VertexKey& k) const {
-    uint64_t h = static_cast<uint64_t>(k.a) * 0x9E3779B97F4A7C15ull;
-    h ^= static_cast<uint64_t>(k.b) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
-    h ^= static_cast<uint64_t>(k.c) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
-    return static_cast<size_t>(h);
-  }
-};
 
 // Label -> builder cell: a dense table when the labels are dense (the
 // lattice), else binary search.
@@ -171,14 +163,6 @@ class LabelIndex {
   std::vector<int> dense_;
 };
 
-int FindRoot(std::vector<int>& parent, int v) {
-  while (parent[static_cast<size_t>(v)] != v) {
-    parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
-    v = parent[static_cast<size_t>(v)];
-  }
-  return v;
-}
-
 }  // namespace
 
 namespace detail {
@@ -192,7 +176,7 @@ std::vector<int> DedupByKey(const std::vector<int64_t>& labels, const std::vecto
                             const std::vector<VertexKey>& keys, const LabelIndex& index,
                             std::vector<size_t>* first_corner) {
   std::vector<int> vid(keys.size(), -1);
-  std::unordered_map<VertexKey, int, KeyHash> loose;
+  std::unordered_map<VertexKey, int, VertexKeyHash> loose;
   auto holder = [&](const VertexKey& key, int64_t own) -> int {
     for (int64_t l : {key.a, key.b, key.c}) {
       if (l < 0 || l >= own) continue;
@@ -225,133 +209,31 @@ std::vector<int> DedupByKey(const std::vector<int64_t>& labels, const std::vecto
 }
 
 
-// Cells after merging, in builder terms: kept cells' rings of provisional ids.
-struct Kept {
-  std::vector<int> cell_id;  // builder cell -> final id or -1
-  std::vector<size_t> cells;  // final id -> builder cell
-  std::vector<uint32_t> begin{0};
-  std::vector<int> vid;
-  std::vector<int64_t> across;
-};
-
-// Edges shorter than min_edge: one union over all cells, so a vertex merged
-// in one cell is merged in every cell that uses it (into the lowest id).
-void MergeShortEdges(const std::vector<uint32_t>& begin, const std::vector<Vec2>& vpos, double min_edge,
-                     std::vector<int>& vid) {
-  std::vector<int> parent(vpos.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  const double eps2 = min_edge * min_edge;
-  for (size_t c = 0; c + 1 < begin.size(); ++c)
-    for (uint32_t q = begin[c]; q < begin[c + 1]; ++q) {
-      const uint32_t q1 = q + 1 < begin[c + 1] ? q + 1 : begin[c];
-      const Vec2 d = vpos[static_cast<size_t>(vid[q])] - vpos[static_cast<size_t>(vid[q1])];
-      if (Dot(d, d) < eps2) {
-        const int a = FindRoot(parent, vid[q]), b = FindRoot(parent, vid[q1]);
-        parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
-      }
-    }
-  for (int& v : vid) v = FindRoot(parent, v);
-}
-
-// Collapses runs of one id (the run's vertex keeps the last outgoing edge)
-// and drops cells left with fewer than 3 vertices or no more than min_area.
-Kept CollapseRuns(const std::vector<uint32_t>& begin, const std::vector<int>& vid,
-                  const std::vector<int64_t>& across, const std::vector<Vec2>& vpos, double min_area) {
-  Kept out;
-  const size_t ncell = begin.size() - 1;
-  out.cell_id.assign(ncell, -1);
-  out.vid.reserve(vid.size()), out.across.reserve(vid.size());
-  Polygon ring;
-  for (size_t c = 0; c < ncell; ++c) {
-    const size_t start = out.vid.size();
-    for (uint32_t q = begin[c]; q < begin[c + 1]; ++q) {
-      if (out.vid.size() > start && out.vid.back() == vid[q]) {
-        out.across.back() = across[q];
-        continue;
-      }
-      out.vid.push_back(vid[q]);
-      out.across.push_back(across[q]);
-    }
-    while (out.vid.size() > start + 1 && out.vid.back() == out.vid[start]) {
-      out.vid.pop_back(), out.across.pop_back();
-    }
-    ring.clear();
-    for (size_t k = start; k < out.vid.size(); ++k) ring.push_back(vpos[static_cast<size_t>(out.vid[k])]);
-    if (ring.size() < 3 || SignedArea(ring) <= min_area) {
-      out.vid.resize(start), out.across.resize(start);
-      continue;
-    }
-    out.cell_id[c] = static_cast<int>(out.cells.size());
-    out.cells.push_back(c);
-    out.begin.push_back(static_cast<uint32_t>(out.vid.size()));
-  }
-  return out;
-}
-
 }  // namespace detail
-
-// Twin of every interior half-edge: the half-edge of the cell across that
-// points back (two convex cells share at most one edge).
-void LinkTwins(Subdivision& s) {
-  s.twin.assign(s.ring.size(), -1);
-  for (int c = 0; c < s.cell_count(); ++c)
-    for (int h = s.ring_begin[static_cast<size_t>(c)]; h < s.ring_begin[static_cast<size_t>(c) + 1]; ++h) {
-      const int d = s.across[static_cast<size_t>(h)];
-      if (d == kBorder) continue;
-      for (int t = s.ring_begin[static_cast<size_t>(d)]; t < s.ring_begin[static_cast<size_t>(d) + 1]; ++t)
-        if (s.across[static_cast<size_t>(t)] == c) {
-          s.twin[static_cast<size_t>(h)] = t;
-          break;
-        }
-    }
-}
 
 Subdivision SubdivisionBuilder::Finish(const SubdivisionOptions& opt) && {
   const LabelIndex lookup(labels_);
   std::vector<size_t> first_corner;
   std::vector<int> vid = detail::DedupByKey(labels_, begin_, keys_, lookup, &first_corner);
   keys_ = {};  // the keys have done their work: free them before the next arrays
-  std::vector<Vec2> vpos(first_corner.size());
-  for (size_t v = 0; v < vpos.size(); ++v) vpos[v] = pos_[first_corner[v]];
-  pos_ = {}, first_corner = {};
-  detail::MergeShortEdges(begin_, vpos, opt.min_edge, vid);
-  const detail::Kept kept = detail::CollapseRuns(begin_, vid, across_, vpos, opt.min_area);
-  vid = {}, across_ = {}, begin_ = {};
-
-  // Final vertex ids in first-use order over the kept rings; positions to mm.
   Subdivision s;
-  std::vector<int> final_id(vpos.size(), -1);
-  s.vertices.reserve(vpos.size());
-  s.ring.reserve(kept.vid.size());
-  for (int v : kept.vid) {
-    int& f = final_id[static_cast<size_t>(v)];
-    if (f < 0) {
-      f = s.vertex_count();
-      const Vec2 p = vpos[static_cast<size_t>(v)];
-      s.vertices.push_back({p.x * opt.to_mm.x, p.y * opt.to_mm.y});
-    }
-    s.ring.push_back(f);
-  }
-  s.across.reserve(kept.across.size());
-  for (int64_t l : kept.across) {
+  s.vertices.resize(first_corner.size());
+  for (size_t v = 0; v < s.vertices.size(); ++v) s.vertices[v] = pos_[first_corner[v]];
+  pos_ = {}, first_corner = {};
+  s.ring.assign(vid.begin(), vid.end());
+  vid = {};
+  s.across.reserve(across_.size());
+  for (int64_t l : across_) {
     const int d = l < 0 ? -1 : lookup.Find(l);
-    s.across.push_back(d < 0 ? kBorder : kept.cell_id[static_cast<size_t>(d)]);
+    s.across.push_back(d < 0 ? kBorder : d);
   }
-  s.ring_begin.assign(kept.begin.begin(), kept.begin.end());
-  s.sites.reserve(kept.cells.size()), s.index.reserve(kept.cells.size());
-  for (size_t c : kept.cells) {
-    s.sites.push_back({sites_[c].x * opt.to_mm.x, sites_[c].y * opt.to_mm.y});
-    s.index.push_back(index_[c]);
-  }
-  s.areas.resize(s.sites.size());
-  for (int c = 0; c < s.cell_count(); ++c) {
-    const CellView v = s.cell(c);
-    double a = 0;  // SignedArea without a copy
-    for (int k = 0; k < v.size(); ++k) a += Cross(v.vertex(k), v.vertex((k + 1) % v.size()));
-    s.areas[static_cast<size_t>(c)] = 0.5 * a;
-  }
-  LinkTwins(s);
+  across_ = {};
+  s.ring_begin.assign(begin_.begin(), begin_.end());
+  s.sites.reserve(sites_.size());
+  for (Vec2 p : sites_) s.sites.push_back({p.x * opt.to_mm.x, p.y * opt.to_mm.y});
+  s.index = std::move(index_);
   *this = {};
+  FinishRings(s, opt);
   return s;
 }
 

@@ -98,8 +98,8 @@ class Subdivision {
 };
 
 // Sets twin[] from across[] (readers that get rings and neighbours from a
-// file use it; the builder does it itself).
-void LinkTwins(Subdivision& s);
+// file use it; FinishRings does it itself). Cells in parallel.
+void LinkTwins(Subdivision& s, int threads = 1);
 
 // Checks the structure's own invariants (offsets, ids in range, twins
 // pointing back, no vertex repeated in a ring). Returns "" or the first
@@ -118,6 +118,14 @@ struct VertexKey {
   static VertexKey Of(int64_t x, int64_t y, int64_t z);  // sorts
   bool operator==(const VertexKey& o) const { return a == o.a && b == o.b && c == o.c; }
 };
+struct VertexKeyHash {
+  size_t operator()(const VertexKey& k) const {
+    uint64_t h = static_cast<uint64_t>(k.a) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<uint64_t>(k.b) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+    h ^= static_cast<uint64_t>(k.c) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+    return static_cast<size_t>(h);
+  }
+};
 constexpr int64_t kNoLabel = INT64_MIN;
 constexpr int64_t OutlineEdgeLabel(int k) { return -1 - static_cast<int64_t>(k); }
 
@@ -127,6 +135,16 @@ struct SubdivisionOptions {
   double min_area = 0;   // builder units^2: cells with no more area are dropped
   int threads = 1;
 };
+
+// The passes that end every build, on flat arrays: `s` holds rings of
+// provisional vertex ids (equal ids, one vertex; any numbering), positions
+// in builder units, across as cell ids of these cells (or kBorder), sites
+// (mm) and index. Merges edges shorter than min_edge (the same way in every
+// cell: each run collapses into the vertex used first in ring order), drops
+// cells with fewer than 3 vertices or no more than min_area (across them:
+// kBorder), numbers vertices in first-use order, converts them to mm, sets
+// areas and twins. Cells in parallel where nothing needs fixing.
+void FinishRings(Subdivision& s, const SubdivisionOptions& options);
 
 // Collects cells (in increasing label order) and turns them into a
 // Subdivision. Builders filled in parallel (one per row) are joined in order

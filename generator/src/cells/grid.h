@@ -1,0 +1,57 @@
+// Internal to cells/: the grid ComputeCells works on, its exact topology,
+// and the window's subdivision built straight from them (grid_cells.cpp).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "geom/geometry.h"
+#include "geom/subdivision.h"
+
+namespace glassgen::gridcells {
+
+// Per lattice row: x-intervals (lattice units) where a cell of that row
+// surely lies inside the outline (inner) or may touch it (outer).
+struct RowBand {
+  double y0, y1;
+  double inner_lo = 1, inner_hi = 0;  // empty by default
+  double outer_lo = 1, outer_hi = 0;
+};
+
+// `reach` widens the band (lattice units) beyond the cells' own reach.
+RowBand MakeBand(const Polygon& poly, double ymin, double ymax, int64_t j, double reach = 0);
+
+// Labels are row-major indices into one grid of lattice cells: the cells that
+// may reach the window (margin 3), their topology neighbours (3 more, so the
+// walk around any vertex of a window cell finds every cell there), and the
+// sites those need (3 more).
+struct Grid {
+  int64_t i0, i1, j0, j1;  // window cells: [i0, i1) x [j0, j1)
+  int64_t g0i, g0j, gnx, gny;
+  Polygon clip;            // outline, lattice units
+  double ymin, ymax, eps;
+  std::vector<Vec2> offsets;  // site offset of every grid cell
+  int64_t Label(int64_t i, int64_t j) const { return (j - g0j) * gnx + (i - g0i); }
+  int64_t I(int64_t label) const { return g0i + label % gnx; }
+  int64_t J(int64_t label) const { return g0j + label / gnx; }
+  Vec2 Offset(int64_t i, int64_t j) const { return offsets[static_cast<size_t>(Label(i, j))]; }
+};
+
+// Every cell's neighbour labels, counter-clockwise.
+struct Topology {
+  std::vector<int32_t> begin, count;  // per grid label; count 0: not computed
+  std::vector<int32_t> gens;          // edge k of a cell: the neighbour across it
+  // The neighbour labels of cell `label` (nullptr when not computed).
+  const int32_t* Ring(int64_t label, int* n) const {
+    *n = count[static_cast<size_t>(label)];
+    return *n ? gens.data() + begin[static_cast<size_t>(label)] : nullptr;
+  }
+};
+
+// The window's cells (rows [j0, j1), columns [i0, i1) that reach the
+// outline) clipped to g.clip, as a Subdivision in mm. Each Voronoi vertex is
+// computed and stored once, by its owner (the smallest lattice label among
+// the cells around it), and found by the other cells through the topology;
+// only the O(perimeter) clip vertices go through a key table. Frees `topo`.
+Subdivision BuildGridSubdivision(const Grid& g, Topology& topo, const SubdivisionOptions& options);
+
+}  // namespace glassgen::gridcells

@@ -1,0 +1,432 @@
+// BuildGridSubdivision (grid.h): the window's cells straight into the flat
+// arrays of a Subdivision, without a builder or keys for interior vertices.
+//
+// Passes over the window's rows (in parallel, each row writing only its own
+// results, so nothing depends on the thread count), then one serial pass over
+// the O(perimeter) clip vertices:
+//  1. every vertex of every cell: the walk round it (topology) gives its
+//     canonical triple and its owner, the cell with the smallest label round
+//     it; the owner computes the vertex and stores it in its row, the others
+//     keep a pointer to the owner's topology slot. A cell whose site is
+//     farther than the vertex reach from the outline is kept whole and needs
+//     no position; the others are positioned and clipped (keyed vertices).
+//  2. (serial) clip vertices and outline corners get ids by key, in cell order.
+//  3. owned ids become global, positions go into the one vertex array.
+//  4. rings and across labels are written into the flat arrays.
+// FinishRings (geom/subdivision.h) then merges, drops and renumbers exactly
+// as the builder does, so the result is the builder's, byte for byte.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <unordered_map>
+
+#include "cells/grid.h"
+#include "cells/local_cell.h"
+#include "util/error.h"
+#include "util/parallel.h"
+
+namespace glassgen::gridcells {
+namespace {
+
+// Every vertex lies within sqrt(2) of its site (every Delaunay circumradius
+// of a jittered grid is below sqrt(2): a larger empty disc would hold a
+// whole lattice cell and its site); 1.5 leaves room for rounding.
+constexpr double kVertexReach = 1.5;
+
+// Vertex k of cell p, between its edges to ring[k - 1] (a) and ring[k] (b):
+// the three smallest labels of the cells round it (for four or more
+// cocircular sites the walk goes round all of them) and the cell with the
+// smallest label, with the vertex's position in that cell's ring. Where the
+// walk leaves the computed cells (vertices far outside the window): {p, a, b}
+// and p itself.
+struct Around {
+  std::array<int64_t, 3> triple;
+  int64_t owner;
+  int pos;
+};
+
+// In x's ring the vertex is the end of x's edge to the previous cell of the
+// walk, y: position (index of y) + 1.
+Around WalkVertex(const Topology& t, int64_t p, const int32_t* ring_p, int n_p, int k) {
+  const int64_t a = ring_p[(k + n_p - 1) % n_p], b = ring_p[k];
+  Around r{{p, a, b}, p, k};
+  std::sort(r.triple.begin(), r.triple.end());
+  const Around fallback = r;
+  int64_t x = b, y = p;
+  for (int step = 0; step < 16; ++step) {
+    int n;
+    const int32_t* ring = t.Ring(x, &n);
+    if (!ring) return fallback;
+    int q = 0;
+    while (q < n && ring[q] != y) ++q;
+    if (q == n) return fallback;
+    const int at = (q + 1) % n;
+    const int64_t next = ring[at];
+    if (x < r.owner) r.owner = x, r.pos = at;
+    if (next == a) {
+      // In a's ring the vertex starts a's edge to p.
+      if (a < r.owner) {
+        const int32_t* ra = t.Ring(a, &n);
+        if (!ra) return {r.triple, p, k};
+        q = 0;
+        while (q < n && ra[q] != p) ++q;
+        if (q == n) return {r.triple, p, k};
+        r.owner = a, r.pos = q;
+      }
+      return r;
+    }
+    if (next == p) return fallback;
+    if (next < r.triple[2]) {
+      r.triple[2] = next;
+      std::sort(r.triple.begin(), r.triple.end());
+    }
+    y = x, x = next;
+  }
+  return fallback;
+}
+
+// A label difference of at most 6 cells each way as lattice offsets, without
+// a division (the grid is at least 19 cells wide, so the split is unique).
+struct Delta {
+  int64_t dx, dy;
+};
+Delta Split(const Grid& g, int64_t d) {
+  int64_t dy = 0;
+  while (d > 6) d -= g.gnx, ++dy;
+  while (d < -6) d += g.gnx, --dy;
+  return {d, dy};
+}
+
+// The circumcentre of three sites in the frame of the first one's lattice
+// cell, then moved to window lattice units: a function of the labels only.
+// (i, j) is the lattice index of cell `near`, within 6 cells of s[0].
+Vec2 VoronoiVertex(const Grid& g, const std::array<int64_t, 3>& s, int64_t near, int64_t ni, int64_t nj) {
+  const Delta o0 = Split(g, s[0] - near);
+  const int64_t i = ni + o0.dx, j = nj + o0.dy;
+  const Vec2 p = g.offsets[static_cast<size_t>(s[0])];
+  auto local = [&](int64_t label) {
+    const Delta d = Split(g, label - s[0]);
+    const Vec2 o = g.offsets[static_cast<size_t>(label)];
+    return Vec2{static_cast<double>(d.dx) + o.x, static_cast<double>(d.dy) + o.y};
+  };
+  const Vec2 a = local(s[1]), b = local(s[2]);
+  const detail::Vertex cc = detail::Circumcentre(a.x - p.x, a.y - p.y, b.x - p.x, b.y - p.y);
+  return {(p.x + cc.x) + static_cast<double>(i), (p.y + cc.y) + static_cast<double>(j)};
+}
+
+// ---- Clipping with named vertices ------------------------------------------
+
+constexpr int64_t kNoSlot = INT64_MIN;
+
+struct KeyedVertex {
+  Vec2 pos;       // window lattice units
+  VertexKey key;
+  int64_t label;  // across the edge to the next vertex: a grid label or an outline edge (< 0)
+  // A Voronoi vertex: its topology slot (Topology::gens index of the cell's
+  // ring position); a clip vertex or corner: kNoSlot, then -1 - its id.
+  int64_t slot;
+};
+using KeyedPolygon = std::vector<KeyedVertex>;
+
+// Where outline edges k' (earlier) and k meet: the outline corner between
+// them when adjacent, else the lines' intersection (an intermediate vertex
+// that later edges cut away).
+Vec2 OutlineMeet(const Polygon& clip, int kp, int k) {
+  const int n = static_cast<int>(clip.size());
+  if (kp == (k + n - 1) % n) return clip[static_cast<size_t>(k)];
+  if (k == (kp + n - 1) % n) return clip[static_cast<size_t>(kp)];
+  const Vec2 p = clip[static_cast<size_t>(kp)], d = clip[static_cast<size_t>((kp + 1) % n)] - p;
+  const Vec2 a = clip[static_cast<size_t>(k)], e = clip[static_cast<size_t>((k + 1) % n)] - a;
+  const double t = Cross(a - p, e) / Cross(d, e);
+  return p + t * d;
+}
+
+// ClipHalfPlane (geom/geometry.h) for a cell `self` whose vertices carry
+// keys. A new vertex on a cell edge is computed from the edge's endpoints in
+// the order the lower-labelled cell sees them, so both cells of the edge get
+// the same double; on an outline edge it is an outline corner. Exact
+// duplicates are kept: the builder merges them alike in every cell.
+void ClipKeyed(KeyedPolygon& poly, KeyedPolygon& out, int64_t self, const Grid& g, int k) {
+  const size_t m = poly.size(), nclip = g.clip.size();
+  const Vec2 a0 = g.clip[static_cast<size_t>(k)], d = g.clip[(static_cast<size_t>(k) + 1) % nclip] - a0;
+  const double len = Length(d);
+  const Vec2 normal{d.y / len, -d.x / len};  // outward for a CCW outline
+  const double c = Dot(normal, a0);
+  const int64_t edge = OutlineEdgeLabel(k);
+  auto side = [&](Vec2 v) {
+    const double s = Dot(normal, v) - c;
+    return std::fabs(s) <= g.eps ? 0.0 : s;
+  };
+  bool any_out = false, any_in = false;
+  for (const KeyedVertex& v : poly) {
+    const double s = side(v.pos);
+    any_out |= s > 0, any_in |= s < 0;
+  }
+  if (!any_out) return;
+  out.clear();
+  if (any_in) {
+    for (size_t q = 0; q < m; ++q) {
+      const KeyedVertex& a = poly[q];
+      const KeyedVertex& b = poly[(q + 1) % m];
+      const double sa = side(a.pos), sb = side(b.pos);
+      if (sa <= 0) out.push_back({a.pos, a.key, sb > 0 && sa == 0 ? edge : a.label, a.slot});
+      if (!((sa < 0 && sb > 0) || (sa > 0 && sb < 0))) continue;
+      KeyedVertex x{{}, {}, sa < 0 ? edge : a.label, kNoSlot};
+      if (a.label >= 0) {
+        const bool mine = self < a.label;  // orient the edge as the lower cell does
+        const KeyedVertex& u = mine ? a : b;
+        const KeyedVertex& w = mine ? b : a;
+        const double su = mine ? sa : sb, sw = mine ? sb : sa;
+        const double t = su / (su - sw);
+        x.pos = {u.pos.x + t * (w.pos.x - u.pos.x), u.pos.y + t * (w.pos.y - u.pos.y)};
+        x.key = VertexKey::Of(self, a.label, edge);
+      } else {
+        x.pos = OutlineMeet(g.clip, static_cast<int>(-1 - a.label), k);
+        x.key = VertexKey::Of(a.label, edge, kNoLabel);
+      }
+      out.push_back(x);
+    }
+  }
+  if (out.size() < 3) out.clear();
+  std::swap(poly, out);
+}
+
+struct CellWork {
+  KeyedPolygon poly, scratch;
+};
+
+// ---- Pass 1: one row ---------------------------------------------------------
+
+// A window cell of the row that has a ring: whole (its topology ring) or
+// clipped (`size` keyed vertices from `first` in RowOut::keyed).
+struct Emit {
+  int32_t i;
+  int32_t first;  // -1: whole
+  int32_t size;
+};
+
+struct RowOut {
+  std::vector<Vec2> owned;  // positions of the vertices the row's cells own, by local id
+  std::vector<Emit> cells;
+  KeyedPolygon keyed;       // the clipped rings, one after the other
+  size_t half_edges = 0;
+};
+
+// The columns [ia, ib) of each window row whose cells may reach the outline
+// (the others are never looked at), and the row's band.
+struct RowSpan {
+  RowBand band;
+  int64_t ia = 0, ib = 0;
+};
+
+struct Pass {
+  const Grid& g;
+  const Topology& topo;
+  std::vector<RowSpan> spans;     // per window row r (j = g.j0 + r)
+  std::vector<int32_t> vid;       // per topology slot: >= 0 an owned id, < 0 -1 - the owner's slot
+  std::vector<RowOut> rows;
+
+  // Whether the cell at offset d from cell (i, j) is looked at in pass 1.
+  bool Processed(int64_t i, int64_t j, Delta d) const {
+    const int64_t r = j + d.dy - g.j0;
+    if (r < 0 || r >= static_cast<int64_t>(spans.size())) return false;
+    return i + d.dx >= spans[static_cast<size_t>(r)].ia && i + d.dx < spans[static_cast<size_t>(r)].ib;
+  }
+  int64_t Slot(int64_t label, int pos) const { return topo.begin[static_cast<size_t>(label)] + pos; }
+  int32_t Resolve(int64_t slot) const {
+    const int32_t v = vid[static_cast<size_t>(slot)];
+    if (v >= 0) return v;
+    const int32_t owned = vid[static_cast<size_t>(-1 - static_cast<int64_t>(v))];
+    GLASSGEN_CHECK(owned >= 0);  // the owner's walk names itself
+    return owned;
+  }
+};
+
+// Cell (i, j): owns or points to each vertex; kept whole, clipped, or dropped.
+void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<int64_t, 3>>& triples, CellWork& w) {
+  const Grid& g = P.g;
+  const int64_t j = g.j0 + r, self = g.Label(i, j);
+  RowOut& out = P.rows[static_cast<size_t>(r)];
+  int n;
+  const int32_t* ring = P.topo.Ring(self, &n);
+  GLASSGEN_CHECK(ring != nullptr);
+  triples.resize(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    Around v = WalkVertex(P.topo, self, ring, n, k);
+    if (v.owner != self && !P.Processed(i, j, Split(g, v.owner - self))) v.owner = self, v.pos = k;
+    int32_t& slot = P.vid[static_cast<size_t>(P.Slot(self, k))];
+    if (v.owner == self) {
+      slot = static_cast<int32_t>(out.owned.size());
+      out.owned.push_back(VoronoiVertex(g, v.triple, self, i, j));
+    } else {
+      slot = static_cast<int32_t>(-1 - P.Slot(v.owner, v.pos));
+    }
+    triples[static_cast<size_t>(k)] = v.triple;
+  }
+  const RowBand& band = P.spans[static_cast<size_t>(r)].band;
+  const Vec2 off = g.Offset(i, j);
+  const Vec2 site{static_cast<double>(i) + off.x, static_cast<double>(j) + off.y};
+  if (site.x - kVertexReach >= band.inner_lo && site.x + kVertexReach <= band.inner_hi &&
+      site.y - kVertexReach >= band.y0 && site.y + kVertexReach <= band.y1) {
+    out.cells.push_back({static_cast<int32_t>(i), -1, n});
+    out.half_edges += static_cast<size_t>(n);
+    return;
+  }
+  // Near the outline: positions, the bounding box and clipping, as keyed vertices.
+  w.poly.resize(static_cast<size_t>(n));
+  double bx0 = INFINITY, bx1 = -INFINITY, by0 = INFINITY, by1 = -INFINITY;
+  for (int k = 0; k < n; ++k) {
+    const std::array<int64_t, 3>& s = triples[static_cast<size_t>(k)];
+    const int64_t slot = P.Slot(self, k);
+    const int32_t own = P.vid[static_cast<size_t>(slot)];
+    const Vec2 v = own >= 0 ? out.owned[static_cast<size_t>(own)] : VoronoiVertex(g, s, self, i, j);
+    w.poly[static_cast<size_t>(k)] = {v, VertexKey::Of(s[0], s[1], s[2]), ring[k], slot};
+    bx0 = std::min(bx0, v.x), bx1 = std::max(bx1, v.x);
+    by0 = std::min(by0, v.y), by1 = std::max(by1, v.y);
+  }
+  if (bx1 < band.outer_lo || bx0 > band.outer_hi || by1 < g.ymin || by0 > g.ymax) return;
+  const bool inside = by0 >= band.y0 && by1 <= band.y1 && bx0 >= band.inner_lo && bx1 <= band.inner_hi;
+  if (!inside)
+    for (int k = 0; k < static_cast<int>(g.clip.size()) && !w.poly.empty(); ++k)
+      ClipKeyed(w.poly, w.scratch, self, g, k);
+  if (w.poly.empty()) return;
+  out.cells.push_back({static_cast<int32_t>(i), static_cast<int32_t>(out.keyed.size()),
+                       static_cast<int32_t>(w.poly.size())});
+  out.keyed.insert(out.keyed.end(), w.poly.begin(), w.poly.end());
+  out.half_edges += w.poly.size();
+}
+
+// ---- Passes 2-4 --------------------------------------------------------------
+
+
+// Clip vertices and corners, in cell order: one id per key, the position of
+// its first use. Row r's vertex ids are [vbase[r], vbase[r + 1]): its owned
+// vertices, then the clip vertices it uses first, so that ids are nearly in
+// first-use order already (FinishRings' renumbering moves them locally).
+std::vector<std::pair<int32_t, Vec2>> NumberClipVertices(std::vector<RowOut>& rows, std::vector<int64_t>& vbase) {
+  std::unordered_map<VertexKey, int64_t, VertexKeyHash> ids;
+  std::vector<std::pair<int32_t, Vec2>> clip;
+  vbase.assign(rows.size() + 1, 0);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    int64_t next = vbase[r] + static_cast<int64_t>(rows[r].owned.size());
+    for (KeyedVertex& v : rows[r].keyed) {
+      if (v.slot != kNoSlot) continue;
+      auto it = ids.emplace(v.key, next).first;
+      if (it->second == next) clip.push_back({static_cast<int32_t>(next++), v.pos});
+      v.slot = -1 - it->second;
+    }
+    vbase[r + 1] = next;
+  }
+  GLASSGEN_CHECK(vbase.back() < INT32_MAX);
+  return clip;
+}
+
+// Row r's rings into the flat arrays from cell `cell` and half-edge `h` on.
+void WriteRow(const Pass& P, int64_t r, const std::vector<int32_t>& cell_of, int32_t cell, int32_t h,
+              const Vec2 to_mm, Subdivision& s) {
+  const Grid& g = P.g;
+  const int64_t j = g.j0 + r;
+  const RowOut& row = P.rows[static_cast<size_t>(r)];
+  auto across = [&](int64_t label) { return label < 0 ? kBorder : cell_of[static_cast<size_t>(label)]; };
+  for (const Emit& e : row.cells) {
+    const int64_t self = g.Label(e.i, j);
+    const Vec2 off = g.Offset(e.i, j);
+    s.sites[static_cast<size_t>(cell)] = {(static_cast<double>(e.i) + off.x) * to_mm.x,
+                                          (static_cast<double>(j) + off.y) * to_mm.y};
+    s.index[static_cast<size_t>(cell)] = {e.i, j};
+    if (e.first < 0) {
+      int n;
+      const int32_t* ring = P.topo.Ring(self, &n);
+      for (int k = 0; k < n; ++k, ++h) {
+        s.ring[static_cast<size_t>(h)] = P.Resolve(P.Slot(self, k));
+        s.across[static_cast<size_t>(h)] = across(ring[k]);
+      }
+    } else {
+      for (int32_t k = 0; k < e.size; ++k, ++h) {
+        const KeyedVertex& v = row.keyed[static_cast<size_t>(e.first + k)];
+        s.ring[static_cast<size_t>(h)] = v.slot >= 0 ? P.Resolve(v.slot) : static_cast<int32_t>(-1 - v.slot);
+        s.across[static_cast<size_t>(h)] = across(v.label);
+      }
+    }
+    s.ring_begin[static_cast<size_t>(++cell)] = h;
+  }
+}
+
+}  // namespace
+
+Subdivision BuildGridSubdivision(const Grid& g, Topology& topo, const SubdivisionOptions& so) {
+  const int threads = std::max(1, so.threads);
+  const int64_t nrows = g.j1 - g.j0;
+  GLASSGEN_CHECK(g.gnx > 12);  // Split's premise
+  Pass P{g, topo, std::vector<RowSpan>(static_cast<size_t>(nrows)), std::vector<int32_t>(topo.gens.size(), 0),
+         std::vector<RowOut>(static_cast<size_t>(nrows))};
+  for (int64_t r = 0; r < nrows; ++r) {
+    RowSpan& sp = P.spans[static_cast<size_t>(r)];
+    sp.band = MakeBand(g.clip, g.ymin, g.ymax, g.j0 + r);
+    if (!(sp.band.outer_lo <= sp.band.outer_hi)) continue;
+    // Cheap reject by the lattice cell's reach before any geometry: the
+    // columns kept form one run, found from a guess by the exact test.
+    auto keep = [&](int64_t i) {
+      return !(static_cast<double>(i) + 2.5 < sp.band.outer_lo || static_cast<double>(i) - 1.5 > sp.band.outer_hi);
+    };
+    int64_t ia = std::clamp(static_cast<int64_t>(std::floor(sp.band.outer_lo)) - 2, g.i0, g.i1);
+    while (ia > g.i0 && keep(ia - 1)) --ia;
+    while (ia < g.i1 && !keep(ia)) ++ia;
+    int64_t ib = std::clamp(static_cast<int64_t>(std::floor(sp.band.outer_hi)) + 2, ia, g.i1);
+    while (ib < g.i1 && keep(ib)) ++ib;
+    while (ib > ia && !keep(ib - 1)) --ib;
+    sp.ia = ia, sp.ib = ib;
+  }
+  ParallelFor(nrows, threads, [&](int64_t r) {
+    std::vector<std::array<int64_t, 3>> triples;
+    CellWork work;
+    const RowSpan& sp = P.spans[static_cast<size_t>(r)];
+    for (int64_t i = sp.ia; i < sp.ib; ++i) RowCell(P, r, i, triples, work);
+  });
+  // Row offsets of vertices, cells and half-edges.
+  std::vector<int64_t> vbase, cbase(static_cast<size_t>(nrows) + 1, 0), hbase = cbase;
+  for (int64_t r = 0; r < nrows; ++r) {
+    const RowOut& row = P.rows[static_cast<size_t>(r)];
+    cbase[static_cast<size_t>(r) + 1] = cbase[static_cast<size_t>(r)] + static_cast<int64_t>(row.cells.size());
+    hbase[static_cast<size_t>(r) + 1] = hbase[static_cast<size_t>(r)] + static_cast<int64_t>(row.half_edges);
+  }
+  const std::vector<std::pair<int32_t, Vec2>> clip = NumberClipVertices(P.rows, vbase);
+  const int64_t cells = cbase.back(), half_edges = hbase.back();
+  GLASSGEN_CHECK(half_edges < INT32_MAX);
+  Subdivision s;
+  s.vertices.resize(static_cast<size_t>(vbase.back()));
+  for (const auto& [id, pos] : clip) s.vertices[static_cast<size_t>(id)] = pos;
+  std::vector<int32_t> cell_of(g.offsets.size(), kBorder);
+  ParallelFor(nrows, threads, [&](int64_t r) {
+    RowOut& row = P.rows[static_cast<size_t>(r)];
+    const int32_t base = static_cast<int32_t>(vbase[static_cast<size_t>(r)]);
+    std::copy(row.owned.begin(), row.owned.end(), s.vertices.begin() + base);
+    row.owned = {};
+    const RowSpan& sp = P.spans[static_cast<size_t>(r)];
+    for (int64_t i = sp.ia; i < sp.ib; ++i) {
+      const int64_t self = g.Label(i, g.j0 + r);
+      const int n = topo.count[static_cast<size_t>(self)];
+      for (int k = 0; k < n; ++k) {
+        int32_t& v = P.vid[static_cast<size_t>(P.Slot(self, k))];
+        if (v >= 0) v += base;
+      }
+    }
+    int32_t c = static_cast<int32_t>(cbase[static_cast<size_t>(r)]);
+    for (const Emit& e : row.cells) cell_of[static_cast<size_t>(g.Label(e.i, g.j0 + r))] = c++;
+  });
+  s.ring.resize(static_cast<size_t>(half_edges));
+  s.across.resize(static_cast<size_t>(half_edges));
+  s.ring_begin.assign(static_cast<size_t>(cells) + 1, 0);
+  s.sites.resize(static_cast<size_t>(cells));
+  s.index.resize(static_cast<size_t>(cells));
+  ParallelFor(nrows, threads, [&](int64_t r) {
+    WriteRow(P, r, cell_of, static_cast<int32_t>(cbase[static_cast<size_t>(r)]),
+             static_cast<int32_t>(hbase[static_cast<size_t>(r)]), so.to_mm, s);
+    P.rows[static_cast<size_t>(r)] = {};
+  });
+  P.vid = {}, cell_of = {}, topo = {};
+  FinishRings(s, so);
+  return s;
+}
+
+}  // namespace glassgen::gridcells

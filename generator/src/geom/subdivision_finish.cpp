@@ -1,0 +1,195 @@
+// FinishRings and LinkTwins (subdivision.h): the passes every builder of a
+// Subdivision ends with. The common case (no short edge, no cell to drop)
+// costs a scan per pass, in parallel; merging and dropping, which real
+// windows need for a handful of cells if any, run serially on the flat arrays.
+#include <algorithm>
+#include <numeric>
+
+#include "geom/subdivision.h"
+#include "util/parallel.h"
+
+namespace glassgen {
+namespace {
+
+// Cells in chunks of this many per ParallelFor item (a scan of a chunk is
+// microseconds; fewer items keep the hand-out cheap).
+constexpr int64_t kChunk = 4096;
+
+template <typename Fn>
+void ForCellChunks(const Subdivision& s, int threads, Fn&& fn) {
+  const int64_t n = s.cell_count(), chunks = (n + kChunk - 1) / kChunk;
+  ParallelFor(chunks, threads, [&](int64_t k) {
+    const int64_t c1 = std::min(n, (k + 1) * kChunk);
+    for (int64_t c = k * kChunk; c < c1; ++c) fn(static_cast<int>(c), k);
+  });
+}
+
+int FindRoot(std::vector<int>& parent, int v) {
+  while (parent[static_cast<size_t>(v)] != v) {
+    parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
+    v = parent[static_cast<size_t>(v)];
+  }
+  return v;
+}
+
+double RingArea(const Subdivision& s, int32_t b, int32_t e) {
+  double a = 0;  // SignedArea (geom/geometry.h) without a copy
+  for (int32_t q = b; q < e; ++q)
+    a += Cross(s.vertices[static_cast<size_t>(s.ring[static_cast<size_t>(q)])],
+               s.vertices[static_cast<size_t>(s.ring[static_cast<size_t>(q + 1 < e ? q + 1 : b)])]);
+  return 0.5 * a;
+}
+
+bool AnyShortEdge(const Subdivision& s, double min_edge, int threads) {
+  const double eps2 = min_edge * min_edge;
+  std::vector<char> found(static_cast<size_t>((s.cell_count() + kChunk - 1) / kChunk), 0);
+  ForCellChunks(s, threads, [&](int c, int64_t chunk) {
+    const int32_t b = s.ring_begin[static_cast<size_t>(c)], e = s.ring_begin[static_cast<size_t>(c) + 1];
+    for (int32_t q = b; q < e; ++q) {
+      const Vec2 d = s.vertices[static_cast<size_t>(s.ring[static_cast<size_t>(q)])] -
+                     s.vertices[static_cast<size_t>(s.ring[static_cast<size_t>(q + 1 < e ? q + 1 : b)])];
+      if (Dot(d, d) < eps2) found[static_cast<size_t>(chunk)] = 1;
+    }
+  });
+  return std::find(found.begin(), found.end(), 1) != found.end();
+}
+
+// Edges shorter than min_edge: one union over all cells, so a vertex merged
+// in one cell is merged in every cell that uses it, into the vertex used
+// first (in ring order), whatever the provisional numbering.
+void MergeShortEdges(Subdivision& s, double min_edge) {
+  std::vector<int> rank(s.vertices.size(), -1), by_rank;
+  for (int32_t v : s.ring)
+    if (rank[static_cast<size_t>(v)] < 0) rank[static_cast<size_t>(v)] = static_cast<int>(by_rank.size()), by_rank.push_back(v);
+  std::vector<int> parent(by_rank.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const double eps2 = min_edge * min_edge;
+  for (int c = 0; c < s.cell_count(); ++c) {
+    const int32_t b = s.ring_begin[static_cast<size_t>(c)], e = s.ring_begin[static_cast<size_t>(c) + 1];
+    for (int32_t q = b; q < e; ++q) {
+      const int32_t v0 = s.ring[static_cast<size_t>(q)], v1 = s.ring[static_cast<size_t>(q + 1 < e ? q + 1 : b)];
+      const Vec2 d = s.vertices[static_cast<size_t>(v0)] - s.vertices[static_cast<size_t>(v1)];
+      if (!(Dot(d, d) < eps2)) continue;
+      const int a = FindRoot(parent, rank[static_cast<size_t>(v0)]), r = FindRoot(parent, rank[static_cast<size_t>(v1)]);
+      parent[static_cast<size_t>(std::max(a, r))] = std::min(a, r);
+    }
+  }
+  for (int32_t& v : s.ring) v = by_rank[static_cast<size_t>(FindRoot(parent, rank[static_cast<size_t>(v)]))];
+}
+
+// Whether cell c keeps its ring as it is: no run of one id, at least 3
+// vertices, more area than min_area.
+bool CellIsClean(const Subdivision& s, int c, double min_area) {
+  const int32_t b = s.ring_begin[static_cast<size_t>(c)], e = s.ring_begin[static_cast<size_t>(c) + 1];
+  if (e - b < 3) return false;
+  for (int32_t q = b; q < e; ++q)
+    if (s.ring[static_cast<size_t>(q)] == s.ring[static_cast<size_t>(q + 1 < e ? q + 1 : b)]) return false;
+  return RingArea(s, b, e) > min_area;
+}
+
+// Collapses runs of one id (the run's vertex keeps the last outgoing edge)
+// and drops cells left with fewer than 3 vertices or no more than min_area;
+// in place, then across labels follow the new cell ids.
+void CollapseAndDrop(Subdivision& s, double min_area) {
+  const int n = s.cell_count();
+  std::vector<int32_t> new_id(static_cast<size_t>(n), kBorder);
+  size_t w = 0;
+  int kept = 0;
+  int32_t b = 0;  // cell c's old begin (ring_begin is overwritten behind the reads)
+  for (int c = 0; c < n; ++c) {
+    const int32_t e = s.ring_begin[static_cast<size_t>(c) + 1];
+    const size_t start = w;
+    for (int32_t q = b; q < e; ++q) {
+      const int32_t v = s.ring[static_cast<size_t>(q)], across = s.across[static_cast<size_t>(q)];
+      if (w > start && s.ring[w - 1] == v) {
+        s.across[w - 1] = across;
+        continue;
+      }
+      s.ring[w] = v, s.across[w] = across, ++w;
+    }
+    while (w > start + 1 && s.ring[w - 1] == s.ring[start]) --w;
+    b = e;
+    if (w - start < 3 || RingArea(s, static_cast<int32_t>(start), static_cast<int32_t>(w)) <= min_area) {
+      w = start;
+      continue;
+    }
+    new_id[static_cast<size_t>(c)] = kept;
+    s.sites[static_cast<size_t>(kept)] = s.sites[static_cast<size_t>(c)];
+    s.index[static_cast<size_t>(kept)] = s.index[static_cast<size_t>(c)];
+    s.ring_begin[static_cast<size_t>(++kept)] = static_cast<int32_t>(w);
+  }
+  s.ring.resize(w), s.across.resize(w);
+  s.sites.resize(static_cast<size_t>(kept)), s.index.resize(static_cast<size_t>(kept));
+  s.ring_begin.resize(static_cast<size_t>(kept) + 1);
+  for (int32_t& a : s.across)
+    if (a != kBorder) a = new_id[static_cast<size_t>(a)];
+}
+
+// Vertex ids in first-use order over the rings; unused vertices go. The new
+// array is written nearly in order (builders number vertices close to first
+// use), which an in-place permutation is not: the unused vertices of the
+// margin shift every id, and its cycles stride the whole array.
+void RenumberFirstUse(Subdivision& s, Vec2 to_mm) {
+  std::vector<int32_t> final_id(s.vertices.size(), -1);
+  int32_t next = 0;
+  for (int32_t& v : s.ring) {
+    int32_t& f = final_id[static_cast<size_t>(v)];
+    if (f < 0) f = next++;
+    v = f;
+  }
+  std::vector<Vec2> out(static_cast<size_t>(next));
+  for (size_t i = 0; i < final_id.size(); ++i)
+    if (final_id[i] >= 0) {
+      const Vec2 p = s.vertices[i];
+      out[static_cast<size_t>(final_id[i])] = {p.x * to_mm.x, p.y * to_mm.y};
+    }
+  s.vertices = std::move(out);
+}
+
+}  // namespace
+
+void FinishRings(Subdivision& s, const SubdivisionOptions& opt) {
+  const int threads = std::max(1, opt.threads);
+  if (opt.min_edge > 0 && AnyShortEdge(s, opt.min_edge, threads)) MergeShortEdges(s, opt.min_edge);
+  std::vector<char> dirty(static_cast<size_t>((s.cell_count() + kChunk - 1) / kChunk), 0);
+  ForCellChunks(s, threads, [&](int c, int64_t chunk) {
+    if (!CellIsClean(s, c, opt.min_area)) dirty[static_cast<size_t>(chunk)] = 1;
+  });
+  if (std::find(dirty.begin(), dirty.end(), 1) != dirty.end()) CollapseAndDrop(s, opt.min_area);
+  RenumberFirstUse(s, opt.to_mm);
+  s.areas.assign(s.sites.size(), 0);
+  ForCellChunks(s, threads, [&](int c, int64_t) {
+    s.areas[static_cast<size_t>(c)] = RingArea(s, s.ring_begin[static_cast<size_t>(c)], s.ring_begin[static_cast<size_t>(c) + 1]);
+  });
+  LinkTwins(s, threads);
+}
+
+// Twin of every interior half-edge: the first half-edge of the cell across
+// that points back (two convex cells share one edge). Each pair is found
+// once, from its lower cell, which sets both directions (no two cells write
+// one entry); half-edges left without a twin (a pair of cells meeting twice
+// or more) are searched for alone afterwards.
+void LinkTwins(Subdivision& s, int threads) {
+  s.twin.assign(s.ring.size(), -1);
+  auto first_back = [&](int d, int c) {
+    for (int t = s.ring_begin[static_cast<size_t>(d)]; t < s.ring_begin[static_cast<size_t>(d) + 1]; ++t)
+      if (s.across[static_cast<size_t>(t)] == c) return t;
+    return -1;
+  };
+  ForCellChunks(s, std::max(1, threads), [&](int c, int64_t) {
+    for (int h = s.ring_begin[static_cast<size_t>(c)]; h < s.ring_begin[static_cast<size_t>(c) + 1]; ++h) {
+      const int d = s.across[static_cast<size_t>(h)];
+      if (d <= c) continue;  // kBorder, or the pair of a lower cell
+      const int t = first_back(d, c);
+      s.twin[static_cast<size_t>(h)] = t;
+      if (t >= 0 && s.twin[static_cast<size_t>(t)] < 0) s.twin[static_cast<size_t>(t)] = h;
+    }
+  });
+  for (int c = 0; c < s.cell_count(); ++c)
+    for (int h = s.ring_begin[static_cast<size_t>(c)]; h < s.ring_begin[static_cast<size_t>(c) + 1]; ++h) {
+      const int d = s.across[static_cast<size_t>(h)];
+      if (d != kBorder && d < c && s.twin[static_cast<size_t>(h)] < 0) s.twin[static_cast<size_t>(h)] = first_back(d, c);
+    }
+}
+
+}  // namespace glassgen
