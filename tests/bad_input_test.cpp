@@ -150,7 +150,7 @@ const std::vector<Row>& Rows() {
       {"tiny cell (cell budget)", W({"--cell", "1e-9"}), kBadInput, {"cells", "budget", "--max-cells"}},
       {"huge window (cell budget)", W({"--size", "100000x100000", "--cell", "5", "--came", "2"}), kBadInput,
        {"cells", "budget", "--max-cells"}},
-      {"memory budget", W({"--size", "60000x60000", "--cell", "20", "--max-cells", "100000000"}), kBadInput,
+      {"memory budget", W({"--size", "150000x150000", "--cell", "20", "--max-cells", "100000000"}), kBadInput,
        {"MB", "budget", "--max-memory"}},
       {"memory budget lowered", W({"--size", "6000x6000", "--cell", "20", "--max-memory", "1"}), kBadInput, {"MB", "--max-memory"}},
       {"zero memory budget", W({"--max-memory", "0"}), kBadInput, {"--max-memory", "positive"}},

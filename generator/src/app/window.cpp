@@ -53,9 +53,12 @@ std::string Shortest(double v) {
 // Cells the window will have, roughly, before computing anything.
 double EstimateCells(const CoreOptions& o) { return (o.width / o.cell_w + 4) * (o.height / o.cell_h + 4); }
 
-// Peak bytes per cell, measured (1M cells: 0.56 GB without the JSON text,
-// 1.12 GB with it), rounded up.
-double EstimateBytesPerCell(const CoreOptions& o) { return 640.0 + (o.formats.count("json") ? 640.0 : 0.0); }
+// Peak bytes per cell, measured with /usr/bin/time -v (peak RSS over cells),
+// rounded up. Grid cells: 243 B at 4e6 cells and 256 B at 1e6, `--formats
+// none` or `json` alike (NAME.json is streamed to its file, never held
+// whole). Photo sites still go through SubdivisionBuilder's keyed corners:
+// the builder's figure (0.56 GB for 1e6 cells).
+double EstimateBytesPerCell(bool photo_sites) { return photo_sites ? 640.0 : 280.0; }
 
 // Budgets are checked before anything is allocated: refusing is better than
 // being killed by the OOM killer half way through.
@@ -64,7 +67,7 @@ void CheckBudgets(const CoreOptions& o, const PhotoOptions& photo) {
   if (!(cells <= static_cast<double>(o.max_cells)))
     throw InputError("--size/--cell: about " + Approx(cells) + " cells exceed the budget of " +
                      std::to_string(o.max_cells) + " cells (raise it with --max-cells)");
-  const double mb = cells * EstimateBytesPerCell(o) / (1024.0 * 1024.0);
+  const double mb = cells * EstimateBytesPerCell(photo.sites) / (1024.0 * 1024.0);
   if (!(mb <= static_cast<double>(o.max_memory_mb)))
     throw InputError("--size/--cell: about " + Approx(cells) + " cells need about " + Approx(mb) +
                      " MB, over the budget of " + std::to_string(o.max_memory_mb) +

@@ -21,6 +21,7 @@
 #include "photo/photo.h"
 #include "pov/inc_writer.h"
 #include "raster/layers.h"
+#include "util/json_writer.h"
 
 namespace glassgen {
 
@@ -50,7 +51,7 @@ void CheckWindow(const WindowOptions& o);
 void RunWindow(const WindowOptions& o, std::ostream& out, std::ostream& err);
 
 // ---- Writers (window_writers.cpp), functions of the results.
-std::string WindowJson(const WindowOptions& o, const WindowResults& r);        // NAME.json
+void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter& w);  // NAME.json
 std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowResults& r);  // NAME.inc
 // Stages NAME.inc, NAME.json and the pattern's files (the PNGs are written
 // as soon as they are made: they are the largest result).

@@ -10,7 +10,7 @@
 
 namespace glassgen {
 
-std::string WindowJson(const WindowOptions& o, const WindowResults& r) {
+void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter& w) {
   const std::string& n = o.core.name;
   LayoutJsonExtras extras;
   // Top-level sections in data order.
@@ -31,7 +31,7 @@ std::string WindowJson(const WindowOptions& o, const WindowResults& r) {
     w.Key("code").String(c.codes[k]).Key("density").Number(c.densities[k]);
     if (pattern) WritePieceFields(*pattern, id, w);
   };
-  return LayoutToJson(r.layout, extras);
+  WriteLayoutJson(r.layout, extras, w);
 }
 
 std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowResults& r) {
@@ -65,7 +65,11 @@ void WriteWindowFiles(const WindowOptions& o, WindowResults& r, OutputSet& files
     if (r.came && r.came->facet_count > 0)
       files.WriteFile(n + "_came.inc", CameDataInc(r.layout, *r.came, o.came.params, n));
   }
-  if (o.Wants("json")) files.WriteFile(n + ".json", WindowJson(o, r));
+  if (o.Wants("json"))
+    files.WriteFileWith(n + ".json", [&](std::ostream& out) {
+      JsonWriter w(&out);
+      WriteWindowJson(o, r, w);
+    });
 }
 
 std::vector<std::string> WindowSummary(const WindowOptions& o, const WindowResults& r) {

@@ -13,9 +13,14 @@ namespace glassgen {
 
 std::string LayoutToJson(const Layout& layout, const LayoutJsonExtras& extras) {
   JsonWriter w;
+  w.str().reserve(static_cast<size_t>(layout.subdivision.cell_count()) * 440 + 4096);
+  WriteLayoutJson(layout, extras, w);
+  return std::move(w.str());
+}
+
+void WriteLayoutJson(const Layout& layout, const LayoutJsonExtras& extras, JsonWriter& w) {
   const Outline& o = layout.outline;
   const Lattice& l = layout.lattice;
-  w.str().reserve(static_cast<size_t>(layout.subdivision.cell_count()) * 440 + 4096);
   w.Raw("{").Key("format", false).String("glassgen-layout");
   w.Key("version").Int(1).Key("units").String("mm");
   w.Raw(",\n ").Key("window", false).Raw("{").Key("outline", false).String(ToString(o.kind));
@@ -48,6 +53,7 @@ std::string LayoutToJson(const Layout& layout, const LayoutJsonExtras& extras) {
   for (int v = 0; v < sub.vertex_count(); ++v) {
     if (v) w.Raw(v % 4 ? ", " : ",\n  ");
     w.Point(sub.vertices[static_cast<size_t>(v)].x, sub.vertices[static_cast<size_t>(v)].y);
+    w.Spill();
   }
   w.Raw("]");
   w.Raw(",\n ").Key("cells", false).Raw("[");
@@ -80,9 +86,10 @@ std::string LayoutToJson(const Layout& layout, const LayoutJsonExtras& extras) {
     w.Raw("]");
     if (extras.per_cell) extras.per_cell(id, w);
     w.Raw("}");
+    w.Spill();
   }
   w.Raw("\n]}\n");
-  return std::move(w.str());
+  w.Flush();
 }
 
 namespace {

@@ -23,6 +23,8 @@ struct LayoutJsonExtras {
 };
 
 std::string LayoutToJson(const Layout& layout, const LayoutJsonExtras& extras = {});
+// The same text into `w` (a writer with a sink streams it).
+void WriteLayoutJson(const Layout& layout, const LayoutJsonExtras& extras, JsonWriter& w);
 
 // Reads a layout file. Throws InputError naming the file on malformed input.
 Layout ReadLayoutJson(const std::string& path);

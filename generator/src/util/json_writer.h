@@ -3,6 +3,7 @@
 #pragma once
 #include <charconv>
 #include <cstdint>
+#include <ostream>
 #include <string>
 
 #include "util/format.h"
@@ -11,7 +12,20 @@ namespace glassgen {
 
 class JsonWriter {
  public:
+  // With a sink, Spill() hands the text written so far to it once there is a
+  // megabyte of it, so a layout of millions of cells never sits in memory
+  // whole; Flush() hands over the rest. Without one, str() holds it all.
+  JsonWriter() = default;
+  explicit JsonWriter(std::ostream* sink) : sink_(sink) {}
   std::string& str() { return out_; }
+  void Spill() {
+    if (sink_ && out_.size() >= (1u << 20)) Flush();
+  }
+  void Flush() {
+    if (!sink_) return;
+    sink_->write(out_.data(), static_cast<std::streamsize>(out_.size()));
+    out_.clear();
+  }
 
   JsonWriter& Raw(const std::string& s) { out_ += s; return *this; }
   JsonWriter& Number(double v) {
@@ -64,6 +78,7 @@ class JsonWriter {
 
  private:
   std::string out_;
+  std::ostream* sink_ = nullptr;
 };
 
 }  // namespace glassgen

@@ -154,9 +154,13 @@ std::string OutputSet::Stage(const std::string& name) {
 }
 
 void OutputSet::WriteFile(const std::string& name, const std::string& bytes) {
+  WriteFileWith(name, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+}
+
+void OutputSet::WriteFileWith(const std::string& name, const std::function<void(std::ostream&)>& write) {
   std::string temp = Stage(name);
   std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  write(out);
   out.close();
   if (!out) throw OutputError(FinalPath(name) + ": cannot write: " + std::strerror(errno));
 }

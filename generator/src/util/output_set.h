@@ -3,6 +3,8 @@
 // succeeded. On failure or on SIGINT/SIGTERM the temp files are removed, so
 // no partial output appears and nothing of the user's is overwritten.
 #pragma once
+#include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,9 @@ class OutputSet {
   std::string Stage(const std::string& name);
   // Writes bytes to a staged file for `name` in one call.
   void WriteFile(const std::string& name, const std::string& bytes);
+  // Stages `name` and lets `write` stream its bytes (large files that need
+  // not sit in memory whole).
+  void WriteFileWith(const std::string& name, const std::function<void(std::ostream&)>& write);
   // Renames every staged file into place.
   void Commit();
   // Final path of `name`.
