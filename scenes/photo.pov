@@ -45,10 +45,15 @@ sky_sphere {
 }
 light_source { <0, Win_H * 0.5, -3>, rgb 0.12 shadowless }
 
+// Far enough that the whole window and a margin of wall (12% each side)
+// fit the frame, whatever the window's and the image's aspect ratios.
+#declare Cam_Tan = tan(radians(32 / 2));
+#declare Cam_Aspect = image_width / image_height;
+#declare Cam_D = max(Win_W, Win_H * Cam_Aspect) * 0.62 / Cam_Tan;
 camera {
   perspective
-  location <0, Win_H / 2, -max(Win_W, Win_H) * 1.9>
+  location <0, Win_H / 2, Glass_Z - Cam_D>
   look_at <0, Win_H / 2, Glass_Z>
-  right x * image_width / image_height
+  right x * Cam_Aspect
   angle 32
 }
