@@ -45,12 +45,20 @@ struct Around {
   int pos;
 };
 
+// Three labels in increasing order (a sorting network: std::sort's set-up
+// costs more than the sort here, once per vertex of every cell).
+inline void Sort3(std::array<int64_t, 3>& t) {
+  if (t[0] > t[1]) std::swap(t[0], t[1]);
+  if (t[1] > t[2]) std::swap(t[1], t[2]);
+  if (t[0] > t[1]) std::swap(t[0], t[1]);
+}
+
 // In x's ring the vertex is the end of x's edge to the previous cell of the
 // walk, y: position (index of y) + 1.
 Around WalkVertex(const Topology& t, int64_t p, const int32_t* ring_p, int n_p, int k) {
   const int64_t a = ring_p[(k + n_p - 1) % n_p], b = ring_p[k];
   Around r{{p, a, b}, p, k};
-  std::sort(r.triple.begin(), r.triple.end());
+  Sort3(r.triple);
   const Around fallback = r;
   int64_t x = b, y = p;
   for (int step = 0; step < 16; ++step) {
@@ -78,7 +86,7 @@ Around WalkVertex(const Topology& t, int64_t p, const int32_t* ring_p, int n_p, 
     if (next == p) return fallback;
     if (next < r.triple[2]) {
       r.triple[2] = next;
-      std::sort(r.triple.begin(), r.triple.end());
+      Sort3(r.triple);
     }
     y = x, x = next;
   }
