@@ -36,6 +36,8 @@ find_package(CLI11 REQUIRED)
 find_package(hwy REQUIRED)
 # PNG layers are written on zlib alone (image/png_file.cpp).
 find_package(ZLIB REQUIRED)
+# The print PDF (pattern/pdf.cpp) draws on cairo's PDF surface.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(benchmark QUIET)
 
 # The libraries, one per folder of generator/src (generator/src/CMakeLists.txt).

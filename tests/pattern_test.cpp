@@ -578,7 +578,9 @@ TEST(PatternCli, SvgIsValidWithLayersAndPrintsAtOneToOne) {
   EXPECT_EQ(j["bom"]["pieces"].get<int>(), compared);
   std::string csv = Slurp(dir + "/Pane_bom.csv");
   EXPECT_NE(csv.find("pieces,total,,,,,,,," + std::to_string(compared) + "\n"), std::string::npos);
-  // Pages: valid, 1:1 paper size, a 50 mm test square and registration marks on each.
+  // Pages: valid, 1:1 paper size, a 50 mm test square on each (its outer
+  // edge a 50 mm square: an even-odd ring), registration marks on the tiles,
+  // the legend on a page of its own (pdf_test measures the PDF's pages).
   int pages = 0;
   for (int k = 1; k < 100; ++k) {
     char name[64];
@@ -588,12 +590,17 @@ TEST(PatternCli, SvgIsValidWithLayersAndPrintsAtOneToOne) {
     EXPECT_EQ(Sh("xmllint --noout '" + dir + name + "'"), 0) << name;
     std::string page = Slurp(dir + name);
     EXPECT_NE(page.find("width=\"210mm\" height=\"297mm\" viewBox=\"0 0 210 297\""), std::string::npos);
-    EXPECT_NE(page.find("id=\"test-square\""), std::string::npos);
-    EXPECT_NE(page.find("width=\"50\" height=\"50\""), std::string::npos);
-    EXPECT_NE(page.find("<circle"), std::string::npos) << "registration marks";
+    std::smatch sq;
+    ASSERT_TRUE(std::regex_search(page, sq, std::regex("id=\"test-square\" [^>]*d=\"M([0-9.]+),([0-9.]+) H([0-9.]+) V([0-9.]+)")));
+    EXPECT_DOUBLE_EQ(std::stod(sq[3].str()) - std::stod(sq[1].str()), 50) << name;
+    EXPECT_DOUBLE_EQ(std::stod(sq[4].str()) - std::stod(sq[2].str()), 50) << name;
+    const bool legend = page.find("legend and bill of materials") != std::string::npos;
+    EXPECT_EQ(legend, k == 5) << name;
+    EXPECT_EQ(page.find("<circle") != std::string::npos, !legend) << "registration marks on tiles: " << name;
+    EXPECT_EQ(page.find("id=\"cut-") != std::string::npos, !legend) << name;
   }
-  // 300 x (400 + legend) mm on 190 x 277 mm printable, 15 mm overlap: 2 x 2 pages.
-  EXPECT_EQ(pages, 4);
+  // 300 x 400 mm on 190 x 219 mm tiles (printable area less the footer), 15 mm overlap: 2 x 2 pages, then the legend.
+  EXPECT_EQ(pages, 5);
   // Registration marks sit at the same pattern positions on neighbouring pages,
   // inside the overlap band (x in [175, 190] between columns 1 and 2).
   auto marks = [&](int k) {

@@ -30,7 +30,7 @@ glassgen_module(image PUBLIC glassgen_util PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS}) 
 glassgen_module(color PUBLIC glassgen_cells PRIVATE glassgen_image)     # image:PATH colours
 glassgen_module(raster PUBLIC glassgen_color PRIVATE glassgen_image)    # PNG layers
 glassgen_module(came PUBLIC glassgen_cells)
-glassgen_module(pattern PUBLIC glassgen_cells)
+glassgen_module(pattern PUBLIC glassgen_cells PRIVATE PkgConfig::CAIRO)  # NAME_pattern.pdf
 glassgen_module(pov PUBLIC glassgen_raster glassgen_came)
 glassgen_module(photo PUBLIC glassgen_color glassgen_pattern PRIVATE glassgen_image)
 glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo PRIVATE CLI11::CLI11)

@@ -18,7 +18,7 @@
 
 namespace glassgen {
 
-const char* const kFormats[] = {"bom", "dxf", "inc", "json", "none", "png", "svg", nullptr};
+const char* const kFormats[] = {"bom", "dxf", "inc", "json", "none", "pdf", "png", "svg", nullptr};
 
 namespace {
 
@@ -47,7 +47,7 @@ void AddCoreOptions(CLI::App& cmd, RawCore& r) {
   Opt(cmd, window, "--seed", r.seed, "pattern seed (sites and colours)", "N");
   Opt(cmd, window, "--origin", r.origin, "lattice index of the window's lower-left corner", "I,J");
   Opt(cmd, window, "--tolerance", r.tolerance, "largest chord error of curved outlines, mm", "MM");
-  Opt(cmd, run, "--formats", r.formats, "files to write: comma list of json, png, inc, svg, dxf, ... or none", "LIST");
+  Opt(cmd, run, "--formats", r.formats, "files to write: comma list of json, png, inc, svg, dxf, pdf, bom or none", "LIST");
   cmd.add_option("--threads", r.threads, "worker threads (0: all cores); output does not depend on it")
       ->type_name("N")->capture_default_str()->group(run);
   Opt(cmd, run, "--max-cells", r.max_cells, "refuse windows with more cells than this", "N");
@@ -112,14 +112,16 @@ void AddCameOptions(CLI::App& cmd, RawCame& r) {
 }
 
 void AddPatternOptions(CLI::App& cmd, RawPattern& r) {
-  const std::string group = "Cutting patterns (svg, dxf, bom)";
+  const std::string group = "Cutting patterns (svg, dxf, pdf, bom)";
   Opt(cmd, group, "--min-piece", r.min_piece, "flag cut pieces smaller than this, mm^2 (about a 14 mm square)", "MM2");
   Opt(cmd, group, "--min-width", r.min_width, "flag pieces narrower than this, mm (slivers under 1/2\" are nibbled)", "MM");
   Opt(cmd, group, "--min-angle", r.min_angle, "flag pieces with an interior angle under this, degrees (tips snap)", "DEG");
   Opt(cmd, group, "--min-edge", r.min_edge, "flag lead edges shorter than this, mm (near-crossings); auto = --came, 3 if 0", "MM");
   Opt(cmd, group, "--fix-small", r.fix_small, "merge: join pieces under --min-piece to a neighbour when the union stays convex",
       "merge|none");
-  cmd.add_option("--print", r.print, "also write the 1:1 pattern tiled over pages NAME_page_NN.svg")
+  cmd.add_option("--print", r.print,
+                 "tile the 1:1 pattern over pages: NAME_page_NN.svg and, with pdf, NAME_pattern.pdf "
+                 "(pdf without svg: the PDF only)")
       ->type_name("a4|letter")->group(group);
   Opt(cmd, group, "--dxf-version", r.dxf_version,
       "NAME.dxf as AutoCAD 2000 (LWPOLYLINE) or R12 (POLYLINE, old lasers and routers)", "2000|r12");

@@ -170,7 +170,7 @@ Layers RasterizeWindow(const WindowOptions& o, const WindowResults& r) {
 }
 
 bool WantsPattern(const WindowOptions& o) {
-  return o.Wants("svg") || o.Wants("dxf") || o.Wants("bom") || !o.pattern.print.empty();
+  return o.Wants("svg") || o.Wants("dxf") || o.Wants("bom") || o.Wants("pdf") || !o.pattern.print.empty();
 }
 
 // -v: each stage's time on stderr as it ends ("glassgen: NAME: colours 0.012 s").

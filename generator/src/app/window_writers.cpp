@@ -58,7 +58,7 @@ std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowRe
 void WriteWindowFiles(const WindowOptions& o, WindowResults& r, OutputSet& files) {
   const std::string& n = o.core.name;
   if (r.pattern)
-    r.pages = WritePatternFiles(r.layout, *r.pattern, o.pattern, {o.Wants("svg"), o.Wants("dxf"), o.Wants("bom")}, n,
+    r.pages = WritePatternFiles(r.layout, *r.pattern, o.pattern, {o.Wants("svg"), o.Wants("dxf"), o.Wants("bom"), o.Wants("pdf")}, n,
                                 files);
   if (o.Wants("inc")) {
     files.WriteFile(n + ".inc", IncludeFile(n, o.core.command_line, r.layout, WindowIncSections(o, r)));

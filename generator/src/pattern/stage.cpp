@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "pattern/dxf.h"
+#include "pattern/pdf.h"
 #include "pattern/svg.h"
 #include "util/json_writer.h"
 #include "util/output_set.h"
@@ -49,14 +50,22 @@ int WritePatternFiles(const Layout& layout, const Pattern& p, const PatternOptio
     dxf.title = "glassgen " GLASSGEN_VERSION ": " + n + " cutting templates, millimetres";
     out.WriteFile(n + ".dxf", PatternDxf(p.set, dxf));
   }
-  if (o.print.empty()) return 0;
-  auto pages = PrintPages(doc, *FindPaper(o.print));
-  for (size_t k = 0; k < pages.size(); ++k) {
+  const Paper* paper = o.print.empty() ? nullptr : FindPaper(o.print);
+  int pages = 0;
+  if (files.pdf) {
+    const PrintPlan plan = paper ? TiledPlan(doc, *paper) : WholePlan(doc);
+    out.WriteFile(n + "_pattern.pdf", PatternPdf(doc, plan, out.FinalPath(n + "_pattern.pdf")));
+    pages = paper ? static_cast<int>(plan.pages.size()) : 0;
+  }
+  // The page SVGs unless the PDF alone was asked for.
+  if (!paper || (files.pdf && !files.svg)) return pages;
+  auto svg_pages = PrintPages(doc, *paper);
+  for (size_t k = 0; k < svg_pages.size(); ++k) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "_page_%02zu.svg", k + 1);
-    out.WriteFile(n + buf, pages[k]);
+    out.WriteFile(n + buf, svg_pages[k]);
   }
-  return static_cast<int>(pages.size());
+  return static_cast<int>(svg_pages.size());
 }
 
 std::string CuttabilityJson(const Pattern& p, const PatternOptions& o) {

@@ -1,7 +1,7 @@
 // The cutting-pattern stage: pieces, the cuttability report and the bill of
 // materials from the cells and their colours, and the files made of them:
-// NAME.svg, NAME.dxf, NAME_bom.csv (with svg or bom) and, with --print, the
-// tiled pages NAME_page_NN.svg. NAME.json gets "bom", "cuttability" and per
+// NAME.svg, NAME.dxf, NAME_bom.csv (with svg or bom), NAME_pattern.pdf and,
+// with --print, the tiled pages NAME_page_NN.svg. NAME.json gets "bom", "cuttability" and per
 // cell "piece" (number), "cut" (template polygon, on the piece's first cell)
 // and "cut_flags".
 #pragma once
@@ -41,9 +41,11 @@ struct Pattern {
 Pattern BuildPattern(const Layout& layout, const std::vector<std::string>& cell_codes,
                      const std::vector<uint32_t>& cell_colors, const PatternOptions& options);
 
-struct PatternFiles { bool svg = false, dxf = false, bom = false; };
+struct PatternFiles { bool svg = false, dxf = false, bom = false, pdf = false; };
 
 // Stages the pattern's files in `out`; returns the number of --print pages.
+// pdf: NAME_pattern.pdf, tiled with --print, else one 1:1 page; the page
+// SVGs are written with --print unless pdf is asked for without svg.
 int WritePatternFiles(const Layout& layout, const Pattern& pattern, const PatternOptions& options,
                       PatternFiles files, const std::string& name, OutputSet& out);
 

@@ -74,10 +74,6 @@ std::string PathD(const Polygon& poly, const Flip& f, bool exact) {
   return d + " Z";
 }
 
-// Where labels and marks of piece pi go, and how large its text may be.
-Vec2 LabelPoint(const Piece& p) { return Centroid(p.cut.size() >= 3 ? p.cut : p.polygon); }
-double LabelSize(const PieceCut& c) { return std::clamp(c.width * 0.28, 1.2, 7.0); }
-
 // Elements of one layer with their boxes (SVG coordinates), so print pages
 // carry only what they show.
 struct Box {
@@ -158,16 +154,11 @@ Bodies MakeBodies(const PatternDoc& d, const Sheet& s) {
   double y = s.H + 8;
   Box legend_box;
   legend_box.Grow(0, s.H).Grow(s.width, s.height);
+  const std::string sentence = BomSentence(d);
   char buf[400];
-  std::snprintf(buf, sizeof buf,
-                "%s: %d pieces, glass %.4f m2 (order %.4f m2 with %.0f%% waste); lead %.2f m inner H "
-                "(%d x 6 ft), %.2f m border (%d x 6 ft); %d solder joints",
-                d.name.c_str(), bom.pieces, bom.glass_area_mm2 * 1e-6, bom.glass_area_mm2 * 1e-6 * (1 + bom.waste),
-                bom.waste * 100, bom.inner_came_m, bom.inner_lengths, bom.border_came_m, bom.border_lengths,
-                bom.joints);
   b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y) + "\" font-size=\"4\" font-weight=\"bold\">" + Escape(d.name) +
                                " cutting pattern, 1:1 (millimetres)</text>\n");
-  b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y + 6) + "\" font-size=\"2.8\">" + Escape(buf) + "</text>\n");
+  b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y + 6) + "\" font-size=\"2.8\">" + Escape(sentence) + "</text>\n");
   b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y + 11) + "\" font-size=\"2.8\">" + Escape(d.report->Summary()) +
                                "; heart " + Fix(d.heart) + " mm, border came " + Fix(d.border_came) + " mm</text>\n");
   double y0 = s.H + kLegendHead - 4;
@@ -255,80 +246,80 @@ std::string PatternSvg(const PatternDoc& d) {
   return o;
 }
 
-const Paper* FindPaper(const std::string& name) {
-  static const Paper kPapers[] = {{"a4", 210, 297}, {"letter", 215.9, 279.4}};
-  for (const Paper& p : kPapers)
-    if (name == p.name) return &p;
-  return nullptr;
+namespace {
+
+std::string ShapeSvg(const Shape& s) {
+  const std::string stroke =
+      s.stroke > 0 ? " stroke=\"" + Hex(s.color) + "\" stroke-width=\"" + Fix(s.stroke) + "\"" : std::string();
+  auto points = [&](bool close) {
+    std::string d;
+    for (size_t k = 0; k < s.pts.size(); ++k) d += (k ? " L" : "M") + Fix(s.pts[k].x) + "," + Fix(s.pts[k].y);
+    return d + (close ? " Z" : "");
+  };
+  switch (s.kind) {
+    case Shape::kText:
+      return "<text x=\"" + Fix(s.pts[0].x) + "\" y=\"" + Fix(s.pts[0].y) + "\" font-size=\"" + Fix(s.size, 2) + "\"" +
+             (s.bold ? " font-weight=\"bold\"" : "") + (s.centred ? " text-anchor=\"middle\"" : "") + " fill=\"" +
+             Hex(s.color) + "\">" + Escape(s.text) + "</text>\n";
+    case Shape::kLine: return "<path fill=\"none\"" + stroke + " d=\"" + points(false) + "\"/>\n";
+    case Shape::kPolygon:
+      return "<path fill=\"" + (s.fill >= 0 ? Hex(static_cast<uint32_t>(s.fill)) : std::string("none")) + "\"" + stroke +
+             " d=\"" + points(true) + "\"/>\n";
+    case Shape::kCircle:
+      return "<circle cx=\"" + Fix(s.pts[0].x) + "\" cy=\"" + Fix(s.pts[0].y) + "\" r=\"" + Fix(s.size) +
+             "\" fill=\"none\"" + stroke + "/>\n";
+    case Shape::kFrame: {
+      // Outer edge exactly at the corners: an even-odd ring, not a centred stroke.
+      const Vec2 a = s.pts[0], b = s.pts[1];
+      const double w = s.size;
+      auto rect = [](Vec2 p, Vec2 q) {
+        return "M" + Fix(p.x) + "," + Fix(p.y) + " H" + Fix(q.x) + " V" + Fix(q.y) + " H" + Fix(p.x) + " Z";
+      };
+      return "<path id=\"" + s.id + "\" fill=\"" + Hex(s.color) + "\" fill-rule=\"evenodd\" d=\"" + rect(a, b) + " " +
+             rect({a.x + w, a.y + w}, {b.x - w, b.y - w}) + "\"/>\n";
+    }
+  }
+  return "";
 }
+
+std::string ShapesSvg(const std::vector<Shape>& shapes) {
+  std::string o;
+  for (const Shape& s : shapes) o += ShapeSvg(s);
+  return o;
+}
+
+}  // namespace
 
 std::vector<std::string> PrintPages(const PatternDoc& d, const Paper& paper) {
   const Sheet s = MakeSheet(d);
   const Bodies b = MakeBodies(d, s);
-  const double pw = paper.width - 2 * kPageMargin, ph = paper.height - 2 * kPageMargin;
-  const double sx = pw - kPageOverlap, sy = ph - kPageOverlap;
-  const int cols = std::max(1, static_cast<int>(std::ceil((s.width - kPageOverlap) / sx - 1e-9)));
-  const int rows = std::max(1, static_cast<int>(std::ceil((s.height - kPageOverlap) / sy - 1e-9)));
-  const int total = rows * cols;
+  const PrintPlan plan = TiledPlan(d, paper);
   std::vector<std::string> pages;
-  auto cross = [](double x, double y) {
-    return "<circle cx=\"" + Fix(x) + "\" cy=\"" + Fix(y) + "\" r=\"3\"/><path d=\"M" + Fix(x - 6) + "," + Fix(y) +
-           " L" + Fix(x + 6) + "," + Fix(y) + " M" + Fix(x) + "," + Fix(y - 6) + " L" + Fix(x) + "," + Fix(y + 6) +
-           "\"/>\n";
-  };
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) {
-      const int number = r * cols + c + 1;
-      const double x0 = c * sx, y0 = r * sy;  // pattern coordinates of the page's printable corner
-      std::string o = kHead;
-      o += "width=\"" + Fix(paper.width, 4) + "mm\" height=\"" + Fix(paper.height, 4) + "mm\" viewBox=\"0 0 " +
-           Fix(paper.width, 4) + " " + Fix(paper.height, 4) + "\">\n";
-      o += kNamedView;
-      o += "<defs><clipPath id=\"area\"><rect x=\"" + Fix(kPageMargin) + "\" y=\"" + Fix(kPageMargin) +
-           "\" width=\"" + Fix(pw) + "\" height=\"" + Fix(ph) + "\"/></clipPath></defs>\n";
-      const std::string shift = "<g transform=\"translate(" + Fix(kPageMargin - x0, 4) + "," +
-                                Fix(kPageMargin - y0, 4) + ")\">\n";
+  for (const PlanPage& p : plan.pages) {
+    std::string o = kHead;
+    o += "width=\"" + Fix(plan.width, 4) + "mm\" height=\"" + Fix(plan.height, 4) + "mm\" viewBox=\"0 0 " +
+         Fix(plan.width, 4) + " " + Fix(plan.height, 4) + "\">\n";
+    o += kNamedView;
+    if (p.kind != PlanPage::kLegend) {
+      const Vec2 size = p.view1 - p.view0;
+      o += "<defs><clipPath id=\"area\"><rect x=\"" + Fix(p.at.x) + "\" y=\"" + Fix(p.at.y) + "\" width=\"" +
+           Fix(size.x) + "\" height=\"" + Fix(size.y) + "\"/></clipPath></defs>\n";
+      const std::string shift = "<g transform=\"translate(" + Fix(p.at.x - p.view0.x, 4) + "," +
+                                Fix(p.at.y - p.view0.y, 4) + ")\">\n";
       auto clipped = [&](const std::string& body) { return shift + body + "</g>\n"; };
       const std::string clip = " clip-path=\"url(#area)\"";
       Box view;
-      view.Grow(x0, y0).Grow(x0 + pw, y0 + ph);
+      view.Grow(p.view0.x, p.view0.y).Grow(p.view1.x, p.view1.y);
       o += Layer("cartoon", "cartoon", clip + kCartoonStyle(d), clipped(b.cartoon.In(view)));
       o += Layer("cut", "cut", clip + kCutStyle, clipped(b.cut.In(view)));
       o += Layer("labels", "labels", clip + kTextStyle, clipped(b.labels.In(view)));
-      o += Layer("legend", "legend", clip + kLegendStyle, clipped(b.legend.In(view)));
       o += Layer("warnings", "warnings", clip + kTextStyle, clipped(b.warnings.In(view)));
-      // Registration marks at the centre of each overlap band this page shares.
-      std::string marks;
-      const double half = 0.5 * kPageOverlap;
-      const double ys[] = {y0 + 20, y0 + 0.5 * ph, y0 + ph - 20}, xs[] = {x0 + 20, x0 + 0.5 * pw, x0 + pw - 20};
-      for (int band : {c, c + 1})
-        if (band > 0 && band < cols)
-          for (double yy : ys) marks += cross(band * sx + half, yy);
-      for (int band : {r, r + 1})
-        if (band > 0 && band < rows)
-          for (double xx : xs) marks += cross(xx, band * sy + half);
-      o += Layer("registration", "registration", clip + " fill=\"none\" stroke=\"#0000ff\" stroke-width=\"0.2\"",
-                 clipped(marks));
-      // Page furniture in page coordinates: overlap edges, test square, page number.
-      std::string page;
-      page += "<rect x=\"" + Fix(kPageMargin) + "\" y=\"" + Fix(kPageMargin) + "\" width=\"" + Fix(pw) +
-              "\" height=\"" + Fix(ph) + "\" fill=\"none\" stroke=\"#808080\" stroke-width=\"0.2\"/>\n";
-      const double qx = paper.width - kPageMargin - 55, qy = paper.height - kPageMargin - 55;
-      page += "<rect id=\"test-square\" x=\"" + Fix(qx) + "\" y=\"" + Fix(qy) +
-              "\" width=\"50\" height=\"50\" fill=\"none\" stroke=\"#0000ff\" stroke-width=\"0.3\"/>\n";
-      page += "<text x=\"" + Fix(qx + 25) + "\" y=\"" + Fix(qy + 27) +
-              "\" font-size=\"4\" text-anchor=\"middle\" fill=\"#0000ff\">50 mm</text>\n";
-      char buf[300];
-      std::snprintf(buf, sizeof buf,
-                    "%s page %02d of %d (row %d, column %d), 1:1: the blue square must measure 50 mm; overlap %g mm, "
-                    "align the blue marks",
-                    d.name.c_str(), number, total, r + 1, c + 1, kPageOverlap);
-      page += "<text x=\"" + Fix(kPageMargin) + "\" y=\"" + Fix(kPageMargin - 3) + "\" font-size=\"3.2\">" +
-              Escape(buf) + "</text>\n";
-      o += Layer("page", "page", " font-family=\"sans-serif\" fill=\"#000000\"", page);
-      o += "</svg>\n";
-      pages.push_back(std::move(o));
+      o += Layer("registration", "registration", clip, clipped(ShapesSvg(p.marks)));
     }
+    o += Layer("page", "page", " font-family=\"sans-serif\"", ShapesSvg(p.furniture));
+    o += "</svg>\n";
+    pages.push_back(std::move(o));
+  }
   return pages;
 }
 

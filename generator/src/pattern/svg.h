@@ -18,40 +18,16 @@
 #include <string>
 #include <vector>
 
-#include "pattern/bom.h"
-#include "pattern/cuttability.h"
-#include "pattern/pieces.h"
+#include "pattern/print_plan.h"
 
 namespace glassgen {
 
-struct PatternDoc {
-  const Layout* layout = nullptr;
-  const PieceSet* set = nullptr;
-  const CutReport* report = nullptr;
-  const Bom* bom = nullptr;
-  std::vector<std::string> codes;  // per piece
-  std::vector<uint32_t> colors;    // per piece, sRGB
-  std::string name = "Window";
-  double heart = 1.6, border_came = 12.7;
-};
-
 std::string PatternSvg(const PatternDoc& doc);
 
-struct Paper {
-  const char* name;
-  double width, height;  // mm, portrait
-};
-// "a4" or "letter"; nullptr when unknown.
-const Paper* FindPaper(const std::string& name);
-
-constexpr double kPageMargin = 10;   // mm, unprinted edge
-constexpr double kPageOverlap = 15;  // mm, shared by neighbouring pages
-
-// The pattern tiled over pages: printable area (paper minus margins), pages
-// overlapping by kPageOverlap, row-major from the top-left. Each page has the
-// cartoon, cut, labels, warnings and legend layers clipped to its area,
-// registration marks at the same pattern positions on both pages of each
-// overlap, a 50 mm test square and its page number.
+// The pattern tiled over pages as TiledPlan (print_plan.h) lays them out:
+// tile pages with the cartoon, cut, labels and warnings layers clipped to
+// their content area, a registration layer and a page layer (test square,
+// page map, page number); then the legend pages.
 std::vector<std::string> PrintPages(const PatternDoc& doc, const Paper& paper);
 
 }  // namespace glassgen
