@@ -190,8 +190,10 @@ int CheckTiled(const std::string& pdf, const PaperCase& paper, const std::string
   for (size_t k = 0; k < pages.size(); ++k) {
     const int n = static_cast<int>(k) + 1;
     SCOPED_TRACE("page " + std::to_string(n));
-    EXPECT_NEAR(pages[k].w, paper.w, 0.05);
-    EXPECT_NEAR(pages[k].h, paper.h, 0.05);
+    // The plan may turn the paper (fewer pages); all pages alike.
+    EXPECT_NEAR(std::min(pages[k].w, pages[k].h), paper.w, 0.05);
+    EXPECT_NEAR(std::max(pages[k].w, pages[k].h), paper.h, 0.05);
+    EXPECT_EQ(pages[k].w, pages[0].w);
     const Image im = Raster(pdf, n, kCoarseDpi, dir);
     const Square sq = MeasureSquare(pdf, n, im, dir);
     EXPECT_TRUE(sq.found);
@@ -199,7 +201,8 @@ int CheckTiled(const std::string& pdf, const PaperCase& paper, const std::string
     EXPECT_NEAR(sq.h, 50.0, 0.1);
     EXPECT_EQ(sq.ink_inside, 0) << "nothing printed inside the square";
     EXPECT_GE(sq.x_mm, 9.9) << "inside the printable area";
-    EXPECT_LE(sq.y_mm + 50, paper.h - 9.9);
+    EXPECT_LE(sq.y_mm + 50, pages[k].h - 9.9);
+    EXPECT_LE(sq.x_mm + 50, pages[k].w - 9.9);
     std::printf("  %s page %d: square %.3f x %.3f mm\n", paper.paper, n, sq.w, sq.h);
     const std::string text = PageText(pdf, n);
     const bool is_legend = text.find("legend and bill of materials") != std::string::npos;
@@ -251,6 +254,12 @@ TEST_P(PdfLancet, EveryPageHasCutLinesAndASquare) {
   const int legend = CheckTiled(pdf, paper, dir.path());
   const int pages = static_cast<int>(Pages(pdf).size());
   std::printf("  %s: %d pages (%d legend)\n", paper.paper, pages, legend);
+  // Before the print plan: letter 18 pages (3 of them legend fragments without
+  // a cut line), A4 15 (the last a cut-off legend fragment). Now letter 20
+  // tiles (the test square's footer costs a row) and A4 14 (landscape), each
+  // plus one whole legend page.
+  EXPECT_LE(pages, std::string(paper.paper) == "a4" ? 15 : 21);
+  EXPECT_EQ(legend, 1);
   // The SVG pages follow the same plan.
   EXPECT_EQ(SvgPages(dir.path(), "Lancet"), pages);
   for (int k = 1; k <= pages; ++k) {

@@ -137,18 +137,34 @@ double PlaceLegend(const LegendText& t, Vec2 at, double w, double h, LegendCurso
 }
 
 // ---- Footer: the test square and how to use it.
-void AddTestSquare(Vec2 at, std::vector<Shape>& out) {
+void AddTestSquare(Vec2 at, Vec2 text, std::vector<Shape>& out) {
   Shape s;
   s.kind = Shape::kFrame, s.pts = {at, {at.x + kTestSquare, at.y + kTestSquare}}, s.size = 0.5;
   s.color = kSquareBlue, s.id = "test-square";
   out.push_back(s);
-  const double x = at.x + kTestSquare + 4;
-  out.push_back(Text({x, at.y + 5}, 3.2, "50 mm test square", true));
+  out.push_back(Text({text.x, text.y + 5}, 3.2, "50 mm test square", true));
   const char* lines[] = {"Print at actual size", "(100 %, not fit to page).", "The blue frame must",
                          "measure 50 mm outside,", "both ways."};
-  double y = at.y + 11;
-  for (const char* l : lines) out.push_back(Text({x, y}, 2.8, l)), y += 4;
+  double y = text.y + 11;
+  for (const char* l : lines) out.push_back(Text({text.x, y}, 2.8, l)), y += 4;
 }
+
+// The paper in one orientation, with the footer as a band below the content
+// area or as a column to its right.
+struct Sheet {
+  double w = 0, h = 0;
+  bool column = false;
+  Vec2 Area() const {
+    return column ? Vec2{w - 2 * kPageMargin - kFooter, h - 2 * kPageMargin} : Vec2{w - 2 * kPageMargin, h - 2 * kPageMargin - kFooter};
+  }
+  Vec2 Square() const {
+    return column ? Vec2{w - kPageMargin - kFooter + 4, kPageMargin} : Vec2{kPageMargin, h - kPageMargin - kFooter + 4};
+  }
+  Vec2 TextAt() const { return column ? Square() + Vec2{0, kTestSquare + 4} : Square() + Vec2{kTestSquare + 4, 0}; }
+  Vec2 Map0() const { return column ? Square() + Vec2{0, kTestSquare + 40} : Square() + Vec2{kTestSquare + 50, 0}; }
+  Vec2 Map1() const { return column ? Vec2{w - kPageMargin, h - kPageMargin} : Vec2{w - kPageMargin, h - kPageMargin - 2}; }
+  void AddFooter(std::vector<Shape>& out) const { AddTestSquare(Square(), TextAt(), out); }
+};
 
 // Registration mark: a circle and a cross at pattern position p.
 void AddMark(Vec2 page_p, std::vector<Shape>& out) {
@@ -191,15 +207,14 @@ void AddMap(const PatternDoc& d, const Grid& g, int here, Vec2 b0, Vec2 b1, std:
     }
 }
 
-PlanPage TilePage(const PatternDoc& d, const Paper& paper, const Grid& g, int r, int c, int total) {
+PlanPage TilePage(const PatternDoc& d, const Sheet& sheet, const Grid& g, int r, int c, int total) {
   PlanPage p;
   p.kind = PlanPage::kTile, p.row = r, p.col = c;
   p.view0 = g.View0(r, c), p.view1 = {p.view0.x + g.area_w, p.view0.y + g.area_h};
   p.at = {kPageMargin, kPageMargin};
   const int here = g.page[r * g.cols + c];
   auto& f = p.furniture;
-  AddMap(d, g, here, {kPageMargin + kTestSquare + 50, paper.height - kPageMargin - kFooter + 4},
-         {paper.width - kPageMargin, paper.height - kPageMargin - 2}, f);
+  AddMap(d, g, here, sheet.Map0(), sheet.Map1(), f);
   f.push_back(Poly(RectPoly(p.at, {p.at.x + g.area_w, p.at.y + g.area_h}), 0.2, kGrey));
   char buf[300];
   std::snprintf(buf, sizeof buf, "%s page %d of %d (row %d, column %d), 1:1 mm; overlap %g mm: align the green marks",
@@ -215,7 +230,7 @@ PlanPage TilePage(const PatternDoc& d, const Paper& paper, const Grid& g, int r,
   for (int dr : {0, 1})
     if (g.Printed(r - 1 + 2 * dr, c))
       for (double x : xs) AddMark({x, (r + dr) * g.sy - kBleed + half}, p.marks);
-  AddTestSquare({kPageMargin, paper.height - kPageMargin - kFooter + 4}, f);
+  sheet.AddFooter(f);
   return p;
 }
 
@@ -243,15 +258,17 @@ std::string BomSentence(const PatternDoc& d) {
   return buf;
 }
 
-PrintPlan TiledPlan(const PatternDoc& d, const Paper& paper) {
+namespace {
+
+PrintPlan PlanOnSheet(const PatternDoc& d, const Sheet& sheet) {
   const double W = d.layout->outline.width + 2 * kBleed, H = d.layout->outline.height + 2 * kBleed;
   Grid g;
-  g.area_w = paper.width - 2 * kPageMargin, g.area_h = paper.height - 2 * kPageMargin - kFooter;
+  g.area_w = sheet.Area().x, g.area_h = sheet.Area().y;
   g.sx = g.area_w - kPageOverlap, g.sy = g.area_h - kPageOverlap;
   g.cols = std::max(1, static_cast<int>(std::ceil((W - kPageOverlap) / g.sx - 1e-9)));
   g.rows = std::max(1, static_cast<int>(std::ceil((H - kPageOverlap) / g.sy - 1e-9)));
   PrintPlan plan;
-  plan.width = paper.width, plan.height = paper.height, plan.rows = g.rows, plan.cols = g.cols;
+  plan.width = sheet.w, plan.height = sheet.h, plan.rows = g.rows, plan.cols = g.cols;
   int tiles = 0;
   for (int r = 0; r < g.rows; ++r)
     for (int c = 0; c < g.cols; ++c) {
@@ -273,13 +290,13 @@ PrintPlan TiledPlan(const PatternDoc& d, const Paper& paper) {
     PlanPage p;
     p.kind = PlanPage::kLegend, p.at = {kPageMargin, kPageMargin};
     PlaceLegend(legend, p.at, g.area_w, g.area_h, cur, p.furniture);
-    AddTestSquare({kPageMargin, paper.height - kPageMargin - kFooter + 4}, p.furniture);
+    sheet.AddFooter(p.furniture);
     legend_pages.push_back(std::move(p));
   }
   const int total = tiles + static_cast<int>(legend_pages.size());
   for (int r = 0; r < g.rows; ++r)
     for (int c = 0; c < g.cols; ++c)
-      if (g.Printed(r, c)) plan.pages.push_back(TilePage(d, paper, g, r, c, total));
+      if (g.Printed(r, c)) plan.pages.push_back(TilePage(d, sheet, g, r, c, total));
   for (size_t k = 0; k < legend_pages.size(); ++k) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "%s page %d of %d: legend and bill of materials", d.name.c_str(),
@@ -288,6 +305,20 @@ PrintPlan TiledPlan(const PatternDoc& d, const Paper& paper) {
     plan.pages.push_back(std::move(legend_pages[k]));
   }
   return plan;
+}
+
+}  // namespace
+
+// Portrait or landscape, footer below or beside: whichever needs the fewest
+// pages (the first of equals, portrait with the footer below preferred).
+PrintPlan TiledPlan(const PatternDoc& d, const Paper& paper) {
+  PrintPlan best;
+  for (const Sheet& sheet : {Sheet{paper.width, paper.height, false}, Sheet{paper.width, paper.height, true},
+                             Sheet{paper.height, paper.width, false}, Sheet{paper.height, paper.width, true}}) {
+    PrintPlan plan = PlanOnSheet(d, sheet);
+    if (best.pages.empty() || plan.pages.size() < best.pages.size()) best = std::move(plan);
+  }
+  return best;
 }
 
 PrintPlan WholePlan(const PatternDoc& d) {
@@ -301,7 +332,7 @@ PrintPlan WholePlan(const PatternDoc& d) {
   p.view0 = {-reach, -reach}, p.view1 = {W + reach, H + reach};
   p.at = {kPageMargin - reach, kPageMargin - reach};
   const double footer = kPageMargin + H + 4;
-  AddTestSquare({kPageMargin, footer}, p.furniture);
+  AddTestSquare({kPageMargin, footer}, {kPageMargin + kTestSquare + 4, footer}, p.furniture);
   LegendCursor cur;
   const double legend_h = PlaceLegend(legend, {kPageMargin, footer + kTestSquare + 6}, content_w, 1e9, cur, p.furniture);
   char buf[300];

@@ -7,10 +7,12 @@
 // is millimetres from the paper's top-left corner, y down.
 //
 // Every page (tiled or the 1:1 page) keeps kPageMargin unprinted on each
-// side and has a footer band of kFooter below its content area holding the
+// side and has a footer of kFooter beside its content area holding the
 // 50 mm test square, its instructions and, on tiles, the page map. So the
 // square is never on the pattern and no registration mark can fall in it.
 // Tiled pages:
+//   - portrait or landscape, the footer a band below the content or a
+//     column right of it: whichever of the four needs the fewest pages;
 //   - tiles of the content area, neighbours overlapping by kPageOverlap,
 //     row-major from the top-left; a tile is skipped when its share (the
 //     tile less half of each overlap) meets no cut template: no page
@@ -85,7 +87,7 @@ struct PrintPlan {
   std::vector<PlanPage> pages;
 };
 
-// The pattern tiled over `paper`, then the legend pages.
+// The pattern tiled over `paper` (width, height: the chosen orientation), then the legend pages.
 PrintPlan TiledPlan(const PatternDoc& doc, const Paper& paper);
 // One page at 1:1 holding the whole pattern, the test square and the legend.
 PrintPlan WholePlan(const PatternDoc& doc);
