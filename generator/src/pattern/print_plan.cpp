@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "util/error.h"
+
 namespace glassgen {
 namespace {
 
@@ -289,7 +291,9 @@ PrintPlan PlanOnSheet(const PatternDoc& d, const Sheet& sheet) {
   for (LegendCursor cur; !cur.Done(legend);) {
     PlanPage p;
     p.kind = PlanPage::kLegend, p.at = {kPageMargin, kPageMargin};
+    const LegendCursor before = cur;
     PlaceLegend(legend, p.at, g.area_w, g.area_h, cur, p.furniture);
+    GLASSGEN_CHECK(cur.line > before.line || cur.glass > before.glass);  // every page takes a row
     sheet.AddFooter(p.furniture);
     legend_pages.push_back(std::move(p));
   }
