@@ -2,7 +2,9 @@
 // mode into a temp dir and checks that the report, its headline table and
 // its plots were written. Never checks timings (the machine is shared).
 // The other engineers' benchmark sections are skipped (BENCH_SKIP=others)
-// to keep this test under a minute; `make bench` runs them.
+// to keep this test short; `make bench` runs them. QUICK renders at
+// thumbnail sizes (the report's structure, tables and plots are what is
+// checked here, not its numbers).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -47,7 +49,23 @@ TEST(BenchQuick, WritesReportAndPlots) {
   EXPECT_NE(report.find("| 1e5 |"), std::string::npos);
   EXPECT_EQ(report.find("| NO |"), std::string::npos) << "glassgen and CGAL disagree";
   EXPECT_EQ(report.find("failed:"), std::string::npos) << report;
-  for (const char* png : {"cells_throughput.png", "scaling.png", "crackle_flat.png"})
+  // Every section that QUICK runs was measured, each with its plots and
+  // pictures (QUICK renders them small: the checks do not depend on size).
+  for (const char* section : {"## 0. Against minimal CGAL", "## 6. Scaling", "## 2. Image-map resolution",
+                              "## 3. Antialiasing and quality presets", "## 5. What a POV-Ray user writes instead",
+                              "## Photo windows"})
+    EXPECT_NE(report.find(section), std::string::npos) << section;
+  const size_t skipped = report.find("## others\n\nnot measured: skipped");
+  EXPECT_NE(skipped, std::string::npos) << report;
+  EXPECT_EQ(report.find("not measured:"), skipped + 11) << "only the skipped section may be unmeasured\n" << report;
+  EXPECT_EQ(report.find("not measured:", skipped + 12), std::string::npos) << report;
+  for (const char* png : {"cells_throughput.png", "scaling.png", "crackle_flat.png", "crackle_lit.png", "ours_lit.png",
+                          "ours_lead_geometry.png", "map_resolution.png", "map_classes.png", "quality.png",
+                          "photo.png"}) {
+    EXPECT_TRUE(IsPng(out + "/" + png)) << png;
+    EXPECT_NE(report.find("(" + std::string(png) + ")"), std::string::npos) << png << " is not in the report";
+  }
+  for (const char* png : {"pane_reference.png", "pane_final_small.png", "pane_draft_small.png"})
     EXPECT_TRUE(IsPng(out + "/" + png)) << png;
   // The printed headline is the report's.
   EXPECT_NE(log.find("| cells | glassgen 1 thread"), std::string::npos);

@@ -97,9 +97,9 @@ def sections(A, H, run, timed, povray, glassgen_run, table, gnuplot, write_dat, 
     work = os.path.join(A.out, "work", "render")
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    rw, rh = (160, 120) if A.quick else (640, 480)
+    rw, rh = (96, 72) if A.quick else (640, 480)
     P = max(1, round(frac * rw))
-    ks = [0.5, 2, 8] if A.quick else [0.5, 1, 2, 4, 8]
+    ks = [2, 8] if A.quick else [0.5, 1, 2, 4, 8]  # QUICK: the default and one finer map, still a line per plot
     interps = [0] if A.quick else [0, 2, 3, 4]
     iname = {0: "none", 2: "2 bilinear", 3: "3 bicubic", 4: "4 normalized"}
     say("bench: map resolution: pane %dx%d, k = %s texels/px, interpolate %s" % (rw, rh, ks, interps))
@@ -205,7 +205,7 @@ def section_quality(A, H, run, povray, glassgen_run, table, gnuplot, write_dat, 
     qdir = os.path.join(A.root, "scenes", "quality")
     if not all(os.path.exists(os.path.join(qdir, q + ".ini")) for q in ("draft", "preview", "final")):
         return "## 3. Antialiasing and quality presets\n\nnot measured: scenes/quality/{draft,preview,final}.ini missing.\n\n"
-    rw, rh = (120, 90) if A.quick else (320, 240)
+    rw, rh = (64, 48) if A.quick else (320, 240)
     P = max(1, round(0.6 * rw))
     d = os.path.join(work, "quality")
     os.makedirs(d, exist_ok=True)

@@ -134,10 +134,6 @@ def machine():
     except Exception:
         rev = "?"
     try:
-        _, pv, _, _ = run(["povray", "--version"], timeout=10, check=False)
-    except Exception:
-        pv = ""
-    try:
         _, pv, pe, _ = run(["povray", "--version"], timeout=10, check=False)
         pv = (pv or "") + (pe or "")
     except Exception:
@@ -380,7 +376,7 @@ def section_crackle(H):
     os.makedirs(work)
     src = os.path.join(ARGS.root, "generator", "bench", "crackle", "crackle.pov")
     shutil.copy(src, work)
-    ppm = 1.0 if ARGS.quick else 1.5
+    ppm = 0.5 if ARGS.quick else 1.5
     W, H_, cell, came, lead_t = 600, 900, 50, 6.35, 0.10
     decl = ["Declare=Pane_W=%d" % W, "Declare=Pane_H=%d" % H_, "Declare=Cell=%d" % cell, "Declare=Lead_T=%g" % lead_t]
     say("bench: crackle anchor vs glassgen (lead width, trace time)")
@@ -388,7 +384,7 @@ def section_crackle(H):
     povray("crackle.pov", work, "crackle_flat.png", mw, mh, ["-A", "+WT2", "Declare=Measure=1"] + decl)
     shutil.copy(os.path.join(work, "crackle_flat.png"), os.path.join(ARGS.out, "crackle_flat.png"))
     crk = lead_width(["--image", os.path.join(work, "crackle_flat.png"), "--px-per-mm", "%g" % ppm, "--lead-below", "0.35"])
-    rw, rh = (200, 300) if ARGS.quick else (640, 960)
+    rw, rh = (100, 150) if ARGS.quick else (640, 960)
     gg_args = ["--size", "%dx%d" % (W, H_), "--cell", str(cell), "--came", "%g" % came, "--threads", "1"]
     helptext = run([os.path.join(ARGS.build, "bin", "glassgen"), "window", "--help"], timeout=30)[1]
     layers = "--max-screen-px" in helptext
