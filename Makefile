@@ -33,11 +33,11 @@ TILES_PACKAGES  := parallel rsync openssh-client openimageio-tools ffmpeg time
 BENCH_PACKAGES  := libbenchmark-dev gnuplot-nox time python3 python3-numpy
 # The photo bench (generator/bench/photo_bench.py): sample photos, SLIC, Canny.
 BENCH_PACKAGES  += python3-skimage
-# The suite: GoogleTest; readers the tests check outputs with (rsvg, xmllint;
+# The suite: GoogleTest; libpng (tests/support reads PNGs with it); readers the tests check outputs with (rsvg, xmllint;
 # tests/pattern_test.cpp checks that Inkscape reads NAME.svg's layers); sshd
 # and Slurm (munge, slurmctld, slurmd) for the tests that start a loopback
 # sshd and a private one-node cluster; bench_quick_test runs the bench.
-TEST_PACKAGES   := libgtest-dev googletest librsvg2-bin libxml2-utils inkscape openssh-server slurm-wlm \
+TEST_PACKAGES   := libgtest-dev googletest libpng-dev librsvg2-bin libxml2-utils inkscape openssh-server slurm-wlm \
   $(TILES_PACKAGES) $(BENCH_PACKAGES)
 # DXF: tests/dxf_test.cpp reads NAME.dxf back with ezdxf, Debian's (0.18) and
 # 1.4 from PyPI in $(BUILD)/venv (the venv needs python3-venv); the print PDF

@@ -9,7 +9,7 @@ include(GoogleTest)
 # Slurm). A binary is labelled by the list it is in; suites named in
 # GLASSGEN_CLI_SUITES inside a unit binary run the command and are labelled cli.
 set(GLASSGEN_UNIT_TESTS cells_test colors_test layers_test came_test pattern_test fuzz_regression_test
-  fast_cells_test subdivision_test photo_test)
+  fast_cells_test subdivision_test photo_test image_support_test)
 set(GLASSGEN_CLI_TESTS bad_input_test determinism_test signal_test verify_cli_test bench_quick_test dxf_test
   reentrant_test image_io_test shared_vertices_test photo_cli_test)
 set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test pov_library_test)
@@ -23,13 +23,21 @@ set(GLASSGEN_COST_render 5)
 set(GLASSGEN_COST_cluster 5)
 
 # Helpers every test may use (tests/support/): images, subprocesses, scratch folders, files.
+# OpenImageIO only in libglassgen_test_image.so, opened on first use (PNGs are
+# read with libpng): mapping it costs ~0.4 s CPU per process (support/image.h).
+add_library(glassgen_test_image MODULE ${CMAKE_CURRENT_SOURCE_DIR}/support/oiio/image_oiio.cpp)
+target_include_directories(glassgen_test_image PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glassgen_test_image PRIVATE PkgConfig::OIIO)
 file(GLOB GLASSGEN_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(glassgen_test_support STATIC ${GLASSGEN_TEST_SUPPORT})
 target_include_directories(glassgen_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glassgen_test_support PUBLIC GTest::gtest PkgConfig::OIIO)
+find_package(PNG REQUIRED)  # PNGs are read with libpng (support/png_read.h)
+target_link_libraries(glassgen_test_support PUBLIC GTest::gtest PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
 target_compile_definitions(glassgen_test_support PUBLIC
   GLASSGEN_BIN="$<TARGET_FILE:glassgen>"
-  GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  PRIVATE GLASSGEN_TEST_IMAGE_LIB="$<TARGET_FILE:glassgen_test_image>")
+add_dependencies(glassgen_test_support glassgen_test_image)
 
 # What a unit test links: its folder's library (and what it reads files
 # with). Tests not listed (the black-box ones run bin/glassgen) get the
@@ -37,14 +45,16 @@ target_compile_definitions(glassgen_test_support PUBLIC
 set(cells_test_LIBS glassgen_cells)
 set(subdivision_test_LIBS glassgen_geom)
 set(came_test_LIBS glassgen_came)
-set(colors_test_LIBS glassgen_color PkgConfig::OIIO nlohmann_json::nlohmann_json)
-set(layers_test_LIBS glassgen_raster PkgConfig::OIIO nlohmann_json::nlohmann_json)
-set(pattern_test_LIBS glassgen_pattern PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(colors_test_LIBS glassgen_color nlohmann_json::nlohmann_json)
+set(layers_test_LIBS glassgen_raster nlohmann_json::nlohmann_json)
+set(pattern_test_LIBS glassgen_pattern nlohmann_json::nlohmann_json)
 set(photo_test_LIBS glassgen_photo)
-set(pane_render_test_LIBS glassgen_came glassgen_layout PkgConfig::OIIO nlohmann_json::nlohmann_json)
-set(texture_render_test_LIBS glassgen_color PkgConfig::OIIO nlohmann_json::nlohmann_json)
+set(pane_render_test_LIBS glassgen_came glassgen_layout nlohmann_json::nlohmann_json)
+set(texture_render_test_LIBS glassgen_color nlohmann_json::nlohmann_json)
 set(fuzz_regression_test_LIBS glassgen_app)
 set(reentrant_test_LIBS glassgen_app)
+set(tiles_test_LIBS glassgen_image)  # its PNG writer for the scene's map
+set(image_support_test_LIBS "")  # tests/support alone
 
 # Suites that run as ONE ctest test each (named after the suite): tables
 # whose rows take milliseconds in-process, where a process per row (~0.25 s
@@ -62,7 +72,7 @@ foreach(src ${GLASSGEN_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   if(NOT DEFINED ${name}_LIBS)
-    set(${name}_LIBS glassgen_app PkgConfig::OIIO nlohmann_json::nlohmann_json)
+    set(${name}_LIBS glassgen_app nlohmann_json::nlohmann_json)
   endif()
   target_link_libraries(${name} PRIVATE ${${name}_LIBS} glassgen_test_support GTest::gtest_main)
   # bin/glassgen, and bin/libglassgen_image.so that it (and in-process image reading) loads on first use.

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <map>
 
-#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include "color/colors.h"
@@ -244,9 +243,9 @@ TEST(Colors, ImageMeanColourPerCell) {
     }
   glassgen_test::Scratch scratch("colors_image");
   const std::string path = scratch / "image.png";
-  auto out = OIIO::ImageOutput::create(path);
-  ASSERT_TRUE(out && out->open(path, OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8)));
-  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()) && out->close());
+  ASSERT_TRUE(glassgen_test::WriteImage(path, w, h, 3, glassgen_test::Stored::kUint8, [&](int x, int y, int c) {
+    return px[static_cast<size_t>(y * w + x) * 3 + static_cast<size_t>(c)] / 255.0f;
+  }));
   Layout layout = MakeLayout(400, 200, 25, 3);  // image stretched 2x over the window
   ColorOptions o;
   o.source = ColorSource::Image, o.image_path = path;

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <sstream>
 
-#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include "color/colors.h"
@@ -394,18 +393,17 @@ TEST(LayersCli, WritesFourLayersJsonAndInclude) {
   EXPECT_EQ(im.at("width").get<int>(), 200);
   EXPECT_DOUBLE_EQ(im.at("px_per_mm").get<double>(), 300.0 / 360);
   for (const char* layer : {"color", "filter", "lead", "id"}) {
-    auto in = OIIO::ImageInput::open(dir + "/Lc_" + std::string(layer) + ".png");
-    ASSERT_TRUE(in) << layer;
-    const OIIO::ImageSpec& s = in->spec();
-    EXPECT_EQ(s.width, 200);
-    EXPECT_EQ(s.height, 300);
-    EXPECT_EQ(s.nchannels, std::string(layer) == "color" ? 3 : 1) << layer;
-    EXPECT_EQ(s.format, std::string(layer) == "id" ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8) << layer;
+    const glassgen_test::Image s = glassgen_test::ReadImage(dir + "/Lc_" + std::string(layer) + ".png");
+    ASSERT_TRUE(s.ok()) << layer << ": " << s.error;
+    EXPECT_EQ(s.w, 200);
+    EXPECT_EQ(s.h, 300);
+    EXPECT_EQ(s.nc, std::string(layer) == "color" ? 3 : 1) << layer;
+    EXPECT_EQ(s.format, std::string(layer) == "id" ? "uint16" : "uint8") << layer;
     if (std::string(layer) == "id") {
-      std::vector<uint16_t> px(200 * 300);
-      ASSERT_TRUE(in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT16, px.data()));
+      const std::vector<int> px = s.Ints();
+      ASSERT_EQ(px.size(), 200u * 300u);
       EXPECT_EQ(px[0], 0);  // top-left corner is outside the arch
-      EXPECT_EQ(*std::max_element(px.begin(), px.end()), j.at("cells").size());
+      EXPECT_EQ(*std::max_element(px.begin(), px.end()), static_cast<int>(j.at("cells").size()));
       EXPECT_GT(px[299 * 200 + 100], 0);  // bottom middle is glass
     }
   }

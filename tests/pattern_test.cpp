@@ -18,7 +18,6 @@
 #include <set>
 #include <sstream>
 
-#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include "pattern/bom.h"
@@ -653,13 +652,15 @@ void CheckColoursAgainstIds(bool want_png) {
   std::vector<uint16_t> ids(static_cast<size_t>(tw) * static_cast<size_t>(th), 0);
   double r = R;
   if (have_png && Exists(dir + "/Pane_id.png")) {
-    auto in = OIIO::ImageInput::open(dir + "/Pane_id.png");
-    ASSERT_TRUE(in);
-    const OIIO::ImageSpec& spec = in->spec();
-    tw = spec.width, th = spec.height;
+    const glassgen_test::Image id = glassgen_test::ReadImage(dir + "/Pane_id.png");
+    ASSERT_TRUE(id.ok()) << id.error;
+    ASSERT_EQ(id.format, "uint16");
+    ASSERT_EQ(id.nc, 1);
+    tw = id.w, th = id.h;
     r = tw / W;
     ids.assign(static_cast<size_t>(tw) * static_cast<size_t>(th), 0);
-    ASSERT_TRUE(in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT16, ids.data()));
+    const std::vector<int> stored = id.Ints();
+    std::copy(stored.begin(), stored.end(), ids.begin());
     std::printf("[ ids ] using Pane_id.png %dx%d (%.3f texels/mm)\n", tw, th, r);
   } else {
     have_png = false;
@@ -684,13 +685,13 @@ void CheckColoursAgainstIds(bool want_png) {
   std::snprintf(cmd, sizeof cmd, "rsvg-convert -d %.17g -p %.17g '%s/colours.svg' -o '%s/colours.png'", r * 25.4, r * 25.4,
                 dir.c_str(), dir.c_str());
   ASSERT_EQ(Sh(cmd), 0);
-  auto in = OIIO::ImageInput::open(dir + "/colours.png");
-  ASSERT_TRUE(in);
-  const int pw = in->spec().width, ph = in->spec().height, nch = in->spec().nchannels;
+  const glassgen_test::Image colours = glassgen_test::ReadImage(dir + "/colours.png");
+  ASSERT_TRUE(colours.ok()) << colours.error;
+  ASSERT_EQ(colours.format, "uint8");
+  const int pw = colours.w, ph = colours.h, nch = colours.nc;
   ASSERT_GE(pw, tw);
   ASSERT_GE(ph, th);
-  std::vector<uint8_t> px(static_cast<size_t>(pw) * ph * nch);
-  ASSERT_TRUE(in->read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT8, px.data()));
+  const std::vector<int> px = colours.Ints();
   long checked = 0, wrong = 0, far_off = 0;
   for (int y = 0; y < th; ++y)
     for (int x = 0; x < tw; ++x) {
@@ -703,7 +704,7 @@ void CheckColoursAgainstIds(bool want_png) {
       if (d < -1.0 / r) ++far_off;  // the id layer names a cell more than a texel away
       if (d <= 1.0 / r) continue;   // within a texel of a line
       ++checked;
-      const uint8_t* q = &px[(static_cast<size_t>(y) * pw + x) * nch];
+      const int* q = &px[(static_cast<size_t>(y) * pw + x) * nch];
       uint32_t want = colors[static_cast<size_t>(id - 1)];
       int dr = std::abs(q[0] - static_cast<int>(want >> 16 & 255)), dg = std::abs(q[1] - static_cast<int>(want >> 8 & 255)),
           db = std::abs(q[2] - static_cast<int>(want & 255));

@@ -2,10 +2,9 @@
 // window that verify agrees with (half-plane clipping, independent of the
 // CGAL cells), with no cuttability flag; same bytes for the same seed
 // whatever --threads; photo colours, --glasses and --distinct-neighbors.
-// Pictures are written here with OpenImageIO.
+// Pictures are written here with OpenImageIO (glassgen_test::WriteImage).
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include <functional>
@@ -16,8 +15,9 @@
 namespace {
 
 const std::string kBin = GLASSGEN_BIN;
+using glassgen_test::Stored;
 
-void WriteImage(const std::string& path, int w, int h, int nch, OIIO::TypeDesc type,
+void WritePicture(const std::string& path, int w, int h, int nch, Stored type,
                 const std::function<float(int, int, int)>& px) {
   ASSERT_TRUE(glassgen_test::WriteImage(path, w, h, nch, type, px)) << path;
 }
@@ -25,20 +25,20 @@ void WriteImage(const std::string& path, int w, int h, int nch, OIIO::TypeDesc t
 struct Picture {
   const char* name;
   int w, h, nch;
-  OIIO::TypeDesc type;
+  Stored type;
   std::function<float(int, int, int)> px;
 };
 
 std::vector<Picture> Pictures() {
   return {
-      {"flat.png", 64, 48, 3, OIIO::TypeDesc::UINT8, [](int, int, int c) { return c == 1 ? 0.6f : 0.3f; }},
-      {"edge.png", 80, 60, 3, OIIO::TypeDesc::UINT8, [](int x, int, int c) { return x < 37 ? (c == 0 ? 0.9f : 0.1f) : 0.2f; }},
+      {"flat.png", 64, 48, 3, Stored::kUint8, [](int, int, int c) { return c == 1 ? 0.6f : 0.3f; }},
+      {"edge.png", 80, 60, 3, Stored::kUint8, [](int x, int, int c) { return x < 37 ? (c == 0 ? 0.9f : 0.1f) : 0.2f; }},
       // 8x8 squares of 10 px: on a 400 mm window of 80 px each square is 50 mm, the default --cell.
-      {"checker.png", 80, 60, 3, OIIO::TypeDesc::UINT8, [](int x, int y, int) { return ((x / 10 + y / 10) % 2) ? 1.0f : 0.0f; }},
-      {"one.png", 1, 1, 3, OIIO::TypeDesc::UINT8, [](int, int, int c) { return 0.2f + 0.3f * c; }},
-      {"deep.tif", 40, 30, 3, OIIO::TypeDesc::UINT16, [](int x, int y, int c) { return (x * 7 + y * 3 + c * 11) % 40 / 40.0f; }},
-      {"grey.png", 60, 45, 1, OIIO::TypeDesc::UINT8, [](int x, int y, int) { return (x + y) / 105.0f; }},
-      {"alpha.png", 60, 45, 4, OIIO::TypeDesc::UINT8, [](int x, int y, int c) { return c == 3 ? (x < 30 ? 1.0f : 0.2f) : (y < 20 ? 0.8f : 0.1f); }},
+      {"checker.png", 80, 60, 3, Stored::kUint8, [](int x, int y, int) { return ((x / 10 + y / 10) % 2) ? 1.0f : 0.0f; }},
+      {"one.png", 1, 1, 3, Stored::kUint8, [](int, int, int c) { return 0.2f + 0.3f * c; }},
+      {"deep.tif", 40, 30, 3, Stored::kUint16, [](int x, int y, int c) { return (x * 7 + y * 3 + c * 11) % 40 / 40.0f; }},
+      {"grey.png", 60, 45, 1, Stored::kUint8, [](int x, int y, int) { return (x + y) / 105.0f; }},
+      {"alpha.png", 60, 45, 4, Stored::kUint8, [](int x, int y, int c) { return c == 3 ? (x < 30 ? 1.0f : 0.2f) : (y < 20 ? 0.8f : 0.1f); }},
   };
 }
 
@@ -47,7 +47,7 @@ class PhotoCli : public ::testing::Test {
   static std::string dir;
   static void SetUpTestSuite() {
     dir = glassgen_test::ScratchDir("photo_cli");
-    for (const Picture& p : Pictures()) WriteImage(dir + "/" + p.name, p.w, p.h, p.nch, p.type, p.px);
+    for (const Picture& p : Pictures()) WritePicture(dir + "/" + p.name, p.w, p.h, p.nch, p.type, p.px);
   }
   static glassgen_test::RunResult Window(const std::string& out, const std::string& args) {
     return glassgen_test::Shell(kBin + " window --sites photo --size 400x300 --pieces 80 --out '" + dir + "/" + out + "' " + args);

@@ -3,8 +3,6 @@
 // are written here with OIIO; nothing big is committed.
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include <cmath>
 #include <functional>
 
@@ -20,7 +18,9 @@
 namespace glassgen {
 namespace {
 
-void WriteImage(const std::string& path, int w, int h, int nch, OIIO::TypeDesc type,
+using glassgen_test::Stored;
+
+void WritePicture(const std::string& path, int w, int h, int nch, Stored type,
                 const std::function<float(int, int, int)>& px) {
   ASSERT_TRUE(glassgen_test::WriteImage(path, w, h, nch, type, px)) << path;
 }
@@ -34,7 +34,7 @@ std::string PhotoTest::dir;
 
 TEST_F(PhotoTest, ReadsEightBitSrgbAsLinearLight) {
   const std::string p = dir + "/rgb8.png";
-  WriteImage(p, 3, 2, 3, OIIO::TypeDesc::UINT8, [](int x, int, int c) { return c == 0 ? x / 2.0f : 0.5f; });
+  WritePicture(p, 3, 2, 3, Stored::kUint8, [](int x, int, int c) { return c == 0 ? x / 2.0f : 0.5f; });
   Photo ph = ReadPhoto("--photo", p);
   ASSERT_EQ(ph.width, 3);
   ASSERT_EQ(ph.height, 2);
@@ -46,7 +46,7 @@ TEST_F(PhotoTest, ReadsEightBitSrgbAsLinearLight) {
 
 TEST_F(PhotoTest, ReadsSixteenBitGreyAndOneByOne) {
   const std::string p = dir + "/grey16.tif";
-  WriteImage(p, 1, 1, 1, OIIO::TypeDesc::UINT16, [](int, int, int) { return 0.25f; });
+  WritePicture(p, 1, 1, 1, Stored::kUint16, [](int, int, int) { return 0.25f; });
   Photo ph = ReadPhoto("--photo", p);
   ASSERT_EQ(ph.width, 1);
   auto c = ph.At(0, 0);
@@ -58,7 +58,7 @@ TEST_F(PhotoTest, ReadsSixteenBitGreyAndOneByOne) {
 TEST_F(PhotoTest, TransparentPixelsAreClearGlass) {
   const std::string p = dir + "/alpha.png";
   // Left half opaque red, right half fully transparent (colour black).
-  WriteImage(p, 4, 1, 4, OIIO::TypeDesc::UINT8, [](int x, int, int c) {
+  WritePicture(p, 4, 1, 4, Stored::kUint8, [](int x, int, int c) {
     if (c == 3) return x < 2 ? 1.0f : 0.0f;
     return x < 2 && c == 0 ? 1.0f : 0.0f;
   });

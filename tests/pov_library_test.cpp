@@ -43,21 +43,30 @@ struct Render {
   int warnings = 0;
 };
 
-// Renders DIR/NAME.pov (written from `pov`) in DIR with the library path.
-Render RenderPov(const std::string& dir, const std::string& name, const std::string& pov, const std::string& opts) {
-  {
-    std::FILE* f = std::fopen((dir + "/" + name + ".pov").c_str(), "w");
-    std::fputs(pov.c_str(), f);
-    std::fclose(f);
+// Renders DIR/NAME.pov (written from `pov`) in DIR with the library path,
+// for every {NAME, pov} at once (glassgen_test::ShellAll), in that order.
+std::vector<Render> RenderPovs(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& scenes,
+                               const std::string& opts) {
+  std::vector<std::string> cmds;
+  for (const auto& [name, pov] : scenes) {
+    EXPECT_TRUE(glassgen_test::WriteFile(dir + "/" + name + ".pov", pov)) << name;
+    cmds.push_back("cd '" + dir + "' && povray +I" + name + ".pov +O" + name + ".png -D +FN " + opts + " +L" + kSource +
+                   "/pov +L/usr/share/povray-3.7/include");
   }
-  auto r = Shell("cd '" + dir + "' && povray +I" + name + ".pov +O" + name + ".png -D +FN " + opts + " +L" +
-                        kSource + "/pov +L/usr/share/povray-3.7/include");
-  Render out;
-  out.log = r.out;
-  EXPECT_EQ(r.code, 0) << r.out;
-  for (size_t p = r.out.find("Warning:"); p != std::string::npos; p = r.out.find("Warning:", p + 1)) ++out.warnings;
-  out.image = glassgen_test::ReadImage(dir + "/" + name + ".png");
+  const auto runs = glassgen_test::ShellAll(cmds);
+  std::vector<Render> out(scenes.size());
+  for (size_t k = 0; k < scenes.size(); ++k) {
+    out[k].log = runs[k].out;
+    EXPECT_EQ(runs[k].code, 0) << runs[k].out;
+    for (size_t p = out[k].log.find("Warning:"); p != std::string::npos; p = out[k].log.find("Warning:", p + 1))
+      ++out[k].warnings;
+    out[k].image = glassgen_test::ReadImage(dir + "/" + scenes[k].first + ".png");
+  }
   return out;
+}
+
+Render RenderPov(const std::string& dir, const std::string& name, const std::string& pov, const std::string& opts) {
+  return RenderPovs(dir, {{name, pov}}, opts)[0];
 }
 
 // The outline points of NAME.inc (NAME_Outline_Points), in mm.
@@ -129,20 +138,15 @@ difference {
 // list) takes effect: one render per override against the same view without
 // it. The window is backlit by a white sky and lit from the front; a red
 // wall behind the camera is what a reflective glass would show.
-struct OverrideView {
-  std::string dir;
-  glassgen_test::Image base, base_glass;  // whole window, glass only (painted lead)
-  Render With(const std::string& tag, const std::string& decl, bool glass_only) const {
-    const std::string pov = "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n" + decl +
-                            "\n#include \"stainedglass.inc\"\n#include \"Ov.inc\"\n"
-                            "camera { orthographic location <100, 150, -300> direction z right 200 * x up 300 * y }\n"
-                            "background { rgb 1 }\n"
-                            "light_source { <100, 150, -1000>, rgb 1 }\n"
-                            "plane { z, -2000 pigment { rgb <1, 0, 0> } finish { ambient 0 diffuse 0 emission 1 } no_shadow }\n"
-                            "object { " + std::string(glass_only ? "Ov_Glass" : "Ov") + " }\n";
-    return RenderPov(dir, tag, pov, "-A +W100 +H150");
-  }
-};
+std::string OverrideScene(const std::string& decl, bool glass_only) {
+  return "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n" + decl +
+         "\n#include \"stainedglass.inc\"\n#include \"Ov.inc\"\n"
+         "camera { orthographic location <100, 150, -300> direction z right 200 * x up 300 * y }\n"
+         "background { rgb 1 }\n"
+         "light_source { <100, 150, -1000>, rgb 1 }\n"
+         "plane { z, -2000 pigment { rgb <1, 0, 0> } finish { ambient 0 diffuse 0 emission 1 } no_shadow }\n"
+         "object { " + std::string(glass_only ? "Ov_Glass" : "Ov") + " }\n";
+}
 
 // Mean of channel `ch` (3: the largest) over pixels where `mask` holds.
 template <typename M>
@@ -157,45 +161,53 @@ double MeanWhere(const glassgen_test::Image& im, M mask, int ch) {
 
 TEST(IncOverrides, EveryDeclarationAScenesMayMakeFirstTakesEffect) {
   if (!HavePovray()) GTEST_SKIP() << "povray not installed";
-  OverrideView v;
-  v.dir = ScratchDir("inc_overrides");
-  Generate(v.dir, "--name Ov --size 200x300 --cell 50 --came 8 --glass-amount 1 --formats inc,png --px-per-mm 1");
-  Render base = v.With("base", "", false), glass = v.With("base_glass", "", true);
+  const std::string dir = ScratchDir("inc_overrides");
+  Generate(dir, "--name Ov --size 200x300 --cell 50 --came 8 --glass-amount 1 --formats inc,png --px-per-mm 1");
+  struct Case {
+    const char* decl;
+    bool glass_only;
+    int where;  // 0 came, 1 clear glass (base), 2 painted lead, 3 lit glass (glass only)
+    int ch;
+    double min_change;  // of the mean of channel ch there, against the base
+  };
+  const Case cases[] = {
+      {"#declare Ov_Texture = texture { pigment { rgb <0, 1, 0> } finish { ambient 0 diffuse 0 emission 1 } }", false,
+       1, 0, -0.5},
+      {"#declare Ov_Came_Texture = texture { pigment { rgb <1, 0, 0> } finish { ambient 0 diffuse 0 emission 1 } }",
+       false, 0, 0, 0.5},
+      {"#declare SG_T_Lead = texture { pigment { rgb <0, 0, 1> } finish { ambient 0 diffuse 0 emission 1 } }", false,
+       0, 2, 0.5},
+      {"#declare Ov_Lead_Color = rgb <1, 0, 1>;", true, 2, 0, 0.2},
+      {"#declare Ov_Lead_Finish = finish { ambient 0 diffuse 20 }", true, 2, 3, 0.2},
+      {"#declare Ov_Finish = finish { ambient 0 diffuse 0 reflection 1 }", false, 1, 1, -0.1},
+      {"#declare Ov_Clear_Color = rgb 0;", true, 3, 3, -0.1},
+  };
+  // The two base views and one render per override, side by side.
+  std::vector<std::pair<std::string, std::string>> scenes = {{"base", OverrideScene("", false)},
+                                                             {"base_glass", OverrideScene("", true)}};
+  for (const Case& c : cases)
+    scenes.push_back({"override" + std::to_string(scenes.size() - 2), OverrideScene(c.decl, c.glass_only)});
+  const std::vector<Render> renders = RenderPovs(dir, scenes, "-A +W100 +H150");
+  const Render &base = renders[0], &glass = renders[1];
   ASSERT_EQ(base.image.w, 100);
   ASSERT_EQ(glass.image.w, 100);
   EXPECT_EQ(base.warnings + glass.warnings, 0) << base.log << glass.log;
   const glassgen_test::Image& b = base.image;
   const glassgen_test::Image& g = glass.image;
   // Lead (came or painted) is grey in the front light, the glass bright.
-  auto came = [&](int x, int y) { return MaxChannel(b, x, y) < 0.55; };
-  auto clear = [&](int x, int y) { return MaxChannel(b, x, y) > 0.7; };
-  auto painted = [&](int x, int y) { return MaxChannel(g, x, y) < 0.55; };
-  auto lit = [&](int x, int y) { return MaxChannel(g, x, y) > 0.7; };
-  struct Case {
-    const char* decl;
-    bool glass_only;
-    std::function<bool(int, int)> where;
-    int ch;
-    double min_change;  // of the mean of channel ch there, against the base
+  const std::function<bool(int, int)> where[] = {
+      [&](int x, int y) { return MaxChannel(b, x, y) < 0.55; },  // came
+      [&](int x, int y) { return MaxChannel(b, x, y) > 0.7; },   // clear
+      [&](int x, int y) { return MaxChannel(g, x, y) < 0.55; },  // painted
+      [&](int x, int y) { return MaxChannel(g, x, y) > 0.7; },   // lit
   };
-  const Case cases[] = {
-      {"#declare Ov_Texture = texture { pigment { rgb <0, 1, 0> } finish { ambient 0 diffuse 0 emission 1 } }", false,
-       clear, 0, -0.5},
-      {"#declare Ov_Came_Texture = texture { pigment { rgb <1, 0, 0> } finish { ambient 0 diffuse 0 emission 1 } }",
-       false, came, 0, 0.5},
-      {"#declare SG_T_Lead = texture { pigment { rgb <0, 0, 1> } finish { ambient 0 diffuse 0 emission 1 } }", false,
-       came, 2, 0.5},
-      {"#declare Ov_Lead_Color = rgb <1, 0, 1>;", true, painted, 0, 0.2},
-      {"#declare Ov_Lead_Finish = finish { ambient 0 diffuse 20 }", true, painted, 3, 0.2},
-      {"#declare Ov_Finish = finish { ambient 0 diffuse 0 reflection 1 }", false, clear, 1, -0.1},
-      {"#declare Ov_Clear_Color = rgb 0;", true, lit, 3, -0.1},
-  };
-  int k = 0;
+  size_t k = 2;
   for (const Case& c : cases) {
-    Render r = v.With("override" + std::to_string(k++), c.decl, c.glass_only);
+    const Render& r = renders[k++];
     ASSERT_EQ(r.image.w, 100) << c.decl;
     EXPECT_EQ(r.warnings, 0) << c.decl << "\n" << r.log;
-    const double before = MeanWhere(c.glass_only ? g : b, c.where, c.ch), after = MeanWhere(r.image, c.where, c.ch);
+    const auto& w = where[c.where];
+    const double before = MeanWhere(c.glass_only ? g : b, w, c.ch), after = MeanWhere(r.image, w, c.ch);
     std::printf("%s: channel %d %.3f -> %.3f\n", c.decl, c.ch, before, after);
     ASSERT_GE(before, 0) << c.decl << ": no pixels to compare";
     if (c.min_change > 0)
@@ -247,11 +259,16 @@ TEST_P(CameOnSurface, ShowsItsCameAndLeaksNoLightThroughTheJoints) {
   const std::string dir = ScratchDir(std::string("surface_") + c.name);
   Generate(dir, std::string("--name Win ") + c.window + " --formats inc");
   const std::string opts = "+W96 +H96 +A0.0 +AM2 +R2";
+  // The four renders side by side: dark and lit, top and oblique.
+  const std::vector<Render> renders =
+      RenderPovs(dir, {{"dark_top", SurfaceScene(c, false, false)}, {"lit_top", SurfaceScene(c, true, false)},
+                       {"dark_oblique", SurfaceScene(c, false, true)}, {"lit_oblique", SurfaceScene(c, true, true)}},
+                 opts);
   for (bool oblique : {false, true}) {
     SCOPED_TRACE(oblique ? "oblique view" : "top view");
     const std::string tag = oblique ? "_oblique" : "_top";
-    Render dark = RenderPov(dir, "dark" + tag, SurfaceScene(c, false, oblique), opts);
-    Render lit = RenderPov(dir, "lit" + tag, SurfaceScene(c, true, oblique), opts);
+    const Render& dark = renders[oblique ? 2 : 0];
+    const Render& lit = renders[oblique ? 3 : 1];
     ASSERT_EQ(dark.image.w, 96);
     ASSERT_EQ(lit.image.w, 96);
     EXPECT_EQ(dark.warnings + lit.warnings, 0) << dark.log << lit.log;

@@ -95,23 +95,29 @@ const RenderResult& RenderScene(const std::string& scene) {
   return cache[scene] = r;
 }
 
-// Another render of an already generated scene, draft, kThumb: camera
-// Declare=View=N and further POV-Ray options `opts` (TAG names the files).
-Image RenderWith(const std::string& scene, const std::string& tag, const std::string& opts, std::string* log) {
-  const fs::path b = TestBuild();
-  const fs::path wd = b / "scenes" / scene;
-  const std::string png = tag + ".png";
-  const std::string lg = (wd / (tag + ".log")).string();
-  std::string cmd = "cd '" + wd.string() + "' && povray '" + kSource + "/scenes/quality/draft.ini' '+I" + kSource +
-                    "/scenes/" + scene + ".pov' +O" + png + " +W160 +H120 '+L" + kSource + "/pov' '+L" + kSource +
-                    "/scenes' +L/usr/share/povray-3.7/include -D " + opts + " >'" + lg + "' 2>&1";
-  EXPECT_EQ(glassgen_test::Shell(cmd).code, 0) << scene << " " << tag << ": povray failed, see " << lg;
-  if (log) *log = Slurp(lg);
-  return ReadImage((wd / png).string());
-}
-
-Image RenderView(const std::string& scene, int view, std::string* log) {
-  return RenderWith(scene, "view" + std::to_string(view), "Declare=View=" + std::to_string(view), log);
+// More renders of an already generated scene, draft, kThumb, each with its
+// POV-Ray options (camera Declare=View=N, clock, ...): TAG -> options, and
+// TAG names the files. They run side by side (glassgen_test::ShellAll).
+struct Extra {
+  Image image;
+  std::string log;
+};
+std::map<std::string, Extra> RenderWith(const std::string& scene, const std::map<std::string, std::string>& opts) {
+  const fs::path wd = TestBuild() / "scenes" / scene;
+  std::vector<std::string> cmds;
+  for (const auto& [tag, o] : opts)
+    cmds.push_back("cd '" + wd.string() + "' && povray '" + kSource + "/scenes/quality/draft.ini' '+I" + kSource +
+                   "/scenes/" + scene + ".pov' +O" + tag + ".png +W160 +H120 '+L" + kSource + "/pov' '+L" + kSource +
+                   "/scenes' +L/usr/share/povray-3.7/include -D " + o + " >'" + (wd / (tag + ".log")).string() + "' 2>&1");
+  const auto runs = glassgen_test::ShellAll(cmds);
+  std::map<std::string, Extra> out;
+  size_t k = 0;
+  for (const auto& [tag, o] : opts) {
+    const std::string lg = (wd / (tag + ".log")).string();
+    EXPECT_EQ(runs[k++].code, 0) << scene << " " << tag << ": povray failed, see " << lg;
+    out[tag] = {ReadImage((wd / (tag + ".png")).string()), Slurp(lg)};
+  }
+  return out;
 }
 
 int CountWarnings(const std::string& log) {
@@ -135,10 +141,8 @@ bool HavePovray() { return glassgen_test::Shell("command -v povray").code == 0; 
 // View 2 looks straight down at the sun patch of the near lancet: the lit
 // floor must show several distinct hues (the floor's own marble is beige
 // and dull red; blues, greens and yellows can only come through the glass).
-void CheckChurchSunPatch() {
+void CheckChurchSunPatch(const Image& im, const std::string& log) {
   SCOPED_TRACE("church: sun patch on the floor (View=2)");
-  std::string log;
-  Image im = RenderView("church", 2, &log);
   ASSERT_EQ(im.w, 160);
   EXPECT_EQ(CountWarnings(log), 0) << log;
   std::array<int, 12> bins{};  // 30-degree hue bins of lit, coloured pixels
@@ -165,10 +169,8 @@ void CheckChurchSunPatch() {
 
 // View 1 is a close-up of the near lancet: lead came must cross it as dark
 // lines (in many rows and columns), between bright coloured glass.
-void CheckChurchLeadLines() {
+void CheckChurchLeadLines(const Image& im, const std::string& log) {
   SCOPED_TRACE("church: lead lines on the near lancet (View=1)");
-  std::string log;
-  Image im = RenderView("church", 1, &log);
   ASSERT_EQ(im.w, 160);
   EXPECT_EQ(CountWarnings(log), 0) << log;
   // The glass fills the middle of the frame.
@@ -199,12 +201,10 @@ void CheckChurchLeadLines() {
 // day) against the same view at night (the sun below the horizon): the
 // frames differ only where the sun falls in one of them, and are the same
 // everywhere else (draft: no radiosity, so an unlit pixel cannot change).
-void CheckChurchDayFrames() {
+void CheckChurchDayFrames(const Extra& fa, const Extra& fb, const Extra& fn) {
   SCOPED_TRACE("church: two animation frames against night");
-  std::string la, lb, ln;
-  Image a = RenderWith("church", "frame_a", "+K0.2", &la);
-  Image b = RenderWith("church", "frame_b", "+K0.6", &lb);
-  Image night = RenderWith("church", "night", "Declare=Day=-0.5", &ln);
+  const Image &a = fa.image, &b = fb.image, &night = fn.image;
+  const std::string &la = fa.log, &lb = fb.log, &ln = fn.log;
   ASSERT_EQ(a.w, 160);
   ASSERT_EQ(b.w, 160);
   ASSERT_EQ(night.w, 160);
@@ -296,9 +296,11 @@ TEST_P(SceneRender, RendersAtDraftThumbnailWithoutWarningsNotBlackNotFlat) {
   EXPECT_LT(mean, 0.92) << scene << ": washed out (mean " << mean << ")";
   EXPECT_GT(sd, 0.05) << scene << ": flat image (sd " << sd << ")";
   if (scene == "church") {
-    CheckChurchSunPatch();
-    CheckChurchLeadLines();
-    CheckChurchDayFrames();
+    auto v = RenderWith("church", {{"view2", "Declare=View=2"}, {"view1", "Declare=View=1"}, {"frame_a", "+K0.2"},
+                                   {"frame_b", "+K0.6"}, {"night", "Declare=Day=-0.5"}});
+    CheckChurchSunPatch(v["view2"].image, v["view2"].log);
+    CheckChurchLeadLines(v["view1"].image, v["view1"].log);
+    CheckChurchDayFrames(v["frame_a"], v["frame_b"], v["night"]);
   } else if (scene == "turtle") {
     CheckTurtleShell(r.image);
   }

@@ -32,8 +32,7 @@
 #include <string>
 #include <vector>
 
-#include <OpenImageIO/imageio.h>
-
+#include "image/png_file.h"
 #include "support/support.h"
 
 namespace {
@@ -117,6 +116,16 @@ std::string Str(const Diff& d) {
   return s;
 }
 
+// A process started beside the test's own work: waited for by Finish, or
+// at the latest when it goes out of scope (a failed ASSERT returns early).
+struct Beside {
+  glassgen_test::Child child;
+  ~Beside() {
+    if (child.pid > 0) glassgen_test::Wait(child);
+  }
+  Result Finish() { return glassgen_test::Wait(child); }
+};
+
 class TilesTest : public ::testing::Test {
  protected:
   std::string dir, assets, ini;
@@ -146,31 +155,49 @@ class TilesTest : public ::testing::Test {
   }
 
   // The leaded-pane image map the scene reads: a generated asset that must
-  // travel with the job. 4x4 coloured cells with dark lead lines.
+  // travel with the job. 4x4 coloured cells with dark lead lines. Written
+  // with glassgen's own PNG writer (zlib alone), so that a tiles test maps
+  // OpenImageIO only when it reads something other than a PNG.
   static void WriteMap(const std::string& path) {
-    const int n = 32;
-    std::vector<unsigned char> px(n * n * 3);
-    for (int y = 0; y < n; ++y)
-      for (int x = 0; x < n; ++x) {
-        unsigned char* p = &px[(y * n + x) * 3];
+    glassgen::PngImage map;
+    map.width = map.height = 32, map.channels = 3;
+    map.row = [](int y, uint8_t* row) {
+      for (int x = 0; x < 32; ++x) {
         bool lead = x % 8 == 0 || y % 8 == 0;
         int cell = (x / 8) + 4 * (y / 8);
-        p[0] = lead ? 20 : (cell * 53) % 256;
-        p[1] = lead ? 20 : (cell * 97 + 60) % 256;
-        p[2] = lead ? 20 : (cell * 31 + 120) % 256;
+        row[3 * x + 0] = static_cast<uint8_t>(lead ? 20 : (cell * 53) % 256);
+        row[3 * x + 1] = static_cast<uint8_t>(lead ? 20 : (cell * 97 + 60) % 256);
+        row[3 * x + 2] = static_cast<uint8_t>(lead ? 20 : (cell * 31 + 120) % 256);
       }
-    auto out = OIIO::ImageOutput::create(path);
-    OIIO::ImageSpec spec(n, n, 3, OIIO::TypeDesc::UINT8);
-    ASSERT_TRUE(out && out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, px.data()) && out->close());
+    };
+    std::string error;
+    ASSERT_TRUE(glassgen::WritePngFile(path, map, glassgen::PngEncoding{}, &error)) << error;
   }
 
   // One plain POV-Ray render of the whole frame: the reference.
+  std::string SingleCmd(int w, int h, const std::string& extra, const std::string& name) const {
+    return "cd " + Q(assets) + " && povray " + Q(ini) + " +I" + Q(kScene) + " +O" + Q(dir + "/" + name) + " +W" +
+           std::to_string(w) + " +H" + std::to_string(h) + " -D +WT1 " + extra;
+  }
   Image Single(int w, int h, const std::string& extra, const std::string& name) {
-    std::string out = dir + "/" + name;
-    Result r = Shell("cd " + Q(assets) + " && povray " + Q(ini) + " +I" + Q(kScene) + " +O" + Q(out) + " +W" +
-                  std::to_string(w) + " +H" + std::to_string(h) + " -D +WT1 " + extra);
+    Result r = Shell(SingleCmd(w, h, extra, name));
     EXPECT_EQ(r.code, 0) << r.out;
-    return ReadImage(out);
+    return ReadImage(dir + "/" + name);
+  }
+  // The reference started beside the tiled job (a thumbnail render is mostly
+  // POV-Ray waiting on its timers, so the two overlap), then waited for.
+  static Beside Start(const std::string& script) {
+    glassgen_test::RunOptions o;
+    o.merge_stderr = true;
+    return Beside{glassgen_test::Spawn({"/bin/bash", "-c", script}, o)};
+  }
+  Beside StartSingle(int w, int h, const std::string& extra, const std::string& name) const {
+    return Start(SingleCmd(w, h, extra, name));
+  }
+  Image FinishSingle(Beside& single, const std::string& name) {
+    Result r = single.Finish();
+    EXPECT_EQ(r.code, 0) << r.out;
+    return ReadImage(dir + "/" + name);
   }
 
   // scripts/render_tiles.sh on the test scene; `args` adds options.
@@ -188,11 +215,15 @@ class TilesTest : public ::testing::Test {
     return "PATH=" + Q(bin) + ":\"$PATH\"";
   }
 
+  std::string TilesCmd(const std::string& jobdir, const std::string& out, const std::string& args,
+                       const std::string& env = "") const {
+    return env + " STITCH=" + Q(kBinDir + "/stitch") + " " + Q(kSource + "/scripts/render_tiles.sh") + " --pov " +
+           Q(kScene) + " --assets " + Q(assets) + " --ini " + Q(ini) + " --build " + Q(kBuild) + " --jobdir " +
+           Q(jobdir) + " --out " + Q(out) + " " + args;
+  }
   Result Tiles(const std::string& jobdir, const std::string& out, const std::string& args,
             const std::string& env = "") {
-    return Shell(env + " STITCH=" + Q(kBinDir + "/stitch") + " " + Q(kSource + "/scripts/render_tiles.sh") +
-                 " --pov " + Q(kScene) + " --assets " + Q(assets) + " --ini " + Q(ini) + " --build " + Q(kBuild) +
-                 " --jobdir " + Q(jobdir) + " --out " + Q(out) + " " + args);
+    return Shell(TilesCmd(jobdir, out, args, env));
   }
 };
 
@@ -200,9 +231,14 @@ class TilesTest : public ::testing::Test {
 
 TEST_F(TilesTest, TwoByTwoThroughParallelEqualsSingleRender) {
   const int w = 99, h = 73;  // odd: tiles of 64/35 x 32/41 pixels (edges on the 32-pixel block grid)
-  Image ref = Single(w, h, "", "single.png");
-  ASSERT_EQ(ref.w, w);
+  // The reference and the job with 2 threads per tile (checked at the end)
+  // run beside the first job: three independent renders.
+  Beside single = StartSingle(w, h, "", "single.png");
+  Beside job2 = Start(TilesCmd(dir + "/job2", dir + "/threads.png", "--size 99x73 --tiles 2x2 --threads 2 --jobs 1"));
   Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 99x73 --tiles 2x2");
+  Result threads = job2.Finish();
+  Image ref = FinishSingle(single, "single.png");
+  ASSERT_EQ(ref.w, w);
   ASSERT_EQ(r.code, 0) << r.out;
   Image t = ReadImage(dir + "/tiled.png");
   ASSERT_EQ(t.w, w);
@@ -210,16 +246,19 @@ TEST_F(TilesTest, TwoByTwoThroughParallelEqualsSingleRender) {
   ASSERT_EQ(t.nc, ref.nc);
   EXPECT_EQ(t.format, ref.format);
   EXPECT_TRUE(t.px == ref.px) << "2x2 tiles differ from the single render: " << Str(Compare(t, ref, 2, 2));
-  // Metadata of a single render: same names, same values except the render time.
-  for (const auto& p : ref.meta) {
-    const OIIO::ParamValue* q = t.meta.find_pv(p.name());
-    ASSERT_NE(q, nullptr) << "stitched image lacks " << p.name();
-    std::string n = p.name().string();
+  // Metadata of a single render (as OpenImageIO reads it): same names, same
+  // values except the render time.
+  const auto tiled_meta = glassgen_test::ReadImageWithMetadata(dir + "/tiled.png").meta;
+  const auto single_meta = glassgen_test::ReadImageWithMetadata(dir + "/single.png").meta;
+  EXPECT_FALSE(single_meta.empty());
+  for (const auto& [n, value] : single_meta) {
+    auto q = tiled_meta.find(n);
+    ASSERT_NE(q, tiled_meta.end()) << "stitched image lacks " << n;
     if (n != "DateTime" && n != "Comment") {
-      EXPECT_EQ(q->get_string(), p.get_string()) << n;
+      EXPECT_EQ(q->second, value) << n;
     }
   }
-  EXPECT_EQ(t.meta.size(), ref.meta.size());
+  EXPECT_EQ(tiled_meta.size(), single_meta.size());
   // ... and the same PNG chunks as POV-Ray writes (gAMA, sRGB intent, sBIT, ...).
   std::vector<std::string> tc = PngChunks(dir + "/tiled.png"), rc = PngChunks(dir + "/single.png");
   tc.erase(std::unique(tc.begin(), tc.end()), tc.end());  // IDAT chunk counts may differ
@@ -240,7 +279,6 @@ TEST_F(TilesTest, TwoByTwoThroughParallelEqualsSingleRender) {
   EXPECT_NE(timing.find("radiosity off"), std::string::npos) << timing;
   std::printf("timing (99x73, 2x2, this machine):\n%s", timing.c_str());
   // Threads per tile change nothing (a new job: the settings differ).
-  Result threads = Tiles(dir + "/job2", dir + "/threads.png", "--size 99x73 --tiles 2x2 --threads 2 --jobs 1");
   ASSERT_EQ(threads.code, 0) << threads.out;
   EXPECT_TRUE(ReadImage(dir + "/threads.png").px == ref.px);
 }
@@ -272,9 +310,10 @@ TEST_F(TilesTest, ReRunKeepsFinishedTilesAndRendersOnlyMissingOnes) {
 
 TEST_F(TilesTest, KilledTileIsRetriedByParallel) {
   WriteIni(2);
-  Image ref = Single(64, 64, "", "single.png");
+  Beside single = StartSingle(64, 64, "", "single.png");
   Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x64 --tiles 2x2 --retries 3",
                 KillFirstAttemptOf("r0c1"));
+  Image ref = FinishSingle(single, "single.png");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(Exists(dir + "/killed-r0c1")) << "the stand-in povray did not kill the tile";
   EXPECT_EQ(Slurp(dir + "/job/out/r0c1.attempts"), "2\n");
@@ -324,11 +363,12 @@ TEST_F(TilesTest, StitchRejectsBadManifests) {
 
 TEST_F(TilesTest, RadiosityTilesShareOnePretraceWithinBound) {
   const int w = 128, h = 96;
-  Image ref = Single(w, h, "Declare=Radiosity=1", "single.png");
+  Beside single = StartSingle(w, h, "Declare=Radiosity=1", "single.png");
   // --threads 1: the pretrace on one thread like the reference (POV-Ray's
   // radiosity samples depend on the thread count; see the next test).
   Result r = Tiles(dir + "/job", dir + "/tiled.png",
                    "--size 128x96 --tiles 2x2 --threads 1 --povray-opts Declare=Radiosity=1");
+  Image ref = FinishSingle(single, "single.png");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(Slurp(dir + "/job/timing.txt").find("radiosity on"), std::string::npos) << "probe missed radiosity";
   EXPECT_TRUE(Exists(dir + "/job/bundle/radiosity.rca"));
@@ -359,11 +399,17 @@ TEST_F(TilesTest, RadiosityTilesShareOnePretraceWithinBound) {
 // (THREADS) says otherwise; the tiles keep one thread each.
 TEST_F(TilesTest, PretraceUsesEveryCoreOrThreads) {
   const std::string cores = Shell("nproc").out.substr(0, Shell("nproc").out.find('\n'));
-  for (const std::string& threads : {std::string(""), std::string("3")}) {
+  const std::vector<std::string> variants = {"", "3"};
+  std::vector<std::string> jobs;  // the two jobs side by side
+  for (const std::string& threads : variants)
+    jobs.push_back(TilesCmd(dir + "/job" + threads, dir + "/tiled" + threads + ".png",
+                            "--size 64x48 --tiles 2x2 --povray-opts Declare=Radiosity=1" +
+                                (threads.empty() ? "" : " --threads " + threads)));
+  const std::vector<Result> runs = glassgen_test::ShellAll(jobs);
+  for (size_t k = 0; k < variants.size(); ++k) {
+    const std::string& threads = variants[k];
     const std::string job = dir + "/job" + threads;
-    Result r = Tiles(job, dir + "/tiled" + threads + ".png",
-                     "--size 64x48 --tiles 2x2 --povray-opts Declare=Radiosity=1" +
-                         (threads.empty() ? "" : " --threads " + threads));
+    const Result& r = runs[k];
     ASSERT_EQ(r.code, 0) << r.out;
     const std::string want = "using " + (threads.empty() ? cores : threads) + " thread(s)";
     EXPECT_NE(Slurp(job + "/pretrace.log").find(want), std::string::npos) << want << "\n" << Slurp(job + "/pretrace.log");
@@ -432,7 +478,7 @@ TEST_F(SshTilesTest, TilesOverSshToLocalhostEqualSingleRender) {
 // ---- Slurm: the generated scripts (no Slurm on this machine)
 
 TEST_F(TilesTest, SlurmJobScriptsRenderEveryTileAndChainTheSteps) {
-  Image ref = Single(64, 64, "", "single.png");
+  Beside single = StartSingle(64, 64, "", "single.png");
   // A job folder whose path has a space, | and & (sed "s|...|" broke on them).
   std::string job = dir + "/job |&x";
   Result r = Tiles(job, dir + "/tiled.png", "--size 64x64 --tiles 2x2 --engine slurm --jobs 3 --retries 4 --dry-run");
@@ -473,6 +519,7 @@ TEST_F(TilesTest, SlurmJobScriptsRenderEveryTileAndChainTheSteps) {
     ASSERT_EQ(t.code, 0) << t.out;
   }
   Result fin = Shell("cd " + Q(job) + " && STITCH=" + Q(kBinDir + "/stitch") + " bash slurm_job.sh finish");
+  Image ref = FinishSingle(single, "single.png");
   ASSERT_EQ(fin.code, 0) << fin.out;
   EXPECT_TRUE(ReadImage(dir + "/tiled.png").px == ref.px);
 
@@ -545,6 +592,7 @@ TEST_F(SlurmClusterTest, SlurmArrayOnALocalClusterEqualsSingleRender) {
 
 TEST_F(TilesTest, AnimationFramesFollowTheClock) {
   std::string out = dir + "/frames";
+  Beside k1 = StartSingle(48, 36, "+K1", "k1.png"), k05 = StartSingle(48, 36, "+K0.5", "k05.png");
   Result r = Shell("STITCH=unused " + Q(kSource + "/scripts/animate.sh") + " --pov " + Q(kScene) + " --assets " +
                 Q(assets) + " --ini " + Q(ini) + " --build " + Q(kBuild) + " --jobdir " + Q(dir + "/job") +
                 " --out-dir " + Q(out) + " --size 48x36 --frames 3");
@@ -552,8 +600,8 @@ TEST_F(TilesTest, AnimationFramesFollowTheClock) {
   Image f0 = ReadImage(out + "/tiles_scene_0000.png"), f2 = ReadImage(out + "/tiles_scene_0002.png");
   ASSERT_EQ(f0.w, 48);
   EXPECT_FALSE(f0.px == f2.px) << "the sun should move between frames";
-  EXPECT_TRUE(f2.px == Single(48, 36, "+K1", "k1.png").px) << "last frame is clock = 1";
-  EXPECT_TRUE(ReadImage(out + "/tiles_scene_0001.png").px == Single(48, 36, "+K0.5", "k05.png").px);
+  EXPECT_TRUE(f2.px == FinishSingle(k1, "k1.png").px) << "last frame is clock = 1";
+  EXPECT_TRUE(ReadImage(out + "/tiles_scene_0001.png").px == FinishSingle(k05, "k05.png").px);
   Image sheet = ReadImage(out + "/tiles_scene_sheet.png");
   EXPECT_GT(sheet.w, 3 * 48);
   // The video and the GIF next to the frames' folder, read back: 3 frames of 48x36.

@@ -1,11 +1,45 @@
 #include "support/image.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cmath>
 
-#include <OpenImageIO/imageio.h>
+#include "support/png_read.h"
 
 namespace glassgen_test {
+namespace {
+
+// libglassgen_test_image.so, opened once per process on first use (the
+// table never changes after). GLASSGEN_TEST_IMAGE_LIB: its path in the build.
+struct Library {
+  const detail::ImageApi* api = nullptr;
+  std::string error;
+};
+
+Library Open() {
+  Library lib;
+  void* h = dlopen(GLASSGEN_TEST_IMAGE_LIB, RTLD_NOW | RTLD_LOCAL);
+  if (!h) {
+    lib.error = dlerror();
+    return lib;
+  }
+  using Fn = const detail::ImageApi* (*)();
+  auto fn = reinterpret_cast<Fn>(dlsym(h, "glassgen_test_image_api"));
+  const detail::ImageApi* api = fn ? fn() : nullptr;
+  if (api && api->version == detail::kImageApiVersion)
+    lib.api = api;
+  else
+    lib.error = GLASSGEN_TEST_IMAGE_LIB ": not the test image library of this build";
+  return lib;
+}
+
+const Library& Get() {
+  static const Library lib = Open();
+  return lib;
+}
+
+}  // namespace
 
 std::array<float, 3> Image::Rgb(int x, int y) const {
   std::array<float, 3> c{};
@@ -14,19 +48,34 @@ std::array<float, 3> Image::Rgb(int x, int y) const {
   return c;
 }
 
+std::vector<int> Image::Ints() const {
+  const float scale = format == "uint8" ? 255.0f : format == "uint16" ? 65535.0f : 0.0f;
+  std::vector<int> v;
+  if (scale == 0.0f) return v;
+  v.reserve(px.size());
+  for (float f : px) v.push_back(static_cast<int>(std::lround(f * scale)));
+  return v;
+}
+
 Image ReadImage(const std::string& path) {
-  Image img;
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return img;
-  const OIIO::ImageSpec& s = in->spec();
-  std::vector<float> px(static_cast<size_t>(s.width) * s.height * s.nchannels);
-  if (!in->read_image(0, 0, 0, s.nchannels, OIIO::TypeDesc::FLOAT, px.data())) return img;
-  img.w = s.width, img.h = s.height, img.nc = s.nchannels;
-  img.format = s.format.c_str();
-  img.meta = s.extra_attribs;
-  img.px = std::move(px);
-  in->close();
-  return img;
+  if (IsPngFile(path)) {
+    Image img;
+    ReadPngFile(path, &img);
+    // With alpha, OpenImageIO hands the colours premultiplied (its own
+    // rounding, gamma-dependent): those PNGs go through it.
+    if (!img.ok() || (img.nc != 2 && img.nc != 4)) return img;
+  }
+  return ReadImageWithMetadata(path);
+}
+
+Image ReadImageWithMetadata(const std::string& path) {
+  const Library& lib = Get();
+  if (!lib.api) {
+    Image img;
+    img.error = lib.error;
+    return img;
+  }
+  return lib.api->read(path);
 }
 
 float SrgbToLinear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
@@ -40,19 +89,14 @@ Image Linearized(Image img) {
   return img;
 }
 
-bool WriteImage(const std::string& path, int w, int h, int nc, OIIO::TypeDesc type,
+bool WriteImage(const std::string& path, int w, int h, int nc, Stored type,
                 const std::function<float(int, int, int)>& px) {
   std::vector<float> data(static_cast<size_t>(w) * h * nc);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < nc; ++c) data[(static_cast<size_t>(y) * w + x) * nc + c] = px(x, y, c);
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) return false;
-  OIIO::ImageSpec spec(w, h, nc, type);
-  if (nc == 4) spec.alpha_channel = 3;
-  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, data.data())) return false;
-  out->close();
-  return true;
+  const Library& lib = Get();
+  return lib.api && lib.api->write(path, w, h, nc, type, data);
 }
 
 }  // namespace glassgen_test

@@ -89,6 +89,15 @@ RunResult Shell(const std::string& script, RunOptions o) {
   return Run({"/bin/bash", "-c", script}, o);
 }
 
+std::vector<RunResult> ShellAll(const std::vector<std::string>& scripts, RunOptions o) {
+  o.merge_stderr = true;
+  std::vector<Child> children;
+  for (const std::string& s : scripts) children.push_back(Spawn({"/bin/bash", "-c", s}, o));
+  std::vector<RunResult> results;
+  for (Child& c : children) results.push_back(Wait(c, o.timeout_s));
+  return results;
+}
+
 std::string Quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);

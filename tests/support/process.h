@@ -42,6 +42,11 @@ std::vector<std::string> GlassgenArgv(const std::vector<std::string>& args);
 RunResult Glassgen(const std::vector<std::string>& args, const RunOptions& o = {});
 // `bash -c script`, stdout and stderr together in out.
 RunResult Shell(const std::string& script, RunOptions o = {});
+// Shell for every script, all at once; the results in the scripts' order.
+// For independent POV-Ray renders: a small render is mostly POV-Ray
+// waiting on its own timers (~0.8 s of wall time over its CPU time), so
+// renders side by side cost the CPU of one after the other but not the wait.
+std::vector<RunResult> ShellAll(const std::vector<std::string>& scripts, RunOptions o = {});
 
 // `s` single-quoted for a shell command line (any characters).
 std::string Quote(const std::string& s);
