@@ -21,6 +21,9 @@ set(GLASSGEN_COST_unit 1)
 set(GLASSGEN_COST_cli 2)
 set(GLASSGEN_COST_render 5)
 set(GLASSGEN_COST_cluster 5)
+# A binary whose tests are longer still (COST for all its tests): the bench
+# smoke run is the longest single test, so it starts first.
+set(bench_quick_test_COST 50)
 
 # Helpers every test may use (tests/support/): images, subprocesses, scratch folders, files.
 # OpenImageIO only in libglassgen_test_image.so, opened on first use (PNGs are
@@ -63,8 +66,12 @@ set(image_support_test_LIBS "")  # tests/support alone
 set(bad_input_test_GROUPED "Table/BadInput.*")
 
 function(glassgen_discover name label filter)
+  set(cost ${GLASSGEN_COST_${label}})
+  if(DEFINED ${name}_COST)
+    set(cost ${${name}_COST})
+  endif()
   gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
-                       PROPERTIES TIMEOUT 600 LABELS ${label} COST ${GLASSGEN_COST_${label}})
+                       PROPERTIES TIMEOUT 600 LABELS ${label} COST ${cost})
 endfunction()
 
 file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
