@@ -142,9 +142,27 @@ TEST(Layers, LeadCoverageMatchesSupersampledReference) {
       for (int c = 0; c < L.width; ++c) {
         int hits = 0;
         // Outline distance at the centre decides the whole texel when far from B.
-        const double dc = InsideDistance(layout.outline.polygon, TexelCentre(layout, L, c + 0.5, r + 0.5));
+        const Vec2 centre = TexelCentre(layout, L, c + 0.5, r + 0.5);
+        const double dc = InsideDistance(layout.outline.polygon, centre);
         const bool decided = std::fabs(dc - o.border_came) > diag;
-        for (int sj = 0; sj < 16; ++sj)
+        // So do the segments, the same way: every sample lies within `diag`
+        // of the centre, so a segment nearer than its threshold - diag makes
+        // every sample lead, and when none is nearer than threshold + diag no
+        // sample is lead by a segment. Those texels count 256 (or what the
+        // outline decides) without sampling: the same counts, most texels.
+        // Candidates: the buckets of the corner samples (every sample's).
+        int by_segs = -1;  // 1: every sample lead; -1: none by a segment; 0: sample each
+        for (double fj : {0.5 / 16, 15.5 / 16})
+          for (double fi : {0.5 / 16, 15.5 / 16})
+            for (int k : g.At(TexelCentre(layout, L, c + fi, r + fj))) {
+              const Seg& s = segs[static_cast<size_t>(k)];
+              const double t = s.border ? std::max(o.border_came, o.came / 2) : o.came / 2;
+              const double d = SegmentDistance(centre, s.a, s.b);
+              if (d < t - diag) by_segs = 1;
+              else if (d <= t + diag && by_segs < 0) by_segs = 0;
+            }
+        if (by_segs == 1 || (by_segs < 0 && decided)) hits = by_segs == 1 || dc < o.border_came ? 256 : 0;
+        for (int sj = 0; sj < 16 && (by_segs == 0 || (by_segs < 0 && !decided)); ++sj)
           for (int si = 0; si < 16; ++si) {
             Vec2 p = TexelCentre(layout, L, c + (si + 0.5) / 16, r + (sj + 0.5) / 16);
             bool lead = decided ? dc < o.border_came : InsideDistance(layout.outline.polygon, p) < o.border_came;
