@@ -460,10 +460,10 @@ TEST_F(SshTilesTest, TilesOverSshToLocalhostEqualSingleRender) {
                     " 2>&1 & echo $!");
   sshd = std::atoi(start.out.c_str());
   ASSERT_GT(sshd, 0) << start.out;
+  Beside single = StartSingle(64, 48, "", "single.png");  // the reference, while sshd comes up
   Result up = Shell("for i in $(seq 50); do ssh -F " + Q(cfg) + " glassgen-loopback true && exit 0; sleep 0.1; done; exit 1");
   if (up.code != 0) GTEST_SKIP() << "sshd did not accept a loopback login (" << up.out << Slurp(s + "/sshd.log") << ")";
-
-  Image ref = Single(64, 48, "", "single.png");
+  Image ref = FinishSingle(single, "single.png");
   Result r = Tiles(dir + "/job", dir + "/tiled.png",
                 "--size 64x48 --tiles 2x1 --hosts glassgen-loopback --ssh " + Q("ssh -F " + cfg) +
                     " --remote-dir " + Q(dir + "/remote"));
@@ -513,11 +513,11 @@ TEST_F(TilesTest, SlurmJobScriptsRenderEveryTileAndChainTheSteps) {
   EXPECT_NE(log.find("101 " + common + " --dependency=afterany:100 --job-name=glassgen-tiles_scene-finish ./slurm_job.sh finish"),
             std::string::npos) << log;
 
-  // Every array task by hand (as Slurm would run them), then the finish step.
-  for (int k = 0; k < 4; ++k) {
-    Result t = Shell("cd " + Q(job) + " && SLURM_ARRAY_TASK_ID=" + std::to_string(k) + " SLURM_ARRAY_JOB_ID=1 bash slurm_job.sh task");
-    ASSERT_EQ(t.code, 0) << t.out;
-  }
+  // Every array task by hand, side by side as Slurm would run them, then the finish step.
+  std::vector<std::string> tasks;
+  for (int k = 0; k < 4; ++k)
+    tasks.push_back("cd " + Q(job) + " && SLURM_ARRAY_TASK_ID=" + std::to_string(k) + " SLURM_ARRAY_JOB_ID=1 bash slurm_job.sh task");
+  for (const Result& t : glassgen_test::ShellAll(tasks)) ASSERT_EQ(t.code, 0) << t.out;
   Result fin = Shell("cd " + Q(job) + " && STITCH=" + Q(kBinDir + "/stitch") + " bash slurm_job.sh finish");
   Image ref = FinishSingle(single, "single.png");
   ASSERT_EQ(fin.code, 0) << fin.out;
@@ -572,6 +572,7 @@ TEST_F(SlurmClusterTest, SlurmArrayOnALocalClusterEqualsSingleRender) {
                       << " NodeAddr=127.0.0.1 CPUs=2 State=UNKNOWN\nPartitionName=test Nodes=" << node
                       << " Default=YES MaxTime=INFINITE State=UP\n";
   std::string env = "SLURM_CONF=" + Q(conf);
+  Beside single = StartSingle(64, 64, "", "single.png");  // the reference, while the cluster comes up
   Result up = Shell("/usr/sbin/munged --socket=" + Q(sd + "/munge/munge.sock") + " --pid-file=" +
                     Q(sd + "/munge/munged.pid") + " --log-file=" + Q(sd + "/munge/munged.log") + " --seed-file=" +
                     Q(sd + "/munge/seed") + " --key-file=/etc/munge/munge.key --force && " + env +
@@ -579,8 +580,7 @@ TEST_F(SlurmClusterTest, SlurmArrayOnALocalClusterEqualsSingleRender) {
                     " sinfo -h -o %T 2>/dev/null | grep -q idle && exit 0; sleep 0.2; done; exit 1");
   if (up.code != 0)
     GTEST_SKIP() << "the private Slurm cluster did not come up: " << up.out << Slurp(sd + "/slurmctld.log");
-
-  Image ref = Single(64, 64, "", "single.png");
+  Image ref = FinishSingle(single, "single.png");
   Result r = Tiles(dir + "/job", dir + "/tiled.png", "--size 64x64 --tiles 2x2 --engine slurm --wait", env);
   ASSERT_EQ(r.code, 0) << r.out << Slurp(sd + "/slurmctld.log");
   EXPECT_NE(r.out.find("submitted: array"), std::string::npos) << r.out;
