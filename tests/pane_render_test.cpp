@@ -342,8 +342,15 @@ TEST(PaneRender, StainedglassIncParsesEverything) {
          "light_source { <1, 2, -3> rgb 1 }\n"
          "camera { location <0, 0.4, -1.2> look_at <0, 0.35, 0> }\n";
   pov.close();
-  auto p = Shell("cd " + w.dir + " && povray +Ilib.pov +Olib.png -A -D +W64 +H48 +FN +L" GLASSGEN_SOURCE_DIR
-                        "/pov +L/usr/share/povray-3.7/include");
+  // Bad arguments are reported by the macro's name (rendered beside lib.pov).
+  std::ofstream bad2(w.dir + "/bad2.pov");
+  bad2 << "#version 3.7;\n#include \"stainedglass.inc\"\n#declare S = sphere { 0, 1 }\nobject { SG_Place(S, 0, 1, 1, 0, 0) }\n";
+  bad2.close();
+  const auto runs = glassgen_test::ShellAll(
+      {"cd " + w.dir + " && povray +Ilib.pov +Olib.png -A -D +W64 +H48 +FN +L" GLASSGEN_SOURCE_DIR
+       "/pov +L/usr/share/povray-3.7/include",
+       "cd " + w.dir + " && povray +Ibad2.pov -D +W8 +H8 -F +L" GLASSGEN_SOURCE_DIR "/pov"});
+  const auto& p = runs[0];
   ASSERT_EQ(p.code, 0) << p.out;
   EXPECT_EQ(Warnings(p.out), "");
   Image img = Linearized(ReadImage(w.dir + "/lib.png"));
@@ -354,11 +361,7 @@ TEST(PaneRender, StainedglassIncParsesEverything) {
   for (int y = 0; y < img.h; ++y)
     for (int x = 28; x < 36; ++x) dark += std::max({img.At(x, y, 0), img.At(x, y, 1), img.At(x, y, 2)}) < 0.05f;
   EXPECT_GT(dark, 4);
-  // Bad arguments are reported by the macro's name.
-  std::ofstream bad2(w.dir + "/bad2.pov");
-  bad2 << "#version 3.7;\n#include \"stainedglass.inc\"\n#declare S = sphere { 0, 1 }\nobject { SG_Place(S, 0, 1, 1, 0, 0) }\n";
-  bad2.close();
-  auto b = Shell("cd " + w.dir + " && povray +Ibad2.pov -D +W8 +H8 -F +L" GLASSGEN_SOURCE_DIR "/pov");
+  const auto& b = runs[1];
   EXPECT_NE(b.code, 0);
   EXPECT_NE(b.out.find("SG_Place: W, H and Units must be positive"), std::string::npos) << b.out;
 }
