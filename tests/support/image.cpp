@@ -1,6 +1,7 @@
 #include "support/image.h"
 
 #include <dlfcn.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -58,6 +59,11 @@ std::vector<int> Image::Ints() const {
 }
 
 Image ReadImage(const std::string& path) {
+  if (access(path.c_str(), R_OK) != 0) {  // no need to map OpenImageIO to say so
+    Image img;
+    img.error = path + ": cannot open";
+    return img;
+  }
   if (IsPngFile(path)) {
     Image img;
     ReadPngFile(path, &img);
