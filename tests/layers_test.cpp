@@ -9,7 +9,6 @@
 #include <fstream>
 #include <sstream>
 
-#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include "color/colors.h"
@@ -143,9 +142,27 @@ TEST(Layers, LeadCoverageMatchesSupersampledReference) {
       for (int c = 0; c < L.width; ++c) {
         int hits = 0;
         // Outline distance at the centre decides the whole texel when far from B.
-        const double dc = InsideDistance(layout.outline.polygon, TexelCentre(layout, L, c + 0.5, r + 0.5));
+        const Vec2 centre = TexelCentre(layout, L, c + 0.5, r + 0.5);
+        const double dc = InsideDistance(layout.outline.polygon, centre);
         const bool decided = std::fabs(dc - o.border_came) > diag;
-        for (int sj = 0; sj < 16; ++sj)
+        // So do the segments, the same way: every sample lies within `diag`
+        // of the centre, so a segment nearer than its threshold - diag makes
+        // every sample lead, and when none is nearer than threshold + diag no
+        // sample is lead by a segment. Those texels count 256 (or what the
+        // outline decides) without sampling: the same counts, most texels.
+        // Candidates: the buckets of the corner samples (every sample's).
+        int by_segs = -1;  // 1: every sample lead; -1: none by a segment; 0: sample each
+        for (double fj : {0.5 / 16, 15.5 / 16})
+          for (double fi : {0.5 / 16, 15.5 / 16})
+            for (int k : g.At(TexelCentre(layout, L, c + fi, r + fj))) {
+              const Seg& s = segs[static_cast<size_t>(k)];
+              const double t = s.border ? std::max(o.border_came, o.came / 2) : o.came / 2;
+              const double d = SegmentDistance(centre, s.a, s.b);
+              if (d < t - diag) by_segs = 1;
+              else if (d <= t + diag && by_segs < 0) by_segs = 0;
+            }
+        if (by_segs == 1 || (by_segs < 0 && decided)) hits = by_segs == 1 || dc < o.border_came ? 256 : 0;
+        for (int sj = 0; sj < 16 && (by_segs == 0 || (by_segs < 0 && !decided)); ++sj)
           for (int si = 0; si < 16; ++si) {
             Vec2 p = TexelCentre(layout, L, c + (si + 0.5) / 16, r + (sj + 0.5) / 16);
             bool lead = decided ? dc < o.border_came : InsideDistance(layout.outline.polygon, p) < o.border_came;
@@ -394,18 +411,17 @@ TEST(LayersCli, WritesFourLayersJsonAndInclude) {
   EXPECT_EQ(im.at("width").get<int>(), 200);
   EXPECT_DOUBLE_EQ(im.at("px_per_mm").get<double>(), 300.0 / 360);
   for (const char* layer : {"color", "filter", "lead", "id"}) {
-    auto in = OIIO::ImageInput::open(dir + "/Lc_" + std::string(layer) + ".png");
-    ASSERT_TRUE(in) << layer;
-    const OIIO::ImageSpec& s = in->spec();
-    EXPECT_EQ(s.width, 200);
-    EXPECT_EQ(s.height, 300);
-    EXPECT_EQ(s.nchannels, std::string(layer) == "color" ? 3 : 1) << layer;
-    EXPECT_EQ(s.format, std::string(layer) == "id" ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8) << layer;
+    const glassgen_test::Image s = glassgen_test::ReadImage(dir + "/Lc_" + std::string(layer) + ".png");
+    ASSERT_TRUE(s.ok()) << layer << ": " << s.error;
+    EXPECT_EQ(s.w, 200);
+    EXPECT_EQ(s.h, 300);
+    EXPECT_EQ(s.nc, std::string(layer) == "color" ? 3 : 1) << layer;
+    EXPECT_EQ(s.format, std::string(layer) == "id" ? "uint16" : "uint8") << layer;
     if (std::string(layer) == "id") {
-      std::vector<uint16_t> px(200 * 300);
-      ASSERT_TRUE(in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT16, px.data()));
+      const std::vector<int> px = s.Ints();
+      ASSERT_EQ(px.size(), 200u * 300u);
       EXPECT_EQ(px[0], 0);  // top-left corner is outside the arch
-      EXPECT_EQ(*std::max_element(px.begin(), px.end()), j.at("cells").size());
+      EXPECT_EQ(*std::max_element(px.begin(), px.end()), static_cast<int>(j.at("cells").size()));
       EXPECT_GT(px[299 * 200 + 100], 0);  // bottom middle is glass
     }
   }
