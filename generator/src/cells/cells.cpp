@@ -105,7 +105,7 @@ void ParallelRows(int threads, int64_t nrows, const std::function<void(int64_t)>
 
 // Row j of the exact topology by the SIMD kernel (cells/fast_cells.h): the
 // band's columns are one run; the grid's margin of 6 covers the kernel's 3.
-void FastTopologyRow(const Grid& g, const RowBand& band, int64_t j, std::vector<int32_t>& labels,
+void FastTopologyRow(const Grid& g, const RowBand& band, int64_t j, std::vector<uint8_t>& gens,
                      std::vector<std::pair<int64_t, int32_t>>& cells) {
   int64_t ia = g.i0 - 3, ib = g.i1 + 3;
   while (ia < ib && static_cast<double>(ia) + 2.5 < band.outer_lo) ++ia;
@@ -116,24 +116,17 @@ void FastTopologyRow(const Grid& g, const RowBand& band, int64_t j, std::vector<
   thread_local RowCells rc;
   rc.with_vertices = false;  // positions come from the canonical triples below
   ComputeRowCells(rows, ib - ia, rc);
-  labels.reserve(labels.size() + rc.gen.size());
+  gens.insert(gens.end(), rc.gen.begin(), rc.gen.end());
   cells.reserve(cells.size() + static_cast<size_t>(ib - ia));
-  for (int64_t c = 0; c < ib - ia; ++c) {
-    const int64_t self = g.Label(ia + c, j);
-    const uint32_t k0 = rc.start[static_cast<size_t>(c)], k1 = rc.start[static_cast<size_t>(c) + 1];
-    for (uint32_t k = k0; k < k1; ++k) {
-      int dx, dy;
-      UnpackOffset(rc.gen[k], &dx, &dy);
-      labels.push_back(static_cast<int32_t>(self + dy * g.gnx + dx));
-    }
-    cells.push_back({self, static_cast<int32_t>(k1 - k0)});
-  }
+  for (int64_t c = 0; c < ib - ia; ++c)
+    cells.push_back({g.Label(ia + c, j), static_cast<int32_t>(rc.start[static_cast<size_t>(c) + 1] -
+                                                              rc.start[static_cast<size_t>(c)])});
 }
 
 Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
   auto site = [&](int64_t a, int64_t b) { return g.Offset(a, b); };
   const int64_t r0 = g.j0 - 3, nrows = g.j1 - g.j0 + 6;
-  std::vector<std::vector<int32_t>> rows(static_cast<size_t>(nrows));
+  std::vector<std::vector<uint8_t>> rows(static_cast<size_t>(nrows));
   std::vector<std::vector<std::pair<int64_t, int32_t>>> cells(static_cast<size_t>(nrows));
   ParallelRows(threads, nrows, [&](int64_t r) {
     const int64_t j = r0 + r;
@@ -142,16 +135,21 @@ Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
     if (search == NeighborSearch::Exact) return FastTopologyRow(g, band, j, rows[static_cast<size_t>(r)],
                                                                 cells[static_cast<size_t>(r)]);
     detail::CellBuilder b({0, 0});
+    std::vector<int32_t> labels;
     for (int64_t i = g.i0 - 3; i < g.i1 + 3; ++i) {
       if (static_cast<double>(i) + 2.5 < band.outer_lo || static_cast<double>(i) - 1.5 > band.outer_hi) continue;
       detail::BuildCell(site, i, j, search, b);
-      const size_t before = rows[static_cast<size_t>(r)].size();
-      b.ExportLabels(rows[static_cast<size_t>(r)], i, j, g.g0i, g.g0j, g.gnx);
-      cells[static_cast<size_t>(r)].push_back(
-          {g.Label(i, j), static_cast<int32_t>(rows[static_cast<size_t>(r)].size() - before)});
+      labels.clear();
+      b.ExportLabels(labels, i, j, g.g0i, g.g0j, g.gnx);
+      const int64_t self = g.Label(i, j);
+      for (int32_t l : labels) {  // 3x3 neighbours: one row and column at most
+        const int64_t d = l - self, dy = d > 1 ? 1 : d < -1 ? -1 : 0;
+        rows[static_cast<size_t>(r)].push_back(PackOffset(static_cast<int>(d - dy * g.gnx), static_cast<int>(dy)));
+      }
+      cells[static_cast<size_t>(r)].push_back({self, static_cast<int32_t>(labels.size())});
     }
   });
-  Topology t;
+  Topology t(g.gnx);
   t.begin.assign(g.offsets.size(), 0);
   t.count.assign(g.offsets.size(), 0);
   size_t total = 0;
@@ -161,7 +159,8 @@ Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
     size_t at = t.gens.size();
     for (auto [label, n] : cells[r]) {
       t.begin[static_cast<size_t>(label)] = static_cast<int32_t>(at);
-      t.count[static_cast<size_t>(label)] = n;
+      GLASSGEN_CHECK(n < 256);
+      t.count[static_cast<size_t>(label)] = static_cast<uint8_t>(n);
       at += static_cast<size_t>(n);
     }
     t.gens.insert(t.gens.end(), rows[r].begin(), rows[r].end());

@@ -36,22 +36,31 @@ struct Grid {
   Vec2 Offset(int64_t i, int64_t j) const { return offsets[static_cast<size_t>(Label(i, j))]; }
 };
 
-// Every cell's neighbour labels, counter-clockwise.
+// Every cell's neighbours, counter-clockwise, each as its lattice offset
+// packed in a byte (cells/fast_cells.h's PackOffset: a quarter of a label's
+// memory, and the kernel's own output).
 struct Topology {
-  std::vector<int32_t> begin, count;  // per grid label; count 0: not computed
-  std::vector<int32_t> gens;          // edge k of a cell: the neighbour across it
-  // The neighbour labels of cell `label` (nullptr when not computed).
-  const int32_t* Ring(int64_t label, int* n) const {
+  std::vector<int32_t> begin;   // per grid label
+  std::vector<uint8_t> count;   // per grid label; 0: not computed
+  std::vector<uint8_t> gens;    // edge k of a cell: the packed offset of the neighbour across it
+  int64_t delta[49] = {};       // packed offset -> label difference (dy * gnx + dx)
+  explicit Topology(int64_t gnx = 0) {
+    for (int g = 0; g < 49; ++g) delta[g] = (g / 7 - 3) * gnx + (g % 7 - 3);
+  }
+  // The packed neighbours of cell `label` (nullptr when not computed).
+  const uint8_t* Ring(int64_t label, int* n) const {
     *n = count[static_cast<size_t>(label)];
     return *n ? gens.data() + begin[static_cast<size_t>(label)] : nullptr;
   }
+  int64_t Label(int64_t self, uint8_t g) const { return self + delta[g]; }
 };
 
 // The window's cells (rows [j0, j1), columns [i0, i1) that reach the
 // outline) clipped to g.clip, as a Subdivision in mm. Each Voronoi vertex is
 // computed and stored once, by its owner (the smallest lattice label among
 // the cells around it), and found by the other cells through the topology;
-// only the O(perimeter) clip vertices go through a key table. Frees `topo`.
-Subdivision BuildGridSubdivision(const Grid& g, Topology& topo, const SubdivisionOptions& options);
+// only the O(perimeter) clip vertices go through a key table. Frees `topo`
+// and g.offsets.
+Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptions& options);
 
 }  // namespace glassgen::gridcells

@@ -19,6 +19,9 @@
 #include <array>
 #include <cmath>
 #include <unordered_map>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "cells/grid.h"
 #include "cells/local_cell.h"
@@ -55,29 +58,29 @@ inline void Sort3(std::array<int64_t, 3>& t) {
 
 // In x's ring the vertex is the end of x's edge to the previous cell of the
 // walk, y: position (index of y) + 1.
-Around WalkVertex(const Topology& t, int64_t p, const int32_t* ring_p, int n_p, int k) {
-  const int64_t a = ring_p[(k + n_p - 1) % n_p], b = ring_p[k];
+Around WalkVertex(const Topology& t, int64_t p, const uint8_t* ring_p, int n_p, int k) {
+  const int64_t a = t.Label(p, ring_p[(k + n_p - 1) % n_p]), b = t.Label(p, ring_p[k]);
   Around r{{p, a, b}, p, k};
   Sort3(r.triple);
   const Around fallback = r;
   int64_t x = b, y = p;
   for (int step = 0; step < 16; ++step) {
     int n;
-    const int32_t* ring = t.Ring(x, &n);
+    const uint8_t* ring = t.Ring(x, &n);
     if (!ring) return fallback;
     int q = 0;
-    while (q < n && ring[q] != y) ++q;
+    while (q < n && t.delta[ring[q]] != y - x) ++q;
     if (q == n) return fallback;
     const int at = (q + 1) % n;
-    const int64_t next = ring[at];
+    const int64_t next = t.Label(x, ring[at]);
     if (x < r.owner) r.owner = x, r.pos = at;
     if (next == a) {
       // In a's ring the vertex starts a's edge to p.
       if (a < r.owner) {
-        const int32_t* ra = t.Ring(a, &n);
+        const uint8_t* ra = t.Ring(a, &n);
         if (!ra) return {r.triple, p, k};
         q = 0;
-        while (q < n && ra[q] != p) ++q;
+        while (q < n && t.delta[ra[q]] != p - a) ++q;
         if (q == n) return {r.triple, p, k};
         r.owner = a, r.pos = q;
       }
@@ -256,7 +259,7 @@ void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<int64_t, 3>>&
   const int64_t j = g.j0 + r, self = g.Label(i, j);
   RowOut& out = P.rows[static_cast<size_t>(r)];
   int n;
-  const int32_t* ring = P.topo.Ring(self, &n);
+  const uint8_t* ring = P.topo.Ring(self, &n);
   GLASSGEN_CHECK(ring != nullptr);
   triples.resize(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
@@ -288,7 +291,7 @@ void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<int64_t, 3>>&
     const int64_t slot = P.Slot(self, k);
     const int32_t own = P.vid[static_cast<size_t>(slot)];
     const Vec2 v = own >= 0 ? out.owned[static_cast<size_t>(own)] : VoronoiVertex(g, s, self, i, j);
-    w.poly[static_cast<size_t>(k)] = {v, VertexKey::Of(s[0], s[1], s[2]), ring[k], slot};
+    w.poly[static_cast<size_t>(k)] = {v, VertexKey::Of(s[0], s[1], s[2]), P.topo.Label(self, ring[k]), slot};
     bx0 = std::min(bx0, v.x), bx1 = std::max(bx1, v.x);
     by0 = std::min(by0, v.y), by1 = std::max(by1, v.y);
   }
@@ -344,10 +347,10 @@ void WriteRow(const Pass& P, int64_t r, const std::vector<int32_t>& cell_of, int
     s.index[static_cast<size_t>(cell)] = {e.i, j};
     if (e.first < 0) {
       int n;
-      const int32_t* ring = P.topo.Ring(self, &n);
+      const uint8_t* ring = P.topo.Ring(self, &n);
       for (int k = 0; k < n; ++k, ++h) {
         s.ring[static_cast<size_t>(h)] = P.Resolve(P.Slot(self, k));
-        s.across[static_cast<size_t>(h)] = across(ring[k]);
+        s.across[static_cast<size_t>(h)] = across(P.topo.Label(self, ring[k]));
       }
     } else {
       for (int32_t k = 0; k < e.size; ++k, ++h) {
@@ -362,7 +365,7 @@ void WriteRow(const Pass& P, int64_t r, const std::vector<int32_t>& cell_of, int
 
 }  // namespace
 
-Subdivision BuildGridSubdivision(const Grid& g, Topology& topo, const SubdivisionOptions& so) {
+Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptions& so) {
   const int threads = std::max(1, so.threads);
   const int64_t nrows = g.j1 - g.j0;
   GLASSGEN_CHECK(g.gnx > 12);  // Split's premise
@@ -432,7 +435,12 @@ Subdivision BuildGridSubdivision(const Grid& g, Topology& topo, const Subdivisio
              static_cast<int32_t>(hbase[static_cast<size_t>(r)]), so.to_mm, s);
     P.rows[static_cast<size_t>(r)] = {};
   });
-  P.vid = {}, cell_of = {}, topo = {};
+  P.vid = {}, cell_of = {}, topo = Topology(), g.offsets = {};
+#ifdef __GLIBC__
+  // The rows' buffers were small heap blocks, freed but not given back:
+  // return their pages before FinishRings allocates (44 B a cell).
+  malloc_trim(0);
+#endif
   FinishRings(s, so);
   return s;
 }
