@@ -3,17 +3,18 @@
 #include <atomic>
 #include <cfloat>
 
-// The exact stage: CGAL's determinant predicates over GMP rationals, which
-// hold every double exactly (the same answers as Epick's filtered kernel,
-// whose header alone costs ~4x the compile time; this runs ~400 times per
-// million cells).
-#include <CGAL/Gmpq.h>
+// The exact stage: CGAL's determinant predicates over Mpzf, the exact
+// multiprecision float Epick itself falls back to (the predicates need only
+// +, -, *). Measured on 2e5 exactly cocircular squares: 0.33 us per call
+// against Epick's 0.44 and Gmpq's 4.9; and ~2 s less to compile than the
+// Epick header.
+#include <CGAL/Mpzf.h>
 #include <CGAL/predicates/kernel_ftC2.h>
 
 namespace glassgen {
 namespace {
 
-using Exact = CGAL::Gmpq;
+using Exact = CGAL::Mpzf;
 std::atomic<long long> g_fallbacks{0};
 
 constexpr double kEps = DBL_EPSILON / 2;  // unit roundoff
