@@ -164,6 +164,36 @@ TEST(Cells, ThreeByThreeSearchIsWrongSomewhereAtFullJitter) {
   EXPECT_GT(differing, 0u);
 }
 
+TEST(Cells, MovedSitesAtTheirCellsEdgesStayExact) {
+  // --fix-small nudge moves sites anywhere in their own lattice cell: the
+  // extreme offsets (2^-48 and 1 - 2^-48, corners, four sites meeting at a
+  // lattice corner) must still give CGAL's cells, kernel and clipping alike.
+  Lattice l;
+  l.jitter = 1, l.seed = 5, l.cell_w = 40, l.cell_h = 30;
+  const double lo = 0x1p-48, hi = 1 - 0x1p-48;
+  const Vec2 corners[4] = {{hi, hi}, {lo, hi}, {hi, lo}, {lo, lo}};
+  for (int64_t j = -3; j < 14; ++j)
+    for (int64_t i = -3; i < 14; ++i) {
+      const int64_t h = (i * 7 + j * 13 + 100) % 5;
+      if (h == 0) l.moved[{i, j}] = corners[((i & 1) + 2 * (j & 1))];  // around lattice corners
+      if (h == 1) l.moved[{i, j}] = {lo, 0.5};
+      if (h == 2) l.moved[{i, j}] = {0.5, hi};
+    }
+  for (const auto& [ij, u] : l.moved) ASSERT_TRUE(Lattice::ValidOffset(u));
+  const Outline o = MakeOutline(OutlineKind::Rect, 400, 300, 0.1);
+  const Layout layout = ComputeCells(o, l, CellOptions{2});
+  EXPECT_EQ(layout.lattice.moved.size(), l.moved.size());
+  const VerifyReport r = VerifyLayout(layout, 1e-9);
+  EXPECT_TRUE(r.Ok(1e-9)) << r.first_problem;
+  EXPECT_GT(r.cells_compared, 90u);
+  // The moved sites are the cells' sites.
+  for (CellView c : layout.subdivision.cells()) {
+    const auto it = l.moved.find({c.index().i, c.index().j});
+    if (it == l.moved.end()) continue;
+    EXPECT_DOUBLE_EQ(c.site().x, (static_cast<double>(c.index().i) + it->second.x) * l.cell_w);
+  }
+}
+
 TEST(Predicates, InCircleExactOnCocircularSquares) {
   // A naive determinant gets the sign of exactly cocircular squares wrong
   // about half the time; the exact predicate says 0 for all.

@@ -498,6 +498,12 @@ def section_photo(H):
         return f.read()
 
 
+def section_nudge(H):
+    import nudge_bench  # generator/bench/nudge_bench.py
+    ctx = {"timed": timed, "run": run, "last_cpu": LAST_CPU, "build": ARGS.build, "say": say, "table": table}
+    return nudge_bench.section(ARGS, H, ctx)
+
+
 def section_render(H):
     try:
         import render_bench  # generator/bench/render_bench.py
@@ -523,7 +529,7 @@ def main():
     sections = []
     skip = set(os.environ.get("BENCH_SKIP", "").replace(",", " ").split())
     for fn in (section_anchor, section_cells, section_scaling, section_render, section_others, section_crackle,
-               section_photo):
+               section_photo, section_nudge):
         only = os.environ.get("BENCH_ONLY", "").replace(",", " ").split()
         if fn.__name__.replace("section_", "") in skip or (only and fn.__name__.replace("section_", "") not in only):
             sections.append("## %s\n\nnot measured: skipped (BENCH_SKIP / BENCH_ONLY)\n\n"
@@ -577,6 +583,8 @@ def main():
         extra.append("Pane scene, --max-screen-px default (2 texels per screen pixel): RMSE %.4f to a 16-texel, "
                      "16-sample reference; %.2f%% of window pixels change lead/glass class or cell." % (rmse, 100 * cell))
     headline += "\n" + "\n".join("- " + e for e in extra) + "\n"
+    if "nudge" in H:
+        headline += "\n--fix-small nudge (section Cuttable by construction), flags per 1000 pieces:\n\n" + H["nudge"]
     if "cells_plot" in H:
         headline += "\n![cells per second](%s)\n" % H["cells_plot"]
     with open(os.path.join(ARGS.out, "headline.md"), "w") as f:

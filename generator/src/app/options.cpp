@@ -117,8 +117,11 @@ void AddPatternOptions(CLI::App& cmd, RawPattern& r) {
   Opt(cmd, group, "--min-width", r.min_width, "flag pieces narrower than this, mm (slivers under 1/2\" are nibbled)", "MM");
   Opt(cmd, group, "--min-angle", r.min_angle, "flag pieces with an interior angle under this, degrees (tips snap)", "DEG");
   Opt(cmd, group, "--min-edge", r.min_edge, "flag lead edges shorter than this, mm (near-crossings); auto = --came, 3 if 0", "MM");
-  Opt(cmd, group, "--fix-small", r.fix_small, "merge: join pieces under --min-piece to a neighbour when the union stays convex",
-      "merge|none");
+  Opt(cmd, group, "--fix-small", r.fix_small,
+      "nudge: move the sites of flagged pieces the least needed until no piece is flagged (the cells stay exact "
+      "Voronoi cells); merge: join pieces under --min-piece to a neighbour when the union stays convex; "
+      "auto: nudge with --formats svg, dxf or pdf, else none",
+      "auto|nudge|merge|none");
   cmd.add_option("--print", r.print, "also write the 1:1 pattern tiled over pages NAME_page_NN.svg")
       ->type_name("a4|letter")->group(group);
   Opt(cmd, group, "--dxf-version", r.dxf_version,
@@ -347,8 +350,10 @@ PatternOptions ParsePatternOptions(const RawPattern& r, const CoreOptions& core)
     o.cut.min_edge = ParseDouble("--min-edge", r.min_edge);
     CheckRange("--min-edge", o.cut.min_edge, 0, 1e7);
   }
-  if (r.fix_small != "merge" && r.fix_small != "none")
-    throw InputError("--fix-small: unknown mode '" + r.fix_small + "' (merge, none)");
+  if (r.fix_small != "auto" && r.fix_small != "nudge" && r.fix_small != "merge" && r.fix_small != "none")
+    throw InputError("--fix-small: unknown mode '" + r.fix_small + "' (auto, nudge, merge, none)");
+  const bool cutting = core.formats.count("svg") || core.formats.count("dxf") || core.formats.count("pdf");
+  o.nudge = r.fix_small == "nudge" || (r.fix_small == "auto" && cutting);
   if (!r.print.empty() && !FindPaper(r.print)) throw InputError("--print: unknown paper '" + r.print + "' (a4, letter)");
   o.print = r.print;
   auto version = ParseDxfVersion(r.dxf_version);

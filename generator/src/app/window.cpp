@@ -90,6 +90,15 @@ void CheckCameDepth(const CoreOptions& o) {
 
 PhotoCut CutLimits(const WindowOptions& o) { return {o.pattern.cut, o.pattern.pieces}; }
 
+// --fix-small nudge: the pieces' limits (photo layouts nudge as they are placed).
+NudgeOptions LatticeNudgeOptions(const WindowOptions& w) {
+  NudgeOptions no;
+  no.cut = w.pattern.cut;
+  no.heart = w.pattern.pieces.heart;
+  no.border_came = w.pattern.pieces.border_came;
+  return no;
+}
+
 Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
   const CoreOptions& o = w.core;
   if (!w.photo.path.empty()) r.photo = ReadPhoto("--photo", w.photo.path);
@@ -106,6 +115,7 @@ Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
   co.threads = ThreadCount(o);
   Layout layout = ComputeCells(outline, lattice, co);
   if (layout.subdivision.empty()) throw InputError("--size/--cell: the window has no cells");
+  if (w.pattern.nudge) r.nudge = NudgeLattice(layout, w.pattern.pieces, LatticeNudgeOptions(w), co);
   return layout;
 }
 

@@ -17,6 +17,7 @@
 #include "came/came.h"
 #include "cells/cells.h"
 #include "color/colors.h"
+#include "pattern/nudge_lattice.h"
 #include "pattern/stage.h"
 #include "photo/photo.h"
 #include "pov/inc_writer.h"
@@ -29,6 +30,7 @@ class OutputSet;
 // What the stages made, in data order.
 struct WindowResults {
   Layout layout;
+  std::optional<LatticeNudge> nudge;    // --fix-small nudge on a lattice: what moved
   std::vector<int> under_came;          // interior pieces the came face covers entirely
   CellColors colors;
   std::optional<LayerSize> image_size;  // with png or inc (NAME.inc's texture needs it)

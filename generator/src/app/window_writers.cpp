@@ -76,6 +76,12 @@ std::vector<std::string> WindowSummary(const WindowOptions& o, const WindowResul
                   r.photo_run->place_seconds, r.photo_run->nudge_seconds, r.photo_run->flags_left);
     s.push_back(buf);
   }
+  if (r.nudge) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "--fix-small nudge moved %zu sites (largest %.1f mm, mean %.1f mm; %zu pieces still flagged)",
+                  r.nudge->moved, r.nudge->max_mm, r.nudge->mean_mm, r.nudge->nudge.flagged_left);
+    s.push_back(buf);
+  }
   if (o.Wants("png")) s.push_back("png " + std::to_string(r.image_size->width) + "x" + std::to_string(r.image_size->height));
   if (r.came) s.push_back("came " + ToString(o.came.repr) + " " + std::to_string(r.came->facet_count) + " facets");
   if (r.pattern)

@@ -3,9 +3,16 @@
 // from HashLattice(i, j, seed). u and v are rounded to multiples of 2^-48,
 // so local coordinates (dx + u) for small integer dx are exact doubles and
 // every cell's local frame is an exact integer translate of its neighbours'.
+//
+// --fix-small nudge moves some sites (Lattice::moved): a moved site keeps its
+// lattice cell (offset in [0, 1)^2, quantised like the hashed ones), so every
+// exactness argument above (and the kernel's in cells/fast_cells.h, which
+// needs only offsets in [0, 1)) holds for the moved sites unchanged.
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <utility>
 
 #include "geom/geometry.h"
 #include "util/hash.h"
@@ -17,13 +24,28 @@ struct Lattice {
   double jitter = 1;                // 0..1
   uint64_t seed = 1;
   int64_t origin_i = 0, origin_j = 0;  // lattice index of the window's lower-left corner
+  // Moved sites: window-relative index -> offset in its cell (see above).
+  using Moved = std::map<std::pair<int64_t, int64_t>, Vec2>;
+  Moved moved;
 
   // Offset of site (i, j) inside its lattice cell, each coordinate in [0, 1).
   // (i, j) are window-relative; the absolute index (origin + i) is hashed.
   Vec2 SiteOffset(int64_t i, int64_t j) const {
+    if (!moved.empty()) {
+      const auto it = moved.find({i, j});
+      if (it != moved.end()) return it->second;
+    }
+    return HashedOffset(i, j);
+  }
+  // The offset before any move.
+  Vec2 HashedOffset(int64_t i, int64_t j) const {
     auto h = HashLattice(origin_i + i, origin_j + j, seed, /*stream=*/0);
     return {Quantize(0.5 + jitter * (UnitFromBits(h[0]) - 0.5)),
             Quantize(0.5 + jitter * (UnitFromBits(h[1]) - 0.5))};
+  }
+  // Whether an offset may stand for a moved site: finite, in [0, 1)^2, on the 2^-48 grid.
+  static bool ValidOffset(Vec2 u) {
+    return u.x >= 0 && u.x < 1 && u.y >= 0 && u.y < 1 && Quantize(u.x) == u.x && Quantize(u.y) == u.y;
   }
   // Site in window-relative lattice units.
   Vec2 Site(int64_t i, int64_t j) const {

@@ -29,7 +29,19 @@ std::string LayoutToJson(const Layout& layout, const LayoutJsonExtras& extras) {
   if (layout.sites.empty()) {
     w.Raw(",\n ").Key("lattice", false).Raw("{").Key("cell", false).Point(l.cell_w, l.cell_h);
     w.Key("jitter").Number(l.jitter).Key("seed").Int(static_cast<int64_t>(l.seed));
-    w.Key("origin").Raw("[").Int(l.origin_i).Raw(", ").Int(l.origin_j).Raw("]}");
+    w.Key("origin").Raw("[").Int(l.origin_i).Raw(", ").Int(l.origin_j).Raw("]");
+    // --fix-small nudge: [i, j, u, v] per moved site (absolute index, offset in its cell), in index order.
+    if (!l.moved.empty()) {
+      w.Key("moved").Raw("[");
+      bool first = true;
+      for (const auto& [ij, u] : l.moved) {
+        w.Raw(first ? "[" : ", [").Int(l.origin_i + ij.first).Raw(", ").Int(l.origin_j + ij.second);
+        w.Raw(", ").Number(u.x).Raw(", ").Number(u.y).Raw("]");
+        first = false;
+      }
+      w.Raw("]");
+    }
+    w.Raw("}");
   } else {
     // Sites mode: the cells' own sites, every one (a cell's "lattice" is [k, 0], its site's index).
     w.Raw(",\n ").Key("lattice", false).Raw("{").Key("mode", false).String("sites");
@@ -104,6 +116,23 @@ void ReadSites(const nlohmann::json& lat, const std::string& path, Layout& layou
   // The mean spacing stands in for the lattice cell (budgets, noise scales).
   const double spacing = std::sqrt(layout.outline.Area() / static_cast<double>(layout.sites.size()));
   if (spacing > 0) layout.lattice.cell_w = layout.lattice.cell_h = spacing;
+}
+
+// lattice.moved: [i, j, u, v] rows, each offset in [0, 1)^2 on the 2^-48 grid, each index once.
+void ReadMoved(const nlohmann::json& moved, const std::string& path, Lattice& l) {
+  const int64_t kMaxIndex = int64_t(1) << 61;
+  for (const auto& m : moved) {
+    if (m.size() != 4) throw InputError(path + ": lattice.moved: each entry is [i, j, u, v]");
+    const int64_t i = m.at(0).get<int64_t>(), j = m.at(1).get<int64_t>();
+    if (i > kMaxIndex || i < -kMaxIndex || j > kMaxIndex || j < -kMaxIndex)
+      throw InputError(path + ": lattice.moved: index out of range");
+    const Vec2 u{m.at(2).get<double>(), m.at(3).get<double>()};
+    if (!Lattice::ValidOffset(u))
+      throw InputError(path + ": lattice.moved: offset of site [" + std::to_string(i) + ", " + std::to_string(j) +
+                       "] is not in [0, 1) on the 2^-48 grid");
+    if (!l.moved.emplace(std::make_pair(i - l.origin_i, j - l.origin_j), u).second)
+      throw InputError(path + ": lattice.moved: site [" + std::to_string(i) + ", " + std::to_string(j) + "] twice");
+  }
 }
 
 std::string CellError(const std::string& path, size_t id, const std::string& why) {
@@ -231,6 +260,7 @@ Layout ParseLayoutJson(const std::string& text, const std::string& path) {
       throw InputError(path + ": lattice cell must be positive (at most 1e7 mm) and jitter in [0, 1]");
     for (int64_t v : {layout.lattice.origin_i, layout.lattice.origin_j})
       if (v > kMaxOrigin || v < -kMaxOrigin) throw InputError(path + ": lattice origin beyond 2^60 in magnitude");
+    if (lat.contains("moved")) ReadMoved(lat.at("moved"), path, layout.lattice);
     }
     if (layout.outline.polygon.size() < 3 || !IsConvexCcw(layout.outline.polygon))
       throw InputError(path + ": window polygon must be convex and counter-clockwise");

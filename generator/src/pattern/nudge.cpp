@@ -34,15 +34,25 @@ double Shortfall(double value, double limit) {
   return limit > 0 && value < kMargin * limit ? 1 - value / (kMargin * limit) : 0;
 }
 
+bool OnOutline(const LabeledPolygon& cell) {
+  for (long long l : cell.labels)
+    if (l < 0) return true;
+  return false;
+}
+
 // The violation of one cell: its glass template and its lead edges.
 double CellViolation(const LabeledPolygon& cell, const Polygon& inner, const Outline& outline, const NudgeOptions& o) {
-  if (cell.vertices.size() < 3) return 3;  // a vanished cell: as bad as it gets
+  const bool may_vanish = o.border_may_vanish && (cell.vertices.size() < 3 || OnOutline(cell));
+  if (cell.vertices.size() < 3) return may_vanish ? 0 : 3;  // a vanished cell: as bad as it gets
   std::vector<double> dist(cell.vertices.size());
   for (size_t e = 0; e < dist.size(); ++e) dist[e] = cell.labels[e] >= 0 ? o.heart / 2 : 0;
   const Polygon cut = InsetPiece(cell.vertices, dist, outline.polygon, (o.border_came + o.heart) / 2);
   const double area = cut.size() >= 3 ? SignedArea(cut) : 0;
-  double v = Shortfall(area, o.cut.min_piece) + Shortfall(detail::CaliperWidth(cut), o.cut.min_width);
+  const double width = detail::CaliperWidth(cut);
+  double v = Shortfall(area, o.cut.min_piece) + Shortfall(width, o.cut.min_width);
   if (cut.size() >= 3) v += Shortfall(detail::MinInteriorAngle(cut), o.cut.min_angle);
+  // Little glass under the border came may as well go: the cheaper way out.
+  if (may_vanish && v > 0 && o.cut.min_width > 0) v = std::min(v, 2 * width / (kMargin * o.cut.min_width));
   const size_t n = cell.vertices.size();
   for (size_t e = 0; e < n; ++e) {
     if (cell.labels[e] < 0) continue;
@@ -82,8 +92,15 @@ Polygon InnerOutline(const Outline& outline, const NudgeOptions& o) {
   return inner.size() >= 3 ? inner : outline.polygon;
 }
 
+// Where a site may go: the caller's rule, else inside `keep_in`.
+struct Allowed {
+  const NudgeOptions& o;
+  const Polygon& keep_in;
+  bool operator()(int k, Vec2 p) const { return o.allowed ? o.allowed(k, p) : ContainsConvex(keep_in, p); }
+};
+
 // One least-norm step on the sites `movable` for the neighbourhood `cells`.
-bool Step(const Outline& outline, const Polygon& inner, const Polygon& keep_in, std::vector<Vec2>& sites,
+bool Step(const Outline& outline, const Polygon& inner, const Allowed& keep_in, std::vector<Vec2>& sites,
           const std::vector<int>& cells, const std::vector<int>& movable, const std::vector<int>& cand,
           double scale, const NudgeOptions& o) {
   const double v0 = Violation(outline, inner, sites, cells, cand, o);
@@ -111,7 +128,7 @@ bool Step(const Outline& outline, const Polygon& inner, const Polygon& keep_in, 
   for (int half = 0; half < 6; ++half, t *= 0.5) {
     for (size_t m = 0; m < movable.size(); ++m) {
       Vec2 p = before[size_t(movable[m])] - t * g[m];
-      sites[size_t(movable[m])] = ContainsConvex(keep_in, p) ? p : before[size_t(movable[m])];
+      sites[size_t(movable[m])] = keep_in(movable[m], p) ? p : before[size_t(movable[m])];
     }
     if (Violation(outline, inner, sites, cells, cand, o) < v0) return true;
   }
@@ -120,7 +137,7 @@ bool Step(const Outline& outline, const Polygon& inner, const Polygon& keep_in, 
 }
 
 // Moves site k by `dist` straight away from its nearest Delaunay neighbour.
-void Escape(const SiteDelaunay& dt, int k, double dist, const Polygon& keep_in, std::vector<Vec2>& sites) {
+void Escape(const SiteDelaunay& dt, int k, double dist, const Allowed& keep_in, std::vector<Vec2>& sites) {
   const Vec2 p = sites[size_t(k)];
   int best = -1;
   for (const int* q = dt.NeighborsBegin(k); q != dt.NeighborsEnd(k); ++q)
@@ -130,7 +147,7 @@ void Escape(const SiteDelaunay& dt, int k, double dist, const Polygon& keep_in, 
   const double l = Length(d);
   if (!(l > 0)) return;
   const Vec2 to = p + (dist / l) * d;
-  if (ContainsConvex(keep_in, to)) sites[size_t(k)] = to;
+  if (keep_in(k, to)) sites[size_t(k)] = to;
 }
 
 }  // namespace
@@ -140,16 +157,29 @@ double LocalViolation(const Outline& outline, const std::vector<Vec2>& sites, in
   return CellViolation(NearCell(outline, sites, k, near), InnerOutline(outline, o), outline, o);
 }
 
+std::vector<int> FlaggedCells(const Layout& layout, const PieceOptions& pieces, const CutOptions& cut) {
+  PieceOptions po = pieces;
+  po.merge_small = false;
+  const PieceSet set = BuildPieces(layout, po);
+  const CutReport report = CheckCuttability(set, cut);
+  std::vector<int> bad;
+  for (size_t p = 0; p < set.pieces.size(); ++p)
+    if (report.pieces[p].flags) bad.insert(bad.end(), set.pieces[p].cells.begin(), set.pieces[p].cells.end());
+  std::sort(bad.begin(), bad.end());
+  return bad;
+}
+
 NudgeResult NudgeSites(const Outline& outline, std::vector<Vec2>& sites, const NudgeOptions& o,
                        const std::function<std::vector<int>(const std::vector<Vec2>&)>& flagged) {
   NudgeResult r;
   if (sites.empty()) return r;
   const std::vector<Vec2> start = sites;
   const Polygon inner = InnerOutline(outline, o);
-  const double scale = std::sqrt(outline.Area() / static_cast<double>(sites.size()));
+  const double scale = o.spacing > 0 ? o.spacing : std::sqrt(outline.Area() / static_cast<double>(sites.size()));
   // Sites stay a hair inside the outline (a cell needs its site inside).
-  Polygon keep_in = InsetConvex(outline.polygon, 1e-3 * scale);
-  if (keep_in.size() < 3) keep_in = outline.polygon;
+  Polygon keep_in_poly = InsetConvex(outline.polygon, 1e-3 * scale);
+  if (keep_in_poly.size() < 3) keep_in_poly = outline.polygon;
+  const Allowed keep_in{o, keep_in_poly};
   for (r.rounds = 1;; ++r.rounds) {
     const std::vector<int> bad = flagged(sites);
     r.flagged_left = bad.size();

@@ -28,6 +28,14 @@ struct NudgeOptions {
   double heart = 1.6;         // mm
   double border_came = 12.7;  // mm
   int max_rounds = 40;
+  // Where site k may go (default: a hair inside the outline). A lattice
+  // keeps each site in its own lattice cell (pattern/nudge_lattice.h).
+  std::function<bool(int k, Vec2 p)> allowed;
+  // Cells on the outline may vanish or lie all under the border came (a
+  // lattice's sites outside the window): no violation when their glass is
+  // gone, and a violation that shrinks with the glass when there is little.
+  bool border_may_vanish = false;
+  double spacing = 0;  // mm, the length scale of steps; 0: sqrt(outline area / sites)
 };
 
 struct NudgeResult {
@@ -40,6 +48,10 @@ struct NudgeResult {
 // `flagged(sites)` runs the exact check and returns the flagged site indices.
 NudgeResult NudgeSites(const Outline& outline, std::vector<Vec2>& sites, const NudgeOptions& options,
                        const std::function<std::vector<int>(const std::vector<Vec2>&)>& flagged);
+
+// The cells of the layout's pieces (one per cell, no merging) that the
+// cuttability check flags, ascending: what the exact check of a nudge names.
+std::vector<int> FlaggedCells(const Layout& layout, const PieceOptions& pieces, const CutOptions& cut);
 
 // The local violation of site k's neighbourhood (exposed for tests).
 double LocalViolation(const Outline& outline, const std::vector<Vec2>& sites, int k, const std::vector<int>& near,

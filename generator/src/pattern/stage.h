@@ -27,6 +27,7 @@ struct PatternOptions {
   double waste_factor = 0.25;  // --glass-waste
   std::string print;         // --print paper ("" : no pages)
   DxfOptions dxf;            // --dxf-version, --dxf-layers (codes and title are the run's)
+  bool nudge = false;        // --fix-small nudge (or auto with svg, dxf, pdf): sites moved before the cells are final
 };
 
 struct Pattern {

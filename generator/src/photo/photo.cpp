@@ -50,14 +50,8 @@ void CheckPhotoPieces(const Outline& outline, long long pieces, const PhotoCut& 
 
 std::vector<int> FlaggedSites(const Outline& outline, const std::vector<Vec2>& sites, const PhotoCut& cut) {
   const Layout layout = ComputeSiteCells(outline, sites);
-  PieceOptions po = cut.pieces;
-  po.merge_small = false;
-  const PieceSet set = BuildPieces(layout, po);
-  const CutReport report = CheckCuttability(set, cut.cut);
   std::vector<int> bad;
-  for (size_t p = 0; p < set.pieces.size(); ++p)
-    if (report.pieces[p].flags)
-      for (int c : set.pieces[p].cells) bad.push_back(static_cast<int>(layout.subdivision.index[size_t(c)].i));
+  for (int c : FlaggedCells(layout, cut.pieces, cut.cut)) bad.push_back(static_cast<int>(layout.subdivision.index[size_t(c)].i));
   // A site without a cell in the window is as bad as a flagged one.
   std::vector<char> has(sites.size(), 0);
   for (const CellIndex& c : layout.subdivision.index) has[size_t(c.i)] = 1;
