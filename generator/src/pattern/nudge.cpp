@@ -136,18 +136,71 @@ bool Step(const Outline& outline, const Polygon& inner, const Allowed& keep_in, 
   return false;
 }
 
-// Moves site k by `dist` straight away from its nearest Delaunay neighbour.
-void Escape(const SiteDelaunay& dt, int k, double dist, const Allowed& keep_in, std::vector<Vec2>& sites) {
+// Moves site k by `dist` straight away from its nearest Delaunay neighbour;
+// false when that is not allowed (or there is no neighbour).
+bool Escape(const SiteDelaunay& dt, int k, double dist, const Allowed& keep_in, std::vector<Vec2>& sites) {
   const Vec2 p = sites[size_t(k)];
   int best = -1;
   for (const int* q = dt.NeighborsBegin(k); q != dt.NeighborsEnd(k); ++q)
     if (best < 0 || Length(sites[size_t(*q)] - p) < Length(sites[size_t(best)] - p)) best = *q;
-  if (best < 0) return;
+  if (best < 0) return false;
   const Vec2 d = p - sites[size_t(best)];
   const double l = Length(d);
-  if (!(l > 0)) return;
+  if (!(l > 0)) return false;
   const Vec2 to = p + (dist / l) * d;
-  if (keep_in(k, to)) sites[size_t(k)] = to;
+  if (!keep_in(k, to)) return false;
+  sites[size_t(k)] = to;
+  return true;
+}
+
+// Where that is not allowed (a lattice site near its cell's edge) or there
+// is a local minimum with V > 0 (a kink: forward differences see no way
+// down): the best of 16 directions at 3 distances up to `dist` for site k,
+// taken when it lowers V.
+void EscapeSearch(const Outline& outline, const Polygon& inner, const Allowed& keep_in, std::vector<Vec2>& sites,
+                  const std::vector<int>& cells, const std::vector<int>& cand, int k, double dist,
+                  const NudgeOptions& o) {
+  const Vec2 p = sites[size_t(k)];
+  double best = Violation(outline, inner, sites, cells, cand, o);
+  Vec2 best_at = p;
+  for (int a = 0; a < 16; ++a)
+    for (double f : {1.0, 0.5, 0.25}) {
+      const double ang = a * (M_PI / 8);
+      const Vec2 to{p.x + f * dist * std::cos(ang), p.y + f * dist * std::sin(ang)};
+      if (!keep_in(k, to)) continue;
+      sites[size_t(k)] = to;
+      const double v = Violation(outline, inner, sites, cells, cand, o);
+      if (v < best) best = v, best_at = to;
+    }
+  sites[size_t(k)] = best_at;
+}
+
+// Moves the end result does not need go back: each moved site, smallest
+// move first, returns to its start (else half way) when its neighbourhood's
+// violation gets no worse. Returns whether any site moved back.
+bool PullBack(const Outline& outline, const Polygon& inner, std::vector<Vec2>& sites, const std::vector<Vec2>& start,
+              const NudgeOptions& o) {
+  const SiteDelaunay dt(sites, outline.polygon);
+  std::vector<std::pair<double, int>> order;
+  for (size_t k = 0; k < sites.size(); ++k)
+    if (!(sites[k] == start[k])) order.push_back({Length(sites[k] - start[k]), static_cast<int>(k)});
+  std::sort(order.begin(), order.end());
+  bool any = false;
+  for (const auto& [d, k] : order) {
+    std::vector<int> cells{k};
+    for (const int* q = dt.NeighborsBegin(k); q != dt.NeighborsEnd(k); ++q) cells.push_back(*q);
+    const std::vector<int> cand = TwoRing(dt, cells);
+    const double v0 = Violation(outline, inner, sites, cells, cand, o);
+    const Vec2 moved = sites[size_t(k)];
+    bool back = false;
+    for (double f : {0.0, 0.5}) {
+      sites[size_t(k)] = f == 0 ? start[size_t(k)] : start[size_t(k)] + f * (moved - start[size_t(k)]);
+      if ((back = Violation(outline, inner, sites, cells, cand, o) <= v0)) break;
+    }
+    if (!back) sites[size_t(k)] = moved;
+    any |= back;
+  }
+  return any;
 }
 
 }  // namespace
@@ -189,11 +242,23 @@ NudgeResult NudgeSites(const Outline& outline, std::vector<Vec2>& sites, const N
       std::vector<int> cells{k};
       for (const int* q = dt.NeighborsBegin(k); q != dt.NeighborsEnd(k); ++q) cells.push_back(*q);
       const std::vector<int> cand = TwoRing(dt, cells);
+      const double v_before = Violation(outline, inner, sites, cells, cand, o);
       int steps = 0;
       while (steps < 4 && Step(outline, inner, keep_in, sites, cells, cells, cand, scale, o)) ++steps;
       r.moves += steps;
-      // Stuck on a plateau (e.g. a vanished cell): step away from the nearest site.
-      if (steps == 0 && Violation(outline, inner, sites, cells, cand, o) > 0) Escape(dt, k, 0.25 * scale, keep_in, sites);
+      // Stuck on a plateau (e.g. a vanished cell): step away from the nearest site. Stuck at a
+      // kink or a bound (steps that gain under 10%): the best nearby position.
+      const double v_after = Violation(outline, inner, sites, cells, cand, o);
+      if (v_after > 0 && (steps == 0 || v_after > 0.9 * v_before) && !(steps == 0 && Escape(dt, k, 0.25 * scale, keep_in, sites)))
+        EscapeSearch(outline, inner, keep_in, sites, cells, cand, k, 0.25 * scale, o);
+    }
+  }
+  // Undone when the exact check disagrees with the local one.
+  if (o.pull_back && r.flagged_left == 0) {
+    const std::vector<Vec2> nudged = sites;
+    if (PullBack(outline, inner, sites, start, o)) {
+      ++r.rounds;
+      if (!flagged(sites).empty()) sites = nudged;
     }
   }
   for (size_t k = 0; k < sites.size(); ++k) r.max_shift = std::max(r.max_shift, Length(sites[k] - start[k]));

@@ -13,7 +13,11 @@
 // neighbours, clipped to the outline, inset like the glass templates), and
 // the site and its neighbours take the least-norm Gauss-Newton step that
 // drives V to zero (forward-difference gradient), halved until V drops.
-// Rounds repeat until the exact check passes or max_rounds is reached.
+// Rounds repeat until the exact check passes or max_rounds is reached. A
+// site stuck at a kink or plateau steps away from its nearest neighbour, or
+// (where that is not allowed) to the best of a few nearby positions.
+// Lattice sites may vanish under the border came and are pulled back
+// afterwards (NudgeOptions::pull_back), so the moves are the ones needed.
 #pragma once
 #include <functional>
 #include <vector>
@@ -36,6 +40,9 @@ struct NudgeOptions {
   // gone, and a violation that shrinks with the glass when there is little.
   bool border_may_vanish = false;
   double spacing = 0;  // mm, the length scale of steps; 0: sqrt(outline area / sites)
+  // When nothing is flagged: moves the result does not need go back (each
+  // site to its start or half way, where the local violation is no worse).
+  bool pull_back = false;
 };
 
 struct NudgeResult {

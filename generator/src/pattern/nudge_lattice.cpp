@@ -53,6 +53,7 @@ LatticeNudge NudgeLattice(Layout& layout, const PieceOptions& pieces, NudgeOptio
     return u.x >= kEdge && u.x <= 1 - kEdge && u.y >= kEdge && u.y <= 1 - kEdge;
   };
   o.border_may_vanish = true;
+  o.pull_back = true;
   o.spacing = std::sqrt(base.cell_w * base.cell_h);
   auto flagged = [&](const std::vector<Vec2>& s) {
     const Layout l = ComputeCells(outline, WithMoves(base, b, start, s), cells);
