@@ -728,7 +728,9 @@ TEST(PatternCli, ColoursLayerMatchesOwnRasterOfTheJson) { CheckColoursAgainstIds
 TEST(PatternCli, InkscapeReadsTheLayersAtOneToOne) {
   if (Sh("command -v inkscape >/dev/null 2>&1") != 0) GTEST_SKIP() << "inkscape is not installed";
   std::string dir = TempDir("ink");
-  ASSERT_EQ(Glassgen(std::string(kWindow) + " --out " + dir + " --formats svg", dir + ".log"), 0) << Slurp(dir + ".log");
+  // --fix-small none: flagged pieces, so that the warnings layer has marks to hold.
+  ASSERT_EQ(Glassgen(std::string(kWindow) + " --out " + dir + " --formats svg --fix-small none", dir + ".log"), 0)
+      << Slurp(dir + ".log");
   ASSERT_EQ(Sh("HOME='" + dir + "' inkscape --query-all '" + dir + "/Pane.svg' > '" + dir + "/query.txt' 2>/dev/null"), 0);
   std::string q = Slurp(dir + "/query.txt");
   std::map<std::string, std::vector<double>> boxes;

@@ -13,15 +13,19 @@ constexpr double kMargin = 1.05;  // aim a little past each limit
 
 // Site c's cell among the candidates, clipped to the outline; labels: the
 // site across each edge, or -1 - e for outline edge e.
-LabeledPolygon NearCell(const Outline& outline, const std::vector<Vec2>& sites, int c, const std::vector<int>& cand) {
+// The bisectors are those of the metric |((x - p).x / ax, (x - p).y / ay)|
+// (NudgeOptions::axis_scale): a lattice's diagram is taken in lattice units.
+LabeledPolygon NearCell(const Outline& outline, const std::vector<Vec2>& sites, int c, const std::vector<int>& cand,
+                        const NudgeOptions& o) {
   LabeledPolygon poly;
   const Vec2 p = sites[size_t(c)];
+  const Vec2 w{1 / (o.axis_scale.x * o.axis_scale.x), 1 / (o.axis_scale.y * o.axis_scale.y)};
   for (Vec2 v : outline.polygon) poly.vertices.push_back(v - p);
   for (size_t e = 0; e < outline.polygon.size(); ++e) poly.labels.push_back(-1 - static_cast<long long>(e));
   for (int j : cand) {
     if (j == c) continue;
-    const Vec2 n = sites[size_t(j)] - p;
-    ClipHalfPlane(poly, n, 0.5 * Dot(n, n), j, 0);
+    const Vec2 d = sites[size_t(j)] - p, n{w.x * d.x, w.y * d.y};
+    ClipHalfPlane(poly, n, 0.5 * Dot(n, d), j, 0);
   }
   for (Vec2& v : poly.vertices) v = v + p;
   // A bisector through a vertex leaves a zero-length edge: not lead.
@@ -67,6 +71,15 @@ double CellViolation(const LabeledPolygon& cell, const Polygon& inner, const Out
   return v;
 }
 
+// Points in the metric's frame (x / ax, y / ay), where the diagram is Euclidean.
+std::vector<Vec2> InMetric(const std::vector<Vec2>& pts, const NudgeOptions& o) {
+  if (o.axis_scale.x == 1 && o.axis_scale.y == 1) return pts;
+  std::vector<Vec2> out;
+  out.reserve(pts.size());
+  for (Vec2 p : pts) out.push_back({p.x / o.axis_scale.x, p.y / o.axis_scale.y});
+  return out;
+}
+
 // Candidates for the cells of `near`: their 2-ring in the Delaunay graph.
 std::vector<int> TwoRing(const SiteDelaunay& dt, const std::vector<int>& near) {
   std::vector<int> out(near);
@@ -83,7 +96,7 @@ std::vector<int> TwoRing(const SiteDelaunay& dt, const std::vector<int>& near) {
 double Violation(const Outline& outline, const Polygon& inner, const std::vector<Vec2>& sites,
                  const std::vector<int>& cells, const std::vector<int>& cand, const NudgeOptions& o) {
   double v = 0;
-  for (int c : cells) v += CellViolation(NearCell(outline, sites, c, cand), inner, outline, o);
+  for (int c : cells) v += CellViolation(NearCell(outline, sites, c, cand, o), inner, outline, o);
   return v;
 }
 
@@ -155,24 +168,30 @@ bool Escape(const SiteDelaunay& dt, int k, double dist, const Allowed& keep_in, 
 
 // Where that is not allowed (a lattice site near its cell's edge) or there
 // is a local minimum with V > 0 (a kink: forward differences see no way
-// down): the best of 16 directions at 3 distances up to `dist` for site k,
-// taken when it lowers V.
+// down): a single move of one site of `cells` (16 directions, distances
+// dist/4 up to 2 dist), the shortest that clears V, else the one that
+// lowers V most.
 void EscapeSearch(const Outline& outline, const Polygon& inner, const Allowed& keep_in, std::vector<Vec2>& sites,
-                  const std::vector<int>& cells, const std::vector<int>& cand, int k, double dist,
-                  const NudgeOptions& o) {
-  const Vec2 p = sites[size_t(k)];
+                  const std::vector<int>& cells, const std::vector<int>& cand, double dist, const NudgeOptions& o) {
   double best = Violation(outline, inner, sites, cells, cand, o);
-  Vec2 best_at = p;
-  for (int a = 0; a < 16; ++a)
-    for (double f : {1.0, 0.5, 0.25}) {
-      const double ang = a * (M_PI / 8);
-      const Vec2 to{p.x + f * dist * std::cos(ang), p.y + f * dist * std::sin(ang)};
-      if (!keep_in(k, to)) continue;
-      sites[size_t(k)] = to;
-      const double v = Violation(outline, inner, sites, cells, cand, o);
-      if (v < best) best = v, best_at = to;
+  int best_site = -1;
+  Vec2 best_at;
+  for (double f : {0.25, 0.5, 1.0, 2.0}) {
+    for (int k : cells) {
+      const Vec2 p = sites[size_t(k)];
+      for (int a = 0; a < 16; ++a) {
+        const double ang = a * (M_PI / 8);
+        const Vec2 to{p.x + f * dist * std::cos(ang), p.y + f * dist * std::sin(ang)};
+        if (!keep_in(k, to)) continue;
+        sites[size_t(k)] = to;
+        const double v = Violation(outline, inner, sites, cells, cand, o);
+        if (v < best) best = v, best_site = k, best_at = to;
+      }
+      sites[size_t(k)] = p;
     }
-  sites[size_t(k)] = best_at;
+    if (best <= 0) break;
+  }
+  if (best_site >= 0) sites[size_t(best_site)] = best_at;
 }
 
 // Moves the end result does not need go back: each moved site, smallest
@@ -180,7 +199,7 @@ void EscapeSearch(const Outline& outline, const Polygon& inner, const Allowed& k
 // violation gets no worse. Returns whether any site moved back.
 bool PullBack(const Outline& outline, const Polygon& inner, std::vector<Vec2>& sites, const std::vector<Vec2>& start,
               const NudgeOptions& o) {
-  const SiteDelaunay dt(sites, outline.polygon);
+  const SiteDelaunay dt(InMetric(sites, o), InMetric(outline.polygon, o));
   std::vector<std::pair<double, int>> order;
   for (size_t k = 0; k < sites.size(); ++k)
     if (!(sites[k] == start[k])) order.push_back({Length(sites[k] - start[k]), static_cast<int>(k)});
@@ -207,7 +226,7 @@ bool PullBack(const Outline& outline, const Polygon& inner, std::vector<Vec2>& s
 
 double LocalViolation(const Outline& outline, const std::vector<Vec2>& sites, int k, const std::vector<int>& near,
                       const NudgeOptions& o) {
-  return CellViolation(NearCell(outline, sites, k, near), InnerOutline(outline, o), outline, o);
+  return CellViolation(NearCell(outline, sites, k, near, o), InnerOutline(outline, o), outline, o);
 }
 
 std::vector<int> FlaggedCells(const Layout& layout, const PieceOptions& pieces, const CutOptions& cut) {
@@ -237,7 +256,7 @@ NudgeResult NudgeSites(const Outline& outline, std::vector<Vec2>& sites, const N
     const std::vector<int> bad = flagged(sites);
     r.flagged_left = bad.size();
     if (bad.empty() || r.rounds >= o.max_rounds) break;
-    const SiteDelaunay dt(sites, outline.polygon);
+    const SiteDelaunay dt(InMetric(sites, o), InMetric(outline.polygon, o));
     for (int k : bad) {
       std::vector<int> cells{k};
       for (const int* q = dt.NeighborsBegin(k); q != dt.NeighborsEnd(k); ++q) cells.push_back(*q);
@@ -250,7 +269,7 @@ NudgeResult NudgeSites(const Outline& outline, std::vector<Vec2>& sites, const N
       // kink or a bound (steps that gain under 10%): the best nearby position.
       const double v_after = Violation(outline, inner, sites, cells, cand, o);
       if (v_after > 0 && (steps == 0 || v_after > 0.9 * v_before) && !(steps == 0 && Escape(dt, k, 0.25 * scale, keep_in, sites)))
-        EscapeSearch(outline, inner, keep_in, sites, cells, cand, k, 0.25 * scale, o);
+        EscapeSearch(outline, inner, keep_in, sites, cells, cand, 0.25 * scale, o);
     }
   }
   // Undone when the exact check disagrees with the local one.

@@ -40,6 +40,9 @@ struct NudgeOptions {
   // gone, and a violation that shrinks with the glass when there is little.
   bool border_may_vanish = false;
   double spacing = 0;  // mm, the length scale of steps; 0: sqrt(outline area / sites)
+  // The cells are Voronoi cells with x and y divided by these (a lattice of
+  // S x T cells: proportional to S and T); 1, 1: plain distances.
+  Vec2 axis_scale{1, 1};
   // When nothing is flagged: moves the result does not need go back (each
   // site to its start or half way, where the local violation is no worse).
   bool pull_back = false;
