@@ -7,6 +7,7 @@ largest and mean site move (mm); the nudge's process CPU time (user + sys,
 /usr/bin/time) over the same run without it; and `glassgen verify` on every
 nudged layout. QUICK: one 600x900 window (216 pieces) per jitter.
 """
+import json
 import os
 import re
 import shutil
@@ -31,7 +32,9 @@ def _window(ctx, work, size, jitter, seed, mode):
     flags = sum(int(g) for g in cut.groups())
     m = MOVED.search(out)
     moved = (int(m.group(1)), float(m.group(2)), float(m.group(3))) if m else (0, 0.0, 0.0)
-    return int(pieces.group(1)), flags, moved, ctx["last_cpu"][0]
+    with open(os.path.join(work, "Window.json")) as f:  # flag bits per piece (a short edge flags both pieces)
+        bits = sum(len([x for x in c.get("cut_flags", "").split(",") if x]) for c in json.load(f)["cells"])
+    return int(pieces.group(1)), (flags, bits), moved, ctx["last_cpu"][0]
 
 
 def _verify(ctx, work):
@@ -48,7 +51,7 @@ def section(args, H, ctx):
     say("bench: --fix-small nudge (jitters %s, sizes %s, seeds %s)" % (JITTERS, sizes, seeds))
     rows = []
     for j in JITTERS:
-        pieces = before = after = moved = 0
+        pieces = before = after = moved = bits0 = bits1 = 0
         largest = mean_sum = 0.0
         cpu_none = cpu_nudge = 0.0
         verified = True
@@ -58,24 +61,28 @@ def section(args, H, ctx):
                 n1, f1, mv, c1 = _window(ctx, work, size, j, seed, "nudge")
                 verified = verified and _verify(ctx, work)
                 pieces += n0
-                before += f0
-                after += f1 * n0 / max(n1, 1)
+                before += f0[0]
+                after += f1[0] * n0 / max(n1, 1)
+                bits0 += f0[1]
+                bits1 += f1[1] * n0 / max(n1, 1)
                 moved += mv[0]
                 largest = max(largest, mv[1])
                 mean_sum += mv[2] * mv[0]
                 cpu_none += c0
                 cpu_nudge += c1
         rows.append(["%g" % j, str(pieces), "%.0f" % (1000.0 * before / pieces), "%.0f" % (1000.0 * after / pieces),
+                     "%.0f -> %.0f" % (1000.0 * bits0 / pieces, 1000.0 * bits1 / pieces),
                      str(moved), "%.1f" % largest, "%.1f" % (mean_sum / moved if moved else 0.0),
                      "%.2f" % (cpu_nudge - cpu_none), "yes" if verified else "NO"])
     shutil.rmtree(work, ignore_errors=True)
-    tab = table(["jitter", "pieces", "flags / 1000 before", "flags / 1000 after", "sites moved",
+    tab = table(["jitter", "pieces", "flags / 1000 before", "flags / 1000 after", "piece flags / 1000", "sites moved",
                  "largest move mm", "mean move mm", "nudge CPU s", "verify agrees"], rows)
     H["nudge"] = tab
     return ("## Cuttable by construction: --fix-small nudge (issue 15)\n\n"
             "Windows of 50 mm cells (%s; seeds %s), default limits (--min-piece 200 mm2, --min-width 12 mm, "
             "--min-angle 30 deg, --min-edge = --came 6.35 mm). Flags = small + narrow + acute pieces + short "
-            "lead edges, as the summary line counts them, per 1000 pieces; before: --fix-small none, after: "
+            "lead edges, as the summary line counts them, per 1000 pieces; piece flags: the flag bits of every "
+            "piece (`cut_flags` in NAME.json; a short edge flags both its pieces); before: --fix-small none, after: "
             "--fix-small nudge. Moves are distances from the hashed site, mm. Nudge CPU = process CPU time "
             "(user + sys) with nudge minus without, summed over the windows. `glassgen verify` recomputes the "
             "cells from NAME.json (lattice.moved) with CGAL.\n\n" % (", ".join(sizes), ", ".join(map(str, seeds)))
