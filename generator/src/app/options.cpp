@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <ostream>
 #include <sstream>
 #include <thread>
 
 #include <CLI/CLI.hpp>
 
+#include "app/window.h"
 #include "color/palette.h"
 #include "geom/outline.h"
 #include "pattern/svg.h"
@@ -18,7 +20,7 @@
 
 namespace glassgen {
 
-const char* const kFormats[] = {"bom", "dxf", "inc", "json", "none", "png", "svg", nullptr};
+const char* const kFormats[] = {"bom", "dxf", "inc", "json", "none", "pdf", "png", "svg", nullptr};
 
 namespace {
 
@@ -47,7 +49,7 @@ void AddCoreOptions(CLI::App& cmd, RawCore& r) {
   Opt(cmd, window, "--seed", r.seed, "pattern seed (sites and colours)", "N");
   Opt(cmd, window, "--origin", r.origin, "lattice index of the window's lower-left corner", "I,J");
   Opt(cmd, window, "--tolerance", r.tolerance, "largest chord error of curved outlines, mm", "MM");
-  Opt(cmd, run, "--formats", r.formats, "files to write: comma list of json, png, inc, svg, dxf, ... or none", "LIST");
+  Opt(cmd, run, "--formats", r.formats, "files to write: comma list of json, png, inc, svg, dxf, pdf, bom or none", "LIST");
   cmd.add_option("--threads", r.threads, "worker threads (0: all cores); output does not depend on it")
       ->type_name("N")->capture_default_str()->group(run);
   Opt(cmd, run, "--max-cells", r.max_cells, "refuse windows with more cells than this", "N");
@@ -112,7 +114,7 @@ void AddCameOptions(CLI::App& cmd, RawCame& r) {
 }
 
 void AddPatternOptions(CLI::App& cmd, RawPattern& r) {
-  const std::string group = "Cutting patterns (svg, dxf, bom)";
+  const std::string group = "Cutting patterns (svg, dxf, pdf, bom)";
   Opt(cmd, group, "--min-piece", r.min_piece, "flag cut pieces smaller than this, mm^2 (about a 14 mm square)", "MM2");
   Opt(cmd, group, "--min-width", r.min_width, "flag pieces narrower than this, mm (slivers under 1/2\" are nibbled)", "MM");
   Opt(cmd, group, "--min-angle", r.min_angle, "flag pieces with an interior angle under this, degrees (tips snap)", "DEG");
@@ -122,7 +124,9 @@ void AddPatternOptions(CLI::App& cmd, RawPattern& r) {
       "Voronoi cells); merge: join pieces under --min-piece to a neighbour when the union stays convex; "
       "auto: nudge with --formats svg, dxf or pdf, else none",
       "auto|nudge|merge|none");
-  cmd.add_option("--print", r.print, "also write the 1:1 pattern tiled over pages NAME_page_NN.svg")
+  cmd.add_option("--print", r.print,
+                 "tile the 1:1 pattern over pages: NAME_page_NN.svg and, with pdf, NAME_pattern.pdf "
+                 "(pdf without svg: the PDF only)")
       ->type_name("a4|letter")->group(group);
   Opt(cmd, group, "--dxf-version", r.dxf_version,
       "NAME.dxf as AutoCAD 2000 (LWPOLYLINE) or R12 (POLYLINE, old lasers and routers)", "2000|r12");
@@ -236,8 +240,6 @@ void ParseRun(const RawCore& raw, CoreOptions& o) {
   if (raw.formats.empty()) throw InputError("--formats: empty list");
 }
 
-}  // namespace
-
 void AddWindowOptions(CLI::App& cmd, RawWindowOptions& raw) {
   AddCoreOptions(cmd, raw.core);
   AddColorOptions(cmd, raw.color);
@@ -246,6 +248,8 @@ void AddWindowOptions(CLI::App& cmd, RawWindowOptions& raw) {
   AddPatternOptions(cmd, raw.pattern);
   AddPhotoOptions(cmd, raw.photo);
 }
+
+}  // namespace
 
 CoreOptions ParseCoreOptions(const RawCore& raw) {
   CoreOptions o;
@@ -411,6 +415,52 @@ PhotoOptions ParsePhotoOptions(const RawPhoto& r, const CoreOptions& core) {
   o.framing.fit = ParseFit(r.fit);
   ParseFocus(r.focus, &o.framing.focus_x, &o.framing.focus_y);
   return o;
+}
+
+// ---- The command line: `glassgen window|verify ...`.
+
+namespace {
+
+// The subcommands bound to `c`'s fields; `c` must outlive the parse.
+void AddCommands(CLI::App& app, CommandLine& c, CLI::App** window, CLI::App** verify) {
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "glassgen " GLASSGEN_VERSION);
+  app.footer("Exit codes: 0 success, 1 verify disagreement, 2 bad arguments or input, 3 output cannot be written, "
+             "4 internal error.");
+  *window = app.add_subcommand("window", "compute a window's cells and write its files");
+  AddWindowOptions(**window, c.window);
+  *verify = app.add_subcommand("verify", "recompute a layout's cells with CGAL and compare");
+  (*verify)->add_option("layout", c.verify.layout, "layout file NAME.json")->required()->type_name("LAYOUT.json");
+  (*verify)->add_option("--tol", c.verify.tol, "largest vertex deviation allowed, lattice units")
+      ->type_name("X")->capture_default_str();
+  (*verify)->add_option("--max-cells", c.verify.max_cells, "refuse layouts whose window has more cells than this")
+      ->type_name("N")->capture_default_str();
+}
+
+}  // namespace
+
+CommandLine ParseCommandLine(const std::vector<std::string>& args, bool quiet, std::ostream& out, std::ostream& err) {
+  CommandLine c;
+  CLI::App app{"glassgen " GLASSGEN_VERSION ": stained-glass patterns for POV-Ray and for cutting"};
+  CLI::App *window = nullptr, *verify = nullptr;
+  AddCommands(app, c, &window, &verify);
+  std::vector<std::string> argv_text = {"glassgen"};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  try {
+    app.parse(static_cast<int>(argv_text.size()), argv.data());
+  } catch (const CLI::Success& e) {  // --help, --help-all, --version
+    c.exit_code = quiet ? 0 : app.exit(e, out, err);
+    return c;
+  } catch (const CLI::ParseError& e) {
+    PrintMessage(err, e.what());
+    c.exit_code = static_cast<int>(ExitCode::BadInput);
+    return c;
+  }
+  c.kind = *verify ? CommandLine::Kind::Verify : CommandLine::Kind::Window;
+  return c;
 }
 
 }  // namespace glassgen

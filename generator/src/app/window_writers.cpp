@@ -10,7 +10,7 @@
 
 namespace glassgen {
 
-std::string WindowJson(const WindowOptions& o, const WindowResults& r) {
+void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter& w) {
   const std::string& n = o.core.name;
   LayoutJsonExtras extras;
   // Top-level sections in data order.
@@ -31,7 +31,7 @@ std::string WindowJson(const WindowOptions& o, const WindowResults& r) {
     w.Key("code").String(c.codes[k]).Key("density").Number(c.densities[k]);
     if (pattern) WritePieceFields(*pattern, id, w);
   };
-  return LayoutToJson(r.layout, extras);
+  WriteLayoutJson(r.layout, extras, w);
 }
 
 std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowResults& r) {
@@ -58,14 +58,18 @@ std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowRe
 void WriteWindowFiles(const WindowOptions& o, WindowResults& r, OutputSet& files) {
   const std::string& n = o.core.name;
   if (r.pattern)
-    r.pages = WritePatternFiles(r.layout, *r.pattern, o.pattern, {o.Wants("svg"), o.Wants("dxf"), o.Wants("bom")}, n,
+    r.pages = WritePatternFiles(r.layout, *r.pattern, o.pattern, {o.Wants("svg"), o.Wants("dxf"), o.Wants("bom"), o.Wants("pdf")}, n,
                                 files);
   if (o.Wants("inc")) {
     files.WriteFile(n + ".inc", IncludeFile(n, o.core.command_line, r.layout, WindowIncSections(o, r)));
     if (r.came && r.came->facet_count > 0)
       files.WriteFile(n + "_came.inc", CameDataInc(r.layout, *r.came, o.came.params, n));
   }
-  if (o.Wants("json")) files.WriteFile(n + ".json", WindowJson(o, r));
+  if (o.Wants("json"))
+    files.WriteFileWith(n + ".json", [&](std::ostream& out) {
+      JsonWriter w(&out);
+      WriteWindowJson(o, r, w);
+    });
 }
 
 std::vector<std::string> WindowSummary(const WindowOptions& o, const WindowResults& r) {
