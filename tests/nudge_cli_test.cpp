@@ -119,6 +119,10 @@ TEST(NudgeCli, MergeAndNoneStillWork) {
   const RunResult merge = Window(dir.path(), {"--formats", "svg", "--fix-small", "merge", "--seed", "3"});
   ASSERT_EQ(merge.code, 0) << merge.err;
   EXPECT_EQ(merge.out.find("nudge moved"), std::string::npos);
+  // Cells too small for the limits: auto means none (nothing could clear them).
+  const RunResult tiny = Window(dir.path(), {"--formats", "svg", "--cell", "10", "--came", "1"});
+  ASSERT_EQ(tiny.code, 0) << tiny.err;
+  EXPECT_EQ(tiny.out.find("nudge moved"), std::string::npos);
   // json alone: auto means none.
   const RunResult json = Window(dir.path(), {"--formats", "json", "--seed", "3"});
   ASSERT_EQ(json.code, 0) << json.err;
@@ -134,6 +138,7 @@ TEST(NudgeCli, BadValuesGiveOneLineNamingTheFlag) {
   Scratch dir("nudge");
   const Bad cases[] = {{{"--fix-small", "nudged"}, "--fix-small"},
                        {{"--min-edge", "-1"}, "--min-edge"},
+                       {{"--fix-small", "nudge", "--cell", "10"}, "--fix-small"},
                        {{"--min-width", "x"}, "--min-width"}};
   for (const Bad& c : cases) {
     std::vector<std::string> extra = c.args;

@@ -13,6 +13,7 @@
 
 #include "app/window.h"
 #include "color/palette.h"
+#include "pattern/nudge_lattice.h"
 #include "geom/outline.h"
 #include "pattern/svg.h"
 #include "util/error.h"
@@ -122,7 +123,7 @@ void AddPatternOptions(CLI::App& cmd, RawPattern& r) {
   Opt(cmd, group, "--fix-small", r.fix_small,
       "nudge: move the sites of flagged pieces the least needed until no piece is flagged (the cells stay exact "
       "Voronoi cells); merge: join pieces under --min-piece to a neighbour when the union stays convex; "
-      "auto: nudge with --formats svg, dxf or pdf, else none",
+      "auto: nudge with --formats svg, dxf or pdf where the cells are large enough for the limits, else none",
       "auto|nudge|merge|none");
   cmd.add_option("--print", r.print,
                  "tile the 1:1 pattern over pages: NAME_page_NN.svg and, with pdf, NAME_pattern.pdf "
@@ -357,7 +358,9 @@ PatternOptions ParsePatternOptions(const RawPattern& r, const CoreOptions& core)
   if (r.fix_small != "auto" && r.fix_small != "nudge" && r.fix_small != "merge" && r.fix_small != "none")
     throw InputError("--fix-small: unknown mode '" + r.fix_small + "' (auto, nudge, merge, none)");
   const bool cutting = core.formats.count("svg") || core.formats.count("dxf") || core.formats.count("pdf");
-  o.nudge = r.fix_small == "nudge" || (r.fix_small == "auto" && cutting);
+  // auto: only where the cells are large enough for the limits (else nothing could clear every flag).
+  const bool fits = core.cell_w * core.cell_h >= MinNudgeCellArea(o.cut, core.heart);
+  o.nudge = r.fix_small == "nudge" || (r.fix_small == "auto" && cutting && fits);
   if (!r.print.empty() && !FindPaper(r.print)) throw InputError("--print: unknown paper '" + r.print + "' (a4, letter)");
   o.print = r.print;
   auto version = ParseDxfVersion(r.dxf_version);

@@ -84,6 +84,16 @@ void CheckCameFitsCells(const CoreOptions& o) {
                      "): every piece would vanish under the lead (lower --came or raise --cell)");
 }
 
+// --fix-small nudge on cells too small for the limits could never clear them all.
+void CheckNudgeFits(const WindowOptions& o) {
+  if (!o.pattern.nudge || o.photo.sites) return;
+  const double need = MinNudgeCellArea(o.pattern.cut, o.core.heart), have = o.core.cell_w * o.core.cell_h;
+  if (have < need)
+    throw InputError("--fix-small: nudge needs lattice cells of at least " + Approx(need) + " mm2 for --min-piece " +
+                     Shortest(o.pattern.cut.min_piece) + " and --min-width " + Shortest(o.pattern.cut.min_width) +
+                     " (--cell gives " + Shortest(have) + " mm2): raise --cell, lower the limits or use --fix-small none");
+}
+
 void CheckCameDepth(const CoreOptions& o) {
   // A came of no depth would lie in the glass plane (coincident surfaces).
   if (o.came_style == "geometry" && o.came > 0 && !(o.came_depth > 0))
@@ -247,6 +257,7 @@ void CheckWindow(const WindowOptions& o) {
   CheckColorInputs(o.color);
   if (o.Wants("png")) (void)ImageSize(o, o.core.width, o.core.height);
   CheckCameDepth(o.core);
+  CheckNudgeFits(o);
   (void)MakeOutline(o.core.outline, o.core.width, o.core.height, o.core.tolerance);
 }
 

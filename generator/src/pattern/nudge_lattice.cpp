@@ -1,5 +1,6 @@
 #include "pattern/nudge_lattice.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace glassgen {
@@ -38,6 +39,11 @@ Lattice WithMoves(const Lattice& base, const SiteBlock& b, const std::vector<Vec
 }
 
 }  // namespace
+
+double MinNudgeCellArea(const CutOptions& cut, double heart) {
+  const double s = 1.15 * std::max(cut.min_width + heart, std::sqrt(cut.min_piece / 0.866) + heart);
+  return 2 * 0.866 * s * s;
+}
 
 LatticeNudge NudgeLattice(Layout& layout, const PieceOptions& pieces, NudgeOptions o, const CellOptions& cells) {
   const Lattice base = layout.lattice;

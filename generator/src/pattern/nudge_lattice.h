@@ -19,6 +19,11 @@ struct LatticeNudge {
   double mean_mm = 0;    // mean move over the moved sites, mm
 };
 
+// The smallest lattice cell (mm^2) the nudge takes on: twice a hexagon whose
+// template clears --min-width and --min-piece with 15% to spare (as photo
+// layouts need per piece). Smaller cells cannot all be cut whatever moves.
+double MinNudgeCellArea(const CutOptions& cut, double heart);
+
 // Moves sites of `layout` (a lattice layout, no moves yet) and recomputes
 // its cells. `o.allowed` and `o.border_may_vanish` are set here.
 LatticeNudge NudgeLattice(Layout& layout, const PieceOptions& pieces, NudgeOptions o, const CellOptions& cells);
