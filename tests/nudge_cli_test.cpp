@@ -120,7 +120,8 @@ TEST(NudgeCli, MergeAndNoneStillWork) {
   ASSERT_EQ(merge.code, 0) << merge.err;
   EXPECT_EQ(merge.out.find("nudge moved"), std::string::npos);
   // Cells too small for the limits: auto means none (nothing could clear them).
-  const RunResult tiny = Window(dir.path(), {"--formats", "svg", "--cell", "10", "--came", "1"});
+  const RunResult tiny = Glassgen({"window", "--name", "T", "--size", "300x300", "--cell", "10", "--came", "2",
+                                    "--formats", "svg", "--out", dir.path()});
   ASSERT_EQ(tiny.code, 0) << tiny.err;
   EXPECT_EQ(tiny.out.find("nudge moved"), std::string::npos);
   // json alone: auto means none.
@@ -138,7 +139,6 @@ TEST(NudgeCli, BadValuesGiveOneLineNamingTheFlag) {
   Scratch dir("nudge");
   const Bad cases[] = {{{"--fix-small", "nudged"}, "--fix-small"},
                        {{"--min-edge", "-1"}, "--min-edge"},
-                       {{"--fix-small", "nudge", "--cell", "10"}, "--fix-small"},
                        {{"--min-width", "x"}, "--min-width"}};
   for (const Bad& c : cases) {
     std::vector<std::string> extra = c.args;
@@ -149,6 +149,12 @@ TEST(NudgeCli, BadValuesGiveOneLineNamingTheFlag) {
     EXPECT_EQ(r.err.rfind(std::string("glassgen: ") + c.flag + ":", 0), 0u) << r.err;
     EXPECT_FALSE(glassgen_test::Exists(dir / "T.svg"));
   }
+  // Cells too small for the limits: an explicit nudge is refused.
+  const RunResult r = Glassgen({"window", "--name", "T", "--size", "300x300", "--cell", "10", "--fix-small", "nudge",
+                                "--formats", "svg", "--out", dir.path()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("glassgen: --fix-small: nudge needs lattice cells of at least", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 TEST(NudgeCli, BadMovedEntriesInALayoutNameTheFile) {

@@ -229,7 +229,8 @@ int SvgPages(const std::string& dir, const std::string& name) {
 
 TEST(PdfPrint, PaneOnA4) {
   Scratch dir("pdf");
-  auto r = RunGlassgen(std::string(kPane) + " --formats pdf --print a4 --out " + dir.path());
+  // --fix-small none: the hashed sites, so piece 17 is on page 1 as counted below.
+  auto r = RunGlassgen(std::string(kPane) + " --formats pdf --print a4 --fix-small none --out " + dir.path());
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string pdf = dir / "Pane_pattern.pdf";
   ASSERT_TRUE(Exists(pdf));
