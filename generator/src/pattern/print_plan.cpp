@@ -100,7 +100,7 @@ LegendText MakeLegendText(const PatternDoc& d, double width) {
     a = b + 2;
   }
   char buf[96];
-  std::snprintf(buf, sizeof buf, "heart %g mm, border came %g mm", d.heart, d.border_came);
+  std::snprintf(buf, sizeof buf, "%s %g mm, border came %g mm", d.foil ? "foil gap" : "heart", d.heart, d.border_came);
   parts.push_back(buf);
   for (const std::string& p : parts)
     for (auto& l : Wrap(p, width, kTextSize)) t.lines.push_back({l, false});
@@ -251,12 +251,19 @@ double LabelSize(const PieceCut& c) { return std::clamp(c.width * 0.28, 1.2, 7.0
 std::string BomSentence(const PatternDoc& d) {
   const Bom& bom = *d.bom;
   char buf[400];
-  std::snprintf(buf, sizeof buf,
-                "%s: %d pieces, glass %.4f m2 (order %.4f m2 with %.0f%% waste); lead %.2f m inner H "
-                "(%d x 6 ft), %.2f m border (%d x 6 ft); %d solder joints",
-                d.name.c_str(), bom.pieces, bom.glass_area_mm2 * 1e-6, bom.glass_area_mm2 * 1e-6 * (1 + bom.waste),
-                bom.waste * 100, bom.inner_came_m, bom.inner_lengths, bom.border_came_m, bom.border_lengths,
-                bom.joints);
+  if (bom.foil)
+    std::snprintf(buf, sizeof buf,
+                  "%s: %d pieces, glass %.4f m2 (order %.4f m2 with %.0f%% waste); copper foil %.2f m "
+                  "(%d x 36 yd rolls), border came %.2f m (%d x 6 ft); %d solder joints",
+                  d.name.c_str(), bom.pieces, bom.glass_area_mm2 * 1e-6, bom.glass_area_mm2 * 1e-6 * (1 + bom.waste),
+                  bom.waste * 100, bom.foil_m, bom.foil_rolls, bom.border_came_m, bom.border_lengths, bom.joints);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "%s: %d pieces, glass %.4f m2 (order %.4f m2 with %.0f%% waste); lead %.2f m inner H "
+                  "(%d x 6 ft), %.2f m border (%d x 6 ft); %d solder joints",
+                  d.name.c_str(), bom.pieces, bom.glass_area_mm2 * 1e-6, bom.glass_area_mm2 * 1e-6 * (1 + bom.waste),
+                  bom.waste * 100, bom.inner_came_m, bom.inner_lengths, bom.border_came_m, bom.border_lengths,
+                  bom.joints);
   return buf;
 }
 

@@ -39,7 +39,8 @@ struct PatternDoc {
   std::vector<std::string> codes;  // per piece
   std::vector<uint32_t> colors;    // per piece, sRGB
   std::string name = "Window";
-  double heart = 1.6, border_came = 12.7;
+  double heart = 1.6, border_came = 12.7;  // heart: the cartoon's line width (foil: the foil gap)
+  bool foil = false;                       // copper foil between pieces (bom.foil)
 };
 
 struct Paper {

@@ -160,7 +160,8 @@ Bodies MakeBodies(const PatternDoc& d, const Sheet& s) {
                                " cutting pattern, 1:1 (millimetres)</text>\n");
   b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y + 6) + "\" font-size=\"2.8\">" + Escape(sentence) + "</text>\n");
   b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y + 11) + "\" font-size=\"2.8\">" + Escape(d.report->Summary()) +
-                               "; heart " + Fix(d.heart) + " mm, border came " + Fix(d.border_came) + " mm</text>\n");
+                               (d.foil ? "; foil gap " : "; heart ") + Fix(d.heart) + " mm, border came " +
+                               Fix(d.border_came) + " mm</text>\n");
   double y0 = s.H + kLegendHead - 4;
   for (size_t k = 0; k < bom.glass.size(); ++k) {
     const BomGlass& g = bom.glass[k];
