@@ -164,6 +164,38 @@ TEST(Cells, ThreeByThreeSearchIsWrongSomewhereAtFullJitter) {
   EXPECT_GT(differing, 0u);
 }
 
+TEST(Cells, MovedSitesAtTheirCellsEdgesStayExact) {
+  // --fix-small nudge moves sites anywhere in their own lattice cell: the
+  // extreme offsets (2^-48 and 1 - 2^-48 from each edge, sites on both
+  // sides of a lattice line) must still give CGAL's cells, kernel (with its
+  // disc re-checks) and clipping alike. (Four sites within 2^-47 of one
+  // lattice corner would make vertices ill-conditioned for any rounded
+  // circumcentre; a cuttable window has no such pieces.)
+  Lattice l;
+  l.jitter = 1, l.seed = 5, l.cell_w = 40, l.cell_h = 30;
+  const double lo = 0x1p-48, hi = 1 - 0x1p-48;
+  const double a = Lattice::Quantize(0.3), b = Lattice::Quantize(0.7), c = Lattice::Quantize(0.6);
+  const Vec2 edges[4] = {{lo, a}, {hi, b}, {c, lo}, {Lattice::Quantize(0.2), hi}};
+  for (int64_t j = -3; j < 14; ++j)
+    for (int64_t i = -3; i < 14; ++i) {
+      const int64_t h = (i * 7 + j * 13 + 100) % 5;
+      if (h < 4) l.moved[{i, j}] = edges[h];
+    }
+  for (const auto& [ij, u] : l.moved) ASSERT_TRUE(Lattice::ValidOffset(u));
+  const Outline o = MakeOutline(OutlineKind::Rect, 400, 300, 0.1);
+  const Layout layout = ComputeCells(o, l, CellOptions{2});
+  EXPECT_EQ(layout.lattice.moved.size(), l.moved.size());
+  const VerifyReport r = VerifyLayout(layout, 1e-9);
+  EXPECT_TRUE(r.Ok(1e-9)) << r.first_problem;
+  EXPECT_GT(r.cells_compared, 90u);
+  // The moved sites are the cells' sites.
+  for (CellView c : layout.subdivision.cells()) {
+    const auto it = l.moved.find({c.index().i, c.index().j});
+    if (it == l.moved.end()) continue;
+    EXPECT_DOUBLE_EQ(c.site().x, (static_cast<double>(c.index().i) + it->second.x) * l.cell_w);
+  }
+}
+
 TEST(Predicates, InCircleExactOnCocircularSquares) {
   // A naive determinant gets the sign of exactly cocircular squares wrong
   // about half the time; the exact predicate says 0 for all.

@@ -84,6 +84,16 @@ void CheckCameFitsCells(const CoreOptions& o) {
                      "): every piece would vanish under the lead (lower --came or raise --cell)");
 }
 
+// --fix-small nudge on cells too small for the limits could never clear them all.
+void CheckNudgeFits(const WindowOptions& o) {
+  if (!o.pattern.nudge || o.photo.sites) return;
+  const double need = MinNudgeCellArea(o.pattern.cut, o.core.heart), have = o.core.cell_w * o.core.cell_h;
+  if (have < need)
+    throw InputError("--fix-small: nudge needs lattice cells of at least " + Approx(need) + " mm2 for --min-piece " +
+                     Shortest(o.pattern.cut.min_piece) + " and --min-width " + Shortest(o.pattern.cut.min_width) +
+                     " (--cell gives " + Shortest(have) + " mm2): raise --cell, lower the limits or use --fix-small none");
+}
+
 void CheckCameDepth(const CoreOptions& o) {
   // A came of no depth would lie in the glass plane (coincident surfaces).
   if (o.came_style == "geometry" && o.came > 0 && !(o.came_depth > 0))
@@ -93,6 +103,15 @@ void CheckCameDepth(const CoreOptions& o) {
 // ---- Stages.
 
 PhotoCut CutLimits(const WindowOptions& o) { return {o.pattern.cut, o.pattern.pieces}; }
+
+// --fix-small nudge: the pieces' limits (photo layouts nudge as they are placed).
+NudgeOptions LatticeNudgeOptions(const WindowOptions& w) {
+  NudgeOptions no;
+  no.cut = w.pattern.cut;
+  no.heart = w.pattern.pieces.heart;
+  no.border_came = w.pattern.pieces.border_came;
+  return no;
+}
 
 Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
   const CoreOptions& o = w.core;
@@ -110,6 +129,7 @@ Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
   co.threads = ThreadCount(o);
   Layout layout = ComputeCells(outline, lattice, co);
   if (layout.subdivision.empty()) throw InputError("--size/--cell: the window has no cells");
+  if (w.pattern.nudge) r.nudge = NudgeLattice(layout, w.pattern.pieces, LatticeNudgeOptions(w), co);
   return layout;
 }
 
@@ -237,6 +257,7 @@ void CheckWindow(const WindowOptions& o) {
   CheckColorInputs(o.color);
   if (o.Wants("png")) (void)ImageSize(o, o.core.width, o.core.height);
   CheckCameDepth(o.core);
+  CheckNudgeFits(o);
   (void)MakeOutline(o.core.outline, o.core.width, o.core.height, o.core.tolerance);
 }
 

@@ -13,7 +13,11 @@
 // neighbours, clipped to the outline, inset like the glass templates), and
 // the site and its neighbours take the least-norm Gauss-Newton step that
 // drives V to zero (forward-difference gradient), halved until V drops.
-// Rounds repeat until the exact check passes or max_rounds is reached.
+// Rounds repeat until the exact check passes or max_rounds is reached. A
+// site stuck at a kink or plateau steps away from its nearest neighbour, or
+// (where that is not allowed) to the best of a few nearby positions.
+// Lattice sites may vanish under the border came and are pulled back
+// afterwards (NudgeOptions::pull_back), so the moves are the ones needed.
 #pragma once
 #include <functional>
 #include <vector>
@@ -28,6 +32,20 @@ struct NudgeOptions {
   double heart = 1.6;         // mm
   double border_came = 12.7;  // mm
   int max_rounds = 40;
+  // Where site k may go (default: a hair inside the outline). A lattice
+  // keeps each site in its own lattice cell (pattern/nudge_lattice.h).
+  std::function<bool(int k, Vec2 p)> allowed;
+  // Cells on the outline may vanish or lie all under the border came (a
+  // lattice's sites outside the window): no violation when their glass is
+  // gone, and a violation that shrinks with the glass when there is little.
+  bool border_may_vanish = false;
+  double spacing = 0;  // mm, the length scale of steps; 0: sqrt(outline area / sites)
+  // The cells are Voronoi cells with x and y divided by these (a lattice of
+  // S x T cells: proportional to S and T); 1, 1: plain distances.
+  Vec2 axis_scale{1, 1};
+  // When nothing is flagged: moves the result does not need go back (each
+  // site to its start or half way, where the local violation is no worse).
+  bool pull_back = false;
 };
 
 struct NudgeResult {
@@ -40,6 +58,10 @@ struct NudgeResult {
 // `flagged(sites)` runs the exact check and returns the flagged site indices.
 NudgeResult NudgeSites(const Outline& outline, std::vector<Vec2>& sites, const NudgeOptions& options,
                        const std::function<std::vector<int>(const std::vector<Vec2>&)>& flagged);
+
+// The cells of the layout's pieces (one per cell, no merging) that the
+// cuttability check flags, ascending: what the exact check of a nudge names.
+std::vector<int> FlaggedCells(const Layout& layout, const PieceOptions& pieces, const CutOptions& cut);
 
 // The local violation of site k's neighbourhood (exposed for tests).
 double LocalViolation(const Outline& outline, const std::vector<Vec2>& sites, int k, const std::vector<int>& near,
