@@ -80,6 +80,26 @@ INSTANTIATE_TEST_SUITE_P(Jitters, NudgeJitter, ::testing::Values("0.5", "0.75", 
   return "jitter" + n;
 });
 
+// Copper foil insets pieces by 0.4 mm at joints, not heart/2: the nudge
+// models the templates the pattern cuts (foil's, since it once modelled
+// lead's). Not yet 0 on every window: seed 2 keeps one flagged piece (README:
+// What is not guaranteed), so this asserts a tenfold cut and an honest count.
+TEST(NudgeCli, FoilWindowsLoseAlmostEveryFlag) {
+  for (const char* seed : {"1", "2", "3"}) {
+    Scratch dir("nudge_foil"), plain("nudge_foil_none");
+    const std::vector<std::string> foil = {"--jitter", "0.75", "--seed", seed, "--joining", "foil", "--formats", "svg,json"};
+    std::vector<std::string> none = foil;
+    none.insert(none.end(), {"--fix-small", "none"});
+    const RunResult before = Window(plain.path(), none), after = Window(dir.path(), foil);
+    ASSERT_EQ(before.code, 0) << before.err;
+    ASSERT_EQ(after.code, 0) << after.err;
+    const int flagged_before = FlaggedInJson(ReadJson(plain / "T.json"));
+    const int flagged_after = FlaggedInJson(ReadJson(dir / "T.json"));
+    EXPECT_LT(10 * flagged_after, flagged_before) << "seed " << seed;
+    EXPECT_NE(after.out.find(std::to_string(flagged_after) + " pieces still flagged"), std::string::npos) << after.out;
+  }
+}
+
 TEST(NudgeCli, WithoutNudgeTheSameWindowIsFlagged) {
   // The windows above are not flag-free by luck.
   Scratch dir("nudge");

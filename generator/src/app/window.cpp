@@ -108,8 +108,7 @@ PhotoCut CutLimits(const WindowOptions& o) { return {o.pattern.cut, o.pattern.pi
 NudgeOptions LatticeNudgeOptions(const WindowOptions& w) {
   NudgeOptions no;
   no.cut = w.pattern.cut;
-  no.heart = w.pattern.pieces.heart;
-  no.border_came = w.pattern.pieces.border_came;
+  no.pieces = w.pattern.pieces;
   return no;
 }
 

@@ -49,8 +49,9 @@ double CellViolation(const LabeledPolygon& cell, const Polygon& inner, const Out
   const bool may_vanish = o.border_may_vanish && (cell.vertices.size() < 3 || OnOutline(cell));
   if (cell.vertices.size() < 3) return may_vanish ? 0 : 3;  // a vanished cell: as bad as it gets
   std::vector<double> dist(cell.vertices.size());
-  for (size_t e = 0; e < dist.size(); ++e) dist[e] = cell.labels[e] >= 0 ? o.heart / 2 : 0;
-  const Polygon cut = InsetPiece(cell.vertices, dist, outline.polygon, (o.border_came + o.heart) / 2);
+  const double joint = JointAllowance(o.pieces);
+  for (size_t e = 0; e < dist.size(); ++e) dist[e] = cell.labels[e] >= 0 ? joint : 0;
+  const Polygon cut = InsetPiece(cell.vertices, dist, outline.polygon, BorderAllowance(o.pieces));
   const double area = cut.size() >= 3 ? SignedArea(cut) : 0;
   const double width = detail::CaliperWidth(cut);
   double v = Shortfall(area, o.cut.min_piece) + Shortfall(width, o.cut.min_width);
@@ -101,7 +102,7 @@ double Violation(const Outline& outline, const Polygon& inner, const std::vector
 }
 
 Polygon InnerOutline(const Outline& outline, const NudgeOptions& o) {
-  Polygon inner = o.border_came > 0 ? InsetConvex(outline.polygon, o.border_came / 2) : outline.polygon;
+  Polygon inner = o.pieces.border_came > 0 ? InsetConvex(outline.polygon, o.pieces.border_came / 2) : outline.polygon;
   return inner.size() >= 3 ? inner : outline.polygon;
 }
 

@@ -24,13 +24,13 @@
 
 #include "geom/outline.h"
 #include "pattern/cuttability.h"
+#include "pattern/pieces.h"
 
 namespace glassgen {
 
 struct NudgeOptions {
   CutOptions cut;
-  double heart = 1.6;         // mm
-  double border_came = 12.7;  // mm
+  PieceOptions pieces;  // the insets of the glass templates (lead or foil), the border came
   int max_rounds = 40;
   // Where site k may go (default: a hair inside the outline). A lattice
   // keeps each site in its own lattice cell (pattern/nudge_lattice.h).

@@ -96,9 +96,12 @@ std::vector<int> NumberingPath(const std::vector<std::vector<int>>& adjacency, c
 
 }  // namespace detail
 
-namespace {
-
 double JointAllowance(const PieceOptions& o) { return o.joint_allowance >= 0 ? o.joint_allowance : 0.5 * o.heart; }
+double BorderAllowance(const PieceOptions& o) {
+  return o.border_came > 0 ? 0.5 * (o.border_came + o.heart) : JointAllowance(o);
+}
+
+namespace {
 
 std::vector<double> EdgeInsets(const Piece& p, double half_heart, double allowance) {
   std::vector<double> d(p.edge_neighbors.size());
@@ -270,7 +273,7 @@ PieceSet BuildPieces(const Layout& layout, const PieceOptions& o) {
   PieceSet set;
   // Without a border came the outline edge is joined like any other (lead:
   // the same heart / 2; foil: foiled and tinned all round).
-  set.border_allowance = o.border_came > 0 ? 0.5 * (o.border_came + o.heart) : JointAllowance(o);
+  set.border_allowance = BorderAllowance(o);
   set.inner_outline = o.border_came > 0 ? InsetConvex(layout.outline.polygon, 0.5 * o.border_came)
                                         : layout.outline.polygon;
   std::vector<Piece> pieces;

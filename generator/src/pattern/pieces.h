@@ -40,6 +40,10 @@ struct PieceOptions {
   double min_piece = 0;       // mm^2, cut area below which a piece is merged (with merge_small)
 };
 
+// The insets per side (the rules above): at interior edges, and at the outline.
+double JointAllowance(const PieceOptions& o);
+double BorderAllowance(const PieceOptions& o);
+
 struct Piece {
   std::vector<int> cells;            // layout cell ids, cells[0] names the piece
   Polygon polygon;                   // the cell (or convex union), mm, CCW

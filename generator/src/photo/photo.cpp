@@ -85,8 +85,7 @@ PhotoLayout MakePhotoLayout(const Photo& photo, const Outline& outline, const Ph
   const auto t1 = std::chrono::steady_clock::now();
   NudgeOptions no;
   no.cut = cut.cut;
-  no.heart = cut.pieces.heart;
-  no.border_came = cut.pieces.border_came;
+  no.pieces = cut.pieces;
   out.nudge = NudgeSites(outline, sites, no, [&](const std::vector<Vec2>& s) { return FlaggedSites(outline, s, cut); });
   out.nudge_seconds = Seconds(t1);
   out.layout = ComputeSiteCells(outline, sites);
