@@ -251,8 +251,11 @@ int Run(int argc, char** argv) {
       std::fflush(stdout);
       if (threads == 1) exact = std::move(keep);
     }
-    // 3x3 variant.
+    // 3x3 variant, up to 1e6 cells: its neighbours are not mutual, and at
+    // 1e7 the grid subdivision's owner rule (which needs them mutual) meets
+    // a vertex no cell owns and stops with an internal error.
     for (int threads : {1, 2}) {
+      if (n > 1e6) break;
       Layout three;
       Timing s = TimeBest(a.reps, [&] {
         three = ComputeCells(outline, lat, CellOptions{threads, NeighborSearch::ThreeByThree});

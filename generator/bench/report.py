@@ -178,7 +178,8 @@ def section_cells(H):
                      "%.1fx" % (g2[2] / c[2]), c[3]])
         wall_rows.append([fmt_n(s), fmt_rate(g1[4]), fmt_rate(g2[4]), fmt_rate(c[4]), "%.1fx" % (g1[4] / c[4]),
                           "%.1fx" % (g2[4] / c[4])])
-        t1, t2 = rows[(s, "glassgen-3x3", 1)], rows[(s, "glassgen-3x3", 2)]
+        nan = (0, 0, float("nan"))  # the 3x3 variant stops at 1e6 cells (cells_bench.cpp)
+        t1, t2 = rows.get((s, "glassgen-3x3", 1), nan), rows.get((s, "glassgen-3x3", 2), nan)
         dat.append([g1[0], g1[2], g2[2], c[2], t1[2], t2[2]])
     H["cells"] = table(head, body)
     H["exp_bench"] = fit_exponent([rows[(s, "glassgen", 1)][0] for s in sizes],
@@ -211,7 +212,8 @@ def section_cells(H):
     s += table(head[:6], wall_rows) + "\n"
     s += "### The 3x3-neighbour variant (`NeighborSearch::ThreeByThree`): fast but wrong\n\n"
     b3 = []
-    for sz in sizes:
+    sizes3 = [sz for sz in sizes if (sz, "glassgen-3x3", 1) in rows]
+    for sz in sizes3:
         g1, t1, t2 = rows[(sz, "glassgen", 1)], rows[(sz, "glassgen-3x3", 1)], rows[(sz, "glassgen-3x3", 2)]
         ov, df = three[sz]
         b3.append([fmt_n(sz), fmt_rate(t1[2]), fmt_rate(t2[2]), "%.2fx" % (t1[2] / g1[2]),
@@ -227,7 +229,7 @@ def section_cells(H):
           "(%d x %d lattice cells, 8 x 8 texels each, jitter 1); %.1f ns per texel for the 3x3 lookup, "
           "%.1f ns for the exact 5x5 lookup (1 thread, sites precomputed).\n\n"
           % (wrong, texels, share, 150 if ARGS.quick else 1000, 150 if ARGS.quick else 1000, ns3, ns5))
-    H["three"] = (three[sizes[-1]], rows[(sizes[-1], "glassgen-3x3", 1)][2] / rows[(sizes[-1], "glassgen", 1)][2],
+    H["three"] = (three[sizes3[-1]], rows[(sizes3[-1], "glassgen-3x3", 1)][2] / rows[(sizes3[-1], "glassgen", 1)][2],
                   share)
     if rc == 1:
         s += "**glassgen and CGAL disagree:** %s\n\n" % err.strip()[-400:]
