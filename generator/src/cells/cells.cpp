@@ -154,7 +154,7 @@ Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
   t.count.assign(g.offsets.size(), 0);
   size_t total = 0;
   for (auto& row : rows) total += row.size();
-  t.gens.reserve(total);
+  t.gens.reserve(total + Topology::kPad);
   for (size_t r = 0; r < rows.size(); ++r) {
     size_t at = t.gens.size();
     for (auto [label, n] : cells[r]) {
@@ -166,6 +166,7 @@ Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
     t.gens.insert(t.gens.end(), rows[r].begin(), rows[r].end());
     rows[r] = {};
   }
+  t.gens.resize(total + Topology::kPad, 0);
   return t;
 }
 

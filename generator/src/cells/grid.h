@@ -42,7 +42,9 @@ struct Grid {
 struct Topology {
   std::vector<int32_t> begin;   // per grid label
   std::vector<uint8_t> count;   // per grid label; 0: not computed
-  std::vector<uint8_t> gens;    // edge k of a cell: the packed offset of the neighbour across it
+  std::vector<uint8_t> gens;    // edge k of a cell: the packed offset of the neighbour across it,
+                                // then kPad bytes so any ring can be read 16 bytes at a time
+  static constexpr size_t kPad = 16;
   int64_t delta[49] = {};       // packed offset -> label difference (dy * gnx + dx)
   explicit Topology(int64_t gnx = 0) {
     for (int g = 0; g < 49; ++g) delta[g] = (g / 7 - 3) * gnx + (g % 7 - 3);

@@ -22,7 +22,11 @@
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
+#include "cells/fast_cells.h"
 #include "cells/grid.h"
 #include "cells/local_cell.h"
 #include "util/error.h"
@@ -36,6 +40,12 @@ namespace {
 // whole lattice cell and its site); 1.5 leaves room for rounding.
 constexpr double kVertexReach = 1.5;
 
+// A cell near the walk's cell p: its label and lattice offset from p.
+struct Member {
+  int64_t label;
+  int dx, dy;
+};
+
 // Vertex k of cell p, between its edges to ring[k - 1] (a) and ring[k] (b):
 // the three smallest labels of the cells round it (for four or more
 // cocircular sites the walk goes round all of them) and the cell with the
@@ -43,51 +53,78 @@ constexpr double kVertexReach = 1.5;
 // walk leaves the computed cells (vertices far outside the window): {p, a, b}
 // and p itself.
 struct Around {
-  std::array<int64_t, 3> triple;
-  int64_t owner;
+  std::array<Member, 3> triple;
+  Member owner;
   int pos;
 };
 
-// Three labels in increasing order (a sorting network: std::sort's set-up
-// costs more than the sort here, once per vertex of every cell).
-inline void Sort3(std::array<int64_t, 3>& t) {
-  if (t[0] > t[1]) std::swap(t[0], t[1]);
-  if (t[1] > t[2]) std::swap(t[1], t[2]);
-  if (t[0] > t[1]) std::swap(t[0], t[1]);
+// Three members in increasing label order (a sorting network: std::sort's
+// set-up costs more than the sort here, once per vertex of every cell).
+inline void Sort3(std::array<Member, 3>& t) {
+  auto order = [](Member& x, Member& y) {
+    if (x.label > y.label) std::swap(x, y);
+  };
+  order(t[0], t[1]);
+  order(t[1], t[2]);
+  order(t[0], t[1]);
+}
+
+inline Member Step(const Topology& t, const Member& x, uint8_t g) {
+  int dx, dy;
+  UnpackOffset(g, &dx, &dy);
+  return {t.Label(x.label, g), x.dx + dx, x.dy + dy};
+}
+
+// Position of the neighbour at offset (dx, dy) in a ring of n packed
+// offsets, or n. Sixteen bytes at once (Topology::gens is padded for it):
+// the hit's position is random, so a scan's early exit mispredicts.
+inline int FindInRing(const uint8_t* ring, int n, int dx, int dy) {
+  if (dx < -3 || dx > 3 || dy < -3 || dy > 3) return n;
+  const uint8_t g = PackOffset(dx, dy);
+#ifdef __SSE2__  // every x86-64
+  if (n <= 16) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ring));
+    const unsigned m = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_set1_epi8(static_cast<char>(g))))) &
+                       ((1u << n) - 1);
+    return m ? __builtin_ctz(m) : n;
+  }
+#endif
+  int q = 0;
+  while (q < n && ring[q] != g) ++q;
+  return q;
 }
 
 // In x's ring the vertex is the end of x's edge to the previous cell of the
 // walk, y: position (index of y) + 1.
 Around WalkVertex(const Topology& t, int64_t p, const uint8_t* ring_p, int n_p, int k) {
-  const int64_t a = t.Label(p, ring_p[(k + n_p - 1) % n_p]), b = t.Label(p, ring_p[k]);
-  Around r{{p, a, b}, p, k};
+  const Member self{p, 0, 0};
+  const Member a = Step(t, self, ring_p[(k + n_p - 1) % n_p]), b = Step(t, self, ring_p[k]);
+  Around r{{self, a, b}, self, k};
   Sort3(r.triple);
   const Around fallback = r;
-  int64_t x = b, y = p;
+  Member x = b, y = self;
   for (int step = 0; step < 16; ++step) {
     int n;
-    const uint8_t* ring = t.Ring(x, &n);
+    const uint8_t* ring = t.Ring(x.label, &n);
     if (!ring) return fallback;
-    int q = 0;
-    while (q < n && t.delta[ring[q]] != y - x) ++q;
+    const int q = FindInRing(ring, n, y.dx - x.dx, y.dy - x.dy);
     if (q == n) return fallback;
-    const int at = (q + 1) % n;
-    const int64_t next = t.Label(x, ring[at]);
-    if (x < r.owner) r.owner = x, r.pos = at;
-    if (next == a) {
+    const int at = q + 1 < n ? q + 1 : 0;
+    const Member next = Step(t, x, ring[at]);
+    if (x.label < r.owner.label) r.owner = x, r.pos = at;
+    if (next.label == a.label) {
       // In a's ring the vertex starts a's edge to p.
-      if (a < r.owner) {
-        const uint8_t* ra = t.Ring(a, &n);
-        if (!ra) return {r.triple, p, k};
-        q = 0;
-        while (q < n && t.delta[ra[q]] != p - a) ++q;
-        if (q == n) return {r.triple, p, k};
-        r.owner = a, r.pos = q;
+      if (a.label < r.owner.label) {
+        const uint8_t* ra = t.Ring(a.label, &n);
+        if (!ra) return {r.triple, self, k};
+        const int qa = FindInRing(ra, n, -a.dx, -a.dy);
+        if (qa == n) return {r.triple, self, k};
+        r.owner = a, r.pos = qa;
       }
       return r;
     }
-    if (next == p) return fallback;
-    if (next < r.triple[2]) {
+    if (next.label == p) return fallback;
+    if (next.label < r.triple[2].label) {
       r.triple[2] = next;
       Sort3(r.triple);
     }
@@ -96,33 +133,18 @@ Around WalkVertex(const Topology& t, int64_t p, const uint8_t* ring_p, int n_p, 
   return fallback;
 }
 
-// A label difference of at most 6 cells each way as lattice offsets, without
-// a division (the grid is at least 19 cells wide, so the split is unique).
-struct Delta {
-  int64_t dx, dy;
-};
-Delta Split(const Grid& g, int64_t d) {
-  int64_t dy = 0;
-  while (d > 6) d -= g.gnx, ++dy;
-  while (d < -6) d += g.gnx, --dy;
-  return {d, dy};
-}
-
 // The circumcentre of three sites in the frame of the first one's lattice
 // cell, then moved to window lattice units: a function of the labels only.
-// (i, j) is the lattice index of cell `near`, within 6 cells of s[0].
-Vec2 VoronoiVertex(const Grid& g, const std::array<int64_t, 3>& s, int64_t near, int64_t ni, int64_t nj) {
-  const Delta o0 = Split(g, s[0] - near);
-  const int64_t i = ni + o0.dx, j = nj + o0.dy;
-  const Vec2 p = g.offsets[static_cast<size_t>(s[0])];
-  auto local = [&](int64_t label) {
-    const Delta d = Split(g, label - s[0]);
-    const Vec2 o = g.offsets[static_cast<size_t>(label)];
-    return Vec2{static_cast<double>(d.dx) + o.x, static_cast<double>(d.dy) + o.y};
+// Offsets are from cell (i, j), the walk's cell.
+Vec2 VoronoiVertex(const Grid& g, const std::array<Member, 3>& s, int64_t i, int64_t j) {
+  const Vec2 p = g.offsets[static_cast<size_t>(s[0].label)];
+  auto local = [&](const Member& m) {
+    const Vec2 o = g.offsets[static_cast<size_t>(m.label)];
+    return Vec2{static_cast<double>(m.dx - s[0].dx) + o.x, static_cast<double>(m.dy - s[0].dy) + o.y};
   };
   const Vec2 a = local(s[1]), b = local(s[2]);
   const detail::Vertex cc = detail::Circumcentre(a.x - p.x, a.y - p.y, b.x - p.x, b.y - p.y);
-  return {(p.x + cc.x) + static_cast<double>(i), (p.y + cc.y) + static_cast<double>(j)};
+  return {(p.x + cc.x) + static_cast<double>(i + s[0].dx), (p.y + cc.y) + static_cast<double>(j + s[0].dy)};
 }
 
 // ---- Clipping with named vertices ------------------------------------------
@@ -238,10 +260,10 @@ struct Pass {
   std::vector<RowOut> rows;
 
   // Whether the cell at offset d from cell (i, j) is looked at in pass 1.
-  bool Processed(int64_t i, int64_t j, Delta d) const {
-    const int64_t r = j + d.dy - g.j0;
+  bool Processed(int64_t i, int64_t j, int dx, int dy) const {
+    const int64_t r = j + dy - g.j0;
     if (r < 0 || r >= static_cast<int64_t>(spans.size())) return false;
-    return i + d.dx >= spans[static_cast<size_t>(r)].ia && i + d.dx < spans[static_cast<size_t>(r)].ib;
+    return i + dx >= spans[static_cast<size_t>(r)].ia && i + dx < spans[static_cast<size_t>(r)].ib;
   }
   int64_t Slot(int64_t label, int pos) const { return topo.begin[static_cast<size_t>(label)] + pos; }
   int32_t Resolve(int64_t slot) const {
@@ -254,7 +276,7 @@ struct Pass {
 };
 
 // Cell (i, j): owns or points to each vertex; kept whole, clipped, or dropped.
-void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<int64_t, 3>>& triples, CellWork& w) {
+void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<Member, 3>>& triples, CellWork& w) {
   const Grid& g = P.g;
   const int64_t j = g.j0 + r, self = g.Label(i, j);
   RowOut& out = P.rows[static_cast<size_t>(r)];
@@ -264,13 +286,13 @@ void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<int64_t, 3>>&
   triples.resize(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
     Around v = WalkVertex(P.topo, self, ring, n, k);
-    if (v.owner != self && !P.Processed(i, j, Split(g, v.owner - self))) v.owner = self, v.pos = k;
+    if (v.owner.label != self && !P.Processed(i, j, v.owner.dx, v.owner.dy)) v.owner = {self, 0, 0}, v.pos = k;
     int32_t& slot = P.vid[static_cast<size_t>(P.Slot(self, k))];
-    if (v.owner == self) {
+    if (v.owner.label == self) {
       slot = static_cast<int32_t>(out.owned.size());
-      out.owned.push_back(VoronoiVertex(g, v.triple, self, i, j));
+      out.owned.push_back(VoronoiVertex(g, v.triple, i, j));
     } else {
-      slot = static_cast<int32_t>(-1 - P.Slot(v.owner, v.pos));
+      slot = static_cast<int32_t>(-1 - P.Slot(v.owner.label, v.pos));
     }
     triples[static_cast<size_t>(k)] = v.triple;
   }
@@ -287,11 +309,11 @@ void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<int64_t, 3>>&
   w.poly.resize(static_cast<size_t>(n));
   double bx0 = INFINITY, bx1 = -INFINITY, by0 = INFINITY, by1 = -INFINITY;
   for (int k = 0; k < n; ++k) {
-    const std::array<int64_t, 3>& s = triples[static_cast<size_t>(k)];
+    const std::array<Member, 3>& s = triples[static_cast<size_t>(k)];
     const int64_t slot = P.Slot(self, k);
     const int32_t own = P.vid[static_cast<size_t>(slot)];
-    const Vec2 v = own >= 0 ? out.owned[static_cast<size_t>(own)] : VoronoiVertex(g, s, self, i, j);
-    w.poly[static_cast<size_t>(k)] = {v, VertexKey::Of(s[0], s[1], s[2]), P.topo.Label(self, ring[k]), slot};
+    const Vec2 v = own >= 0 ? out.owned[static_cast<size_t>(own)] : VoronoiVertex(g, s, i, j);
+    w.poly[static_cast<size_t>(k)] = {v, VertexKey::Of(s[0].label, s[1].label, s[2].label), P.topo.Label(self, ring[k]), slot};
     bx0 = std::min(bx0, v.x), bx1 = std::max(bx1, v.x);
     by0 = std::min(by0, v.y), by1 = std::max(by1, v.y);
   }
@@ -368,7 +390,7 @@ void WriteRow(const Pass& P, int64_t r, const std::vector<int32_t>& cell_of, int
 Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptions& so) {
   const int threads = std::max(1, so.threads);
   const int64_t nrows = g.j1 - g.j0;
-  GLASSGEN_CHECK(g.gnx > 12);  // Split's premise
+  GLASSGEN_CHECK(g.gnx > 12);  // a label difference of up to 6 cells each way names one offset
   Pass P{g, topo, std::vector<RowSpan>(static_cast<size_t>(nrows)), std::vector<int32_t>(topo.gens.size(), 0),
          std::vector<RowOut>(static_cast<size_t>(nrows))};
   for (int64_t r = 0; r < nrows; ++r) {
@@ -389,7 +411,7 @@ Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptio
     sp.ia = ia, sp.ib = ib;
   }
   ParallelFor(nrows, threads, [&](int64_t r) {
-    std::vector<std::array<int64_t, 3>> triples;
+    std::vector<std::array<Member, 3>> triples;
     CellWork work;
     const RowSpan& sp = P.spans[static_cast<size_t>(r)];
     for (int64_t i = sp.ia; i < sp.ib; ++i) RowCell(P, r, i, triples, work);

@@ -10,17 +10,6 @@ namespace glassgen {
 
 // ---- CellView ---------------------------------------------------------------
 
-CellView::CellView(const Subdivision& s, int id)
-    : s_(&s), id_(id), begin_(s.ring_begin[static_cast<size_t>(id)]),
-      n_(s.ring_begin[static_cast<size_t>(id) + 1] - begin_) {}
-int CellView::vertex_id(int k) const { return s_->ring[static_cast<size_t>(begin_ + k)]; }
-Vec2 CellView::vertex(int k) const { return s_->vertices[static_cast<size_t>(vertex_id(k))]; }
-int CellView::across(int k) const { return s_->across[static_cast<size_t>(begin_ + k)]; }
-int CellView::twin(int k) const { return s_->twin[static_cast<size_t>(begin_ + k)]; }
-Vec2 CellView::site() const { return s_->sites[static_cast<size_t>(id_)]; }
-CellIndex CellView::index() const { return s_->index[static_cast<size_t>(id_)]; }
-double CellView::area() const { return s_->areas[static_cast<size_t>(id_)]; }
-
 Polygon CellView::polygon() const {
   Polygon p(static_cast<size_t>(n_));
   for (int k = 0; k < n_; ++k) p[static_cast<size_t>(k)] = vertex(k);

@@ -41,17 +41,18 @@ class Subdivision;
 // A read-only view of one cell; cheap to copy.
 class CellView {
  public:
-  CellView(const Subdivision& s, int id);
+  inline CellView(const Subdivision& s, int id);
   int id() const { return id_; }
   int size() const { return n_; }                  // number of vertices = edges
   int half_edge(int k) const { return begin_ + k; }  // global half-edge of edge k
-  int vertex_id(int k) const;                      // vertex k (0 <= k < size)
-  Vec2 vertex(int k) const;                        // mm
-  int across(int k) const;                         // cell across edge k (vertex k -> k+1) or kBorder
-  int twin(int k) const;                           // half-edge across edge k, or -1
-  Vec2 site() const;
-  CellIndex index() const;
-  double area() const;
+  // Defined inline below Subdivision: every stage calls these per vertex.
+  inline int vertex_id(int k) const;               // vertex k (0 <= k < size)
+  inline Vec2 vertex(int k) const;                 // mm
+  inline int across(int k) const;                  // cell across edge k (vertex k -> k+1) or kBorder
+  inline int twin(int k) const;                    // half-edge across edge k, or -1
+  inline Vec2 site() const;
+  inline CellIndex index() const;
+  inline double area() const;
   Polygon polygon() const;          // a copy of the vertex positions, CCW
   std::vector<int> Neighbors() const;  // sorted distinct cells across an edge
   std::vector<int> Across() const;     // across(k) for every edge, a copy
@@ -96,6 +97,17 @@ class Subdivision {
   };
   Range cells() const { return {this}; }
 };
+
+inline CellView::CellView(const Subdivision& s, int id)
+    : s_(&s), id_(id), begin_(s.ring_begin[static_cast<size_t>(id)]),
+      n_(s.ring_begin[static_cast<size_t>(id) + 1] - begin_) {}
+inline int CellView::vertex_id(int k) const { return s_->ring[static_cast<size_t>(begin_ + k)]; }
+inline Vec2 CellView::vertex(int k) const { return s_->vertices[static_cast<size_t>(vertex_id(k))]; }
+inline int CellView::across(int k) const { return s_->across[static_cast<size_t>(begin_ + k)]; }
+inline int CellView::twin(int k) const { return s_->twin[static_cast<size_t>(begin_ + k)]; }
+inline Vec2 CellView::site() const { return s_->sites[static_cast<size_t>(id_)]; }
+inline CellIndex CellView::index() const { return s_->index[static_cast<size_t>(id_)]; }
+inline double CellView::area() const { return s_->areas[static_cast<size_t>(id_)]; }
 
 // Sets twin[] from across[] (readers that get rings and neighbours from a
 // file use it; FinishRings does it itself). Cells in parallel.

@@ -4,6 +4,9 @@
 // windows need for a handful of cells if any, run serially on the flat arrays.
 #include <algorithm>
 #include <numeric>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "geom/subdivision.h"
 #include "util/parallel.h"
@@ -164,31 +167,70 @@ void FinishRings(Subdivision& s, const SubdivisionOptions& opt) {
   LinkTwins(s, threads);
 }
 
+namespace {
+
+// The first half-edge of cell d whose across is c, or -1. Eight entries
+// at a time without a branch per entry (two SSE2 compares): the hit's
+// position is random, so a scan's early exit mispredicts. Entries past the ring are read when the array holds them and
+// masked off.
+inline int FirstBack(const int32_t* a, int64_t size, const int32_t* ring_begin, int d, int c) {
+  int64_t t = ring_begin[d];
+  const int64_t e = ring_begin[d + 1];
+  for (; t < e && t + 8 <= size; t += 8) {
+    unsigned m = 0;
+#ifdef __SSE2__  // every x86-64
+    const __m128i key = _mm_set1_epi32(c);
+    const __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + t));
+    const __m128i hi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + t + 4));
+    m = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(lo, key)))) |
+        static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(hi, key)))) << 4;
+#else
+    for (int q = 0; q < 8; ++q) m |= static_cast<unsigned>(a[t + q] == c) << q;
+#endif
+    if (e - t < 8) m &= (1u << (e - t)) - 1;
+    if (m) return static_cast<int>(t + __builtin_ctz(m));
+  }
+  for (; t < e; ++t)
+    if (a[t] == c) return static_cast<int>(t);
+  return -1;
+}
+
+}  // namespace
+
 // Twin of every interior half-edge: the first half-edge of the cell across
 // that points back (two convex cells share one edge). Each pair is found
 // once, from its lower cell, which sets both directions (no two cells write
 // one entry); half-edges left without a twin (a pair of cells meeting twice
-// or more) are searched for alone afterwards.
+// or more) are searched for alone afterwards, when the counts say there are
+// any.
 void LinkTwins(Subdivision& s, int threads) {
   s.twin.assign(s.ring.size(), -1);
-  auto first_back = [&](int d, int c) {
-    for (int t = s.ring_begin[static_cast<size_t>(d)]; t < s.ring_begin[static_cast<size_t>(d) + 1]; ++t)
-      if (s.across[static_cast<size_t>(t)] == c) return t;
-    return -1;
-  };
-  ForCellChunks(s, std::max(1, threads), [&](int c, int64_t) {
-    for (int h = s.ring_begin[static_cast<size_t>(c)]; h < s.ring_begin[static_cast<size_t>(c) + 1]; ++h) {
-      const int d = s.across[static_cast<size_t>(h)];
-      if (d <= c) continue;  // kBorder, or the pair of a lower cell
-      const int t = first_back(d, c);
-      s.twin[static_cast<size_t>(h)] = t;
-      if (t >= 0 && s.twin[static_cast<size_t>(t)] < 0) s.twin[static_cast<size_t>(t)] = h;
-    }
+  const int32_t* across = s.across.data();
+  const int32_t* begin = s.ring_begin.data();
+  int32_t* twin = s.twin.data();
+  const int64_t size = static_cast<int64_t>(s.across.size()), n = s.cell_count();
+  const int64_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<int64_t> unlinked(static_cast<size_t>(chunks), 0);  // per chunk: interior half-edges - twins set
+  ParallelFor(chunks, std::max(1, threads), [&](int64_t k) {
+    int64_t left = 0;
+    for (int64_t c = k * kChunk; c < std::min(n, (k + 1) * kChunk); ++c)
+      for (int32_t h = begin[c]; h < begin[c + 1]; ++h) {
+        const int d = across[h];
+        left += d != kBorder;
+        if (d <= c) continue;  // kBorder, or the pair of a lower cell
+        const int t = FirstBack(across, size, begin, d, static_cast<int>(c));
+        twin[h] = t;
+        if (t < 0) continue;
+        --left;
+        if (twin[t] < 0) twin[t] = h, --left;
+      }
+    unlinked[static_cast<size_t>(k)] = left;
   });
+  if (std::accumulate(unlinked.begin(), unlinked.end(), int64_t{0}) == 0) return;
   for (int c = 0; c < s.cell_count(); ++c)
-    for (int h = s.ring_begin[static_cast<size_t>(c)]; h < s.ring_begin[static_cast<size_t>(c) + 1]; ++h) {
-      const int d = s.across[static_cast<size_t>(h)];
-      if (d != kBorder && d < c && s.twin[static_cast<size_t>(h)] < 0) s.twin[static_cast<size_t>(h)] = first_back(d, c);
+    for (int h = begin[c]; h < begin[c + 1]; ++h) {
+      const int d = across[h];
+      if (d != kBorder && d < c && twin[h] < 0) twin[h] = FirstBack(across, size, begin, d, c);
     }
 }
 
