@@ -164,7 +164,7 @@ Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
       at += static_cast<size_t>(n);
     }
     t.gens.insert(t.gens.end(), rows[r].begin(), rows[r].end());
-    rows[r] = {};
+    Release(rows[r]);
   }
   t.gens.resize(total + Topology::kPad, 0);
   return t;
@@ -190,7 +190,7 @@ Layout ComputeCells(const Outline& outline, const Lattice& lattice, const CellOp
   so.min_area = 1e-12;  // lattice units^2: below this a clipped piece is dropped
   so.threads = threads;
   Subdivision sub = gridcells::BuildGridSubdivision(g, topo, so);
-  g.offsets = {};
+  Release(g.offsets);
   return Layout{outline, lattice, std::move(sub), {}};
 }
 

@@ -57,6 +57,24 @@ struct Topology {
   int64_t Label(int64_t self, uint8_t g) const { return self + delta[g]; }
 };
 
+// ---- Clipping with named vertices (grid_clip.cpp) ---------------------------
+
+constexpr int64_t kNoSlot = INT64_MIN;
+
+struct KeyedVertex {
+  Vec2 pos;       // window lattice units
+  VertexKey key;
+  int64_t label;  // across the edge to the next vertex: a grid label or an outline edge (< 0)
+  // A Voronoi vertex: its topology slot (Topology::gens index of the cell's
+  // ring position); a clip vertex or corner: kNoSlot, then -1 - its id.
+  int64_t slot;
+};
+using KeyedPolygon = std::vector<KeyedVertex>;
+
+// ClipHalfPlane (geom/geometry.h) for a cell `self` whose vertices carry
+// keys, against outline edge k of g.clip; `out` is scratch.
+void ClipKeyed(KeyedPolygon& poly, KeyedPolygon& out, int64_t self, const Grid& g, int k);
+
 // The window's cells (rows [j0, j1), columns [i0, i1) that reach the
 // outline) clipped to g.clip, as a Subdivision in mm. Each Voronoi vertex is
 // computed and stored once, by its owner (the smallest lattice label among

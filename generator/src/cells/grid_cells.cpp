@@ -12,7 +12,9 @@
 //     no position; the others are positioned and clipped (keyed vertices).
 //  2. (serial) clip vertices and outline corners get ids by key, in cell order.
 //  3. owned ids become global, positions go into the one vertex array.
-//  4. rings and across labels are written into the flat arrays.
+//  4. per-cell arrays and across labels are written (topology, sites),
+//     what only they read is freed, then the rings (vertex table): the peak
+//     holds one step's scratch.
 // FinishRings (geom/subdivision.h) then merges, drops and renumbers exactly
 // as the builder does, so the result is the builder's, byte for byte.
 #include <algorithm>
@@ -147,102 +149,29 @@ Vec2 VoronoiVertex(const Grid& g, const std::array<Member, 3>& s, int64_t i, int
   return {(p.x + cc.x) + static_cast<double>(i + s[0].dx), (p.y + cc.y) + static_cast<double>(j + s[0].dy)};
 }
 
-// ---- Clipping with named vertices ------------------------------------------
-
-constexpr int64_t kNoSlot = INT64_MIN;
-
-struct KeyedVertex {
-  Vec2 pos;       // window lattice units
-  VertexKey key;
-  int64_t label;  // across the edge to the next vertex: a grid label or an outline edge (< 0)
-  // A Voronoi vertex: its topology slot (Topology::gens index of the cell's
-  // ring position); a clip vertex or corner: kNoSlot, then -1 - its id.
-  int64_t slot;
-};
-using KeyedPolygon = std::vector<KeyedVertex>;
-
-// Where outline edges k' (earlier) and k meet: the outline corner between
-// them when adjacent, else the lines' intersection (an intermediate vertex
-// that later edges cut away).
-Vec2 OutlineMeet(const Polygon& clip, int kp, int k) {
-  const int n = static_cast<int>(clip.size());
-  if (kp == (k + n - 1) % n) return clip[static_cast<size_t>(k)];
-  if (k == (kp + n - 1) % n) return clip[static_cast<size_t>(kp)];
-  const Vec2 p = clip[static_cast<size_t>(kp)], d = clip[static_cast<size_t>((kp + 1) % n)] - p;
-  const Vec2 a = clip[static_cast<size_t>(k)], e = clip[static_cast<size_t>((k + 1) % n)] - a;
-  const double t = Cross(a - p, e) / Cross(d, e);
-  return p + t * d;
-}
-
-// ClipHalfPlane (geom/geometry.h) for a cell `self` whose vertices carry
-// keys. A new vertex on a cell edge is computed from the edge's endpoints in
-// the order the lower-labelled cell sees them, so both cells of the edge get
-// the same double; on an outline edge it is an outline corner. Exact
-// duplicates are kept: the builder merges them alike in every cell.
-void ClipKeyed(KeyedPolygon& poly, KeyedPolygon& out, int64_t self, const Grid& g, int k) {
-  const size_t m = poly.size(), nclip = g.clip.size();
-  const Vec2 a0 = g.clip[static_cast<size_t>(k)], d = g.clip[(static_cast<size_t>(k) + 1) % nclip] - a0;
-  const double len = Length(d);
-  const Vec2 normal{d.y / len, -d.x / len};  // outward for a CCW outline
-  const double c = Dot(normal, a0);
-  const int64_t edge = OutlineEdgeLabel(k);
-  auto side = [&](Vec2 v) {
-    const double s = Dot(normal, v) - c;
-    return std::fabs(s) <= g.eps ? 0.0 : s;
-  };
-  bool any_out = false, any_in = false;
-  for (const KeyedVertex& v : poly) {
-    const double s = side(v.pos);
-    any_out |= s > 0, any_in |= s < 0;
-  }
-  if (!any_out) return;
-  out.clear();
-  if (any_in) {
-    for (size_t q = 0; q < m; ++q) {
-      const KeyedVertex& a = poly[q];
-      const KeyedVertex& b = poly[(q + 1) % m];
-      const double sa = side(a.pos), sb = side(b.pos);
-      if (sa <= 0) out.push_back({a.pos, a.key, sb > 0 && sa == 0 ? edge : a.label, a.slot});
-      if (!((sa < 0 && sb > 0) || (sa > 0 && sb < 0))) continue;
-      KeyedVertex x{{}, {}, sa < 0 ? edge : a.label, kNoSlot};
-      if (a.label >= 0) {
-        const bool mine = self < a.label;  // orient the edge as the lower cell does
-        const KeyedVertex& u = mine ? a : b;
-        const KeyedVertex& w = mine ? b : a;
-        const double su = mine ? sa : sb, sw = mine ? sb : sa;
-        const double t = su / (su - sw);
-        x.pos = {u.pos.x + t * (w.pos.x - u.pos.x), u.pos.y + t * (w.pos.y - u.pos.y)};
-        x.key = VertexKey::Of(self, a.label, edge);
-      } else {
-        x.pos = OutlineMeet(g.clip, static_cast<int>(-1 - a.label), k);
-        x.key = VertexKey::Of(a.label, edge, kNoLabel);
-      }
-      out.push_back(x);
-    }
-  }
-  if (out.size() < 3) out.clear();
-  std::swap(poly, out);
-}
-
 struct CellWork {
   KeyedPolygon poly, scratch;
 };
 
 // ---- Pass 1: one row ---------------------------------------------------------
 
-// A window cell of the row that has a ring: whole (its topology ring) or
-// clipped (`size` keyed vertices from `first` in RowOut::keyed).
+// Window cells of the row that have a ring: a run of `size` whole cells
+// from column i (their topology rings), or one clipped cell (`size` keyed
+// vertices from `first` in RowOut::keyed). Runs keep this a few entries a
+// row instead of one per cell.
 struct Emit {
   int32_t i;
-  int32_t first;  // -1: whole
+  int32_t first;  // -1: a run of whole cells
   int32_t size;
+  bool whole() const { return first < 0; }
+  int32_t cells() const { return whole() ? size : 1; }
 };
 
 struct RowOut {
   std::vector<Vec2> owned;  // positions of the vertices the row's cells own, by local id
   std::vector<Emit> cells;
   KeyedPolygon keyed;       // the clipped rings, one after the other
-  size_t half_edges = 0;
+  size_t cell_count = 0, half_edges = 0;
 };
 
 // The columns [ia, ib) of each window row whose cells may reach the outline
@@ -301,7 +230,11 @@ void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<Member, 3>>& 
   const Vec2 site{static_cast<double>(i) + off.x, static_cast<double>(j) + off.y};
   if (site.x - kVertexReach >= band.inner_lo && site.x + kVertexReach <= band.inner_hi &&
       site.y - kVertexReach >= band.y0 && site.y + kVertexReach <= band.y1) {
-    out.cells.push_back({static_cast<int32_t>(i), -1, n});
+    if (!out.cells.empty() && out.cells.back().whole() && out.cells.back().i + out.cells.back().size == i)
+      ++out.cells.back().size;
+    else
+      out.cells.push_back({static_cast<int32_t>(i), -1, 1});
+    ++out.cell_count;
     out.half_edges += static_cast<size_t>(n);
     return;
   }
@@ -326,6 +259,7 @@ void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<Member, 3>>& 
   out.cells.push_back({static_cast<int32_t>(i), static_cast<int32_t>(out.keyed.size()),
                        static_cast<int32_t>(w.poly.size())});
   out.keyed.insert(out.keyed.end(), w.poly.begin(), w.poly.end());
+  ++out.cell_count;
   out.half_edges += w.poly.size();
 }
 
@@ -354,35 +288,67 @@ std::vector<std::pair<int32_t, Vec2>> NumberClipVertices(std::vector<RowOut>& ro
   return clip;
 }
 
-// Row r's rings into the flat arrays from cell `cell` and half-edge `h` on.
-void WriteRow(const Pass& P, int64_t r, const std::vector<int32_t>& cell_of, int32_t cell, int32_t h,
-              const Vec2 to_mm, Subdivision& s) {
+// Row r's cells into the per-cell arrays and `across`, from cell `cell` and
+// half-edge `h` on.
+void WriteCells(const Pass& P, int64_t r, const std::vector<int32_t>& cell_of, int32_t cell, int32_t h,
+                const Vec2 to_mm, Subdivision& s) {
   const Grid& g = P.g;
   const int64_t j = g.j0 + r;
   const RowOut& row = P.rows[static_cast<size_t>(r)];
   auto across = [&](int64_t label) { return label < 0 ? kBorder : cell_of[static_cast<size_t>(label)]; };
-  for (const Emit& e : row.cells) {
-    const int64_t self = g.Label(e.i, j);
-    const Vec2 off = g.Offset(e.i, j);
-    s.sites[static_cast<size_t>(cell)] = {(static_cast<double>(e.i) + off.x) * to_mm.x,
+  auto begin_cell = [&](int64_t i) {
+    const Vec2 off = g.Offset(i, j);
+    s.sites[static_cast<size_t>(cell)] = {(static_cast<double>(i) + off.x) * to_mm.x,
                                           (static_cast<double>(j) + off.y) * to_mm.y};
-    s.index[static_cast<size_t>(cell)] = {e.i, j};
-    if (e.first < 0) {
-      int n;
-      const uint8_t* ring = P.topo.Ring(self, &n);
-      for (int k = 0; k < n; ++k, ++h) {
-        s.ring[static_cast<size_t>(h)] = P.Resolve(P.Slot(self, k));
-        s.across[static_cast<size_t>(h)] = across(P.topo.Label(self, ring[k]));
+    s.index[static_cast<size_t>(cell)] = {i, j};
+  };
+  for (const Emit& e : row.cells) {
+    if (e.whole()) {
+      for (int64_t i = e.i; i < e.i + e.size; ++i) {
+        begin_cell(i);
+        const int64_t self = g.Label(i, j);
+        int n;
+        const uint8_t* ring = P.topo.Ring(self, &n);
+        for (int k = 0; k < n; ++k, ++h) s.across[static_cast<size_t>(h)] = across(P.topo.Label(self, ring[k]));
+        s.ring_begin[static_cast<size_t>(++cell)] = h;
       }
-    } else {
-      for (int32_t k = 0; k < e.size; ++k, ++h) {
-        const KeyedVertex& v = row.keyed[static_cast<size_t>(e.first + k)];
-        s.ring[static_cast<size_t>(h)] = v.slot >= 0 ? P.Resolve(v.slot) : static_cast<int32_t>(-1 - v.slot);
-        s.across[static_cast<size_t>(h)] = across(v.label);
-      }
+      continue;
     }
+    begin_cell(e.i);
+    for (int32_t k = 0; k < e.size; ++k, ++h)
+      s.across[static_cast<size_t>(h)] = across(row.keyed[static_cast<size_t>(e.first + k)].label);
     s.ring_begin[static_cast<size_t>(++cell)] = h;
   }
+}
+
+// Row r's rings (vertex ids) from half-edge `h` on: only the vertex table
+// and the topology's ring offsets are read.
+void WriteRings(const Pass& P, int64_t r, int32_t h, Subdivision& s) {
+  const Grid& g = P.g;
+  const int64_t j = g.j0 + r;
+  const RowOut& row = P.rows[static_cast<size_t>(r)];
+  for (const Emit& e : row.cells) {
+    if (e.whole()) {
+      for (int64_t i = e.i; i < e.i + e.size; ++i) {
+        const int64_t self = g.Label(i, j);
+        const int n = P.topo.count[static_cast<size_t>(self)];
+        for (int k = 0; k < n; ++k, ++h) s.ring[static_cast<size_t>(h)] = P.Resolve(P.Slot(self, k));
+      }
+      continue;
+    }
+    for (int32_t k = 0; k < e.size; ++k, ++h) {
+      const KeyedVertex& v = row.keyed[static_cast<size_t>(e.first + k)];
+      s.ring[static_cast<size_t>(h)] = v.slot >= 0 ? P.Resolve(v.slot) : static_cast<int32_t>(-1 - v.slot);
+    }
+  }
+}
+
+// Gives free heap pages back (the rows' buffers are small blocks, freed but
+// kept by malloc) before the next big arrays are allocated.
+void ReturnFreePages() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
 }
 
 }  // namespace
@@ -420,7 +386,7 @@ Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptio
   std::vector<int64_t> vbase, cbase(static_cast<size_t>(nrows) + 1, 0), hbase = cbase;
   for (int64_t r = 0; r < nrows; ++r) {
     const RowOut& row = P.rows[static_cast<size_t>(r)];
-    cbase[static_cast<size_t>(r) + 1] = cbase[static_cast<size_t>(r)] + static_cast<int64_t>(row.cells.size());
+    cbase[static_cast<size_t>(r) + 1] = cbase[static_cast<size_t>(r)] + static_cast<int64_t>(row.cell_count);
     hbase[static_cast<size_t>(r) + 1] = hbase[static_cast<size_t>(r)] + static_cast<int64_t>(row.half_edges);
   }
   const std::vector<std::pair<int32_t, Vec2>> clip = NumberClipVertices(P.rows, vbase);
@@ -434,7 +400,7 @@ Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptio
     RowOut& row = P.rows[static_cast<size_t>(r)];
     const int32_t base = static_cast<int32_t>(vbase[static_cast<size_t>(r)]);
     std::copy(row.owned.begin(), row.owned.end(), s.vertices.begin() + base);
-    row.owned = {};
+    Release(row.owned);
     const RowSpan& sp = P.spans[static_cast<size_t>(r)];
     for (int64_t i = sp.ia; i < sp.ib; ++i) {
       const int64_t self = g.Label(i, g.j0 + r);
@@ -445,24 +411,31 @@ Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptio
       }
     }
     int32_t c = static_cast<int32_t>(cbase[static_cast<size_t>(r)]);
-    for (const Emit& e : row.cells) cell_of[static_cast<size_t>(g.Label(e.i, g.j0 + r))] = c++;
+    for (const Emit& e : row.cells)
+      for (int32_t k = 0; k < e.cells(); ++k) cell_of[static_cast<size_t>(g.Label(e.i + k, g.j0 + r))] = c++;
   });
-  s.ring.resize(static_cast<size_t>(half_edges));
+  // The output arrays in two steps, each freeing what only it needed, so
+  // that the peak holds one step's scratch (memory per cell is the bench's
+  // figure): per-cell arrays and across labels (sites, topology rings),
+  // then the rings (vertex table).
+  ReturnFreePages();
   s.across.resize(static_cast<size_t>(half_edges));
   s.ring_begin.assign(static_cast<size_t>(cells) + 1, 0);
   s.sites.resize(static_cast<size_t>(cells));
   s.index.resize(static_cast<size_t>(cells));
   ParallelFor(nrows, threads, [&](int64_t r) {
-    WriteRow(P, r, cell_of, static_cast<int32_t>(cbase[static_cast<size_t>(r)]),
-             static_cast<int32_t>(hbase[static_cast<size_t>(r)]), so.to_mm, s);
+    WriteCells(P, r, cell_of, static_cast<int32_t>(cbase[static_cast<size_t>(r)]),
+               static_cast<int32_t>(hbase[static_cast<size_t>(r)]), so.to_mm, s);
+  });
+  Release(cell_of), Release(g.offsets), Release(topo.gens);
+  ReturnFreePages();
+  s.ring.resize(static_cast<size_t>(half_edges));
+  ParallelFor(nrows, threads, [&](int64_t r) {
+    WriteRings(P, r, static_cast<int32_t>(hbase[static_cast<size_t>(r)]), s);
     P.rows[static_cast<size_t>(r)] = {};
   });
-  P.vid = {}, cell_of = {}, topo = Topology(), g.offsets = {};
-#ifdef __GLIBC__
-  // The rows' buffers were small heap blocks, freed but not given back:
-  // return their pages before FinishRings allocates (44 B a cell).
-  malloc_trim(0);
-#endif
+  Release(P.vid), topo = Topology();
+  ReturnFreePages();  // before FinishRings allocates (44 B a cell)
   FinishRings(s, so);
   return s;
 }

@@ -204,19 +204,19 @@ Subdivision SubdivisionBuilder::Finish(const SubdivisionOptions& opt) && {
   const LabelIndex lookup(labels_);
   std::vector<size_t> first_corner;
   std::vector<int> vid = detail::DedupByKey(labels_, begin_, keys_, lookup, &first_corner);
-  keys_ = {};  // the keys have done their work: free them before the next arrays
+  Release(keys_);  // the keys have done their work: free them before the next arrays
   Subdivision s;
   s.vertices.resize(first_corner.size());
   for (size_t v = 0; v < s.vertices.size(); ++v) s.vertices[v] = pos_[first_corner[v]];
-  pos_ = {}, first_corner = {};
+  Release(pos_), Release(first_corner);
   s.ring.assign(vid.begin(), vid.end());
-  vid = {};
+  Release(vid);
   s.across.reserve(across_.size());
   for (int64_t l : across_) {
     const int d = l < 0 ? -1 : lookup.Find(l);
     s.across.push_back(d < 0 ? kBorder : d);
   }
-  across_ = {};
+  Release(across_);
   s.ring_begin.assign(begin_.begin(), begin_.end());
   s.sites.reserve(sites_.size());
   for (Vec2 p : sites_) s.sites.push_back({p.x * opt.to_mm.x, p.y * opt.to_mm.y});

@@ -30,6 +30,13 @@ namespace glassgen {
 
 constexpr int kBorder = -1;  // across label: the window outline
 
+// Frees a vector's memory now. (`v = {}` does not: it picks the
+// initializer_list assignment, which keeps the capacity.)
+template <typename T>
+void Release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
+
 // Lattice index of a grid site, window-relative (absolute = origin + i).
 // General (non-grid) sites store their index in the caller's list as {k, 0}.
 struct CellIndex {
