@@ -128,10 +128,11 @@ void CollapseAndDrop(Subdivision& s, double min_area) {
     if (a != kBorder) a = new_id[static_cast<size_t>(a)];
 }
 
-// Vertex ids in first-use order over the rings; unused vertices go. The new
-// array is written nearly in order (builders number vertices close to first
-// use), which an in-place permutation is not: the unused vertices of the
-// margin shift every id, and its cycles stride the whole array.
+// Vertex ids in first-use order over the rings; unused vertices go. The
+// positions move in place (following each chain of moves until it reaches a
+// free slot), not into a second array: that copy was the build's peak memory.
+// Builders number vertices close to first use, so the chains are short and
+// local.
 void RenumberFirstUse(Subdivision& s, Vec2 to_mm) {
   std::vector<int32_t> final_id(s.vertices.size(), -1);
   int32_t next = 0;
@@ -140,13 +141,23 @@ void RenumberFirstUse(Subdivision& s, Vec2 to_mm) {
     if (f < 0) f = next++;
     v = f;
   }
-  std::vector<Vec2> out(static_cast<size_t>(next));
-  for (size_t i = 0; i < final_id.size(); ++i)
-    if (final_id[i] >= 0) {
-      const Vec2 p = s.vertices[i];
-      out[static_cast<size_t>(final_id[i])] = {p.x * to_mm.x, p.y * to_mm.y};
+  auto mm = [&](Vec2 p) { return Vec2{p.x * to_mm.x, p.y * to_mm.y}; };
+  Vec2* pos = s.vertices.data();
+  for (size_t i = 0; i < final_id.size(); ++i) {
+    if (final_id[i] < 0) continue;  // unused, or moved already
+    Vec2 carry = pos[i];
+    size_t d = static_cast<size_t>(final_id[i]);
+    final_id[i] = -1;
+    while (final_id[d] >= 0) {  // slot d still holds its own vertex: take it along
+      const Vec2 held = pos[d];
+      const size_t nd = static_cast<size_t>(final_id[d]);
+      final_id[d] = -1;
+      pos[d] = mm(carry);
+      carry = held, d = nd;
     }
-  s.vertices = std::move(out);
+    pos[d] = mm(carry);
+  }
+  s.vertices.resize(static_cast<size_t>(next));
 }
 
 }  // namespace
