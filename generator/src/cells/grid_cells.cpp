@@ -71,10 +71,21 @@ inline void Sort3(std::array<Member, 3>& t) {
   order(t[0], t[1]);
 }
 
+// UnpackOffset as a table: the walk steps once or twice per vertex, and the
+// division by 7 showed in its profile.
+struct OffsetTable {
+  int8_t dx[49], dy[49];
+};
+constexpr OffsetTable MakeOffsetTable() {
+  OffsetTable t{};
+  for (int g = 0; g < 49; ++g) t.dx[g] = static_cast<int8_t>(g % 7 - 3), t.dy[g] = static_cast<int8_t>(g / 7 - 3);
+  return t;
+}
+constexpr OffsetTable kOffsets = MakeOffsetTable();
+
+// The neighbour of x at packed offset g.
 inline Member Step(const Topology& t, const Member& x, uint8_t g) {
-  int dx, dy;
-  UnpackOffset(g, &dx, &dy);
-  return {t.Label(x.label, g), x.dx + dx, x.dy + dy};
+  return {t.Label(x.label, g), x.dx + kOffsets.dx[g], x.dy + kOffsets.dy[g]};
 }
 
 // Position of the neighbour at offset (dx, dy) in a ring of n packed
@@ -103,14 +114,15 @@ Around WalkVertex(const Topology& t, int64_t p, const uint8_t* ring_p, int n_p, 
   const Member a = Step(t, self, ring_p[(k + n_p - 1) % n_p]), b = Step(t, self, ring_p[k]);
   Around r{{self, a, b}, self, k};
   Sort3(r.triple);
-  const Around fallback = r;
+  const std::array<Member, 3> first = r.triple;
+  auto fallback = [&] { return Around{first, self, k}; };
   Member x = b, y = self;
   for (int step = 0; step < 16; ++step) {
     int n;
     const uint8_t* ring = t.Ring(x.label, &n);
-    if (!ring) return fallback;
+    if (!ring) return fallback();
     const int q = FindInRing(ring, n, y.dx - x.dx, y.dy - x.dy);
-    if (q == n) return fallback;
+    if (q == n) return fallback();
     const int at = q + 1 < n ? q + 1 : 0;
     const Member next = Step(t, x, ring[at]);
     if (x.label < r.owner.label) r.owner = x, r.pos = at;
@@ -125,14 +137,14 @@ Around WalkVertex(const Topology& t, int64_t p, const uint8_t* ring_p, int n_p, 
       }
       return r;
     }
-    if (next.label == p) return fallback;
+    if (next.label == p) return fallback();
     if (next.label < r.triple[2].label) {
       r.triple[2] = next;
       Sort3(r.triple);
     }
     y = x, x = next;
   }
-  return fallback;
+  return fallback();
 }
 
 // The circumcentre of three sites in the frame of the first one's lattice
@@ -212,7 +224,12 @@ void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<Member, 3>>& 
   int n;
   const uint8_t* ring = P.topo.Ring(self, &n);
   GLASSGEN_CHECK(ring != nullptr);
-  triples.resize(static_cast<size_t>(n));
+  const RowBand& band = P.spans[static_cast<size_t>(r)].band;
+  const Vec2 off = g.Offset(i, j);
+  const Vec2 site{static_cast<double>(i) + off.x, static_cast<double>(j) + off.y};
+  const bool whole = site.x - kVertexReach >= band.inner_lo && site.x + kVertexReach <= band.inner_hi &&
+                     site.y - kVertexReach >= band.y0 && site.y + kVertexReach <= band.y1;
+  if (!whole) triples.resize(static_cast<size_t>(n));  // the keys of the clipped ring
   for (int k = 0; k < n; ++k) {
     Around v = WalkVertex(P.topo, self, ring, n, k);
     if (v.owner.label != self && !P.Processed(i, j, v.owner.dx, v.owner.dy)) v.owner = {self, 0, 0}, v.pos = k;
@@ -223,13 +240,9 @@ void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<Member, 3>>& 
     } else {
       slot = static_cast<int32_t>(-1 - P.Slot(v.owner.label, v.pos));
     }
-    triples[static_cast<size_t>(k)] = v.triple;
+    if (!whole) triples[static_cast<size_t>(k)] = v.triple;
   }
-  const RowBand& band = P.spans[static_cast<size_t>(r)].band;
-  const Vec2 off = g.Offset(i, j);
-  const Vec2 site{static_cast<double>(i) + off.x, static_cast<double>(j) + off.y};
-  if (site.x - kVertexReach >= band.inner_lo && site.x + kVertexReach <= band.inner_hi &&
-      site.y - kVertexReach >= band.y0 && site.y + kVertexReach <= band.y1) {
+  if (whole) {
     if (!out.cells.empty() && out.cells.back().whole() && out.cells.back().i + out.cells.back().size == i)
       ++out.cells.back().size;
     else
@@ -380,6 +393,8 @@ Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptio
     std::vector<std::array<Member, 3>> triples;
     CellWork work;
     const RowSpan& sp = P.spans[static_cast<size_t>(r)];
+    // A cell owns two vertices on average (a vertex per three cells, six per cell).
+    P.rows[static_cast<size_t>(r)].owned.reserve(static_cast<size_t>(2 * (sp.ib - sp.ia) + 16));
     for (int64_t i = sp.ia; i < sp.ib; ++i) RowCell(P, r, i, triples, work);
   });
   // Row offsets of vertices, cells and half-edges.

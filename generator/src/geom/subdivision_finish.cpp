@@ -43,18 +43,33 @@ double RingArea(const Subdivision& s, int32_t b, int32_t e) {
   return 0.5 * a;
 }
 
-bool AnyShortEdge(const Subdivision& s, double min_edge, int threads) {
-  const double eps2 = min_edge * min_edge;
-  std::vector<char> found(static_cast<size_t>((s.cell_count() + kChunk - 1) / kChunk), 0);
+// One pass over the rings for what the common case needs checked: whether
+// any edge is shorter than min_edge (eps2 = its square; 0: not checked), and
+// whether any cell is not clean: a run of one id, fewer than 3 vertices, or
+// no more area than min_area (RingArea's sum, term for term).
+struct RingFlags {
+  bool short_edge = false, dirty = false;
+};
+RingFlags ScanRings(const Subdivision& s, double eps2, double min_area, int threads) {
+  const size_t chunks = static_cast<size_t>((s.cell_count() + kChunk - 1) / kChunk);
+  std::vector<char> short_edge(chunks, 0), dirty(chunks, 0);
   ForCellChunks(s, threads, [&](int c, int64_t chunk) {
     const int32_t b = s.ring_begin[static_cast<size_t>(c)], e = s.ring_begin[static_cast<size_t>(c) + 1];
+    bool any_short = false, clean = e - b >= 3;
+    double area = 0;
     for (int32_t q = b; q < e; ++q) {
-      const Vec2 d = s.vertices[static_cast<size_t>(s.ring[static_cast<size_t>(q)])] -
-                     s.vertices[static_cast<size_t>(s.ring[static_cast<size_t>(q + 1 < e ? q + 1 : b)])];
-      if (Dot(d, d) < eps2) found[static_cast<size_t>(chunk)] = 1;
+      const int32_t v0 = s.ring[static_cast<size_t>(q)], v1 = s.ring[static_cast<size_t>(q + 1 < e ? q + 1 : b)];
+      const Vec2 p0 = s.vertices[static_cast<size_t>(v0)], p1 = s.vertices[static_cast<size_t>(v1)];
+      const Vec2 d = p0 - p1;
+      any_short |= Dot(d, d) < eps2;
+      clean &= v0 != v1;
+      area += Cross(p0, p1);
     }
+    if (any_short) short_edge[static_cast<size_t>(chunk)] = 1;
+    if (!clean || !(0.5 * area > min_area)) dirty[static_cast<size_t>(chunk)] = 1;
   });
-  return std::find(found.begin(), found.end(), 1) != found.end();
+  auto any = [](const std::vector<char>& v) { return std::find(v.begin(), v.end(), 1) != v.end(); };
+  return {any(short_edge), any(dirty)};
 }
 
 // Edges shorter than min_edge: one union over all cells, so a vertex merged
@@ -78,16 +93,6 @@ void MergeShortEdges(Subdivision& s, double min_edge) {
     }
   }
   for (int32_t& v : s.ring) v = by_rank[static_cast<size_t>(FindRoot(parent, rank[static_cast<size_t>(v)]))];
-}
-
-// Whether cell c keeps its ring as it is: no run of one id, at least 3
-// vertices, more area than min_area.
-bool CellIsClean(const Subdivision& s, int c, double min_area) {
-  const int32_t b = s.ring_begin[static_cast<size_t>(c)], e = s.ring_begin[static_cast<size_t>(c) + 1];
-  if (e - b < 3) return false;
-  for (int32_t q = b; q < e; ++q)
-    if (s.ring[static_cast<size_t>(q)] == s.ring[static_cast<size_t>(q + 1 < e ? q + 1 : b)]) return false;
-  return RingArea(s, b, e) > min_area;
 }
 
 // Collapses runs of one id (the run's vertex keeps the last outgoing edge)
@@ -164,12 +169,13 @@ void RenumberFirstUse(Subdivision& s, Vec2 to_mm) {
 
 void FinishRings(Subdivision& s, const SubdivisionOptions& opt) {
   const int threads = std::max(1, opt.threads);
-  if (opt.min_edge > 0 && AnyShortEdge(s, opt.min_edge, threads)) MergeShortEdges(s, opt.min_edge);
-  std::vector<char> dirty(static_cast<size_t>((s.cell_count() + kChunk - 1) / kChunk), 0);
-  ForCellChunks(s, threads, [&](int c, int64_t chunk) {
-    if (!CellIsClean(s, c, opt.min_area)) dirty[static_cast<size_t>(chunk)] = 1;
-  });
-  if (std::find(dirty.begin(), dirty.end(), 1) != dirty.end()) CollapseAndDrop(s, opt.min_area);
+  const double eps2 = opt.min_edge > 0 ? opt.min_edge * opt.min_edge : 0;
+  RingFlags flags = ScanRings(s, eps2, opt.min_area, threads);
+  if (flags.short_edge) {
+    MergeShortEdges(s, opt.min_edge);
+    flags = ScanRings(s, 0, opt.min_area, threads);  // merging makes runs of one id
+  }
+  if (flags.dirty) CollapseAndDrop(s, opt.min_area);
   RenumberFirstUse(s, opt.to_mm);
   s.areas.assign(s.sites.size(), 0);
   ForCellChunks(s, threads, [&](int c, int64_t) {
