@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 
@@ -13,6 +14,7 @@
 
 #include "color/colors.h"
 #include "color/palette.h"
+#include "color/udn_noise.h"
 #include "util/error.h"
 #include "support/support.h"
 
@@ -32,6 +34,19 @@ double KsUniform(std::vector<double> v) {
   double d = 0;
   for (size_t k = 0; k < v.size(); ++k) d = std::max({d, (k + 1) / n - v[k], v[k] - k / n});
   return d;
+}
+
+// The distribution compiled in at build time (udn_table_gen) is what the
+// noise functions compute now, bit for bit, and sorted.
+TEST(Udn, BuiltInTableIsTheComputedDistribution) {
+  const std::vector<double> computed = detail::ComputeUdnTable();
+  ASSERT_EQ(computed.size(), detail::kUdnTableSize);
+  size_t differ = 0;
+  for (size_t k = 0; k < computed.size(); ++k)
+    if (std::memcmp(&computed[k], &detail::kUdnTable[k], sizeof(double)) != 0) ++differ;
+  EXPECT_EQ(differ, 0u);
+  EXPECT_TRUE(std::is_sorted(detail::kUdnTable, detail::kUdnTable + detail::kUdnTableSize));
+  EXPECT_LT(detail::kUdnTable[0], detail::kUdnTable[detail::kUdnTableSize - 1]);
 }
 
 // UDN over a 1000 x 1000-cell window: the same function ComputeColors uses

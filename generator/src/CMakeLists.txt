@@ -22,12 +22,27 @@ function(glassgen_module name)
   target_link_libraries(glassgen_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
 endfunction()
 
+# Highway's headers only: cells/hwy_runtime.cpp answers the dispatch calls
+# instead of libhwy.so.1, whose constructor costs every run ~4 ms of CPU.
+add_library(glassgen_hwy_headers INTERFACE)
+target_include_directories(glassgen_hwy_headers INTERFACE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
+
 glassgen_module(util PUBLIC Threads::Threads)
 glassgen_module(geom PUBLIC glassgen_util PRIVATE CGAL::CGAL)       # exact predicates
-glassgen_module(cells PUBLIC glassgen_geom hwy::hwy PRIVATE CGAL::CGAL)  # verify: CGAL's Delaunay; SIMD kernel
+glassgen_module(cells PUBLIC glassgen_geom glassgen_hwy_headers PRIVATE CGAL::CGAL)  # verify: CGAL's Delaunay; SIMD kernel
 glassgen_module(layout PUBLIC glassgen_cells PRIVATE nlohmann_json::nlohmann_json)
 glassgen_module(image PUBLIC glassgen_util PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
 glassgen_module(color PUBLIC glassgen_cells PRIVATE glassgen_image)     # image:PATH colours
+# udn colours' noise distribution, computed once at build time by the same
+# code (color/udn_noise.h) instead of in every run.
+add_executable(udn_table_gen color/gen/udn_table_gen.cpp color/udn_noise.cpp)
+target_include_directories(udn_table_gen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(udn_table_gen PRIVATE $<$<CONFIG:Release>:-O2>)  # as glassgen_color's copy (below)
+set_target_properties(udn_table_gen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/udn_table_data.cpp
+                   COMMAND udn_table_gen ${CMAKE_CURRENT_BINARY_DIR}/udn_table_data.cpp DEPENDS udn_table_gen
+                   COMMENT "Generating the udn noise distribution (color/udn_noise.h)")
+target_sources(glassgen_color PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/udn_table_data.cpp)
 glassgen_module(raster PUBLIC glassgen_color PRIVATE glassgen_image)    # PNG layers
 glassgen_module(came PUBLIC glassgen_cells)
 glassgen_module(pattern PUBLIC glassgen_cells PRIVATE PkgConfig::CAIRO)  # NAME_pattern.pdf
