@@ -12,11 +12,15 @@
 # PNGs on zlib. CLI11 is private to app. Included by the top-level CMakeLists.txt and
 # by generator/fuzz/CMakeLists.txt (GLASSGEN_VERSION set by either).
 
-# glassgen_module(NAME [PUBLIC deps...] [PRIVATE deps...]): glassgen_NAME
-# from generator/src/NAME/*.cpp; includes are written from generator/src.
+# glassgen_module(NAME [PUBLIC deps...] [PRIVATE deps...] [EXCLUDE files...]):
+# glassgen_NAME from generator/src/NAME/*.cpp but the EXCLUDEd ones (built
+# elsewhere and added by hand); includes are written from generator/src.
 function(glassgen_module name)
-  cmake_parse_arguments(M "" "" "PUBLIC;PRIVATE" ${ARGN})
+  cmake_parse_arguments(M "" "" "PUBLIC;PRIVATE;EXCLUDE" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  foreach(f ${M_EXCLUDE})
+    list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+  endforeach()
   add_library(glassgen_${name} STATIC ${sources})
   target_include_directories(glassgen_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(glassgen_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
@@ -29,39 +33,53 @@ target_include_directories(glassgen_hwy_headers INTERFACE $<TARGET_PROPERTY:hwy:
 
 glassgen_module(util PUBLIC Threads::Threads)
 glassgen_module(geom PUBLIC glassgen_util PRIVATE CGAL::CGAL)       # exact predicates
-glassgen_module(cells PUBLIC glassgen_geom glassgen_hwy_headers PRIVATE CGAL::CGAL)  # verify: CGAL's Delaunay; SIMD kernel
+# verify.cpp and delaunay.cpp instantiate the same CGAL Delaunay types, so
+# they compile as one unity file and pay for CGAL once, at -O2 (12.2 -> 10.7
+# CPU s; CGAL's triangulation is not where make bench's time goes).
+add_library(glassgen_cgal_delaunay OBJECT cells/verify.cpp cells/delaunay.cpp)
+target_link_libraries(glassgen_cgal_delaunay PRIVATE glassgen_geom CGAL::CGAL)
+set_target_properties(glassgen_cgal_delaunay PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(cells/verify.cpp cells/delaunay.cpp PROPERTIES UNITY_GROUP cgal_delaunay)
+target_compile_options(glassgen_cgal_delaunay PRIVATE $<$<CONFIG:Release>:-O2>)
+glassgen_module(cells PUBLIC glassgen_geom glassgen_hwy_headers PRIVATE CGAL::CGAL  # verify: CGAL's Delaunay; SIMD kernel
+                EXCLUDE cells/verify.cpp cells/delaunay.cpp)
+target_sources(glassgen_cells PRIVATE $<TARGET_OBJECTS:glassgen_cgal_delaunay>)
 glassgen_module(layout PUBLIC glassgen_cells PRIVATE nlohmann_json::nlohmann_json)
 glassgen_module(image PUBLIC glassgen_util PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
-glassgen_module(color PUBLIC glassgen_cells PRIVATE glassgen_image)     # image:PATH colours
-# udn colours' noise distribution, computed once at build time by the same
-# code (color/udn_noise.h) instead of in every run.
-add_executable(udn_table_gen color/gen/udn_table_gen.cpp color/udn_noise.cpp)
+# udn colours' noise distribution is computed once at build time by the
+# same object code (color/udn_noise.cpp, compiled once for both) instead of
+# in every run (color/udn_noise.h).
+add_library(glassgen_udn_noise OBJECT color/udn_noise.cpp)
+target_include_directories(glassgen_udn_noise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(udn_table_gen color/gen/udn_table_gen.cpp $<TARGET_OBJECTS:glassgen_udn_noise>)
 target_include_directories(udn_table_gen PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(udn_table_gen PRIVATE $<$<CONFIG:Release>:-O2>)  # as glassgen_color's copy (below)
 set_target_properties(udn_table_gen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/udn_table_data.cpp
-                   COMMAND udn_table_gen ${CMAKE_CURRENT_BINARY_DIR}/udn_table_data.cpp DEPENDS udn_table_gen
+set(udn_table ${CMAKE_CURRENT_BINARY_DIR}/udn_table_data.cpp)
+add_custom_command(OUTPUT ${udn_table} COMMAND udn_table_gen ${udn_table} DEPENDS udn_table_gen
                    COMMENT "Generating the udn noise distribution (color/udn_noise.h)")
-target_sources(glassgen_color PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/udn_table_data.cpp)
+set_source_files_properties(${udn_table} PROPERTIES COMPILE_OPTIONS -O0)  # constant data only
+glassgen_module(color PUBLIC glassgen_cells PRIVATE glassgen_image EXCLUDE color/udn_noise.cpp)  # image:PATH colours
+target_sources(glassgen_color PRIVATE $<TARGET_OBJECTS:glassgen_udn_noise> ${udn_table})
 glassgen_module(raster PUBLIC glassgen_color PRIVATE glassgen_image)    # PNG layers
 glassgen_module(came PUBLIC glassgen_cells)
 glassgen_module(pattern PUBLIC glassgen_cells PRIVATE PkgConfig::CAIRO)  # NAME_pattern.pdf
 glassgen_module(pov PUBLIC glassgen_raster glassgen_came)
 glassgen_module(photo PUBLIC glassgen_color glassgen_pattern PRIVATE glassgen_image)
 glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo PRIVATE CLI11::CLI11)
-# Build time (`make scene` compiles only bin/glassgen; measured on 2 cores):
-# verify.cpp and delaunay.cpp instantiate the same CGAL Delaunay types, so
-# they compile as one unity file and pay for CGAL once; the CLI11 bindings
-# (options.cpp) run once per call, and -O1 makes that compile ~40% cheaper.
-set_source_files_properties(cells/verify.cpp cells/delaunay.cpp PROPERTIES UNITY_GROUP cgal_delaunay)
-set_target_properties(glassgen_cells PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-set_source_files_properties(app/options.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
+# Build time (`make scene` compiles only bin/glassgen): CPU seconds per file
+# measured with ccache off, single runs on the shared 2-core machine.
 # Release is -O3 where the numeric kernels are (cells, geom, raster, image,
 # photo: make bench measures them) and -O2, ~20% cheaper to compile, for the
 # writers and the command, whose run time is I/O and formatting.
 foreach(m util layout color came pattern pov app)
   target_compile_options(glassgen_${m} PRIVATE $<$<CONFIG:Release>:-O2>)
 endforeach()
+# -O1 (~30% cheaper again: svg.cpp 2.7 -> 1.8 s, the JSON reader 7.3 -> 4.2 s)
+# for code that runs once per call or formats text: the command line and
+# pipeline (app), reading NAME.json (nlohmann), the pattern files' writers.
+set_source_files_properties(app/options.cpp app/cli.cpp app/window.cpp app/window_writers.cpp
+  layout/layout_json_read.cpp pattern/svg.cpp pattern/dxf.cpp pattern/bom.cpp pattern/pdf.cpp
+  pattern/print_plan.cpp pattern/stage.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
 # The version, for file headers and --version.
 foreach(m pattern pov app)
   target_compile_definitions(glassgen_${m} PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")
