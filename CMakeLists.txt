@@ -32,11 +32,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
-# Portable SIMD with runtime dispatch (cells/fast_cells_simd.cpp).
+# Portable SIMD with runtime dispatch (cells/fast_cells_simd.cpp); headers
+# only, cells/hwy_runtime.cpp stands in for libhwy.so.
 find_package(hwy REQUIRED)
 # PNG layers are written on zlib alone (image/png_file.cpp).
 find_package(ZLIB REQUIRED)
-# The print PDF (pattern/pdf.cpp) draws on cairo's PDF surface.
+# The print PDF is drawn on cairo's PDF surface by libglassgen_pdf.so (pattern/cairo/).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(benchmark QUIET)
 

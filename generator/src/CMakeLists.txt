@@ -9,7 +9,8 @@
 # texture and came's SDL. geom and cells know nothing of OpenImageIO or
 # CLI11; OpenImageIO is linked by no library at all: image/ opens
 # libglassgen_image.so (image/oiio/) on the first image read, and writes
-# PNGs on zlib. CLI11 is private to app. Included by the top-level CMakeLists.txt and
+# PNGs on zlib; cairo likewise only by libglassgen_pdf.so (pattern/cairo/),
+# opened on the first PDF. CLI11 is private to app. Included by the top-level CMakeLists.txt and
 # by generator/fuzz/CMakeLists.txt (GLASSGEN_VERSION set by either).
 
 # glassgen_module(NAME [PUBLIC deps...] [PRIVATE deps...] [EXCLUDE files...]):
@@ -31,7 +32,7 @@ endfunction()
 add_library(glassgen_hwy_headers INTERFACE)
 target_include_directories(glassgen_hwy_headers INTERFACE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
 
-glassgen_module(util PUBLIC Threads::Threads)
+glassgen_module(util PUBLIC Threads::Threads ${CMAKE_DL_LIBS})  # dl: plugins (util/plugin.h)
 glassgen_module(geom PUBLIC glassgen_util PRIVATE CGAL::CGAL)       # exact predicates
 # verify.cpp and delaunay.cpp instantiate the same CGAL Delaunay types, so
 # they compile as one unity file and pay for CGAL once, at -O2 (12.2 -> 10.7
@@ -62,7 +63,21 @@ glassgen_module(color PUBLIC glassgen_cells PRIVATE glassgen_image EXCLUDE color
 target_sources(glassgen_color PRIVATE $<TARGET_OBJECTS:glassgen_udn_noise> ${udn_table})
 glassgen_module(raster PUBLIC glassgen_color PRIVATE glassgen_image)    # PNG layers
 glassgen_module(came PUBLIC glassgen_cells)
-glassgen_module(pattern PUBLIC glassgen_cells PRIVATE PkgConfig::CAIRO)  # NAME_pattern.pdf
+glassgen_module(pattern PUBLIC glassgen_cells)
+# NAME_pattern.pdf is drawn by libglassgen_pdf.so (pattern/cairo/), the only
+# code that links cairo, opened on the first PDF; built with every binary
+# that links the pattern code.
+add_library(glassgen_pdf_cairo MODULE ${CMAKE_CURRENT_SOURCE_DIR}/pattern/cairo/pdf_cairo.cpp)
+target_include_directories(glassgen_pdf_cairo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glassgen_pdf_cairo PRIVATE PkgConfig::CAIRO)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT GLASSGEN_SANITIZE)
+  target_link_options(glassgen_pdf_cairo PRIVATE -Wl,--no-undefined)  # it must need nothing of glassgen's
+endif()
+target_compile_definitions(glassgen_pdf_cairo PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")
+target_compile_options(glassgen_pdf_cairo PRIVATE $<$<CONFIG:Release>:-O1>)
+set_target_properties(glassgen_pdf_cairo PROPERTIES OUTPUT_NAME glassgen_pdf
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin CXX_VISIBILITY_PRESET hidden)
+add_dependencies(glassgen_pattern glassgen_pdf_cairo)
 glassgen_module(pov PUBLIC glassgen_raster glassgen_came)
 glassgen_module(photo PUBLIC glassgen_color glassgen_pattern PRIVATE glassgen_image)
 glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo PRIVATE CLI11::CLI11)
@@ -78,7 +93,7 @@ endforeach()
 # for code that runs once per call or formats text: the command line and
 # pipeline (app), reading NAME.json (nlohmann), the pattern files' writers.
 set_source_files_properties(app/options.cpp app/cli.cpp app/window.cpp app/window_writers.cpp
-  layout/layout_json_read.cpp pattern/svg.cpp pattern/dxf.cpp pattern/bom.cpp pattern/pdf.cpp
+  layout/layout_json_read.cpp pattern/svg.cpp pattern/dxf.cpp pattern/bom.cpp
   pattern/print_plan.cpp pattern/stage.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
 # The version, for file headers and --version.
 foreach(m pattern pov app)

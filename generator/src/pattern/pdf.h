@@ -8,14 +8,40 @@
 // marks; then the page furniture (test square, page map, legend, page text).
 // Deterministic: no timestamps (the creation date is fixed), so the bytes
 // depend on the inputs only.
+//
+// The drawing is in libglassgen_pdf.so (pattern/cairo/), opened on the
+// first PDF like the image library (util/plugin.h; $GLASSGEN_PDF_LIB, else
+// next to the binary): cairo and the 17 libraries it needs load only then.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "pattern/print_plan.h"
 
 namespace glassgen {
 
-// The PDF's bytes; throws OutputError naming `name` when cairo fails.
+// The PDF's bytes; throws OutputError naming `name` when cairo fails or the
+// PDF library is missing.
 std::string PatternPdf(const PatternDoc& doc, const PrintPlan& plan, const std::string& name);
+
+namespace detail {
+// What the PDF library draws: the document and plan, with per piece the
+// label point and size and the warning text computed here (pattern code the
+// library does not link).
+struct PdfInput {
+  const PatternDoc* doc = nullptr;
+  const PrintPlan* plan = nullptr;
+  std::vector<Vec2> label_at;
+  std::vector<double> label_size;
+  std::vector<std::string> flag_names;  // CutFlagNames without short-edge
+};
+// The table libglassgen_pdf.so exports as glassgen_pdf_api (same compiler,
+// same libstdc++: C++ types cross the boundary; nothing is thrown across it).
+struct PdfApi {
+  int version;
+  bool (*render)(const PdfInput&, std::string* bytes, std::string* error);
+};
+constexpr int kPdfApiVersion = 1;
+}  // namespace detail
 
 }  // namespace glassgen
