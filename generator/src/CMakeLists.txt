@@ -27,13 +27,11 @@ function(glassgen_module name)
   target_link_libraries(glassgen_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
 endfunction()
 
-# Highway's headers only: cells/hwy_runtime.cpp answers the dispatch calls
-# instead of libhwy.so.1, whose constructor costs every run ~4 ms of CPU.
-add_library(glassgen_hwy_headers INTERFACE)
-target_include_directories(glassgen_hwy_headers INTERFACE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
-
-glassgen_module(util PUBLIC Threads::Threads ${CMAKE_DL_LIBS})  # dl: plugins (util/plugin.h)
-glassgen_module(geom PUBLIC glassgen_util PRIVATE CGAL::CGAL)       # exact predicates
+# The three costliest files to compile come first: ninja 1.11 starts ready
+# files in the order they are defined, so on 2 cores they overlap the many
+# small ones instead of finishing last while one core idles (options.cpp,
+# 7.8 CPU s, used to start last and hold up the link). They need only
+# headers, so nothing holds them back.
 # verify.cpp and delaunay.cpp instantiate the same CGAL Delaunay types, so
 # they compile as one unity file and pay for CGAL once, at -O2 (12.2 -> 10.7
 # CPU s; CGAL's triangulation is not where make bench's time goes).
@@ -42,6 +40,26 @@ target_link_libraries(glassgen_cgal_delaunay PRIVATE glassgen_geom CGAL::CGAL)
 set_target_properties(glassgen_cgal_delaunay PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(cells/verify.cpp cells/delaunay.cpp PROPERTIES UNITY_GROUP cgal_delaunay)
 target_compile_options(glassgen_cgal_delaunay PRIVATE $<$<CONFIG:Release>:-O2>)
+# CLI11 bindings (glassgen_app's, compiled apart only to start first).
+add_library(glassgen_app_options OBJECT app/options.cpp)
+target_include_directories(glassgen_app_options PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glassgen_app_options PRIVATE CLI11::CLI11)
+target_compile_definitions(glassgen_app_options PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")
+# libglassgen_image.so: the only code that links OpenImageIO, next to the
+# binaries (bin/) where image/image_io.cpp finds it via /proc/self/exe.
+add_library(glassgen_image_oiio MODULE ${CMAKE_CURRENT_SOURCE_DIR}/image/oiio/oiio_plugin.cpp)
+target_include_directories(glassgen_image_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glassgen_image_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(glassgen_image_oiio PROPERTIES OUTPUT_NAME glassgen_image
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin CXX_VISIBILITY_PRESET hidden)
+
+# Highway's headers only: cells/hwy_runtime.cpp answers the dispatch calls
+# instead of libhwy.so.1, whose constructor costs every run ~4 ms of CPU.
+add_library(glassgen_hwy_headers INTERFACE)
+target_include_directories(glassgen_hwy_headers INTERFACE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
+
+glassgen_module(util PUBLIC Threads::Threads ${CMAKE_DL_LIBS})  # dl: plugins (util/plugin.h)
+glassgen_module(geom PUBLIC glassgen_util PRIVATE CGAL::CGAL)       # exact predicates
 glassgen_module(cells PUBLIC glassgen_geom glassgen_hwy_headers PRIVATE CGAL::CGAL  # verify: CGAL's Delaunay; SIMD kernel
                 EXCLUDE cells/verify.cpp cells/delaunay.cpp)
 target_sources(glassgen_cells PRIVATE $<TARGET_OBJECTS:glassgen_cgal_delaunay>)
@@ -80,7 +98,9 @@ set_target_properties(glassgen_pdf_cairo PROPERTIES OUTPUT_NAME glassgen_pdf
 add_dependencies(glassgen_pattern glassgen_pdf_cairo)
 glassgen_module(pov PUBLIC glassgen_raster glassgen_came)
 glassgen_module(photo PUBLIC glassgen_color glassgen_pattern PRIVATE glassgen_image)
-glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo PRIVATE CLI11::CLI11)
+glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo PRIVATE CLI11::CLI11
+                EXCLUDE app/options.cpp)
+target_sources(glassgen_app PRIVATE $<TARGET_OBJECTS:glassgen_app_options>)
 # Build time (`make scene` compiles only bin/glassgen): CPU seconds per file
 # measured with ccache off, single runs on the shared 2-core machine.
 # Release is -O3 where the numeric kernels are (cells, geom, raster, image,
@@ -99,14 +119,6 @@ set_source_files_properties(app/options.cpp app/cli.cpp app/window.cpp app/windo
 foreach(m pattern pov app)
   target_compile_definitions(glassgen_${m} PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")
 endforeach()
-
-# libglassgen_image.so: the only code that links OpenImageIO, next to the
-# binaries (bin/) where image/image_io.cpp finds it via /proc/self/exe.
-add_library(glassgen_image_oiio MODULE ${CMAKE_CURRENT_SOURCE_DIR}/image/oiio/oiio_plugin.cpp)
-target_include_directories(glassgen_image_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glassgen_image_oiio PRIVATE PkgConfig::OIIO)
-set_target_properties(glassgen_image_oiio PROPERTIES OUTPUT_NAME glassgen_image
-                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin CXX_VISIBILITY_PRESET hidden)
 
 # A new folder needs its own glassgen_module line above (with what it uses),
 # or its sources would silently be left out of every binary.
