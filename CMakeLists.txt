@@ -16,6 +16,12 @@ if(GLASSGEN_SANITIZE)
   add_link_options(-fsanitize=${GLASSGEN_SANITIZE})
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(GLASSGEN_SANITIZE)
+  # GCC 12's ASan instrumentation makes -Wmaybe-uninitialized report libstdc++'s
+  # own std::regex/std::function internals (GCC bug 105562 and kin); the normal
+  # build keeps the warning, so real cases are still caught there.
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
 # CI builds with GLASSGEN_WERROR=ON: a warning fails the build.
 option(GLASSGEN_WERROR "treat warnings as errors" OFF)
 if(GLASSGEN_WERROR)

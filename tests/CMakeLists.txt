@@ -66,13 +66,20 @@ set(image_support_test_LIBS "")  # tests/support alone
 # still names each failing row; `bin/bad_input_test --gtest_filter=...` runs one.
 set(bad_input_test_GROUPED "Table/BadInput.*")
 
+# The sanitizer build reads tests/lsan.supp: leaks of system libraries' own caches.
+set(GLASSGEN_TEST_ENV "")
+if(GLASSGEN_SANITIZE)
+  set(GLASSGEN_TEST_ENV ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+endif()
+
 function(glassgen_discover name label filter)
   set(cost ${GLASSGEN_COST_${label}})
   if(DEFINED ${name}_COST)
     set(cost ${${name}_COST})
   endif()
   gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
-                       PROPERTIES TIMEOUT 600 LABELS ${label} COST ${cost})
+                       PROPERTIES TIMEOUT 600 LABELS ${label} COST ${cost} ${GLASSGEN_TEST_ENV})
 endfunction()
 
 file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -101,7 +108,7 @@ foreach(src ${GLASSGEN_TESTS})
   foreach(group ${${name}_GROUPED})
     string(REGEX REPLACE "\\.\\*$" "" group_name "${group}")
     add_test(NAME ${group_name} COMMAND ${name} --gtest_filter=${group})
-    set_tests_properties(${group_name} PROPERTIES LABELS ${label} TIMEOUT 600 COST ${GLASSGEN_COST_${label}})
+    set_tests_properties(${group_name} PROPERTIES LABELS ${label} TIMEOUT 600 COST ${GLASSGEN_COST_${label}} ${GLASSGEN_TEST_ENV})
     string(APPEND exclude ":${group}")
   endforeach()
   if(label STREQUAL unit)
