@@ -84,7 +84,8 @@ INSTANTIATE_TEST_SUITE_P(Jitters, NudgeJitter, ::testing::Values("0.5", "0.75", 
 // models the templates the pattern cuts (foil's, since it once modelled
 // lead's). Not yet 0 on every window: seed 2 keeps one flagged piece (README:
 // What is not guaranteed), so this asserts a tenfold cut and an honest count.
-TEST(NudgeCli, FoilWindowsLoseAlmostEveryFlag) {
+TEST(NudgeCli, FoilWindowsLoseEveryFlag) {
+  // Foil's 0.4 mm insets, not lead's heart/2: the nudge models the pieces' own.
   for (const char* seed : {"1", "2", "3"}) {
     Scratch dir("nudge_foil"), plain("nudge_foil_none");
     const std::vector<std::string> foil = {"--jitter", "0.75", "--seed", seed, "--joining", "foil", "--formats", "svg,json"};
@@ -93,10 +94,9 @@ TEST(NudgeCli, FoilWindowsLoseAlmostEveryFlag) {
     const RunResult before = Window(plain.path(), none), after = Window(dir.path(), foil);
     ASSERT_EQ(before.code, 0) << before.err;
     ASSERT_EQ(after.code, 0) << after.err;
-    const int flagged_before = FlaggedInJson(ReadJson(plain / "T.json"));
-    const int flagged_after = FlaggedInJson(ReadJson(dir / "T.json"));
-    EXPECT_LT(10 * flagged_after, flagged_before) << "seed " << seed;
-    EXPECT_NE(after.out.find(std::to_string(flagged_after) + " pieces still flagged"), std::string::npos) << after.out;
+    EXPECT_GT(FlaggedInJson(ReadJson(plain / "T.json")), 10) << "seed " << seed;
+    EXPECT_EQ(FlaggedInJson(ReadJson(dir / "T.json")), 0) << "seed " << seed;
+    EXPECT_NE(after.out.find("0 pieces still flagged"), std::string::npos) << after.out;
   }
 }
 

@@ -46,6 +46,15 @@ Polygon InsetPiece(const Polygon& poly, const std::vector<double>& dist, const P
     }
   }
   if (p.size() < 3 || !(SignedArea(p) > 0)) p.clear();
+  // What is left where three insets nearly meet can be a triangle microns
+  // across: thinner than a score line, it is no glass but a piece under the
+  // lead. 2 area / perimeter bounds a convex polygon's width from below and
+  // its inradius from above, so this drops templates under ~0.02 mm wide.
+  if (!p.empty()) {
+    double perimeter = 0;
+    for (size_t k = 0; k < p.size(); ++k) perimeter += Length(p[(k + 1) % p.size()] - p[k]);
+    if (2 * SignedArea(p) < kScoreWidth * perimeter) p.clear();
+  }
   return p;
 }
 

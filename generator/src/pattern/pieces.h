@@ -31,6 +31,9 @@ namespace glassgen {
 
 // Copper foil: what each piece loses at an interior edge, mm per side.
 constexpr double kFoilAllowance = 0.4;
+// A cut template thinner than this (mm; 2 area / perimeter) is no glass: the
+// piece counts as under the lead (PieceSet: covered).
+constexpr double kScoreWidth = 0.005;
 
 struct PieceOptions {
   double heart = 1.6;         // mm, gap between pieces (lead), the border came's heart
