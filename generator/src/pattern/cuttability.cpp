@@ -48,9 +48,9 @@ double MinInteriorAngle(const Polygon& p) {
 
 }  // namespace detail
 
-CutReport CheckCuttability(const PieceSet& set, const CutOptions& o) {
-  CutReport r;
-  r.options = o;
+namespace {
+
+void FlagPieces(const PieceSet& set, const CutOptions& o, CutReport& r) {
   r.pieces.resize(set.pieces.size());
   for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
     const Piece& p = set.pieces[pi];
@@ -75,65 +75,95 @@ CutReport CheckCuttability(const PieceSet& set, const CutOptions& o) {
     r.narrow += (c.flags & kCutNarrow) != 0;
     r.acute += (c.flags & kCutAcute) != 0;
   }
-  // Hinges: follow straight continuations through every joint.
-  std::vector<std::vector<int>> at(set.vertices.size());
-  for (size_t e = 0; e < set.lead.size(); ++e) {
-    at[static_cast<size_t>(set.lead[e].va)].push_back(static_cast<int>(e));
-    at[static_cast<size_t>(set.lead[e].vb)].push_back(static_cast<int>(e));
+}
+
+// Follows straight continuations of the lead through every joint.
+class HingeWalker {
+ public:
+  HingeWalker(const PieceSet& set, double hinge_degrees)
+      : set_(set), at_(set.vertices.size()), used_(set.lead.size(), 0), cos_tol_(std::cos(hinge_degrees * M_PI / 180)) {
+    for (size_t e = 0; e < set.lead.size(); ++e) {
+      at_[static_cast<size_t>(set.lead[e].va)].push_back(static_cast<int>(e));
+      at_[static_cast<size_t>(set.lead[e].vb)].push_back(static_cast<int>(e));
+    }
   }
-  const double cos_tol = std::cos(o.hinge_degrees * M_PI / 180);
-  double min_side = std::numeric_limits<double>::infinity();
-  {
-    double x0 = min_side, x1 = -min_side, y0 = min_side, y1 = -min_side;
-    for (Vec2 v : set.inner_outline) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
-    min_side = set.inner_outline.empty() ? 0 : std::min(x1 - x0, y1 - y0);
-  }
-  std::vector<char> used(set.lead.size(), 0);
-  auto dir_from = [&](int e, int v) {  // unit direction of edge e leaving vertex v
-    const LeadEdge& l = set.lead[static_cast<size_t>(e)];
-    Vec2 d = l.va == v ? l.b - l.a : l.a - l.b;
-    return (1.0 / Length(d)) * d;
-  };
-  auto other = [&](int e, int v) {
-    const LeadEdge& l = set.lead[static_cast<size_t>(e)];
-    return l.va == v ? l.vb : l.va;
-  };
-  // Walks from vertex v leaving along edge e; returns the edges and the last vertex.
-  auto walk = [&](int e, int v, std::vector<int>& chain) {
+  bool Used(size_t e) const { return used_[e] != 0; }
+  void Release(size_t e) { used_[e] = 0; }
+  // Walks from vertex v leaving along edge e; appends the edges, returns the last vertex.
+  int Walk(int e, int v, std::vector<int>& chain) {
     for (;;) {
-      used[static_cast<size_t>(e)] = 1;
+      used_[static_cast<size_t>(e)] = 1;
       chain.push_back(e);
-      Vec2 d = dir_from(e, v);
-      int w = other(e, v);
+      const Vec2 d = DirFrom(e, v);
+      const int w = Other(e, v);
       int next = -1;
-      double best = cos_tol;
-      for (int f : at[static_cast<size_t>(w)]) {
-        if (f == e || used[static_cast<size_t>(f)]) continue;
-        double c = Dot(d, dir_from(f, w));
+      double best = cos_tol_;
+      for (int f : at_[static_cast<size_t>(w)]) {
+        if (f == e || used_[static_cast<size_t>(f)]) continue;
+        const double c = Dot(d, DirFrom(f, w));
         if (c >= best) best = c, next = f;
       }
       if (next < 0) return w;
       e = next, v = w;
     }
-  };
+  }
+
+ private:
+  Vec2 DirFrom(int e, int v) const {  // unit direction of edge e leaving vertex v
+    const LeadEdge& l = set_.lead[static_cast<size_t>(e)];
+    const Vec2 d = l.va == v ? l.b - l.a : l.a - l.b;
+    return (1.0 / Length(d)) * d;
+  }
+  int Other(int e, int v) const {
+    const LeadEdge& l = set_.lead[static_cast<size_t>(e)];
+    return l.va == v ? l.vb : l.va;
+  }
+  const PieceSet& set_;
+  std::vector<std::vector<int>> at_;
+  std::vector<char> used_;
+  double cos_tol_;
+};
+
+double MinSide(const Polygon& poly) {
+  if (poly.empty()) return 0;
+  const double inf = std::numeric_limits<double>::infinity();
+  double x0 = inf, x1 = -inf, y0 = inf, y1 = -inf;
+  for (Vec2 v : poly) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+  return std::min(x1 - x0, y1 - y0);
+}
+
+// Straight lead from border to border, at least hinge_fraction of the window's smaller side.
+std::vector<Hinge> FindHinges(const PieceSet& set, const CutOptions& o) {
+  std::vector<Hinge> hinges;
+  HingeWalker walker(set, o.hinge_degrees);
+  const double min_side = MinSide(set.inner_outline);
   for (size_t e0 = 0; e0 < set.lead.size(); ++e0) {
-    if (used[e0]) continue;
+    if (walker.Used(e0)) continue;
     const LeadEdge& l = set.lead[e0];
     std::vector<int> fwd, back;
-    int end_b = walk(static_cast<int>(e0), l.va, fwd);
-    used[e0] = 0;  // let the backward walk start through it
-    int end_a = walk(static_cast<int>(e0), l.vb, back);
+    const int end_b = walker.Walk(static_cast<int>(e0), l.va, fwd);
+    walker.Release(e0);  // let the backward walk start through it
+    const int end_a = walker.Walk(static_cast<int>(e0), l.vb, back);
     const Vec2 pa = set.vertices[static_cast<size_t>(end_a)], pb = set.vertices[static_cast<size_t>(end_b)];
-    if (set.on_border[static_cast<size_t>(end_a)] && set.on_border[static_cast<size_t>(end_b)] &&
-        Length(pb - pa) >= o.hinge_fraction * min_side) {
-      Hinge h;
-      for (size_t k = back.size(); k-- > 1;) h.lead_edges.push_back(back[k]);
-      h.lead_edges.insert(h.lead_edges.end(), fwd.begin(), fwd.end());
-      h.a = set.vertices[static_cast<size_t>(end_a)];
-      h.b = set.vertices[static_cast<size_t>(end_b)];
-      r.hinges.push_back(std::move(h));
-    }
+    if (!set.on_border[static_cast<size_t>(end_a)] || !set.on_border[static_cast<size_t>(end_b)] ||
+        !(Length(pb - pa) >= o.hinge_fraction * min_side))
+      continue;
+    Hinge h;
+    for (size_t k = back.size(); k-- > 1;) h.lead_edges.push_back(back[k]);
+    h.lead_edges.insert(h.lead_edges.end(), fwd.begin(), fwd.end());
+    h.a = pa, h.b = pb;
+    hinges.push_back(std::move(h));
   }
+  return hinges;
+}
+
+}  // namespace
+
+CutReport CheckCuttability(const PieceSet& set, const CutOptions& o) {
+  CutReport r;
+  r.options = o;
+  FlagPieces(set, o, r);
+  r.hinges = FindHinges(set, o);
   return r;
 }
 

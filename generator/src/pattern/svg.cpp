@@ -103,107 +103,131 @@ struct Bodies {
   Body colours, cartoon, cut, labels, legend, warnings;
 };
 
-Bodies MakeBodies(const PatternDoc& d, const Sheet& s) {
-  const PieceSet& set = *d.set;
+// Boxes in SVG coordinates (y down from the window's top at s.H).
+Box BoxOf(const Polygon& poly, double H, double r) {
+  Box bx;
+  for (Vec2 v : poly) bx.Grow(v.x, H - v.y, r);
+  return bx;
+}
+
+Box TextBox(double x, double y, double fs, size_t chars) {
+  const double half = 0.4 * fs * static_cast<double>(chars);
+  Box bx;
+  return bx.Grow(x - half, y - fs).Grow(x + half, y + 0.3 * fs);
+}
+
+// Every cell of a piece, in the piece's colour.
+void AddColours(const PatternDoc& d, const Sheet& s, Body& out) {
   const Flip f{s.H};
-  Bodies b;
-  auto box_of = [&](const Polygon& poly, double r) {
-    Box bx;
-    for (Vec2 v : poly) bx.Grow(v.x, s.H - v.y, r);
-    return bx;
-  };
-  auto text_box = [&](double x, double y, double fs, size_t chars) {
-    Box bx;
-    return bx.Grow(x - 0.4 * fs * static_cast<double>(chars), y - fs).Grow(x + 0.4 * fs * static_cast<double>(chars), y + 0.3 * fs);
-  };
+  for (size_t pi = 0; pi < d.set->pieces.size(); ++pi)
+    for (int c : d.set->pieces[pi].cells) {
+      const Polygon poly = d.layout->subdivision.cell(c).polygon();
+      out.Add(BoxOf(poly, s.H, 0), "<path fill=\"" + Hex(d.colors[pi]) + "\" d=\"" + PathD(poly, f, false) + "\"/>\n");
+    }
+}
+
+// One element per lead edge (style on the layer), the border heart line and the outer edge.
+void AddCartoon(const PatternDoc& d, const Sheet& s, Body& out) {
+  const Flip f{s.H};
+  for (const LeadEdge& l : d.set->lead)
+    out.Add(BoxOf({l.a, l.b}, s.H, d.heart), "<path d=\"M" + f.P(l.a) + " L" + f.P(l.b) + "\"/>\n");
   Box everything;
   everything.Grow(0, 0).Grow(s.width, s.height);
-  // colours: every cell of the piece, with the piece's colour.
-  for (size_t pi = 0; pi < set.pieces.size(); ++pi)
-    for (int c : set.pieces[pi].cells) {
-      const Polygon poly = d.layout->subdivision.cell(c).polygon();
-      b.colours.Add(box_of(poly, 0), "<path fill=\"" + Hex(d.colors[pi]) + "\" d=\"" + PathD(poly, f, false) + "\"/>\n");
-    }
-  // cartoon: one element per lead edge (style on the layer), the border heart line and the outer edge.
-  for (const LeadEdge& l : set.lead)
-    b.cartoon.Add(box_of({l.a, l.b}, d.heart), "<path d=\"M" + f.P(l.a) + " L" + f.P(l.b) + "\"/>\n");
-  b.cartoon.Add(everything, "<path stroke-linejoin=\"round\" d=\"" + PathD(set.inner_outline, f, false) + "\"/>\n");
-  b.cartoon.Add(everything, "<path stroke-width=\"0.25\" d=\"" + PathD(d.layout->outline.polygon, f, false) + "\"/>\n");
-  // cut
-  for (size_t k = 0; k < set.order.size(); ++k) {
-    const Piece& p = set.pieces[static_cast<size_t>(set.order[k])];
+  out.Add(everything, "<path stroke-linejoin=\"round\" d=\"" + PathD(d.set->inner_outline, f, false) + "\"/>\n");
+  out.Add(everything, "<path stroke-width=\"0.25\" d=\"" + PathD(d.layout->outline.polygon, f, false) + "\"/>\n");
+}
+
+void AddCuts(const PatternDoc& d, const Sheet& s, Body& out) {
+  const Flip f{s.H};
+  for (int pi : d.set->order) {
+    const Piece& p = d.set->pieces[static_cast<size_t>(pi)];
     if (p.cut.size() < 3) continue;
-    b.cut.Add(box_of(p.cut, 0.1), "<path id=\"cut-" + std::to_string(p.number) + "\" d=\"" + PathD(p.cut, f, true) + "\"/>\n");
+    out.Add(BoxOf(p.cut, s.H, 0.1), "<path id=\"cut-" + std::to_string(p.number) + "\" d=\"" + PathD(p.cut, f, true) + "\"/>\n");
   }
-  // labels
-  for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
-    const Piece& p = set.pieces[pi];
+}
+
+void AddLabels(const PatternDoc& d, const Sheet& s, Body& out) {
+  for (size_t pi = 0; pi < d.set->pieces.size(); ++pi) {
+    const Piece& p = d.set->pieces[pi];
     if (p.covered) continue;
-    double fs = LabelSize(d.report->pieces[pi]);
-    Vec2 at = LabelPoint(p);
+    const double fs = LabelSize(d.report->pieces[pi]);
+    const Vec2 at = LabelPoint(p);
     const std::string num = std::to_string(p.number);
-    Box bx = text_box(at.x, s.H - at.y, fs, std::max(num.size(), d.codes[pi].size()));
+    Box bx = TextBox(at.x, s.H - at.y, fs, std::max(num.size(), d.codes[pi].size()));
     bx.Grow(at.x, s.H - at.y + 1.2 * fs);
-    b.labels.Add(bx, "<text x=\"" + Fix(at.x) + "\" y=\"" + Fix(s.H - at.y - 0.05 * fs) + "\" font-size=\"" + Fix(fs, 2) +
-                         "\" font-weight=\"bold\">" + num + "</text><text x=\"" + Fix(at.x) + "\" y=\"" +
-                         Fix(s.H - at.y + 0.85 * fs) + "\" font-size=\"" + Fix(0.75 * fs, 2) + "\">" +
-                         Escape(d.codes[pi]) + "</text>\n");
+    out.Add(bx, "<text x=\"" + Fix(at.x) + "\" y=\"" + Fix(s.H - at.y - 0.05 * fs) + "\" font-size=\"" + Fix(fs, 2) +
+                    "\" font-weight=\"bold\">" + num + "</text><text x=\"" + Fix(at.x) + "\" y=\"" +
+                    Fix(s.H - at.y + 0.85 * fs) + "\" font-size=\"" + Fix(0.75 * fs, 2) + "\">" + Escape(d.codes[pi]) +
+                    "</text>\n");
   }
-  // legend
-  const Bom& bom = *d.bom;
-  double y = s.H + 8;
-  Box legend_box;
-  legend_box.Grow(0, s.H).Grow(s.width, s.height);
-  const std::string sentence = BomSentence(d);
+}
+
+// Title, the BOM sentence, the cuttability summary, then one swatch per glass.
+void AddLegend(const PatternDoc& d, const Sheet& s, Body& out) {
+  const double y = s.H + 8;
+  Box head;
+  head.Grow(0, s.H).Grow(s.width, s.height);
+  out.Add(head, "<text x=\"5\" y=\"" + Fix(y) + "\" font-size=\"4\" font-weight=\"bold\">" + Escape(d.name) +
+                    " cutting pattern, 1:1 (millimetres)</text>\n");
+  out.Add(head, "<text x=\"5\" y=\"" + Fix(y + 6) + "\" font-size=\"2.8\">" + Escape(BomSentence(d)) + "</text>\n");
+  out.Add(head, "<text x=\"5\" y=\"" + Fix(y + 11) + "\" font-size=\"2.8\">" + Escape(d.report->Summary()) +
+                    (d.foil ? "; foil gap " : "; heart ") + Fix(d.heart) + " mm, border came " + Fix(d.border_came) +
+                    " mm</text>\n");
+  const double y0 = s.H + kLegendHead - 4;
+  const int rows = std::max(1, s.legend_rows);
   char buf[400];
-  b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y) + "\" font-size=\"4\" font-weight=\"bold\">" + Escape(d.name) +
-                               " cutting pattern, 1:1 (millimetres)</text>\n");
-  b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y + 6) + "\" font-size=\"2.8\">" + Escape(sentence) + "</text>\n");
-  b.legend.Add(legend_box, "<text x=\"5\" y=\"" + Fix(y + 11) + "\" font-size=\"2.8\">" + Escape(d.report->Summary()) +
-                               (d.foil ? "; foil gap " : "; heart ") + Fix(d.heart) + " mm, border came " +
-                               Fix(d.border_came) + " mm</text>\n");
-  double y0 = s.H + kLegendHead - 4;
-  for (size_t k = 0; k < bom.glass.size(); ++k) {
-    const BomGlass& g = bom.glass[k];
-    int col = static_cast<int>(k) / std::max(1, s.legend_rows), row = static_cast<int>(k) % std::max(1, s.legend_rows);
-    double x = 5 + col * kLegendCol, yy = y0 + row * kLegendRow;
+  for (size_t k = 0; k < d.bom->glass.size(); ++k) {
+    const BomGlass& g = d.bom->glass[k];
+    const double x = 5 + static_cast<int>(k) / rows * kLegendCol, yy = y0 + static_cast<int>(k) % rows * kLegendRow;
     std::snprintf(buf, sizeof buf, "%s: %d pcs, %.4f m2", g.code.c_str(), g.pieces, g.area_mm2 * 1e-6);
     Box bx;
     bx.Grow(x, yy).Grow(x + kLegendCol, yy + kLegendRow);
-    b.legend.Add(bx, "<rect x=\"" + Fix(x) + "\" y=\"" + Fix(yy) + "\" width=\"8\" height=\"5\" fill=\"" + Hex(g.color) +
-                         "\" stroke=\"#000000\" stroke-width=\"0.2\"/><text x=\"" + Fix(x + 10) + "\" y=\"" + Fix(yy + 4) +
-                         "\" font-size=\"3.2\">" + Escape(buf) + "</text>\n");
+    out.Add(bx, "<rect x=\"" + Fix(x) + "\" y=\"" + Fix(yy) + "\" width=\"8\" height=\"5\" fill=\"" + Hex(g.color) +
+                    "\" stroke=\"#000000\" stroke-width=\"0.2\"/><text x=\"" + Fix(x + 10) + "\" y=\"" + Fix(yy + 4) +
+                    "\" font-size=\"3.2\">" + Escape(buf) + "</text>\n");
   }
-  // warnings
+}
+
+// Flagged pieces (circled, named), short lead edges, hinges.
+void AddWarnings(const PatternDoc& d, const Sheet& s, Body& out) {
+  const PieceSet& set = *d.set;
   for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
     const PieceCut& c = d.report->pieces[pi];
-    unsigned flags = c.flags & ~static_cast<unsigned>(kCutShortEdge);
+    const unsigned flags = c.flags & ~static_cast<unsigned>(kCutShortEdge);
     if (!flags || set.pieces[pi].covered) continue;
-    Vec2 at = LabelPoint(set.pieces[pi]);
-    double r = std::clamp(c.width * 0.45, 2.0, 12.0);
+    const Vec2 at = LabelPoint(set.pieces[pi]);
+    const double r = std::clamp(c.width * 0.45, 2.0, 12.0);
     const std::string names = CutFlagNames(flags);
-    Box bx;
-    bx.Grow(at.x, s.H - at.y, r + 1);
-    bx = text_box(at.x, s.H - at.y - r - 0.6, 2, names.size()).Grow(at.x, s.H - at.y, r + 1);
-    b.warnings.Add(bx, "<circle cx=\"" + Fix(at.x) + "\" cy=\"" + Fix(s.H - at.y) + "\" r=\"" + Fix(r) +
-                           "\" fill=\"none\" stroke=\"#ff8c00\" stroke-width=\"0.6\"><title>piece " +
-                           std::to_string(set.pieces[pi].number) + ": " + names + "</title></circle><text x=\"" +
-                           Fix(at.x) + "\" y=\"" + Fix(s.H - at.y - r - 0.6) + "\" font-size=\"2\" fill=\"#ff8c00\">" +
-                           names + "</text>\n");
+    const Box bx = TextBox(at.x, s.H - at.y - r - 0.6, 2, names.size()).Grow(at.x, s.H - at.y, r + 1);
+    out.Add(bx, "<circle cx=\"" + Fix(at.x) + "\" cy=\"" + Fix(s.H - at.y) + "\" r=\"" + Fix(r) +
+                    "\" fill=\"none\" stroke=\"#ff8c00\" stroke-width=\"0.6\"><title>piece " +
+                    std::to_string(set.pieces[pi].number) + ": " + names + "</title></circle><text x=\"" + Fix(at.x) +
+                    "\" y=\"" + Fix(s.H - at.y - r - 0.6) + "\" font-size=\"2\" fill=\"#ff8c00\">" + names + "</text>\n");
   }
   for (int e : d.report->short_edges) {
     const LeadEdge& l = set.lead[static_cast<size_t>(e)];
-    Vec2 m = 0.5 * (l.a + l.b);
+    const Vec2 m = 0.5 * (l.a + l.b);
     Box bx;
     bx.Grow(m.x, s.H - m.y, 4);
-    b.warnings.Add(bx, "<circle cx=\"" + Fix(m.x) + "\" cy=\"" + Fix(s.H - m.y) +
-                           "\" r=\"3\" fill=\"none\" stroke=\"#c000c0\" stroke-width=\"0.6\"><title>short lead edge " +
-                           Fix(Length(l.b - l.a), 2) + " mm (near-crossing)</title></circle>\n");
+    out.Add(bx, "<circle cx=\"" + Fix(m.x) + "\" cy=\"" + Fix(s.H - m.y) +
+                    "\" r=\"3\" fill=\"none\" stroke=\"#c000c0\" stroke-width=\"0.6\"><title>short lead edge " +
+                    Fix(Length(l.b - l.a), 2) + " mm (near-crossing)</title></circle>\n");
   }
+  const Flip f{s.H};
   for (const Hinge& h : d.report->hinges)
-    b.warnings.Add(box_of({h.a, h.b}, 1),
-                   "<path fill=\"none\" stroke=\"#c000c0\" stroke-width=\"1\" stroke-dasharray=\"6 4\" d=\"M" + f.P(h.a) +
-                       " L" + f.P(h.b) + "\"><title>hinge: straight lead from border to border</title></path>\n");
+    out.Add(BoxOf({h.a, h.b}, s.H, 1),
+            "<path fill=\"none\" stroke=\"#c000c0\" stroke-width=\"1\" stroke-dasharray=\"6 4\" d=\"M" + f.P(h.a) + " L" +
+                f.P(h.b) + "\"><title>hinge: straight lead from border to border</title></path>\n");
+}
+
+Bodies MakeBodies(const PatternDoc& d, const Sheet& s) {
+  Bodies b;
+  AddColours(d, s, b.colours);
+  AddCartoon(d, s, b.cartoon);
+  AddCuts(d, s, b.cut);
+  AddLabels(d, s, b.labels);
+  AddLegend(d, s, b.legend);
+  AddWarnings(d, s, b.warnings);
   return b;
 }
 
