@@ -68,82 +68,101 @@ namespace {
 // bridge segment joins an outer vertex to an inner one without entering I:
 // the angular choice is checked and the other chain advanced when the new
 // bridge would cut into I.
+// The angles, about the inner ring's centroid c, of the outer ring P (from
+// P[0]) and the inner ring I (from the last inner vertex at or before P[0]'s
+// angle), each chain made non-decreasing: the two sorted sequences the
+// triangulation merges.
+struct RingSweep {
+  std::vector<double> ao, ai;
+  size_t b0 = 0;
+  RingSweep(const Polygon& P, const Polygon& I) {
+    const size_t n = P.size(), m = I.size();
+    const Vec2 c = Centroid(I);
+    const double two_pi = 2 * M_PI;
+    const double t0 = std::atan2(P[0].y - c.y, P[0].x - c.x);
+    auto rel = [&](Vec2 v) {
+      double t = std::atan2(v.y - c.y, v.x - c.x) - t0;
+      while (t < 0) t += two_pi;
+      while (t >= two_pi) t -= two_pi;
+      return t;
+    };
+    // Outer angles from P[0]: increasing from 0 (star-shaped around c).
+    ao.resize(n + 1);
+    for (size_t k = 0; k < n; ++k) ao[k] = k == 0 ? 0 : rel(P[k]);
+    for (size_t k = 1; k < n; ++k) ao[k] = std::max(ao[k], ao[k - 1]);
+    ao[n] = two_pi;
+    double best = -1;
+    for (size_t k = 0; k < m; ++k) {
+      const double t = rel(I[k]);
+      const double back = t == 0 ? two_pi : t;  // largest angle below 2 pi, i.e. just before P[0]
+      if (back > best) best = back, b0 = k;
+    }
+    ai.resize(m + 1);
+    for (size_t q = 0; q <= m; ++q) {
+      double t = rel(I[(b0 + q) % m]);
+      if (q == 0) t = t == 0 ? 0 : t - two_pi;
+      else if (q == m) t = ai[0] + two_pi;
+      else if (t < ai[q - 1]) t += two_pi;
+      ai[q] = t;
+    }
+  }
+};
+
+// Segment o - I[v] stays out of I's interior: o lies on or right of one of
+// the two inner edge lines at that vertex.
+bool BridgeOk(const Polygon& I, size_t prev, size_t v, size_t next, Vec2 o) {
+  const Vec2 a = I[v], nx = I[next], pv = I[prev];
+  const double scale = Length(nx - a) * Length(o - a) + Length(a - pv) * Length(o - a);
+  const double tol = 1e-12 * scale;
+  return Cross(nx - a, o - a) <= tol || Cross(a - pv, o - a) <= tol;
+}
+
+// Ridge-to-flange distance across the facet, for its rounding normals.
+double FacetWidth(const CameFacet& f) {
+  double w = 0;
+  for (size_t k = static_cast<size_t>(f.ridge); k < f.poly.size(); ++k)
+    w = std::max(w, std::fabs(Dot(f.inward, f.poly[k] - f.poly[0])));
+  return w;
+}
+
 void TriangulateRing(const Polygon& P, const Polygon& I, double min_area, std::vector<CameFacet>& out) {
   const size_t n = P.size(), m = I.size();
-  const Vec2 c = Centroid(I);
-  const double two_pi = 2 * M_PI;
-  const double t0 = std::atan2(P[0].y - c.y, P[0].x - c.x);
-  auto rel = [&](Vec2 v) {
-    double t = std::atan2(v.y - c.y, v.x - c.x) - t0;
-    while (t < 0) t += two_pi;
-    while (t >= two_pi) t -= two_pi;
-    return t;
-  };
-  // Outer angles from P[0]: increasing from 0 (star-shaped around c).
-  std::vector<double> ao(n + 1);
-  for (size_t k = 0; k < n; ++k) ao[k] = k == 0 ? 0 : rel(P[k]);
-  for (size_t k = 1; k < n; ++k) ao[k] = std::max(ao[k], ao[k - 1]);
-  ao[n] = two_pi;
-  // Inner chain from the last inner vertex at or before P[0]'s angle.
-  size_t b0 = 0;
-  double best = -1;
-  for (size_t k = 0; k < m; ++k) {
-    double t = rel(I[k]);
-    double back = t == 0 ? two_pi : t;  // largest angle below 2 pi, i.e. just before P[0]
-    if (back > best) best = back, b0 = k;
-  }
-  std::vector<double> ai(m + 1);
-  for (size_t q = 0; q <= m; ++q) {
-    double t = rel(I[(b0 + q) % m]);
-    if (q == 0) t = t == 0 ? 0 : t - two_pi;
-    else if (q == m) t = ai[0] + two_pi;
-    else if (t < ai[q - 1]) t += two_pi;
-    ai[q] = t;
-  }
-  auto inner = [&](size_t q) { return I[(b0 + q) % m]; };
-  // Segment O - inner(q) stays out of I's interior: O lies on or right of one
-  // of the two inner edge lines at that vertex.
-  auto bridge_ok = [&](Vec2 o, size_t q) {
-    Vec2 v = inner(q), nx = inner(q + 1), pv = inner(q + m - 1);
-    double scale = Length(nx - v) * Length(o - v) + Length(v - pv) * Length(o - v);
-    double tol = 1e-12 * scale;
-    return Cross(nx - v, o - v) <= tol || Cross(v - pv, o - v) <= tol;
-  };
+  const RingSweep sw(P, I);
+  const size_t b0 = sw.b0;
+  auto at = [&](size_t q) { return (b0 + q) % m; };  // inner chain index -> index in I
+  auto bridge_ok = [&](Vec2 o, size_t q) { return BridgeOk(I, at(q + m - 1), at(q), at(q + 1), o); };
   size_t a = 0, q = 0;
   while (a < n || q < m) {
     bool outer_step;
     if (a == n) outer_step = false;
     else if (q == m) outer_step = true;
     else {
-      outer_step = ao[a + 1] <= ai[q + 1];
+      outer_step = sw.ao[a + 1] <= sw.ai[q + 1];
       if (outer_step && !bridge_ok(P[(a + 1) % n], q)) outer_step = false;
       else if (!outer_step && !bridge_ok(P[a % n], q + 1)) outer_step = true;
     }
     CameFacet f;
-    if (outer_step) {
-      Vec2 p0 = P[a % n], p1 = P[(a + 1) % n], v = inner(q);
-      f.poly = {p0, p1, v};
+    if (outer_step) {  // an outer edge and the inner vertex it sees
+      const Vec2 p0 = P[a % n], p1 = P[(a + 1) % n];
+      f.poly = {p0, p1, I[at(q)]};
       f.from[0] = static_cast<int>(a % n), f.from[1] = static_cast<int>((a + 1) % n);
-      f.from[2] = -1 - static_cast<int>((b0 + q) % m);
+      f.from[2] = -1 - static_cast<int>(at(q));
       f.ridge = 2;
       f.inward = detail::InwardNormal(p0, p1);
       f.edge = static_cast<int>(a % n);
       ++a;
-    } else {
-      Vec2 o = P[a % n], v0 = inner(q), v1 = inner(q + 1);
-      f.poly = {o, v1, v0};
+    } else {  // an inner edge and the outer vertex it sees
+      const Vec2 v0 = I[at(q)], v1 = I[at(q + 1)];
+      f.poly = {P[a % n], v1, v0};
       f.from[0] = static_cast<int>(a % n);
-      f.from[1] = -1 - static_cast<int>((b0 + q + 1) % m), f.from[2] = -1 - static_cast<int>((b0 + q) % m);
+      f.from[1] = -1 - static_cast<int>(at(q + 1)), f.from[2] = -1 - static_cast<int>(at(q));
       f.ridge = 1;
       f.inward = detail::InwardNormal(v0, v1);
       f.edge = -1;
       ++q;
     }
     if (SignedArea(f.poly) <= min_area) continue;  // zero width (no lead there) or degenerate
-    // Ridge-to-flange distance across the facet, for its rounding normals.
-    f.width = 0;
-    for (size_t k = static_cast<size_t>(f.ridge); k < f.poly.size(); ++k)
-      f.width = std::max(f.width, std::fabs(Dot(f.inward, f.poly[k] - f.poly[0])));
+    f.width = FacetWidth(f);
     out.push_back(std::move(f));
   }
 }
