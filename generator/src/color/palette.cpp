@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "util/error.h"
@@ -68,28 +69,84 @@ std::vector<std::string> PaletteNames() {
   return n;
 }
 
+namespace {
+
+bool IsHex(char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; }
+
+// The line without its comment. A '#' that starts a colour (after a code and
+// a blank) is not a comment.
+std::string StripComment(const std::string& line) {
+  for (size_t k = 0; k < line.size(); ++k) {
+    if (line[k] != '#') continue;
+    const bool colour = k > 0 && (line[k - 1] == ' ' || line[k - 1] == '\t') && k + 7 <= line.size() &&
+                        std::all_of(line.begin() + k + 1, line.begin() + k + 7, IsHex);
+    if (!colour) return line.substr(0, k);
+  }
+  return line;
+}
+
+using Fail = std::function<void(const std::string&)>;
+
+// CODE #rrggbb [DENSITY] [name], after the code `w` was read from `ls`.
+PaletteEntry ParseEntry(const std::string& w, std::istringstream& ls, const std::string& body, const Fail& fail) {
+  PaletteEntry e;
+  e.code = w;
+  if (e.code.size() > 8 ||
+      !std::all_of(e.code.begin(), e.code.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)); }))
+    fail("code '" + e.code + "' must be 1-8 letters or digits");
+  std::string col;
+  ls >> col;
+  if (col.size() != 7 || col[0] != '#' || !std::all_of(col.begin() + 1, col.end(), IsHex))
+    fail("expected CODE #rrggbb [DENSITY] [name], got '" + body + "'");
+  e.srgb = static_cast<uint32_t>(std::stoul(col.substr(1), nullptr, 16));
+  std::string rest;
+  if (!(ls >> rest)) return e;
+  char* end = nullptr;
+  const double d = std::strtod(rest.c_str(), &end);
+  if (end && *end == 0) {
+    if (!(d >= 0 && d <= 1)) fail("density must be in [0, 1]");
+    e.density = d;
+    rest.clear();
+    ls >> rest;
+  }
+  std::string more;
+  std::getline(ls, more);
+  e.name = detail::Trim(rest + more);
+  return e;
+}
+
+// `mode` and `vary` lines; false when `w` is neither.
+bool ParseDirective(const std::string& w, std::istringstream& ls, Palette& p, const Fail& fail) {
+  if (w == "mode") {
+    std::string m;
+    ls >> m;
+    if (m == "bands") p.mode = PaletteMode::Bands;
+    else if (m == "smooth") p.mode = PaletteMode::Smooth;
+    else if (m == "discrete") p.mode = PaletteMode::Discrete;
+    else fail("unknown mode '" + m + "' (bands, smooth, discrete)");
+    return true;
+  }
+  if (w == "vary") {
+    if (!(ls >> p.vary) || !(p.vary >= 0 && p.vary <= 1)) fail("vary must be a number in [0, 1]");
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 Palette ParsePalette(const std::string& text, const std::string& source) {
   Palette p;
   std::istringstream in(text);
   std::string line;
   int lineno = 0;
   bool header = false;
-  auto fail = [&](const std::string& why) {
+  const Fail fail = [&](const std::string& why) {
     throw InputError(source + ": line " + std::to_string(lineno) + ": " + why);
   };
   while (std::getline(in, line)) {
     ++lineno;
-    auto hash = line.find('#');
-    // A '#' that starts a colour (after a code) is not a comment.
-    std::string body = line;
-    for (size_t k = 0; k < line.size(); ++k) {
-      if (line[k] != '#') continue;
-      bool colour = k > 0 && (line[k - 1] == ' ' || line[k - 1] == '\t') && k + 7 <= line.size() &&
-                    std::all_of(line.begin() + k + 1, line.begin() + k + 7, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
-      if (!colour) { body = line.substr(0, k); break; }
-    }
-    (void)hash;
-    body = detail::Trim(body);
+    const std::string body = detail::Trim(StripComment(line));
     if (body.empty()) continue;
     std::istringstream ls(body);
     std::string w;
@@ -99,46 +156,9 @@ Palette ParsePalette(const std::string& text, const std::string& source) {
       if (w != "glassgen-palette" || !(ls >> version) || version != 1)
         fail("not a palette file (first line must be 'glassgen-palette 1')");
       header = true;
-      continue;
+    } else if (!ParseDirective(w, ls, p, fail)) {
+      p.entries.push_back(ParseEntry(w, ls, body, fail));
     }
-    if (w == "mode") {
-      std::string m;
-      ls >> m;
-      if (m == "bands") p.mode = PaletteMode::Bands;
-      else if (m == "smooth") p.mode = PaletteMode::Smooth;
-      else if (m == "discrete") p.mode = PaletteMode::Discrete;
-      else fail("unknown mode '" + m + "' (bands, smooth, discrete)");
-      continue;
-    }
-    if (w == "vary") {
-      if (!(ls >> p.vary) || !(p.vary >= 0 && p.vary <= 1)) fail("vary must be a number in [0, 1]");
-      continue;
-    }
-    PaletteEntry e;
-    e.code = w;
-    if (e.code.size() > 8 || !std::all_of(e.code.begin(), e.code.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)); }))
-      fail("code '" + e.code + "' must be 1-8 letters or digits");
-    std::string col;
-    ls >> col;
-    if (col.size() != 7 || col[0] != '#' ||
-        !std::all_of(col.begin() + 1, col.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); }))
-      fail("expected CODE #rrggbb [DENSITY] [name], got '" + body + "'");
-    e.srgb = static_cast<uint32_t>(std::stoul(col.substr(1), nullptr, 16));
-    std::string rest;
-    if (ls >> rest) {
-      char* end = nullptr;
-      double d = std::strtod(rest.c_str(), &end);
-      if (end && *end == 0) {
-        if (!(d >= 0 && d <= 1)) fail("density must be in [0, 1]");
-        e.density = d;
-        rest.clear();
-        ls >> rest;
-      }
-      std::string more;
-      std::getline(ls, more);
-      e.name = detail::Trim(rest + more);
-    }
-    p.entries.push_back(e);
   }
   if (!header) throw InputError(source + ": empty palette file (first line must be 'glassgen-palette 1')");
   if (p.entries.empty()) throw InputError(source + ": palette has no entries");
