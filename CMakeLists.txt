@@ -16,6 +16,12 @@ if(GLASSGEN_SANITIZE)
   add_link_options(-fsanitize=${GLASSGEN_SANITIZE})
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(GLASSGEN_SANITIZE)
+  # GCC 12's ASan instrumentation makes -Wmaybe-uninitialized report libstdc++'s
+  # own std::regex/std::function internals (GCC bug 105562 and kin); the normal
+  # build keeps the warning, so real cases are still caught there.
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
 # CI builds with GLASSGEN_WERROR=ON: a warning fails the build.
 option(GLASSGEN_WERROR "treat warnings as errors" OFF)
 if(GLASSGEN_WERROR)
@@ -32,11 +38,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
-# Portable SIMD with runtime dispatch (cells/fast_cells_simd.cpp).
+# Portable SIMD with runtime dispatch (cells/fast_cells_simd.cpp); headers
+# only, cells/hwy_runtime.cpp stands in for libhwy.so.
 find_package(hwy REQUIRED)
 # PNG layers are written on zlib alone (image/png_file.cpp).
 find_package(ZLIB REQUIRED)
-# The print PDF (pattern/pdf.cpp) draws on cairo's PDF surface.
+# The print PDF is drawn on cairo's PDF surface by libglassgen_pdf.so (pattern/cairo/).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(benchmark QUIET)
 
