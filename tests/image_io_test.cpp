@@ -4,6 +4,7 @@
 // first read loads the library.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <sys/stat.h>
 
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "support/png_read.h"
 #include "support/support.h"
 #include "image/image_io.h"
 #include "image/png_file.h"
@@ -85,6 +87,45 @@ TEST(ImageIo, PngRunWritesPngsOpenImageIoReads) {
     ASSERT_TRUE(glassgen::ReadImageInfo(dir + "/Window_" + layer + ".png", &info, &error)) << layer << ": " << error;
     EXPECT_EQ(info.width, 100) << layer;
     EXPECT_EQ(info.height, 150) << layer;
+  }
+  RemoveTree(root);
+}
+
+// The run-length deflate (image/deflate_rle.h) under libpng's inflate: runs
+// of every length around the 3..258 match limits, noise, rows that start in
+// the middle of a run, several Huffman blocks (> 128K symbols), each filter
+// and sample layout, and a 1x1 image (a block with a single literal).
+TEST(ImageIo, PngWriterRoundTripsRunsNoiseBlocksAndFilters) {
+  const std::string root = glassgen_test::ScratchDir("pngrle");
+  struct Case { int w, h, channels, bits; };
+  for (const Case c : {Case{701, 389, 1, 8}, Case{233, 211, 3, 8}, Case{157, 149, 1, 16}, Case{1, 1, 1, 8}}) {
+    const size_t row = static_cast<size_t>(c.w) * c.channels * (c.bits / 8), n = row * c.h;
+    std::vector<uint8_t> bytes(n);
+    uint64_t state = 0x9E3779B97F4A7C15ull;
+    for (size_t k = 0; k < n;) {  // alternate noise and runs of 1..600 equal bytes
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      const size_t len = std::min<size_t>(n - k, 1 + (state >> 33) % 600);
+      const bool noise = (state >> 20) & 1;
+      for (size_t i = 0; i < len; ++i, ++k)
+        bytes[k] = static_cast<uint8_t>(noise ? (state >> (8 * (i % 7))) + i * 131 : state >> 40);
+    }
+    for (glassgen::PngFilter f : {glassgen::PngFilter::kNone, glassgen::PngFilter::kSub, glassgen::PngFilter::kUp}) {
+      const std::string path = root + "/t.png";
+      const glassgen::PngImage img{c.w, c.h, c.channels, c.bits, [&](int y, uint8_t* out) {
+                                     std::copy(bytes.begin() + y * row, bytes.begin() + (y + 1) * row, out);
+                                   }, "Linear"};
+      std::string error;
+      ASSERT_TRUE(glassgen::WritePngFile(path, img, glassgen::PngEncoding{f}, &error)) << error;
+      glassgen_test::Image back;
+      glassgen_test::ReadPngFile(path, &back);
+      ASSERT_TRUE(back.ok()) << back.error << " " << c.w << "x" << c.h << " filter " << static_cast<int>(f);
+      const std::vector<int> ints = back.Ints();
+      ASSERT_EQ(ints.size(), n * 8 / c.bits);
+      for (size_t k = 0; k < ints.size(); ++k) {
+        const int want = c.bits == 8 ? bytes[k] : bytes[2 * k] << 8 | bytes[2 * k + 1];
+        ASSERT_EQ(ints[k], want) << c.w << "x" << c.h << " filter " << static_cast<int>(f) << " at " << k;
+      }
+    }
   }
   RemoveTree(root);
 }

@@ -9,7 +9,7 @@
 # texture and came's SDL. geom and cells know nothing of OpenImageIO or
 # CLI11; OpenImageIO is linked by no library at all: image/ opens
 # libglassgen_image.so (image/oiio/) on the first image read, and writes
-# PNGs on zlib. CLI11 is private to app. Included by the top-level CMakeLists.txt and
+# PNGs with its own run-length deflate (image/deflate_rle.h). CLI11 is private to app. Included by the top-level CMakeLists.txt and
 # by generator/fuzz/CMakeLists.txt (GLASSGEN_VERSION set by either).
 
 # glassgen_module(NAME [PUBLIC deps...] [PRIVATE deps...]): glassgen_NAME
@@ -22,11 +22,16 @@ function(glassgen_module name)
   target_link_libraries(glassgen_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
 endfunction()
 
+# PNG layers: libdeflate's CRC-32 and Adler-32 (image/png_file.cpp, image/deflate_rle.cpp).
+if(NOT TARGET PkgConfig::LIBDEFLATE)
+  pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+endif()
+
 glassgen_module(util PUBLIC Threads::Threads)
 glassgen_module(geom PUBLIC glassgen_util PRIVATE CGAL::CGAL)       # exact predicates
 glassgen_module(cells PUBLIC glassgen_geom hwy::hwy PRIVATE CGAL::CGAL)  # verify: CGAL's Delaunay; SIMD kernel
 glassgen_module(layout PUBLIC glassgen_cells PRIVATE nlohmann_json::nlohmann_json)
-glassgen_module(image PUBLIC glassgen_util PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
+glassgen_module(image PUBLIC glassgen_util PRIVATE PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
 glassgen_module(color PUBLIC glassgen_cells PRIVATE glassgen_image)     # image:PATH colours
 glassgen_module(raster PUBLIC glassgen_color PRIVATE glassgen_image)    # PNG layers
 glassgen_module(came PUBLIC glassgen_cells)

@@ -1,8 +1,11 @@
 #include "image/png_file.h"
 
-#include <zlib.h>
+#include "image/deflate_rle.h"
+
+#include <libdeflate.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -21,7 +24,7 @@ void Chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data, siz
   const size_t at = out.size();
   out.insert(out.end(), type, type + 4);
   out.insert(out.end(), data, data + n);
-  Put32(out, static_cast<uint32_t>(crc32(0, out.data() + at, static_cast<uInt>(n + 4))));
+  Put32(out, libdeflate_crc32(0, out.data() + at, n + 4));
 }
 
 void Chunk(std::vector<uint8_t>& out, const char* type, const std::vector<uint8_t>& data) {
@@ -59,8 +62,7 @@ void Idat(File& file, const uint8_t* data, size_t n) {
   std::vector<uint8_t> head;
   Put32(head, static_cast<uint32_t>(n));
   head.insert(head.end(), {'I', 'D', 'A', 'T'});
-  uint32_t crc = static_cast<uint32_t>(crc32(0, head.data() + 4, 4));
-  crc = static_cast<uint32_t>(crc32(crc, data, static_cast<uInt>(n)));
+  const uint32_t crc = libdeflate_crc32(libdeflate_crc32(0, head.data() + 4, 4), data, n);
   std::vector<uint8_t> tail;
   Put32(tail, crc);
   file.Write(head);
@@ -68,39 +70,47 @@ void Idat(File& file, const uint8_t* data, size_t n) {
   file.Write(tail);
 }
 
-// The zlib stream of the Up-filtered rows (filter byte 2, then the row's
-// bytes minus the previous row's), as IDAT chunks of up to 256 KiB.
-bool CompressRows(const PngImage& img, const PngEncoding& enc, File& file, std::string* error) {
-  const size_t row = static_cast<size_t>(img.channels) * (img.bits / 8) * static_cast<size_t>(img.width);
-  std::vector<uint8_t> cur(row + 1), prev(row, 0), raw(row), buf(size_t{1} << 18);
-  z_stream z{};
-  if (deflateInit2(&z, enc.level, Z_DEFLATED, 15, 8, enc.rle ? Z_RLE : Z_DEFAULT_STRATEGY) != Z_OK) {
-    *error = "zlib: cannot start";
-    return false;
+// Row `cur` filtered against `prev` (zeros above the first row) into
+// out[1..]; out[0] is the filter type. `bpp`: bytes per pixel.
+void FilterRow(PngFilter f, const uint8_t* cur, const uint8_t* prev, size_t n, size_t bpp, uint8_t* out) {
+  out[0] = static_cast<uint8_t>(f);
+  uint8_t* o = out + 1;
+  switch (f) {
+    case PngFilter::kNone: std::memcpy(o, cur, n); break;
+    case PngFilter::kSub:
+      for (size_t k = 0; k < bpp && k < n; ++k) o[k] = cur[k];
+      for (size_t k = bpp; k < n; ++k) o[k] = static_cast<uint8_t>(cur[k] - cur[k - bpp]);
+      break;
+    case PngFilter::kUp:
+      for (size_t k = 0; k < n; ++k) o[k] = static_cast<uint8_t>(cur[k] - prev[k]);
+      break;
   }
-  int rc = Z_OK;
-  for (int y = 0; y < img.height && rc != Z_STREAM_ERROR; ++y) {
+}
+
+// The zlib stream of the filtered rows (image/deflate_rle.h), as IDAT chunks
+// of up to 256 KiB.
+void CompressRows(const PngImage& img, const PngEncoding& enc, File& file) {
+  const size_t bpp = static_cast<size_t>(img.channels) * (img.bits / 8);
+  const size_t row = bpp * static_cast<size_t>(img.width);
+  std::vector<uint8_t> cur(row + 1), prev(row, 0), raw(row), chunk;
+  const size_t kChunk = size_t{1} << 18;
+  chunk.reserve(kChunk);
+  RleDeflater z([&](const uint8_t* p, size_t n) {
+    while (n > 0) {
+      const size_t k = std::min(n, kChunk - chunk.size());
+      chunk.insert(chunk.end(), p, p + k);
+      p += k, n -= k;
+      if (chunk.size() == kChunk) Idat(file, chunk.data(), chunk.size()), chunk.clear();
+    }
+  });
+  for (int y = 0; y < img.height; ++y) {
     img.row(y, raw.data());
-    cur[0] = 2;
-    for (size_t k = 0; k < row; ++k) cur[k + 1] = static_cast<uint8_t>(raw[k] - prev[k]);
+    FilterRow(enc.filter, raw.data(), prev.data(), row, bpp, cur.data());
     prev.swap(raw);
-    z.next_in = cur.data();
-    z.avail_in = static_cast<uInt>(row + 1);
-    const int flush = y + 1 == img.height ? Z_FINISH : Z_NO_FLUSH;
-    do {
-      z.next_out = buf.data();
-      z.avail_out = static_cast<uInt>(buf.size());
-      rc = deflate(&z, flush);
-      const size_t n = buf.size() - z.avail_out;
-      if (n > 0) Idat(file, buf.data(), n);
-    } while (z.avail_out == 0 && rc != Z_STREAM_ERROR);
+    z.Add(cur.data(), row + 1);
   }
-  deflateEnd(&z);
-  if (rc != Z_STREAM_END) {
-    *error = "zlib: compression failed";
-    return false;
-  }
-  return true;
+  z.Finish();
+  if (!chunk.empty()) Idat(file, chunk.data(), chunk.size());
 }
 
 }  // namespace
@@ -124,13 +134,13 @@ bool WritePngFile(const std::string& path, const PngImage& img, const PngEncodin
     return false;
   }
   file.Write(head);
-  const bool compressed = CompressRows(img, enc, file, error);
+  CompressRows(img, enc, file);
   std::vector<uint8_t> end;
   Chunk(end, "IEND", nullptr, 0);
   file.Write(end);
   const bool closed = std::fclose(file.f) == 0;
-  if (compressed && !(file.ok && closed)) *error = std::strerror(errno);
-  return compressed && file.ok && closed;
+  if (!(file.ok && closed)) *error = std::strerror(errno);
+  return file.ok && closed;
 }
 
 }  // namespace glassgen

@@ -25,9 +25,11 @@ struct PngImage {
   const char* color_space = "sRGB";  // "sRGB" or "Linear" (gAMA 1.0: data, not colour)
 };
 
+// The PNG filter type of every row (no per-row search: measured, see above).
+enum class PngFilter : uint8_t { kNone = 0, kSub = 1, kUp = 2 };
+
 struct PngEncoding {
-  int level = 1;     // zlib level
-  bool rle = true;   // zlib's Z_RLE strategy (else the default strategy)
+  PngFilter filter = PngFilter::kUp;
 };
 
 // Writes `image` to `path`; false and a message when it cannot.

@@ -12,9 +12,9 @@
 namespace glassgen {
 namespace {
 
-void Write(const std::string& path, const PngImage& img) {
+void Write(const std::string& path, const PngImage& img, PngFilter filter) {
   std::string error;
-  if (!WritePngFile(path, img, LayerPngEncoding(), &error)) throw OutputError(path + ": cannot write PNG (" + error + ")");
+  if (!WritePngFile(path, img, PngEncoding{filter}, &error)) throw OutputError(path + ": cannot write PNG (" + error + ")");
 }
 
 // round(clamp(v, 0, 1) * 255) as before (std::lround of the float product):
@@ -26,21 +26,19 @@ inline uint8_t ToByte(float v) {
 
 }  // namespace
 
-PngEncoding LayerPngEncoding() { return PngEncoding{1, true}; }
-
 void WriteColorPng(const Layers& l, const std::string& path) {
   const size_t n = static_cast<size_t>(l.width) * 3;
   Write(path, PngImage{l.width, l.height, 3, 8, [&](int y, uint8_t* row) {
                          std::memcpy(row, l.color.data() + static_cast<size_t>(y) * n, n);
-                       }, "sRGB"});
+                       }, "sRGB"}, PngFilter::kUp);
 }
 
-void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path) {
+void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path, PngFilter filter) {
   const size_t n = static_cast<size_t>(l.width);
   Write(path, PngImage{l.width, l.height, 1, 8, [&](int y, uint8_t* row) {
                          const float* src = layer.data() + static_cast<size_t>(y) * n;
                          for (size_t k = 0; k < n; ++k) row[k] = ToByte(src[k]);
-                       }, "Linear"});
+                       }, "Linear"}, filter);
 }
 
 void WriteIdPng(const Layers& l, const std::string& path) {
@@ -51,14 +49,14 @@ void WriteIdPng(const Layers& l, const std::string& path) {
                            const uint16_t v = static_cast<uint16_t>(src[k] + 1);
                            row[2 * k] = static_cast<uint8_t>(v >> 8), row[2 * k + 1] = static_cast<uint8_t>(v);
                          }
-                       }, "Linear"});
+                       }, "Linear"}, PngFilter::kUp);
 }
 
 void WriteLayerPngs(const Layers& l, const LayerPngPaths& paths, int threads) {
   std::vector<std::function<void()>> jobs;
   if (!paths.color.empty()) jobs.push_back([&] { WriteColorPng(l, paths.color); });
-  if (!paths.filter.empty()) jobs.push_back([&] { WriteGreyPng(l, l.filter, paths.filter); });
-  if (!paths.lead.empty()) jobs.push_back([&] { WriteGreyPng(l, l.lead, paths.lead); });
+  if (!paths.filter.empty()) jobs.push_back([&] { WriteGreyPng(l, l.filter, paths.filter, PngFilter::kUp); });
+  if (!paths.lead.empty()) jobs.push_back([&] { WriteGreyPng(l, l.lead, paths.lead, PngFilter::kNone); });
   if (!paths.id.empty()) jobs.push_back([&] { WriteIdPng(l, paths.id); });
   // One job per file; the first failing file (in this order) is reported.
   ParallelFor(static_cast<int64_t>(jobs.size()), threads, [&](int64_t k) { jobs[static_cast<size_t>(k)](); });

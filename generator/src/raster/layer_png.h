@@ -1,6 +1,7 @@
 // PNG files of the image layers (raster/layers.h), through image/png_file.h
-// (Up filter, zlib RLE level 1: chosen by measurement, see there). The
-// decoded pixels are the same whatever the encoding.
+// (run-length deflate; the filter per layer chosen by measurement, see
+// there: Up, but None for the lead, whose flat runs Up breaks at every
+// came edge). The decoded pixels are the same whatever the encoding.
 //   color   8-bit RGB, tagged sRGB
 //   filter  8-bit grey, tagged linear (gAMA 1.0): data, not colour
 //   lead    8-bit grey, tagged linear
@@ -15,10 +16,9 @@
 
 namespace glassgen {
 
-PngEncoding LayerPngEncoding();
-
 void WriteColorPng(const Layers& l, const std::string& path);
-void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path);
+void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path,
+                  PngFilter filter = PngFilter::kUp);
 void WriteIdPng(const Layers& l, const std::string& path);
 
 // The four layers, encoded in parallel on up to `threads` threads (the files
