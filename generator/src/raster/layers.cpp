@@ -130,17 +130,30 @@ class Turbulence {
     }
   }
 
-  // In [0, 1] at texel (c, r).
-  double operator()(int c, int r) const {
-    double T = 0;
+  // T[c] in [0, 1] for every texel c of row r (W of them). Each octave's
+  // grid cell spans `step` columns: its four corners are loaded once and the
+  // columns under it run in a loop the compiler vectorises. The arithmetic
+  // per texel is the same expression in the same octave order as a texel at
+  // a time (same doubles).
+  void Row(int r, int W, double* T) const {
+    std::fill(T, T + W, 0.0);
     for (size_t k = 0; k < octaves_.size(); ++k) {
       const OctaveGrid& g = octaves_[k];
-      const int gi = cols_[k].cell[static_cast<size_t>(c)], gj = rows_[k].cell[static_cast<size_t>(r)];
-      const double fx = cols_[k].frac[static_cast<size_t>(c)], fy = rows_[k].frac[static_cast<size_t>(r)];
-      const float* t0 = &g.v[static_cast<size_t>(gj) * g.gw + gi];
-      T += g.weight * ((1 - fy) * ((1 - fx) * t0[0] + fx * t0[1]) + fy * ((1 - fx) * t0[g.gw] + fx * t0[g.gw + 1]));
+      const int gj = rows_[k].cell[static_cast<size_t>(r)];
+      const double fy = rows_[k].frac[static_cast<size_t>(r)], w = g.weight;
+      const float* v0 = &g.v[static_cast<size_t>(gj) * g.gw];
+      const float* v1 = v0 + g.gw;
+      const double* fxs = cols_[k].frac.data();
+      for (int c0 = 0, gi = 0; c0 < W; c0 += g.step, ++gi) {
+        const double t00 = v0[gi], t01 = v0[gi + 1], t10 = v1[gi], t11 = v1[gi + 1];
+        const int c1 = std::min(W, c0 + g.step);
+        for (int c = c0; c < c1; ++c) {
+          const double fx = fxs[c];
+          T[c] += w * ((1 - fy) * ((1 - fx) * t00 + fx * t01) + fy * ((1 - fx) * t10 + fx * t11));
+        }
+      }
     }
-    return std::min(1.0, T);
+    for (int c = 0; c < W; ++c) T[c] = std::min(1.0, T[c]);
   }
 
  private:
@@ -164,15 +177,62 @@ class Turbulence {
 };
 
 // The glass look at turbulence T on a texel's linear colour and density.
-inline void ApplyGlassLook(const GlassLook& look, double T, double col[3], double& rho) {
+// GlassMix: the share of clear glass at turbulence T; ApplyGlassMix: that
+// share on a texel's linear colour and density.
+inline double GlassMix(const GlassLook& look, double T) {
   const double m = look.amount * T, half = 0.5 * look.amount;
   const double w = look.clouding * (2 * T - 1) * (2 * T - 1);
   // Composite with clear (white) glass, then pull extremes toward the even mix.
-  const double mm = (1 - w) * m + w * half;
+  return (1 - w) * m + w * half;
+}
+inline void ApplyGlassMix(double mm, double col[3], double& rho) {
   // The filter layer blends toward clear glass in POV-Ray as well, so
   // the colour takes half the mix (whole would whiten twice).
   for (int k = 0; k < 3; ++k) col[k] = col[k] + 0.5 * mm * (1 - col[k]);
   rho *= 1 - mm;
+}
+
+// --border-falloff F: the lead as a linear ramp of the signed distance over F
+// at (x, y) mm, inside cell g.
+inline float FalloffLead(const CellGeom& g, double x, double y, double falloff) {
+  double s = 1e300;
+  for (const EdgeLine& e : g.edges) s = std::min(s, e.nx * x + e.ny * y + e.c - e.r);
+  for (const EdgeLine& e : g.outline) s = std::min(s, e.nx * x + e.ny * y + e.c - e.r);
+  return static_cast<float>(std::clamp(0.5 - s / falloff, 0.0, 1.0));
+}
+
+// Without lead: the colour and density at (x, y) mm in cell `id` as a
+// partition of unity over the cell and its neighbours: weight
+// clamp(0.5 + s / blend) of the signed distance s into each cell,
+// normalised. Continuous everywhere (distances are), 50/50 on an edge.
+void BlendNeighbours(const Subdivision& sub, const std::vector<std::array<double, 3>>& lin,
+                     const std::vector<double>& dens, const CellGeom& g, int id, double x, double y, double blend,
+                     double col[3], double& rho) {
+  double s_own = 1e300;
+  for (const EdgeLine& e : g.edges) s_own = std::min(s_own, e.nx * x + e.ny * y + e.c);
+  if (!(s_own < 0.5 * blend)) return;
+  const double w_own = std::min(1.0, 0.5 + s_own / blend);
+  double acc[3] = {w_own * col[0], w_own * col[1], w_own * col[2]}, acc_rho = w_own * rho, wsum = w_own;
+  const CellView own = sub.cell(id);
+  for (int e = 0; e < own.size(); ++e) {
+    const int nb = own.across(e);
+    if (nb == kBorder) continue;
+    const CellView q = sub.cell(nb);
+    double d2 = 1e300;
+    for (int k = 0; k < q.size(); ++k) {
+      const Vec2 a = q.vertex(k), ab = q.vertex((k + 1) % q.size()) - a;
+      const double t = std::clamp(((x - a.x) * ab.x + (y - a.y) * ab.y) / Dot(ab, ab), 0.0, 1.0);
+      const double dx = x - a.x - t * ab.x, dy = y - a.y - t * ab.y;
+      d2 = std::min(d2, dx * dx + dy * dy);
+    }
+    const double w = 0.5 - std::sqrt(d2) / blend;
+    if (w <= 0) continue;
+    for (int k = 0; k < 3; ++k) acc[k] += w * lin[static_cast<size_t>(nb)][k];
+    acc_rho += w * dens[static_cast<size_t>(nb)];
+    wsum += w;
+  }
+  for (int k = 0; k < 3; ++k) col[k] = acc[k] / wsum;
+  rho = acc_rho / wsum;
 }
 
 // Cell `id` into the id layer: texel centres inside its polygon, rows [r0, r1).
@@ -357,62 +417,37 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
       RasterizeId(geom[static_cast<size_t>(id)], id, r0, r1, W, L.id.data());
       AddGlassArea(geom[static_cast<size_t>(id)], r0, r1, W, glass);
     }
-    // Per texel: lead, blend, glass look, colour.
+    // Per row: the lead from the glass area (or the falloff ramp), then
+    // colour and density of the texels inside a cell.
+    std::vector<double> mix(look ? static_cast<size_t>(W) : 0);
     for (int r = r0; r < r1; ++r) {
+      const size_t row0 = static_cast<size_t>(r) * W;
+      const int32_t* ids = L.id.data() + row0;
+      float* lead_row = L.lead.data() + row0;  // holds the glass area until here
+      const double y = Hmm - (r + 0.5) * sy;
+      if (o.border_falloff > 0) {
+        for (int c = 0; c < W; ++c)
+          lead_row[c] = ids[c] < 0 ? 1.0f : FalloffLead(geom[static_cast<size_t>(ids[c])], (c + 0.5) * sx, y, o.border_falloff);
+      } else {
+        for (int c = 0; c < W; ++c) lead_row[c] = std::clamp(1.0f - lead_row[c], 0.0f, 1.0f);
+      }
+      if (!mask.color) continue;
+      if (look) {
+        turbulence.Row(r, W, mix.data());
+        for (double& m : mix) m = GlassMix(o.look, m);
+      }
+      float* filter_row = L.filter.data() + row0;
+      uint8_t* color_row = L.color.data() + 3 * row0;
       for (int c = 0; c < W; ++c) {
-        const size_t t = static_cast<size_t>(r) * W + c;
-        const int id = L.id[t];
-        if (id < 0) {  // centre outside the outline: clear, black; lead by coverage
-          L.lead[t] = o.border_falloff > 0 ? 1.0f : std::clamp(1.0f - glass[t], 0.0f, 1.0f);
-          continue;
-        }
-        const CellGeom& g = geom[static_cast<size_t>(id)];
-        const double x = (c + 0.5) * sx, y = Hmm - (r + 0.5) * sy;
-        if (o.border_falloff > 0) {
-          double s = 1e300;
-          for (const EdgeLine& e : g.edges) s = std::min(s, e.nx * x + e.ny * y + e.c - e.r);
-          for (const EdgeLine& e : g.outline) s = std::min(s, e.nx * x + e.ny * y + e.c - e.r);
-          L.lead[t] = static_cast<float>(std::clamp(0.5 - s / o.border_falloff, 0.0, 1.0));
-        } else {
-          L.lead[t] = std::clamp(1.0f - glass[t], 0.0f, 1.0f);
-        }
-        if (!mask.color) continue;
+        const int id = ids[c];
+        if (id < 0) continue;  // centre outside the outline: clear, black
         double col[3] = {lin[static_cast<size_t>(id)][0], lin[static_cast<size_t>(id)][1], lin[static_cast<size_t>(id)][2]};
         double rho = dens[static_cast<size_t>(id)];
-        if (!lead && o.blend > 0) {
-          // Partition of unity over the cell and its neighbours: weight
-          // clamp(0.5 + s / blend) of the signed distance s into each cell,
-          // normalised. Continuous everywhere (distances are), 50/50 on an edge.
-          double s_own = 1e300;
-          for (const EdgeLine& e : g.edges) s_own = std::min(s_own, e.nx * x + e.ny * y + e.c);
-          if (s_own < 0.5 * o.blend) {
-            const double w_own = std::min(1.0, 0.5 + s_own / o.blend);
-            double acc[3] = {w_own * col[0], w_own * col[1], w_own * col[2]}, acc_rho = w_own * rho, wsum = w_own;
-            const CellView own = sub.cell(id);
-            for (int e = 0; e < own.size(); ++e) {
-              const int nb = own.across(e);
-              if (nb == kBorder) continue;
-              const CellView q = sub.cell(nb);
-              double d2 = 1e300;
-              for (int k = 0; k < q.size(); ++k) {
-                const Vec2 a = q.vertex(k), ab = q.vertex((k + 1) % q.size()) - a;
-                const double t = std::clamp(((x - a.x) * ab.x + (y - a.y) * ab.y) / Dot(ab, ab), 0.0, 1.0);
-                const double dx = x - a.x - t * ab.x, dy = y - a.y - t * ab.y;
-                d2 = std::min(d2, dx * dx + dy * dy);
-              }
-              const double w = 0.5 - std::sqrt(d2) / o.blend;
-              if (w <= 0) continue;
-              for (int k = 0; k < 3; ++k) acc[k] += w * lin[static_cast<size_t>(nb)][k];
-              acc_rho += w * dens[static_cast<size_t>(nb)];
-              wsum += w;
-            }
-            for (int k = 0; k < 3; ++k) col[k] = acc[k] / wsum;
-            rho = acc_rho / wsum;
-          }
-        }
-        if (look) ApplyGlassLook(o.look, turbulence(c, r), col, rho);
-        L.filter[t] = static_cast<float>(rho);
-        uint8_t* px = &L.color[t * 3];
+        if (!lead && o.blend > 0)
+          BlendNeighbours(sub, lin, dens, geom[static_cast<size_t>(id)], id, (c + 0.5) * sx, y, o.blend, col, rho);
+        if (look) ApplyGlassMix(mix[static_cast<size_t>(c)], col, rho);
+        filter_row[c] = static_cast<float>(rho);
+        uint8_t* px = color_row + 3 * static_cast<size_t>(c);
         px[0] = lut(col[0]), px[1] = lut(col[1]), px[2] = lut(col[2]);
       }
     }
