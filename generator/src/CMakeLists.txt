@@ -52,6 +52,10 @@ set_source_files_properties(app/options.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFI
 foreach(m util layout color came pattern pov app)
   target_compile_options(glassgen_${m} PRIVATE $<$<CONFIG:Release>:-O2>)
 endforeach()
+# The per-texel row loops (clamps, float-to-byte) vectorise only when the
+# compiler may assume no floating-point traps (none are enabled): the same
+# results, no fast-math.
+target_compile_options(glassgen_raster PRIVATE -fno-trapping-math)
 # The version, for file headers and --version.
 foreach(m pattern pov app)
   target_compile_definitions(glassgen_${m} PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")

@@ -127,6 +127,19 @@ struct Bits {
   }
 };
 
+// The end of the run of p[i] in p[i, lim), eight bytes at a time.
+inline size_t RunEnd(const uint8_t* p, size_t i, size_t lim) {
+  const uint64_t splat = p[i] * 0x0101010101010101ull;
+  size_t j = i + 1;
+  for (; j + 8 <= lim; j += 8) {
+    uint64_t w;
+    std::memcpy(&w, p + j, 8);
+    if (w != splat) return j + static_cast<size_t>(__builtin_ctzll(w ^ splat) >> 3);  // little-endian: first byte lowest
+  }
+  while (j < lim && p[j] == p[i]) ++j;
+  return j;
+}
+
 }  // namespace
 
 RleDeflater::RleDeflater(Sink sink) : sink_(std::move(sink)), tokens_(kBlockTokens), freq_(kLitCodes, 0) {
@@ -144,9 +157,7 @@ void RleDeflater::Add(const uint8_t* p, size_t n) {
     if (ntokens_ == kBlockTokens) Block(false);
     const int prev = i > 0 ? p[i - 1] : last_;
     if (p[i] == prev) {
-      const size_t lim = std::min(n, i + 258);
-      size_t j = i + 1;
-      while (j < lim && p[j] == p[i]) ++j;
+      const size_t j = RunEnd(p, i, std::min(n, i + 258));
       if (j - i >= 3) {
         tok[ntokens_++] = static_cast<uint16_t>(256 + (j - i));
         ++freq[lt.at[j - i].sym];

@@ -19,9 +19,16 @@ void Write(const std::string& path, const PngImage& img, PngFilter filter) {
 
 // round(clamp(v, 0, 1) * 255) as before (std::lround of the float product):
 // the float is exact in double, so floor(x + 0.5) is the same rounding.
+// Written as min/max (NaN -> 0, as before) so that the row loop vectorises.
 inline uint8_t ToByte(float v) {
-  const float s = (v > 0 ? (v < 1 ? v : 1.0f) : 0.0f) * 255;
+  const float s = std::min(1.0f, std::max(0.0f, v)) * 255;
   return static_cast<uint8_t>(static_cast<int>(static_cast<double>(s) + 0.5));
+}
+
+// A row of bytes (restrict: the output never overlaps the layer, so the
+// loop vectorises).
+void GreyRow(const float* __restrict src, size_t n, uint8_t* __restrict out) {
+  for (size_t k = 0; k < n; ++k) out[k] = ToByte(src[k]);
 }
 
 }  // namespace
@@ -35,9 +42,8 @@ void WriteColorPng(const Layers& l, const std::string& path) {
 
 void WriteGreyPng(const Layers& l, const std::vector<float>& layer, const std::string& path, PngFilter filter) {
   const size_t n = static_cast<size_t>(l.width);
-  Write(path, PngImage{l.width, l.height, 1, 8, [&](int y, uint8_t* row) {
-                         const float* src = layer.data() + static_cast<size_t>(y) * n;
-                         for (size_t k = 0; k < n; ++k) row[k] = ToByte(src[k]);
+  Write(path, PngImage{l.width, l.height, 1, 8, [&layer, n](int y, uint8_t* row) {
+                         GreyRow(layer.data() + static_cast<size_t>(y) * n, n, row);
                        }, "Linear"}, filter);
 }
 
