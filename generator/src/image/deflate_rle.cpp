@@ -140,6 +140,52 @@ inline size_t RunEnd(const uint8_t* p, size_t i, size_t lim) {
   return j;
 }
 
+// The block header after BTYPE: HLIT, HDIST, HCLEN, the code-length code,
+// and the literal/length and distance code lengths through it. The
+// distance tree is two 1-bit codes: every match is distance 1 (code 0),
+// code 1 keeps the tree complete.
+void WriteTrees(const uint8_t* lit_lens, int hlit, Bits& b) {
+  uint8_t lens[kLitCodes + 2];
+  std::copy(lit_lens, lit_lens + hlit, lens);
+  lens[hlit] = lens[hlit + 1] = 1;
+  const std::vector<ClSym> rl = RunLengths(lens, hlit + 2);
+  std::vector<uint32_t> cf(kClCodes, 0);
+  for (const ClSym& c : rl) ++cf[c.sym];
+  uint8_t cl[kClCodes] = {0};
+  uint16_t clcode[kClCodes] = {0};
+  CodeLengths(cf, 7, cl);
+  Codes(cl, kClCodes, clcode);
+  static constexpr uint8_t kOrder[kClCodes] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
+  int hclen = kClCodes;
+  while (hclen > 4 && cl[kOrder[hclen - 1]] == 0) --hclen;
+  b.Put(static_cast<uint32_t>(hlit - 257), 5), b.Put(1, 5), b.Put(static_cast<uint32_t>(hclen - 4), 4);
+  for (int k = 0; k < hclen; ++k) b.Put(cl[kOrder[k]], 3);
+  for (const ClSym& c : rl) {
+    b.Put(clcode[c.sym], cl[c.sym]);
+    if (c.sym >= 16) b.Put(c.extra, c.sym == 16 ? 2 : c.sym == 17 ? 3 : 7);
+  }
+}
+
+// Every token's whole code as one table entry (no branch per token): a
+// literal's code, or a run's length code, extra bits and distance code 0
+// (1 bit, value 0). Entry 256 is end-of-block.
+struct TokenCodes {
+  std::array<uint32_t, 256 + 259> bits{};
+  std::array<uint8_t, 256 + 259> n{};
+  explicit TokenCodes(const uint8_t* lens) {
+    uint16_t lcode[kLitCodes] = {0};
+    Codes(lens, kLitCodes, lcode);
+    for (int t = 0; t <= 256; ++t) bits[static_cast<size_t>(t)] = lcode[t], n[static_cast<size_t>(t)] = lens[t];
+    const LengthTable& lt = Lengths();
+    for (size_t L = 3; L <= 258; ++L) {
+      const LengthCode& c = lt.at[L];
+      const int k = lens[c.sym];
+      bits[256 + L] = lcode[c.sym] | (static_cast<uint32_t>(c.extra) << k);  // then distance code 0: a 0 bit
+      n[256 + L] = static_cast<uint8_t>(k + c.extra_bits + 1);
+    }
+  }
+};
+
 }  // namespace
 
 RleDeflater::RleDeflater(Sink sink) : sink_(std::move(sink)), tokens_(kBlockTokens), freq_(kLitCodes, 0) {
@@ -153,21 +199,30 @@ void RleDeflater::Add(const uint8_t* p, size_t n) {
   const LengthTable& lt = Lengths();
   uint16_t* tok = tokens_.data();
   uint32_t* freq = freq_.data();
+  size_t nt = ntokens_;  // a local: the stores to tok and freq cannot move it
   for (size_t i = 0; i < n;) {
-    if (ntokens_ == kBlockTokens) Block(false);
-    const int prev = i > 0 ? p[i - 1] : last_;
-    if (p[i] == prev) {
+    if (nt == kBlockTokens) ntokens_ = nt, Block(false), nt = 0;
+    // A match needs p[i, i + 3) equal to the byte before: one compare of
+    // four bytes, so that the pairs common in noise are not a branch.
+    bool run;
+    if (i > 0 && i + 3 <= n) {
+      uint32_t w;
+      std::memcpy(&w, p + i - 1, 4);
+      run = w == p[i - 1] * 0x01010101u;
+    } else {
+      run = i + 3 <= n && p[i] == last_ && p[i + 1] == last_ && p[i + 2] == last_;
+    }
+    if (run) {
       const size_t j = RunEnd(p, i, std::min(n, i + 258));
-      if (j - i >= 3) {
-        tok[ntokens_++] = static_cast<uint16_t>(256 + (j - i));
-        ++freq[lt.at[j - i].sym];
-        i = j;
-        continue;
-      }
+      tok[nt++] = static_cast<uint16_t>(256 + (j - i));
+      ++freq[lt.at[j - i].sym];
+      i = j;
+      continue;
     }
     ++freq[p[i]];
-    tok[ntokens_++] = p[i++];
+    tok[nt++] = p[i++];
   }
+  ntokens_ = nt;
   last_ = p[n - 1];
 }
 
@@ -178,55 +233,23 @@ void RleDeflater::Drain() {
 
 // One block: its Huffman trees (RFC 1951 3.2.7), then the tokens, then end-of-block.
 void RleDeflater::Block(bool final) {
-  const LengthTable& lt = Lengths();
-  std::vector<uint32_t> lf(freq_.begin(), freq_.end()), cf(kClCodes, 0);
+  std::vector<uint32_t> lf(freq_.begin(), freq_.end());
   std::fill(freq_.begin(), freq_.end(), 0);
-  const uint16_t* tok = tokens_.data();
   lf[256] = 1;
   // Worst case: 15 + 5 + 1 bits a token, the trees, the end.
   out_.resize(std::max(out_.size(), nout_ + 3 * ntokens_ + 4096));
-  uint8_t lens[kLitCodes + 2] = {0}, dl[2] = {1, 1}, cl[kClCodes] = {0};
+  uint8_t lens[kLitCodes] = {0};
   CodeLengths(lf, 15, lens);
   int hlit = kLitCodes;
   while (hlit > 257 && lens[hlit - 1] == 0) --hlit;
-  std::memcpy(lens + hlit, dl, 2);
-  const std::vector<ClSym> rl = RunLengths(lens, hlit + 2);
-  for (const ClSym& c : rl) ++cf[c.sym];
-  CodeLengths(cf, 7, cl);
-  uint16_t clcode[kClCodes] = {0}, lcode[kLitCodes] = {0}, dcode[2] = {0};
-  Codes(cl, kClCodes, clcode);
-  Codes(lens, hlit, lcode);
-  Codes(dl, 2, dcode);
-  static constexpr uint8_t kOrder[kClCodes] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
-  int hclen = kClCodes;
-  while (hclen > 4 && cl[kOrder[hclen - 1]] == 0) --hclen;
   Bits b{out_.data() + nout_, acc_, nacc_};
-  b.Put(final ? 1 : 0, 1), b.Put(2, 2), b.Put(static_cast<uint32_t>(hlit - 257), 5), b.Put(1, 5);
-  b.Put(static_cast<uint32_t>(hclen - 4), 4);
-  for (int k = 0; k < hclen; ++k) b.Put(cl[kOrder[k]], 3);
-  for (const ClSym& c : rl) {
-    b.Put(clcode[c.sym], cl[c.sym]);
-    if (c.sym >= 16) b.Put(c.extra, c.sym == 16 ? 2 : c.sym == 17 ? 3 : 7);
-  }
-  // A run's whole code (length symbol, extra bits, distance code) as one write.
-  std::array<uint32_t, 259> run_bits{};
-  std::array<uint8_t, 259> run_n{};
-  for (int L = 3; L <= 258; ++L) {
-    const LengthCode& c = lt.at[static_cast<size_t>(L)];
-    const int n = lens[c.sym];
-    run_bits[static_cast<size_t>(L)] = lcode[c.sym] | (static_cast<uint32_t>(c.extra) << n) |
-                                       (static_cast<uint32_t>(dcode[0]) << (n + c.extra_bits));
-    run_n[static_cast<size_t>(L)] = static_cast<uint8_t>(n + c.extra_bits + 1);
-  }
-  for (size_t k = 0; k < ntokens_; ++k) {
-    const uint16_t t = tok[k];
-    if (t < 256) {
-      b.Put(lcode[t], lens[t]);
-    } else {
-      b.Put(run_bits[t - 256u], run_n[t - 256u]);
-    }
-  }
-  b.Put(lcode[256], lens[256]);
+  b.Put(final ? 1 : 0, 1), b.Put(2, 2);  // BFINAL, dynamic Huffman
+  WriteTrees(lens, hlit, b);
+  TokenCodes codes(lens);
+  const uint16_t* tok = tokens_.data();
+  const size_t nt = ntokens_;  // a local: the byte stores could alias ntokens_
+  for (size_t k = 0; k < nt; ++k) b.Put(codes.bits[tok[k]], codes.n[tok[k]]);
+  b.Put(codes.bits[256], codes.n[256]);  // end of block
   if (final && b.n > 0) b.Put(0, 8 - b.n);  // the stream ends on a byte boundary
   nout_ = static_cast<size_t>(b.out - out_.data()), acc_ = b.acc, nacc_ = b.n;
   ntokens_ = 0;

@@ -2,8 +2,10 @@
 // is a copy at distance 1, everything else a literal, each block with its
 // own Huffman codes. That is zlib's Z_RLE parse, the best of zlib's and
 // libdeflate's settings on the filtered image layers for file size
-// (image/png_file.h has the measurements); zlib spent ~7 ns a byte on it
-// and libdeflate's level 1 (full match search) ~4.5 ns, this ~1.5 ns.
+// (image/png_file.h has the measurements); on the colour layer zlib spends
+// ~6 ns a byte on it, libdeflate's level 1 (full match search) ~4 ns, this
+// ~2 ns: no hash chains, a four-byte compare for a run, one table entry per
+// token.
 // Checksum through libdeflate (SIMD Adler-32).
 #pragma once
 #include <cstddef>
