@@ -26,11 +26,11 @@ def _cgal(ctx, n):
     return sites, max(ctx["last_cpu"][0], 0.01), wall, rss
 
 
-def _glassgen(ctx, work, side, fmt, threads, extra=()):
+def _glassgen(ctx, work, side, fmt, threads, extra=(), cell=50):
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work, exist_ok=True)
     cells, _, _, wall, rss = ctx["glassgen_run"](
-        ["--size", "%dx%d" % (side[0], side[1]), "--cell", "50", "--formats", fmt, "--threads", str(threads),
+        ["--size", "%dx%d" % (side[0], side[1]), "--cell", "%g" % cell, "--formats", fmt, "--threads", str(threads),
          "--max-memory", "60000"] + list(extra), work, timeout=1800)
     return cells, max(ctx["last_cpu"][0], 0.01), wall, rss
 
@@ -78,8 +78,16 @@ def section(args, H, ctx):
     ppm = 1 if quick else 8
     base = _glassgen(ctx, work, (600, 900), "none", 1)
     lay = _glassgen(ctx, work, (600, 900), "png", 1, ["--px-per-mm", "%g" % ppm])
+    png_mb = sum(os.path.getsize(os.path.join(work, f)) for f in os.listdir(work) if f.endswith(".png")) / 1e6
     texels = round(600 * ppm) * round(900 * ppm)
     ns_texel = (lay[1] - base[1]) * 1e9 / texels
+    # The same figure at 32 texels a cell (20 mm cells at sqrt(32) / 20 px/mm), where per-cell setup
+    # (clipping each cell, its rows and columns) weighs most against the per-texel work.
+    side32, ppm32 = (1500 if quick else 5000), 32 ** 0.5 / 20
+    base32 = _glassgen(ctx, work, (side32, side32), "none", 1, cell=20)
+    lay32 = _glassgen(ctx, work, (side32, side32), "png", 1, ["--px-per-mm", "%.4f" % ppm32], cell=20)
+    texels32 = round(side32 * ppm32) ** 2
+    ns_texel32 = (lay32[1] - base32[1]) * 1e9 / texels32
     shutil.rmtree(work, ignore_errors=True)
     kernel = _kernel(ctx, args, sizes[0], fig[sizes[0]][0])
     aims = [
@@ -94,7 +102,10 @@ def section(args, H, ctx):
          "<= 400 B"],
         ["a %d-cell window, `--formats json` (best of 3)" % s_cells, "%.1f ms wall (%.0f ms CPU), %.1f MB peak" % (s_wall * 1e3, s_cpu * 1e3, s_rss),
          "< 20 ms, < 16 MB"],
-        ["image layers + PNG, 600x900 mm at %g px/mm, CPU per texel" % ppm, "%.1f ns" % ns_texel, "<= 40 ns"],
+        ["image layers + PNG, 600x900 mm at %g px/mm, CPU per texel" % ppm, "%.1f ns (%.1f MB of PNG)" % (ns_texel, png_mb),
+         "<= 40 ns"],
+        ["image layers + PNG at 32 texels/cell (%d cells), CPU per texel" % lay32[0], "%.0f ns" % ns_texel32,
+         "per-cell setup not dominating"],
     ]
     head = ["cells", "glassgen 1 thread", "glassgen 2 threads (wall)", "minimal CGAL (1 thread)", "ratio 1 thread",
             "ratio 2 threads", "peak RSS MB, glassgen / CGAL"]
@@ -106,6 +117,9 @@ def section(args, H, ctx):
     s += H["anchor"]
     s += kernel
     s += ("\nThe 10-cell window is `--size 100x100 --cell 50 --formats json`; the texel figure is the CPU of "
-          "`--formats png --px-per-mm %g` minus the same window's `--formats none` run, over %.3g texels.\n\n"
-          % (ppm, texels))
+          "`--formats png --px-per-mm %g` minus the same window's `--formats none` run, over %.3g texels (colours, "
+          "rasterising, the glass look and PNG encoding). The 32 texels/cell figure is the same difference for "
+          "`--size %dx%d --cell 20 --px-per-mm %.4f` (%.3g texels): there the glass look's noise grid (a point per "
+          "texel and octave at this resolution) and per-cell clipping weigh most.\n\n"
+          % (ppm, texels, side32, side32, ppm32, texels32))
     return s

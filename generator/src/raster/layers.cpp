@@ -20,24 +20,31 @@ namespace detail {
 constexpr int kMaxVerts = 96;  // clipped cell: <= 12-ish edges + 4 clip edges, with room
 
 // Clips convex `in` (n vertices) to a*x + b*y <= c; returns the vertex count.
+// Each vertex's distance is computed once and carried to the next edge, and
+// the wrap to vertex 0 is a compare, not a division: the per-column clips of
+// AddGlassArea are most of the per-cell cost at 32 texels a cell. The same
+// expressions on the same values as before, so the same results.
 inline int ClipLe(const Vec2* in, int n, Vec2* out, double a, double b, double c) {
   int m = 0;
+  if (n <= 0) return 0;
+  double dp = a * in[0].x + b * in[0].y - c;
   for (int k = 0; k < n; ++k) {
-    const Vec2 p = in[k], q = in[(k + 1) % n];
-    const double dp = a * p.x + b * p.y - c, dq = a * q.x + b * q.y - c;
+    const Vec2 p = in[k], q = in[k + 1 < n ? k + 1 : 0];
+    const double dq = a * q.x + b * q.y - c;
     if (dp <= 0) out[m++] = p;
     if ((dp < 0 && dq > 0) || (dp > 0 && dq < 0)) {
       const double t = dp / (dp - dq);
       out[m++] = {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
     }
     if (m >= kMaxVerts - 1) break;
+    dp = dq;
   }
   return m;
 }
 
 inline double AbsArea(const Vec2* v, int n) {
   double s = 0;
-  for (int k = 0; k < n; ++k) s += Cross(v[k], v[(k + 1) % n]);
+  for (int k = 0; k < n; ++k) s += Cross(v[k], v[k + 1 < n ? k + 1 : 0]);
   return std::fabs(0.5 * s);
 }
 
@@ -57,7 +64,7 @@ inline bool SpanAt(const Polygon& p, double Y, double& xl, double& xr) {
   xl = 1e300, xr = -1e300;
   const size_t n = p.size();
   for (size_t k = 0; k < n; ++k) {
-    const Vec2 a = p[k], b = p[(k + 1) % n];
+    const Vec2 a = p[k], b = p[k + 1 < n ? k + 1 : 0];
     if ((a.y <= Y && Y <= b.y) || (b.y <= Y && Y <= a.y)) {
       if (a.y == b.y) {
         xl = std::min({xl, a.x, b.x}), xr = std::max({xr, a.x, b.x});
@@ -144,6 +151,13 @@ class Turbulence {
       const float* v0 = &g.v[static_cast<size_t>(gj) * g.gw];
       const float* v1 = v0 + g.gw;
       const double* fxs = cols_[k].frac.data();
+      if (g.step == 1) {  // a grid point per texel (coarse maps): one loop over the row
+        for (int c = 0; c < W; ++c) {
+          const double fx = fxs[c];
+          T[c] += w * ((1 - fy) * ((1 - fx) * v0[c] + fx * v0[c + 1]) + fy * ((1 - fx) * v1[c] + fx * v1[c + 1]));
+        }
+        continue;
+      }
       for (int c0 = 0, gi = 0; c0 < W; c0 += g.step, ++gi) {
         const double t00 = v0[gi], t01 = v0[gi + 1], t10 = v1[gi], t11 = v1[gi + 1];
         const int c1 = std::min(W, c0 + g.step);
