@@ -9,8 +9,8 @@
 # texture and came's SDL. geom and cells know nothing of OpenImageIO or
 # CLI11; OpenImageIO is linked by no library at all: image/ opens
 # libglassgen_image.so (image/oiio/) on the first image read, and writes
-# PNGs on zlib; cairo likewise only by libglassgen_pdf.so (pattern/cairo/),
-# opened on the first PDF. CLI11 is private to app. Included by the top-level CMakeLists.txt and
+# PNGs with its own run-length deflate (image/deflate_rle.h); cairo likewise
+# only by libglassgen_pdf.so (pattern/cairo/), opened on the first PDF. CLI11 is private to app. Included by the top-level CMakeLists.txt and
 # by generator/fuzz/CMakeLists.txt (GLASSGEN_VERSION set by either).
 
 # glassgen_module(NAME [PUBLIC deps...] [PRIVATE deps...] [EXCLUDE files...]):
@@ -58,13 +58,17 @@ set_target_properties(glassgen_image_oiio PROPERTIES OUTPUT_NAME glassgen_image
 add_library(glassgen_hwy_headers INTERFACE)
 target_include_directories(glassgen_hwy_headers INTERFACE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
 
+# PNG layers: libdeflate's CRC-32 and Adler-32 (image/png_file.cpp, image/deflate_rle.cpp).
+if(NOT TARGET PkgConfig::LIBDEFLATE)
+  pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+endif()
 glassgen_module(util PUBLIC Threads::Threads ${CMAKE_DL_LIBS})  # dl: plugins (util/plugin.h)
 glassgen_module(geom PUBLIC glassgen_util PRIVATE CGAL::CGAL)       # exact predicates
 glassgen_module(cells PUBLIC glassgen_geom glassgen_hwy_headers PRIVATE CGAL::CGAL  # verify: CGAL's Delaunay; SIMD kernel
                 EXCLUDE cells/verify.cpp cells/delaunay.cpp)
 target_sources(glassgen_cells PRIVATE $<TARGET_OBJECTS:glassgen_cgal_delaunay>)
 glassgen_module(layout PUBLIC glassgen_cells PRIVATE nlohmann_json::nlohmann_json)
-glassgen_module(image PUBLIC glassgen_util PRIVATE ZLIB::ZLIB ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
+glassgen_module(image PUBLIC glassgen_util PRIVATE PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
 # udn colours' noise distribution is computed once at build time by the
 # same object code (color/udn_noise.cpp, compiled once for both) instead of
 # in every run (color/udn_noise.h).
@@ -115,6 +119,10 @@ endforeach()
 set_source_files_properties(app/options.cpp app/cli.cpp app/window.cpp app/window_writers.cpp
   layout/layout_json_read.cpp pattern/svg.cpp pattern/dxf.cpp pattern/bom.cpp
   pattern/print_plan.cpp pattern/stage.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
+# The per-texel row loops (clamps, float-to-byte) vectorise only when the
+# compiler may assume no floating-point traps (none are enabled): the same
+# results, no fast-math.
+target_compile_options(glassgen_raster PRIVATE -fno-trapping-math)
 # The version, for file headers and --version.
 foreach(m pattern pov app)
   target_compile_definitions(glassgen_${m} PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")
