@@ -103,10 +103,18 @@ void ParallelRows(int threads, int64_t nrows, const std::function<void(int64_t)>
 
 // ---- Topology: every cell's neighbour labels, CCW --------------------------
 
+// A computed cell of a topology row: its label, ring size, and whether each
+// of its vertices surely has exactly 3 cells (Topology::simple).
+struct TopoCell {
+  int64_t label;
+  int32_t n;
+  bool simple;
+};
+
 // Row j of the exact topology by the SIMD kernel (cells/fast_cells.h): the
 // band's columns are one run; the grid's margin of 6 covers the kernel's 3.
 void FastTopologyRow(const Grid& g, const RowBand& band, int64_t j, std::vector<uint8_t>& gens,
-                     std::vector<std::pair<int64_t, int32_t>>& cells) {
+                     std::vector<TopoCell>& cells) {
   int64_t ia = g.i0 - 3, ib = g.i1 + 3;
   while (ia < ib && static_cast<double>(ia) + 2.5 < band.outer_lo) ++ia;
   while (ib > ia && static_cast<double>(ib - 1) - 1.5 > band.outer_hi) --ib;
@@ -118,16 +126,21 @@ void FastTopologyRow(const Grid& g, const RowBand& band, int64_t j, std::vector<
   ComputeRowCells(rows, ib - ia, rc);
   gens.insert(gens.end(), rc.gen.begin(), rc.gen.end());
   cells.reserve(cells.size() + static_cast<size_t>(ib - ia));
-  for (int64_t c = 0; c < ib - ia; ++c)
-    cells.push_back({g.Label(ia + c, j), static_cast<int32_t>(rc.start[static_cast<size_t>(c) + 1] -
-                                                              rc.start[static_cast<size_t>(c)])});
+  size_t next_exact = 0;  // rc.exact_cells is in column order
+  for (int64_t c = 0; c < ib - ia; ++c) {
+    const bool exact = next_exact < rc.exact_cells.size() && rc.exact_cells[next_exact] == c;
+    next_exact += exact;
+    cells.push_back({g.Label(ia + c, j),
+                     static_cast<int32_t>(rc.start[static_cast<size_t>(c) + 1] - rc.start[static_cast<size_t>(c)]),
+                     !exact});
+  }
 }
 
 Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
   auto site = [&](int64_t a, int64_t b) { return g.Offset(a, b); };
   const int64_t r0 = g.j0 - 3, nrows = g.j1 - g.j0 + 6;
   std::vector<std::vector<uint8_t>> rows(static_cast<size_t>(nrows));
-  std::vector<std::vector<std::pair<int64_t, int32_t>>> cells(static_cast<size_t>(nrows));
+  std::vector<std::vector<TopoCell>> cells(static_cast<size_t>(nrows));
   ParallelRows(threads, nrows, [&](int64_t r) {
     const int64_t j = r0 + r;
     const RowBand band = MakeBand(g.clip, g.ymin - 3, g.ymax + 3, j, 3);
@@ -146,21 +159,23 @@ Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
         const int64_t d = l - self, dy = d > 1 ? 1 : d < -1 ? -1 : 0;
         rows[static_cast<size_t>(r)].push_back(PackOffset(static_cast<int>(d - dy * g.gnx), static_cast<int>(dy)));
       }
-      cells[static_cast<size_t>(r)].push_back({self, static_cast<int32_t>(labels.size())});
+      cells[static_cast<size_t>(r)].push_back({self, static_cast<int32_t>(labels.size()), false});
     }
   });
   Topology t(g.gnx);
   t.begin.assign(g.offsets.size(), 0);
   t.count.assign(g.offsets.size(), 0);
+  t.simple.assign(g.offsets.size(), 0);
   size_t total = 0;
   for (auto& row : rows) total += row.size();
   t.gens.reserve(total + Topology::kPad);
   for (size_t r = 0; r < rows.size(); ++r) {
     size_t at = t.gens.size();
-    for (auto [label, n] : cells[r]) {
+    for (const auto [label, n, simple] : cells[r]) {
       t.begin[static_cast<size_t>(label)] = static_cast<int32_t>(at);
       GLASSGEN_CHECK(n < 256);
       t.count[static_cast<size_t>(label)] = static_cast<uint8_t>(n);
+      t.simple[static_cast<size_t>(label)] = simple;
       at += static_cast<size_t>(n);
     }
     t.gens.insert(t.gens.end(), rows[r].begin(), rows[r].end());

@@ -134,6 +134,7 @@ void FinishCell(const SiteRows& rows, int64_t c, LaneFlag flag, const LaneRing& 
   if (flag == kLaneExact || (flag == kLaneDisc && OuterSiteInDisc(rows, c, ring))) {
     ExactCell(rows, c, out);
     ++out.fallback_cells;
+    out.exact_cells.push_back(c);
   } else {
     const double px = rows.row[3][c].x, py = rows.row[3][c].y;
     for (int s = 0; s < ring.n; ++s) {
@@ -149,6 +150,7 @@ void FinishCell(const SiteRows& rows, int64_t c, LaneFlag flag, const LaneRing& 
 void FinishExactCell(const SiteRows& rows, int64_t c, RowCells& out) {
   ExactCell(rows, c, out);
   ++out.fallback_cells;
+  out.exact_cells.push_back(c);
   out.start.push_back(static_cast<uint32_t>(out.gen.size()));
 }
 
@@ -177,6 +179,7 @@ void ComputeRowCells(const SiteRows& rows, int64_t count, RowCells& out) {
   out.vertex.clear();
   out.gen.clear();
   out.fallback_cells = 0;
+  out.exact_cells.clear();
   out.start.reserve(static_cast<size_t>(count) + 1);
   out.start.push_back(0);
   detail::RowCellsSimd(rows, count, out);

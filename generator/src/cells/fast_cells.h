@@ -59,6 +59,10 @@ struct RowCells {
   std::vector<Vec2> vertex;     // left empty when !with_vertices
   std::vector<uint8_t> gen;
   size_t fallback_cells = 0;    // cells that took the scalar path (statistics)
+  // The cells (column c) that took the scalar path, in order. Every other
+  // cell's comparisons were all decided by the filter, so no site is
+  // cocircular with any of its vertices: each vertex has exactly 3 cells.
+  std::vector<int64_t> exact_cells;
   bool with_vertices = true;    // false: topology only (start and gen)
 };
 

@@ -42,6 +42,11 @@ struct Grid {
 struct Topology {
   std::vector<int32_t> begin;   // per grid label
   std::vector<uint8_t> count;   // per grid label; 0: not computed
+  // Per grid label: 1 when the kernel proved that no site is cocircular with
+  // any vertex of the cell (RowCells::exact_cells), so each of its vertices
+  // has exactly 3 cells and needs no walk; 0 for cells of the exact path and
+  // of the other neighbour searches.
+  std::vector<uint8_t> simple;
   std::vector<uint8_t> gens;    // edge k of a cell: the packed offset of the neighbour across it,
                                 // then kPad bytes so any ring can be read 16 bytes at a time
   static constexpr size_t kPad = 16;

@@ -147,6 +147,29 @@ Around WalkVertex(const Topology& t, int64_t p, const uint8_t* ring_p, int n_p, 
   return fallback();
 }
 
+// WalkVertex for a cell whose vertices have exactly 3 cells each
+// (Topology::simple): the owner is the smallest of p, a, b, and only its
+// ring is searched, for the vertex's position there (the walk searched b's
+// ring, then a's). An exact topology is symmetric, so the walk would find
+// the same; where a ring it reads is missing, the walk decides as always.
+Around SimpleVertex(const Topology& t, int64_t p, const uint8_t* ring_p, int n_p, int k) {
+  const Member self{p, 0, 0};
+  const Member a = Step(t, self, ring_p[(k + n_p - 1) % n_p]), b = Step(t, self, ring_p[k]);
+  Around r{{self, a, b}, self, k};
+  Sort3(r.triple);
+  if (p < a.label && p < b.label) return r;
+  const bool by_b = b.label < a.label;
+  const Member& o = by_b ? b : a;
+  int n;
+  const uint8_t* ring = t.Ring(o.label, &n);
+  if (!ring || (!by_b && !t.count[static_cast<size_t>(b.label)])) return WalkVertex(t, p, ring_p, n_p, k);
+  const int q = FindInRing(ring, n, -o.dx, -o.dy);
+  if (q == n) return WalkVertex(t, p, ring_p, n_p, k);
+  // In b's ring the vertex ends b's edge to p; in a's it starts a's edge to p.
+  r.owner = o, r.pos = by_b ? (q + 1 < n ? q + 1 : 0) : q;
+  return r;
+}
+
 // The circumcentre of three sites in the frame of the first one's lattice
 // cell, then moved to window lattice units: a function of the labels only.
 // Offsets are from cell (i, j), the walk's cell.
@@ -230,8 +253,9 @@ void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<Member, 3>>& 
   const bool whole = site.x - kVertexReach >= band.inner_lo && site.x + kVertexReach <= band.inner_hi &&
                      site.y - kVertexReach >= band.y0 && site.y + kVertexReach <= band.y1;
   if (!whole) triples.resize(static_cast<size_t>(n));  // the keys of the clipped ring
+  const bool simple = P.topo.simple[static_cast<size_t>(self)];
   for (int k = 0; k < n; ++k) {
-    Around v = WalkVertex(P.topo, self, ring, n, k);
+    Around v = simple ? SimpleVertex(P.topo, self, ring, n, k) : WalkVertex(P.topo, self, ring, n, k);
     if (v.owner.label != self && !P.Processed(i, j, v.owner.dx, v.owner.dy)) v.owner = {self, 0, 0}, v.pos = k;
     int32_t& slot = P.vid[static_cast<size_t>(P.Slot(self, k))];
     if (v.owner.label == self) {
