@@ -173,14 +173,14 @@ Around SimpleVertex(const Topology& t, int64_t p, const uint8_t* ring_p, int n_p
 // The circumcentre of three sites in the frame of the first one's lattice
 // cell, then moved to window lattice units: a function of the labels only.
 // Offsets are from cell (i, j), the walk's cell.
-Vec2 VoronoiVertex(const Grid& g, const std::array<Member, 3>& s, int64_t i, int64_t j) {
+inline Vec2 VoronoiVertex(const Grid& g, const std::array<Member, 3>& s, int64_t i, int64_t j) {
   const Vec2 p = g.offsets[static_cast<size_t>(s[0].label)];
   auto local = [&](const Member& m) {
     const Vec2 o = g.offsets[static_cast<size_t>(m.label)];
     return Vec2{static_cast<double>(m.dx - s[0].dx) + o.x, static_cast<double>(m.dy - s[0].dy) + o.y};
   };
   const Vec2 a = local(s[1]), b = local(s[2]);
-  const detail::Vertex cc = detail::Circumcentre(a.x - p.x, a.y - p.y, b.x - p.x, b.y - p.y);
+  const Vec2 cc = detail::CircumcentreXY(a.x - p.x, a.y - p.y, b.x - p.x, b.y - p.y);
   return {(p.x + cc.x) + static_cast<double>(i + s[0].dx), (p.y + cc.y) + static_cast<double>(j + s[0].dy)};
 }
 

@@ -59,11 +59,18 @@ struct Vertex {
 };
 constexpr int kVirtual = 1000;
 
-// Circumcentre of p, a, b (a, b given relative to p), relative to p.
-inline Vertex Circumcentre(double ax, double ay, double bx, double by) {
+// Circumcentre of p, a, b (a, b given relative to p), relative to p; the
+// position alone (no conditioning test, whose sqrt the grid's vertex pass
+// does not need), with Circumcentre's arithmetic.
+inline Vec2 CircumcentreXY(double ax, double ay, double bx, double by) {
   const double d = 2 * (ax * by - ay * bx);
   const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
-  return {(by * a2 - ay * b2) / d, (ax * b2 - bx * a2) / d, std::fabs(d) < 1e-6 * std::sqrt(a2 * b2)};
+  return {(by * a2 - ay * b2) / d, (ax * b2 - bx * a2) / d};
+}
+inline Vertex Circumcentre(double ax, double ay, double bx, double by) {
+  const Vec2 c = CircumcentreXY(ax, ay, bx, by);
+  const double d = 2 * (ax * by - ay * bx);
+  return {c.x, c.y, std::fabs(d) < 1e-6 * std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by))};
 }
 
 // Incremental half-plane intersection with exact decisions: generator k and
