@@ -103,18 +103,20 @@ void ParallelRows(int threads, int64_t nrows, const std::function<void(int64_t)>
 
 // ---- Topology: every cell's neighbour labels, CCW --------------------------
 
-// A computed cell of a topology row: its label, ring size, and whether each
-// of its vertices surely has exactly 3 cells (Topology::simple).
-struct TopoCell {
-  int64_t label;
-  int32_t n;
-  bool simple;
-};
+// A computed cell of row `gens`: its ring size, whether each of its vertices
+// surely has exactly 3 cells (Topology::simple), and its ring's offset in
+// the row (made global when the rows are joined). Rows write only their own
+// labels.
+void SetCell(Topology& t, int64_t label, size_t row_offset, size_t n, bool simple) {
+  GLASSGEN_CHECK(n < 256);
+  t.begin[static_cast<size_t>(label)] = static_cast<int32_t>(row_offset);
+  t.count[static_cast<size_t>(label)] = static_cast<uint8_t>(n);
+  t.simple[static_cast<size_t>(label)] = simple;
+}
 
 // Row j of the exact topology by the SIMD kernel (cells/fast_cells.h): the
 // band's columns are one run; the grid's margin of 6 covers the kernel's 3.
-void FastTopologyRow(const Grid& g, const RowBand& band, int64_t j, std::vector<uint8_t>& gens,
-                     std::vector<TopoCell>& cells) {
+void FastTopologyRow(const Grid& g, const RowBand& band, int64_t j, std::vector<uint8_t>& gens, Topology& t) {
   int64_t ia = g.i0 - 3, ib = g.i1 + 3;
   while (ia < ib && static_cast<double>(ia) + 2.5 < band.outer_lo) ++ia;
   while (ib > ia && static_cast<double>(ib - 1) - 1.5 > band.outer_hi) --ib;
@@ -124,64 +126,65 @@ void FastTopologyRow(const Grid& g, const RowBand& band, int64_t j, std::vector<
   thread_local RowCells rc;
   rc.with_vertices = false;  // positions come from the canonical triples below
   ComputeRowCells(rows, ib - ia, rc);
-  gens.insert(gens.end(), rc.gen.begin(), rc.gen.end());
-  cells.reserve(cells.size() + static_cast<size_t>(ib - ia));
+  gens.assign(rc.gen.begin(), rc.gen.end());
   size_t next_exact = 0;  // rc.exact_cells is in column order
   for (int64_t c = 0; c < ib - ia; ++c) {
     const bool exact = next_exact < rc.exact_cells.size() && rc.exact_cells[next_exact] == c;
     next_exact += exact;
-    cells.push_back({g.Label(ia + c, j),
-                     static_cast<int32_t>(rc.start[static_cast<size_t>(c) + 1] - rc.start[static_cast<size_t>(c)]),
-                     !exact});
+    const size_t at = rc.start[static_cast<size_t>(c)], n = rc.start[static_cast<size_t>(c) + 1] - at;
+    SetCell(t, g.Label(ia + c, j), at, n, !exact);
   }
 }
 
-Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
+// Row j by one of the other neighbour searches (3x3 neighbours: one row and
+// column at most).
+void SearchTopologyRow(const Grid& g, const RowBand& band, int64_t j, NeighborSearch search,
+                       std::vector<uint8_t>& gens, Topology& t) {
   auto site = [&](int64_t a, int64_t b) { return g.Offset(a, b); };
-  const int64_t r0 = g.j0 - 3, nrows = g.j1 - g.j0 + 6;
-  std::vector<std::vector<uint8_t>> rows(static_cast<size_t>(nrows));
-  std::vector<std::vector<TopoCell>> cells(static_cast<size_t>(nrows));
-  ParallelRows(threads, nrows, [&](int64_t r) {
-    const int64_t j = r0 + r;
-    const RowBand band = MakeBand(g.clip, g.ymin - 3, g.ymax + 3, j, 3);
-    if (!(band.outer_lo <= band.outer_hi)) return;
-    if (search == NeighborSearch::Exact) return FastTopologyRow(g, band, j, rows[static_cast<size_t>(r)],
-                                                                cells[static_cast<size_t>(r)]);
-    detail::CellBuilder b({0, 0});
-    std::vector<int32_t> labels;
-    for (int64_t i = g.i0 - 3; i < g.i1 + 3; ++i) {
-      if (static_cast<double>(i) + 2.5 < band.outer_lo || static_cast<double>(i) - 1.5 > band.outer_hi) continue;
-      detail::BuildCell(site, i, j, search, b);
-      labels.clear();
-      b.ExportLabels(labels, i, j, g.g0i, g.g0j, g.gnx);
-      const int64_t self = g.Label(i, j);
-      for (int32_t l : labels) {  // 3x3 neighbours: one row and column at most
-        const int64_t d = l - self, dy = d > 1 ? 1 : d < -1 ? -1 : 0;
-        rows[static_cast<size_t>(r)].push_back(PackOffset(static_cast<int>(d - dy * g.gnx), static_cast<int>(dy)));
-      }
-      cells[static_cast<size_t>(r)].push_back({self, static_cast<int32_t>(labels.size()), false});
+  detail::CellBuilder b({0, 0});
+  std::vector<int32_t> labels;
+  for (int64_t i = g.i0 - 3; i < g.i1 + 3; ++i) {
+    if (static_cast<double>(i) + 2.5 < band.outer_lo || static_cast<double>(i) - 1.5 > band.outer_hi) continue;
+    detail::BuildCell(site, i, j, search, b);
+    labels.clear();
+    b.ExportLabels(labels, i, j, g.g0i, g.g0j, g.gnx);
+    const int64_t self = g.Label(i, j);
+    SetCell(t, self, gens.size(), labels.size(), false);
+    for (int32_t l : labels) {
+      const int64_t d = l - self, dy = d > 1 ? 1 : d < -1 ? -1 : 0;
+      gens.push_back(PackOffset(static_cast<int>(d - dy * g.gnx), static_cast<int>(dy)));
     }
-  });
+  }
+}
+
+// Rows in parallel, each into its own buffer, then joined in row order (ring
+// offsets made global), also in parallel.
+Topology ComputeTopology(const Grid& g, NeighborSearch search, int threads) {
+  const int64_t r0 = g.j0 - 3, nrows = g.j1 - g.j0 + 6;
   Topology t(g.gnx);
   t.begin.assign(g.offsets.size(), 0);
   t.count.assign(g.offsets.size(), 0);
   t.simple.assign(g.offsets.size(), 0);
-  size_t total = 0;
-  for (auto& row : rows) total += row.size();
-  t.gens.reserve(total + Topology::kPad);
-  for (size_t r = 0; r < rows.size(); ++r) {
-    size_t at = t.gens.size();
-    for (const auto [label, n, simple] : cells[r]) {
-      t.begin[static_cast<size_t>(label)] = static_cast<int32_t>(at);
-      GLASSGEN_CHECK(n < 256);
-      t.count[static_cast<size_t>(label)] = static_cast<uint8_t>(n);
-      t.simple[static_cast<size_t>(label)] = simple;
-      at += static_cast<size_t>(n);
-    }
-    t.gens.insert(t.gens.end(), rows[r].begin(), rows[r].end());
-    Release(rows[r]);
-  }
-  t.gens.resize(total + Topology::kPad, 0);
+  std::vector<std::vector<uint8_t>> rows(static_cast<size_t>(nrows));
+  ParallelRows(threads, nrows, [&](int64_t r) {
+    const int64_t j = r0 + r;
+    const RowBand band = MakeBand(g.clip, g.ymin - 3, g.ymax + 3, j, 3);
+    if (!(band.outer_lo <= band.outer_hi)) return;
+    if (search == NeighborSearch::Exact) return FastTopologyRow(g, band, j, rows[static_cast<size_t>(r)], t);
+    SearchTopologyRow(g, band, j, search, rows[static_cast<size_t>(r)], t);
+  });
+  std::vector<size_t> base(rows.size() + 1, 0);
+  for (size_t r = 0; r < rows.size(); ++r) base[r + 1] = base[r] + rows[r].size();
+  GLASSGEN_CHECK(base.back() < INT32_MAX);
+  t.gens.resize(base.back() + Topology::kPad, 0);
+  ParallelRows(threads, nrows, [&](int64_t r) {
+    std::vector<uint8_t>& row = rows[static_cast<size_t>(r)];
+    std::copy(row.begin(), row.end(), t.gens.begin() + static_cast<std::ptrdiff_t>(base[static_cast<size_t>(r)]));
+    Release(row);
+    const size_t first = static_cast<size_t>(g.Label(g.g0i, r0 + r));
+    for (size_t label = first; label < first + static_cast<size_t>(g.gnx); ++label)
+      if (t.count[label]) t.begin[label] += static_cast<int32_t>(base[static_cast<size_t>(r)]);
+  });
   return t;
 }
 
