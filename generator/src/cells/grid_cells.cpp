@@ -337,7 +337,7 @@ void WriteCells(const Pass& P, int64_t r, const std::vector<int32_t>& cell_of, i
     const Vec2 off = g.Offset(i, j);
     s.sites[static_cast<size_t>(cell)] = {(static_cast<double>(i) + off.x) * to_mm.x,
                                           (static_cast<double>(j) + off.y) * to_mm.y};
-    s.index[static_cast<size_t>(cell)] = {i, j};
+    s.index[static_cast<size_t>(cell)] = {static_cast<int32_t>(i), static_cast<int32_t>(j)};
   };
   for (const Emit& e : row.cells) {
     if (e.whole()) {

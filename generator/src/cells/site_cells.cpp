@@ -70,7 +70,7 @@ Layout ComputeSiteCells(const Outline& outline, const std::vector<Vec2>& sites) 
     ClipConvex(poly, outline.polygon, -1, eps);
     const size_t m = poly.vertices.size();
     if (m < 3) continue;
-    builder.BeginCell(static_cast<int64_t>(k), sites[k], {static_cast<int64_t>(k), 0});
+    builder.BeginCell(static_cast<int64_t>(k), sites[k], {static_cast<int32_t>(k), 0});
     for (size_t v = 0; v < m; ++v) {
       const int64_t prev = poly.labels[(v + m - 1) % m], next = poly.labels[v];
       Vec2 pos = poly.vertices[v];

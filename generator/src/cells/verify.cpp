@@ -98,8 +98,8 @@ std::vector<ReferenceCell> ComputeCellsCgal(const Outline& outline, const Lattic
     if (!has[k]) continue;
     const LabeledPolygon& p = raw[k];
     ReferenceCell c;
-    c.index.i = static_cast<int64_t>(k % static_cast<size_t>(gw)) - m;
-    c.index.j = static_cast<int64_t>(k / static_cast<size_t>(gw)) - m;
+    c.index.i = static_cast<int32_t>(static_cast<int64_t>(k % static_cast<size_t>(gw)) - m);
+    c.index.j = static_cast<int32_t>(static_cast<int64_t>(k / static_cast<size_t>(gw)) - m);
     for (size_t e = 0; e < p.vertices.size(); ++e) {
       c.polygon.push_back(lattice.ToMm(p.vertices[e]));
       const int nb = p.labels[e] >= 0 ? id_of[static_cast<size_t>(p.labels[e])] : kBorder;

@@ -39,8 +39,10 @@ void Release(std::vector<T>& v) {
 
 // Lattice index of a grid site, window-relative (absolute = origin + i).
 // General (non-grid) sites store their index in the caller's list as {k, 0}.
+// 32 bits: a window holds at most --max-cells (2e7) cells, and this array is
+// part of every layout's memory.
 struct CellIndex {
-  int64_t i = 0, j = 0;
+  int32_t i = 0, j = 0;
 };
 
 class Subdivision;

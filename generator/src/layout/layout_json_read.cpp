@@ -102,7 +102,10 @@ Subdivision ReadCells(const nlohmann::json& j, const Lattice& lattice, const std
     const int64_t ai = jc.at("lattice").at(0).get<int64_t>(), aj = jc.at("lattice").at(1).get<int64_t>();
     if (ai > kMaxIndex || ai < -kMaxIndex || aj > kMaxIndex || aj < -kMaxIndex)
       throw InputError(CellError(path, id, "lattice index out of range"));
-    s.index.push_back({ai - lattice.origin_i, aj - lattice.origin_j});
+    const int64_t ri = ai - lattice.origin_i, rj = aj - lattice.origin_j;  // window-relative: CellIndex's 32 bits
+    if (ri > INT32_MAX || ri < INT32_MIN || rj > INT32_MAX || rj < INT32_MIN)
+      throw InputError(CellError(path, id, "lattice index out of range"));
+    s.index.push_back({static_cast<int32_t>(ri), static_cast<int32_t>(rj)});
     const Vec2 site{jc.at("site").at(0).get<double>(), jc.at("site").at(1).get<double>()};
     if (!Finite(site)) throw InputError(CellError(path, id, "non-finite site"));
     s.sites.push_back(site);
