@@ -42,7 +42,9 @@ struct Grid {
 struct Topology {
   std::vector<int32_t> begin;   // per grid label
   std::vector<uint8_t> count;   // per grid label; 0: not computed
-  std::vector<uint8_t> gens;    // edge k of a cell: the packed offset of the neighbour across it
+  std::vector<uint8_t> gens;    // edge k of a cell: the packed offset of the neighbour across it,
+                                // then kPad bytes so any ring can be read 16 bytes at a time
+  static constexpr size_t kPad = 16;
   int64_t delta[49] = {};       // packed offset -> label difference (dy * gnx + dx)
   explicit Topology(int64_t gnx = 0) {
     for (int g = 0; g < 49; ++g) delta[g] = (g / 7 - 3) * gnx + (g % 7 - 3);
@@ -54,6 +56,24 @@ struct Topology {
   }
   int64_t Label(int64_t self, uint8_t g) const { return self + delta[g]; }
 };
+
+// ---- Clipping with named vertices (grid_clip.cpp) ---------------------------
+
+constexpr int64_t kNoSlot = INT64_MIN;
+
+struct KeyedVertex {
+  Vec2 pos;       // window lattice units
+  VertexKey key;
+  int64_t label;  // across the edge to the next vertex: a grid label or an outline edge (< 0)
+  // A Voronoi vertex: its topology slot (Topology::gens index of the cell's
+  // ring position); a clip vertex or corner: kNoSlot, then -1 - its id.
+  int64_t slot;
+};
+using KeyedPolygon = std::vector<KeyedVertex>;
+
+// ClipHalfPlane (geom/geometry.h) for a cell `self` whose vertices carry
+// keys, against outline edge k of g.clip; `out` is scratch.
+void ClipKeyed(KeyedPolygon& poly, KeyedPolygon& out, int64_t self, const Grid& g, int k);
 
 // The window's cells (rows [j0, j1), columns [i0, i1) that reach the
 // outline) clipped to g.clip, as a Subdivision in mm. Each Voronoi vertex is

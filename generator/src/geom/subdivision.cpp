@@ -10,17 +10,6 @@ namespace glassgen {
 
 // ---- CellView ---------------------------------------------------------------
 
-CellView::CellView(const Subdivision& s, int id)
-    : s_(&s), id_(id), begin_(s.ring_begin[static_cast<size_t>(id)]),
-      n_(s.ring_begin[static_cast<size_t>(id) + 1] - begin_) {}
-int CellView::vertex_id(int k) const { return s_->ring[static_cast<size_t>(begin_ + k)]; }
-Vec2 CellView::vertex(int k) const { return s_->vertices[static_cast<size_t>(vertex_id(k))]; }
-int CellView::across(int k) const { return s_->across[static_cast<size_t>(begin_ + k)]; }
-int CellView::twin(int k) const { return s_->twin[static_cast<size_t>(begin_ + k)]; }
-Vec2 CellView::site() const { return s_->sites[static_cast<size_t>(id_)]; }
-CellIndex CellView::index() const { return s_->index[static_cast<size_t>(id_)]; }
-double CellView::area() const { return s_->areas[static_cast<size_t>(id_)]; }
-
 Polygon CellView::polygon() const {
   Polygon p(static_cast<size_t>(n_));
   for (int k = 0; k < n_; ++k) p[static_cast<size_t>(k)] = vertex(k);
@@ -215,19 +204,19 @@ Subdivision SubdivisionBuilder::Finish(const SubdivisionOptions& opt) && {
   const LabelIndex lookup(labels_);
   std::vector<size_t> first_corner;
   std::vector<int> vid = detail::DedupByKey(labels_, begin_, keys_, lookup, &first_corner);
-  keys_ = {};  // the keys have done their work: free them before the next arrays
+  Release(keys_);  // the keys have done their work: free them before the next arrays
   Subdivision s;
   s.vertices.resize(first_corner.size());
   for (size_t v = 0; v < s.vertices.size(); ++v) s.vertices[v] = pos_[first_corner[v]];
-  pos_ = {}, first_corner = {};
+  Release(pos_), Release(first_corner);
   s.ring.assign(vid.begin(), vid.end());
-  vid = {};
+  Release(vid);
   s.across.reserve(across_.size());
   for (int64_t l : across_) {
     const int d = l < 0 ? -1 : lookup.Find(l);
     s.across.push_back(d < 0 ? kBorder : d);
   }
-  across_ = {};
+  Release(across_);
   s.ring_begin.assign(begin_.begin(), begin_.end());
   s.sites.reserve(sites_.size());
   for (Vec2 p : sites_) s.sites.push_back({p.x * opt.to_mm.x, p.y * opt.to_mm.y});
