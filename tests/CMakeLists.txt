@@ -65,6 +65,9 @@ set(image_support_test_LIBS "")  # tests/support alone
 # of CPU to start a test binary) would cost 50x the rows themselves. gtest
 # still names each failing row; `bin/bad_input_test --gtest_filter=...` runs one.
 set(bad_input_test_GROUPED "Table/BadInput.*")
+# The four DXF cases share one glassgen run each and one python per reader
+# (SetUpTestSuite): as separate processes each would import ezdxf twice.
+set(dxf_test_GROUPED "Versions/DxfReaders.*")
 
 function(glassgen_discover name label filter)
   set(cost ${GLASSGEN_COST_${label}})

@@ -48,11 +48,13 @@ struct Config {
 // gtest prints a parameter with PrintTo in failure messages (not its bytes).
 void PrintTo(const Config& c, std::ostream* os) { *os << c.name; }
 
-// Thumbnail-sized windows that still exercise every outline and the lead.
+// Thumbnail-sized windows that still exercise every outline and the lead;
+// rect and rose_origin have cells large enough for --fix-small auto to nudge
+// (dozens of sites move), the nudge being most of each run's CPU time.
 const Config kConfigs[] = {
-    {"rect", {"--size", "300x420", "--cell", "30", "--seed", "7"}},
+    {"rect", {"--size", "240x300", "--cell", "30", "--seed", "7"}},
     {"arch_jitter", {"--outline", "arch", "--size", "240x480", "--cell", "25", "--jitter", "0.7", "--seed", "3"}},
-    {"rose_origin", {"--outline", "rose", "--size", "300", "--cell", "28", "--origin", "123456789,-987654321"}},
+    {"rose_origin", {"--outline", "rose", "--size", "220", "--cell", "28", "--origin", "123456789,-987654321"}},
     {"lancet_nolead", {"--outline", "lancet", "--size", "200x500", "--cell", "22", "--came", "0"}},
 };
 

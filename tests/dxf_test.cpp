@@ -6,7 +6,12 @@
 // ezdxf 1.4 from PyPI in build/venv (`make test` installs it).
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <iterator>
 #include <map>
+#include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -34,34 +39,85 @@ std::vector<std::string> Readers() {
   return r;
 }
 
-// Runs `python script args...`; stdout (and stderr) into *out, returns the exit status.
-int Python(const std::string& python, const std::vector<std::string>& args, std::string* out) {
-  std::vector<std::string> argv = {python};
-  argv.insert(argv.end(), args.begin(), args.end());
-  glassgen_test::RunOptions o;
-  o.merge_stderr = true;
-  auto r = glassgen_test::Run(argv, o);
-  *out += r.out;
-  return r.code;
-}
-
 struct Case {
   const char* version;  // --dxf-version
   const char* layers;   // --dxf-layers
 };
 // gtest prints a parameter with PrintTo in failure messages (not its bytes).
 void PrintTo(const Case& c, std::ostream* os) { *os << "--dxf-version " << c.version << " --dxf-layers " << c.layers; }
+const Case kCases[] = {{"2000", "cut"}, {"2000", "glass"}, {"r12", "cut"}, {"r12", "glass"}};
 
-class DxfReaders : public ::testing::TestWithParam<Case> {};
+size_t CaseIndex(const Case& c) {
+  size_t k = 0;
+  while (k + 1 < std::size(kCases) && !(std::string(kCases[k].version) == c.version &&
+                                          std::string(kCases[k].layers) == c.layers))
+    ++k;
+  return k;
+}
+std::string CaseDir(const std::string& root, const Case& c) { return root + "/" + c.version + "_" + c.layers; }
+
+// What the suite shares: every case's window, written once, and every
+// reader's audit of all four files from one python run per reader
+// (importing ezdxf is most of a reader's CPU time). The suite runs as one
+// ctest test (tests/CMakeLists.txt: dxf_test_GROUPED).
+struct Audits {
+  std::string root;                 // CaseDir(root, case)/Pane.{dxf,json}
+  std::vector<std::string> errors;  // a glassgen run or a reader that failed
+  std::map<std::string, std::vector<std::string>> lines;  // reader -> one JSON line per case
+};
+
+Audits RunAll() {
+  Audits a;
+  a.root = glassgen_test::ScratchDir("dxf");
+  std::vector<glassgen_test::Child> runs;
+  for (const Case& c : kCases) {
+    const std::string dir = CaseDir(a.root, c);
+    mkdir(dir.c_str(), 0755);
+    runs.push_back(glassgen_test::Spawn(
+        glassgen_test::GlassgenArgv({"window", "--name", "Pane", "--size", "300x400", "--cell", "40", "--jitter", "1",
+                                     "--seed", "4", "--came-style", "none", "--formats", "dxf,json", "--dxf-version",
+                                     c.version, "--dxf-layers", c.layers}),
+        {dir, 60}));
+  }
+  std::vector<std::string> args = {std::string(GLASSGEN_SOURCE_DIR) + "/tests/tools/dxf_audit.py"};
+  for (size_t k = 0; k < runs.size(); ++k) {
+    auto r = glassgen_test::Wait(runs[k], 60);
+    if (r.code != 0) a.errors.push_back("glassgen (" + CaseDir(a.root, kCases[k]) + "): " + r.err);
+    args.push_back(CaseDir(a.root, kCases[k]) + "/Pane.dxf");
+  }
+  for (const std::string& py : Readers()) {
+    std::vector<std::string> argv = {py};
+    argv.insert(argv.end(), args.begin(), args.end());
+    glassgen_test::RunOptions o;
+    o.merge_stderr = true;
+    auto r = glassgen_test::Run(argv, o);
+    std::vector<std::string> lines;
+    std::stringstream ss(r.out);
+    for (std::string line; std::getline(ss, line);) lines.push_back(line);
+    if (r.code != 0 || lines.size() != std::size(kCases))
+      a.errors.push_back(py + " (exit " + std::to_string(r.code) + "): " + r.out);
+    a.lines[py] = lines;
+  }
+  return a;
+}
+
+class DxfReaders : public ::testing::TestWithParam<Case> {
+ protected:
+  static void SetUpTestSuite() { audits_ = std::make_unique<Audits>(RunAll()); }
+  static void TearDownTestSuite() {  // kept for inspection when a case failed
+    const auto* suite = ::testing::UnitTest::GetInstance()->current_test_suite();
+    if (suite && !suite->Failed()) glassgen_test::RemoveTree(audits_->root);
+    audits_.reset();
+  }
+  static std::unique_ptr<Audits> audits_;  // NOLINT: gtest's suite-wide state (set up once, read by the cases)
+};
+std::unique_ptr<Audits> DxfReaders::audits_;
 
 TEST_P(DxfReaders, AuditCleanAndPolygonsReadBack) {
   const Case c = GetParam();
-  const std::string dir = glassgen_test::ScratchDir("dxf");
-  ASSERT_FALSE(dir.empty());
-  auto run = glassgen_test::Glassgen({"window", "--name", "Pane", "--size", "300x400", "--cell", "40",
-                                 "--jitter", "1", "--seed", "4", "--came-style", "none", "--formats", "dxf,json",
-                                 "--dxf-version", c.version, "--dxf-layers", c.layers}, {dir, 60});
-  ASSERT_EQ(run.code, 0) << run.err;
+  const Audits& a = *audits_;
+  ASSERT_TRUE(a.errors.empty()) << a.errors.front();
+  const std::string dir = CaseDir(a.root, c);
   auto layout = nlohmann::json::parse(Slurp(dir + "/Pane.json"));
   // Expected: cut templates per layer in numbering order, and all numbers.
   std::map<int, std::pair<std::string, Poly>> by_number;
@@ -79,10 +135,7 @@ TEST_P(DxfReaders, AuditCleanAndPolygonsReadBack) {
 
   for (const std::string& py : Readers()) {
     SCOPED_TRACE(py);
-    std::string out;
-    ASSERT_EQ(Python(py, {std::string(GLASSGEN_SOURCE_DIR) + "/tests/tools/dxf_audit.py", dir + "/Pane.dxf"}, &out), 0)
-        << out;
-    auto j = nlohmann::json::parse(out);
+    auto j = nlohmann::json::parse(a.lines.at(py).at(CaseIndex(c)));
     SCOPED_TRACE("ezdxf " + j["ezdxf"].get<std::string>());
     const bool r12 = std::string(c.version) == "r12";
     EXPECT_EQ(j["version"], r12 ? "AC1009" : "AC1015");
@@ -114,12 +167,10 @@ TEST_P(DxfReaders, AuditCleanAndPolygonsReadBack) {
     EXPECT_EQ(j["layers"]["NUMBERS"]["texts"][0], "1");
   }
   if (Readers().size() < 2) GTEST_SKIP() << "ezdxf 1.4 not in " << BuildDir() << "/venv (make test installs it)";
-  glassgen_test::RemoveTree(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Versions, DxfReaders,
-                         ::testing::Values(Case{"2000", "cut"}, Case{"2000", "glass"}, Case{"r12", "cut"},
-                                           Case{"r12", "glass"}),
+                         ::testing::ValuesIn(kCases),
                          [](const auto& info) {
                            return std::string(info.param.version == std::string("r12") ? "R12" : "R2000") + "_" +
                                   info.param.layers;
