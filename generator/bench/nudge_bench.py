@@ -5,7 +5,7 @@ line counts them) before (--fix-small none) and after (--fix-small nudge) on
 jittered windows of 50 mm cells, jitters 0.5, 0.75, 1, several seeds; the
 largest and mean site move (mm); the nudge's process CPU time (user + sys,
 /usr/bin/time) over the same run without it; and `glassgen verify` on every
-nudged layout. QUICK: one 600x900 window (216 pieces) per jitter.
+nudged layout. QUICK: one 400x600 window (~100 pieces) per jitter.
 """
 import json
 import os
@@ -46,7 +46,7 @@ def _verify(ctx, work):
 def section(args, H, ctx):
     """Returns the markdown section; puts the table into H["nudge"]."""
     say, table = ctx["say"], ctx["table"]
-    sizes, seeds = (["600x900"], [1]) if args.quick else (["600x900", "1500x1500"], [1, 2, 3])
+    sizes, seeds = (["400x600"], [1]) if args.quick else (["600x900", "1500x1500"], [1, 2, 3])
     work = os.path.join(args.out, "work", "nudge")
     say("bench: --fix-small nudge (jitters %s, sizes %s, seeds %s)" % (JITTERS, sizes, seeds))
     rows = []

@@ -110,7 +110,7 @@ def run(args):
     work = os.path.join(args.out, "work", "photo")
     bin_ = os.path.join(args.build, "bin", "glassgen")
     photos = ["astronaut"] if args.quick else list(PHOTOS)
-    counts = [300] if args.quick else [300, 1000, 3000]
+    counts = [150] if args.quick else [300, 1000, 3000]
     rows = []
     for name in photos:
         img = PHOTOS[name]()[..., :3]

@@ -97,7 +97,7 @@ def sections(A, H, run, timed, povray, glassgen_run, table, gnuplot, write_dat, 
     work = os.path.join(A.out, "work", "render")
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    rw, rh = (96, 72) if A.quick else (640, 480)
+    rw, rh = (64, 48) if A.quick else (640, 480)
     P = max(1, round(frac * rw))
     ks = [2, 8] if A.quick else [0.5, 1, 2, 4, 8]  # QUICK: the default and one finer map, still a line per plot
     interps = [0] if A.quick else [0, 2, 3, 4]
@@ -205,7 +205,7 @@ def section_quality(A, H, run, povray, glassgen_run, table, gnuplot, write_dat, 
     qdir = os.path.join(A.root, "scenes", "quality")
     if not all(os.path.exists(os.path.join(qdir, q + ".ini")) for q in ("draft", "preview", "final")):
         return "## 3. Antialiasing and quality presets\n\nnot measured: scenes/quality/{draft,preview,final}.ini missing.\n\n"
-    rw, rh = (64, 48) if A.quick else (320, 240)
+    rw, rh = (48, 36) if A.quick else (320, 240)
     P = max(1, round(0.6 * rw))
     d = os.path.join(work, "quality")
     os.makedirs(d, exist_ok=True)
