@@ -25,21 +25,9 @@ constexpr double kMmPerPt = 25.4 / 72;
 const char* kPane = "window --name Pane --size 300x400 --cell 50 --seed 4 --came-style none";
 const char* kLancet = "window --name Lancet --outline lancet --size 400x1200 --cell 50 --seed 2 --came-style none";
 
-std::vector<std::string> Words(const std::string& s) {
-  std::vector<std::string> w;
-  std::string cur;
-  for (char c : s) {
-    if (c == ' ') {
-      if (!cur.empty()) w.push_back(cur), cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) w.push_back(cur);
-  return w;
+glassgen_test::RunResult RunGlassgen(const std::string& args) {
+  return glassgen_test::Glassgen(glassgen_test::Words(args));
 }
-
-glassgen_test::RunResult RunGlassgen(const std::string& args) { return glassgen_test::Glassgen(Words(args)); }
 
 std::string Out(const std::string& cmd) {
   glassgen_test::RunOptions o;

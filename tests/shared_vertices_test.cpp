@@ -4,22 +4,12 @@
 // and no point that appears with two bit patterns.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
+#include <cctype>
 #include <string>
-#include <sys/wait.h>
+
+#include "support/support.h"
 
 namespace {
-
-int RunCmd(const std::string& cmd, std::string* out) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[4096];
-  size_t n;
-  out->clear();
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out->append(buf, n);
-  const int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 struct Case {
   const char* name;
@@ -50,16 +40,18 @@ class SharedVertices : public ::testing::TestWithParam<Case> {};
 
 TEST_P(SharedVertices, OneBitPatternPerPointAndRingsMatchPolygons) {
   const Case& c = GetParam();
-  char tmpl[] = "/tmp/glassgen-shared-XXXXXX";
-  ASSERT_NE(mkdtemp(tmpl), nullptr);
-  const std::string dir = tmpl;
-  std::string out;
-  ASSERT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " window -q --came 0 --formats json --name T --out " + dir + " " + c.args, &out), 0)
-      << c.name << ": " << out;
-  EXPECT_EQ(RunCmd("python3 " GLASSGEN_SOURCE_DIR "/tests/tools/shared_vertices.py " + dir + "/T.json", &out), 0)
-      << c.name << ": " << out;
-  EXPECT_NE(out.find(" 0 problems"), std::string::npos) << out;
-  std::system(("rm -rf " + dir).c_str());
+  glassgen_test::Scratch dir("shared");
+  glassgen_test::RunOptions o;
+  o.merge_stderr = true;
+  const std::string args = "window -q --came 0 --formats json --name T --out " + dir.path() + " " + c.args;
+  auto run = glassgen_test::Glassgen(glassgen_test::Words(args), o);
+  ASSERT_EQ(run.code, 0) << c.name << ": " << run.out;
+  // Debian's python3 (the test packages): a version manager's `python3` shim
+  // on PATH costs ten times the script's own start-up.
+  const std::string script = GLASSGEN_SOURCE_DIR "/tests/tools/shared_vertices.py";
+  auto check = glassgen_test::Run({"/usr/bin/python3", script, dir / "T.json"}, o);
+  EXPECT_EQ(check.code, 0) << c.name << ": " << check.out;
+  EXPECT_NE(check.out.find(" 0 problems"), std::string::npos) << check.out;
 }
 
 INSTANTIATE_TEST_SUITE_P(HardCases, SharedVertices, ::testing::ValuesIn(kCases),

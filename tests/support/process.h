@@ -48,6 +48,9 @@ RunResult Shell(const std::string& script, RunOptions o = {});
 // renders side by side cost the CPU of one after the other but not the wait.
 std::vector<RunResult> ShellAll(const std::vector<std::string>& scripts, RunOptions o = {});
 
+// "a  b c" -> {"a", "b", "c"}: an argument list written as one string
+// (split at spaces only; no quoting).
+std::vector<std::string> Words(const std::string& s);
 // `s` single-quoted for a shell command line (any characters).
 std::string Quote(const std::string& s);
 // "glassgen 'a' 'b'": a command line for failure messages.
