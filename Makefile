@@ -6,6 +6,10 @@
 
 SHELL      := /bin/bash
 JOBS       ?= $(shell nproc)
+# `make test` runs twice as many tests as cores: every POV-Ray process spends
+# ~0.7 s of wall time on its own timers whatever the render's size (the
+# suite starts ~130 of them), and a core would idle beside each.
+TEST_JOBS  ?= $(shell echo $$(( 2 * $(JOBS) )))
 SANITIZE   ?=
 BUILD      ?= $(if $(SANITIZE),build-san,build)
 BIN        := $(BUILD)/bin/glassgen
@@ -101,7 +105,7 @@ $(BUILD)/venv/.ezdxf: Makefile | deps-test
 	touch $@
 
 test: build $(BUILD)/venv/.ezdxf
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(TEST_JOBS)
 
 # One render per scene and quality: BUILD/renders/SCENE_QUALITY.png.
 scene: build-glassgen
