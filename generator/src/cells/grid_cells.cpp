@@ -12,7 +12,9 @@
 //     no position; the others are positioned and clipped (keyed vertices).
 //  2. (serial) clip vertices and outline corners get ids by key, in cell order.
 //  3. owned ids become global, positions go into the one vertex array.
-//  4. rings and across labels are written into the flat arrays.
+//  4. per-cell arrays and across labels are written (topology, sites),
+//     what only they read is freed, then the rings (vertex table): the peak
+//     holds one step's scratch.
 // FinishRings (geom/subdivision.h) then merges, drops and renumbers exactly
 // as the builder does, so the result is the builder's, byte for byte.
 #include <algorithm>
@@ -22,7 +24,11 @@
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
+#include "cells/fast_cells.h"
 #include "cells/grid.h"
 #include "cells/local_cell.h"
 #include "util/error.h"
@@ -36,6 +42,12 @@ namespace {
 // whole lattice cell and its site); 1.5 leaves room for rounding.
 constexpr double kVertexReach = 1.5;
 
+// A cell near the walk's cell p: its label and lattice offset from p.
+struct Member {
+  int64_t label;
+  int dx, dy;
+};
+
 // Vertex k of cell p, between its edges to ring[k - 1] (a) and ring[k] (b):
 // the three smallest labels of the cells round it (for four or more
 // cocircular sites the walk goes round all of them) and the cell with the
@@ -43,163 +55,110 @@ constexpr double kVertexReach = 1.5;
 // walk leaves the computed cells (vertices far outside the window): {p, a, b}
 // and p itself.
 struct Around {
-  std::array<int64_t, 3> triple;
-  int64_t owner;
+  std::array<Member, 3> triple;
+  Member owner;
   int pos;
 };
 
-// Three labels in increasing order (a sorting network: std::sort's set-up
-// costs more than the sort here, once per vertex of every cell).
-inline void Sort3(std::array<int64_t, 3>& t) {
-  if (t[0] > t[1]) std::swap(t[0], t[1]);
-  if (t[1] > t[2]) std::swap(t[1], t[2]);
-  if (t[0] > t[1]) std::swap(t[0], t[1]);
+// Three members in increasing label order (a sorting network: std::sort's
+// set-up costs more than the sort here, once per vertex of every cell).
+inline void Sort3(std::array<Member, 3>& t) {
+  auto order = [](Member& x, Member& y) {
+    if (x.label > y.label) std::swap(x, y);
+  };
+  order(t[0], t[1]);
+  order(t[1], t[2]);
+  order(t[0], t[1]);
+}
+
+// UnpackOffset as a table: the walk steps once or twice per vertex, and the
+// division by 7 showed in its profile.
+struct OffsetTable {
+  int8_t dx[49], dy[49];
+};
+constexpr OffsetTable MakeOffsetTable() {
+  OffsetTable t{};
+  for (int g = 0; g < 49; ++g) t.dx[g] = static_cast<int8_t>(g % 7 - 3), t.dy[g] = static_cast<int8_t>(g / 7 - 3);
+  return t;
+}
+constexpr OffsetTable kOffsets = MakeOffsetTable();
+
+// The neighbour of x at packed offset g.
+inline Member Step(const Topology& t, const Member& x, uint8_t g) {
+  return {t.Label(x.label, g), x.dx + kOffsets.dx[g], x.dy + kOffsets.dy[g]};
+}
+
+// Position of the neighbour at offset (dx, dy) in a ring of n packed
+// offsets, or n. Sixteen bytes at once (Topology::gens is padded for it):
+// the hit's position is random, so a scan's early exit mispredicts.
+inline int FindInRing(const uint8_t* ring, int n, int dx, int dy) {
+  if (dx < -3 || dx > 3 || dy < -3 || dy > 3) return n;
+  const uint8_t g = PackOffset(dx, dy);
+#ifdef __SSE2__  // every x86-64
+  if (n <= 16) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ring));
+    const unsigned m = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_set1_epi8(static_cast<char>(g))))) &
+                       ((1u << n) - 1);
+    return m ? __builtin_ctz(m) : n;
+  }
+#endif
+  int q = 0;
+  while (q < n && ring[q] != g) ++q;
+  return q;
 }
 
 // In x's ring the vertex is the end of x's edge to the previous cell of the
 // walk, y: position (index of y) + 1.
 Around WalkVertex(const Topology& t, int64_t p, const uint8_t* ring_p, int n_p, int k) {
-  const int64_t a = t.Label(p, ring_p[(k + n_p - 1) % n_p]), b = t.Label(p, ring_p[k]);
-  Around r{{p, a, b}, p, k};
+  const Member self{p, 0, 0};
+  const Member a = Step(t, self, ring_p[(k + n_p - 1) % n_p]), b = Step(t, self, ring_p[k]);
+  Around r{{self, a, b}, self, k};
   Sort3(r.triple);
-  const Around fallback = r;
-  int64_t x = b, y = p;
+  const std::array<Member, 3> first = r.triple;
+  auto fallback = [&] { return Around{first, self, k}; };
+  Member x = b, y = self;
   for (int step = 0; step < 16; ++step) {
     int n;
-    const uint8_t* ring = t.Ring(x, &n);
-    if (!ring) return fallback;
-    int q = 0;
-    while (q < n && t.delta[ring[q]] != y - x) ++q;
-    if (q == n) return fallback;
-    const int at = (q + 1) % n;
-    const int64_t next = t.Label(x, ring[at]);
-    if (x < r.owner) r.owner = x, r.pos = at;
-    if (next == a) {
+    const uint8_t* ring = t.Ring(x.label, &n);
+    if (!ring) return fallback();
+    const int q = FindInRing(ring, n, y.dx - x.dx, y.dy - x.dy);
+    if (q == n) return fallback();
+    const int at = q + 1 < n ? q + 1 : 0;
+    const Member next = Step(t, x, ring[at]);
+    if (x.label < r.owner.label) r.owner = x, r.pos = at;
+    if (next.label == a.label) {
       // In a's ring the vertex starts a's edge to p.
-      if (a < r.owner) {
-        const uint8_t* ra = t.Ring(a, &n);
-        if (!ra) return {r.triple, p, k};
-        q = 0;
-        while (q < n && t.delta[ra[q]] != p - a) ++q;
-        if (q == n) return {r.triple, p, k};
-        r.owner = a, r.pos = q;
+      if (a.label < r.owner.label) {
+        const uint8_t* ra = t.Ring(a.label, &n);
+        if (!ra) return {r.triple, self, k};
+        const int qa = FindInRing(ra, n, -a.dx, -a.dy);
+        if (qa == n) return {r.triple, self, k};
+        r.owner = a, r.pos = qa;
       }
       return r;
     }
-    if (next == p) return fallback;
-    if (next < r.triple[2]) {
+    if (next.label == p) return fallback();
+    if (next.label < r.triple[2].label) {
       r.triple[2] = next;
       Sort3(r.triple);
     }
     y = x, x = next;
   }
-  return fallback;
-}
-
-// A label difference of at most 6 cells each way as lattice offsets, without
-// a division (the grid is at least 19 cells wide, so the split is unique).
-struct Delta {
-  int64_t dx, dy;
-};
-Delta Split(const Grid& g, int64_t d) {
-  int64_t dy = 0;
-  while (d > 6) d -= g.gnx, ++dy;
-  while (d < -6) d += g.gnx, --dy;
-  return {d, dy};
+  return fallback();
 }
 
 // The circumcentre of three sites in the frame of the first one's lattice
 // cell, then moved to window lattice units: a function of the labels only.
-// (i, j) is the lattice index of cell `near`, within 6 cells of s[0].
-Vec2 VoronoiVertex(const Grid& g, const std::array<int64_t, 3>& s, int64_t near, int64_t ni, int64_t nj) {
-  const Delta o0 = Split(g, s[0] - near);
-  const int64_t i = ni + o0.dx, j = nj + o0.dy;
-  const Vec2 p = g.offsets[static_cast<size_t>(s[0])];
-  auto local = [&](int64_t label) {
-    const Delta d = Split(g, label - s[0]);
-    const Vec2 o = g.offsets[static_cast<size_t>(label)];
-    return Vec2{static_cast<double>(d.dx) + o.x, static_cast<double>(d.dy) + o.y};
+// Offsets are from cell (i, j), the walk's cell.
+Vec2 VoronoiVertex(const Grid& g, const std::array<Member, 3>& s, int64_t i, int64_t j) {
+  const Vec2 p = g.offsets[static_cast<size_t>(s[0].label)];
+  auto local = [&](const Member& m) {
+    const Vec2 o = g.offsets[static_cast<size_t>(m.label)];
+    return Vec2{static_cast<double>(m.dx - s[0].dx) + o.x, static_cast<double>(m.dy - s[0].dy) + o.y};
   };
   const Vec2 a = local(s[1]), b = local(s[2]);
   const detail::Vertex cc = detail::Circumcentre(a.x - p.x, a.y - p.y, b.x - p.x, b.y - p.y);
-  return {(p.x + cc.x) + static_cast<double>(i), (p.y + cc.y) + static_cast<double>(j)};
-}
-
-// ---- Clipping with named vertices ------------------------------------------
-
-constexpr int64_t kNoSlot = INT64_MIN;
-
-struct KeyedVertex {
-  Vec2 pos;       // window lattice units
-  VertexKey key;
-  int64_t label;  // across the edge to the next vertex: a grid label or an outline edge (< 0)
-  // A Voronoi vertex: its topology slot (Topology::gens index of the cell's
-  // ring position); a clip vertex or corner: kNoSlot, then -1 - its id.
-  int64_t slot;
-};
-using KeyedPolygon = std::vector<KeyedVertex>;
-
-// Where outline edges k' (earlier) and k meet: the outline corner between
-// them when adjacent, else the lines' intersection (an intermediate vertex
-// that later edges cut away).
-Vec2 OutlineMeet(const Polygon& clip, int kp, int k) {
-  const int n = static_cast<int>(clip.size());
-  if (kp == (k + n - 1) % n) return clip[static_cast<size_t>(k)];
-  if (k == (kp + n - 1) % n) return clip[static_cast<size_t>(kp)];
-  const Vec2 p = clip[static_cast<size_t>(kp)], d = clip[static_cast<size_t>((kp + 1) % n)] - p;
-  const Vec2 a = clip[static_cast<size_t>(k)], e = clip[static_cast<size_t>((k + 1) % n)] - a;
-  const double t = Cross(a - p, e) / Cross(d, e);
-  return p + t * d;
-}
-
-// ClipHalfPlane (geom/geometry.h) for a cell `self` whose vertices carry
-// keys. A new vertex on a cell edge is computed from the edge's endpoints in
-// the order the lower-labelled cell sees them, so both cells of the edge get
-// the same double; on an outline edge it is an outline corner. Exact
-// duplicates are kept: the builder merges them alike in every cell.
-void ClipKeyed(KeyedPolygon& poly, KeyedPolygon& out, int64_t self, const Grid& g, int k) {
-  const size_t m = poly.size(), nclip = g.clip.size();
-  const Vec2 a0 = g.clip[static_cast<size_t>(k)], d = g.clip[(static_cast<size_t>(k) + 1) % nclip] - a0;
-  const double len = Length(d);
-  const Vec2 normal{d.y / len, -d.x / len};  // outward for a CCW outline
-  const double c = Dot(normal, a0);
-  const int64_t edge = OutlineEdgeLabel(k);
-  auto side = [&](Vec2 v) {
-    const double s = Dot(normal, v) - c;
-    return std::fabs(s) <= g.eps ? 0.0 : s;
-  };
-  bool any_out = false, any_in = false;
-  for (const KeyedVertex& v : poly) {
-    const double s = side(v.pos);
-    any_out |= s > 0, any_in |= s < 0;
-  }
-  if (!any_out) return;
-  out.clear();
-  if (any_in) {
-    for (size_t q = 0; q < m; ++q) {
-      const KeyedVertex& a = poly[q];
-      const KeyedVertex& b = poly[(q + 1) % m];
-      const double sa = side(a.pos), sb = side(b.pos);
-      if (sa <= 0) out.push_back({a.pos, a.key, sb > 0 && sa == 0 ? edge : a.label, a.slot});
-      if (!((sa < 0 && sb > 0) || (sa > 0 && sb < 0))) continue;
-      KeyedVertex x{{}, {}, sa < 0 ? edge : a.label, kNoSlot};
-      if (a.label >= 0) {
-        const bool mine = self < a.label;  // orient the edge as the lower cell does
-        const KeyedVertex& u = mine ? a : b;
-        const KeyedVertex& w = mine ? b : a;
-        const double su = mine ? sa : sb, sw = mine ? sb : sa;
-        const double t = su / (su - sw);
-        x.pos = {u.pos.x + t * (w.pos.x - u.pos.x), u.pos.y + t * (w.pos.y - u.pos.y)};
-        x.key = VertexKey::Of(self, a.label, edge);
-      } else {
-        x.pos = OutlineMeet(g.clip, static_cast<int>(-1 - a.label), k);
-        x.key = VertexKey::Of(a.label, edge, kNoLabel);
-      }
-      out.push_back(x);
-    }
-  }
-  if (out.size() < 3) out.clear();
-  std::swap(poly, out);
+  return {(p.x + cc.x) + static_cast<double>(i + s[0].dx), (p.y + cc.y) + static_cast<double>(j + s[0].dy)};
 }
 
 struct CellWork {
@@ -208,19 +167,23 @@ struct CellWork {
 
 // ---- Pass 1: one row ---------------------------------------------------------
 
-// A window cell of the row that has a ring: whole (its topology ring) or
-// clipped (`size` keyed vertices from `first` in RowOut::keyed).
+// Window cells of the row that have a ring: a run of `size` whole cells
+// from column i (their topology rings), or one clipped cell (`size` keyed
+// vertices from `first` in RowOut::keyed). Runs keep this a few entries a
+// row instead of one per cell.
 struct Emit {
   int32_t i;
-  int32_t first;  // -1: whole
+  int32_t first;  // -1: a run of whole cells
   int32_t size;
+  bool whole() const { return first < 0; }
+  int32_t cells() const { return whole() ? size : 1; }
 };
 
 struct RowOut {
   std::vector<Vec2> owned;  // positions of the vertices the row's cells own, by local id
   std::vector<Emit> cells;
   KeyedPolygon keyed;       // the clipped rings, one after the other
-  size_t half_edges = 0;
+  size_t cell_count = 0, half_edges = 0;
 };
 
 // The columns [ia, ib) of each window row whose cells may reach the outline
@@ -238,10 +201,10 @@ struct Pass {
   std::vector<RowOut> rows;
 
   // Whether the cell at offset d from cell (i, j) is looked at in pass 1.
-  bool Processed(int64_t i, int64_t j, Delta d) const {
-    const int64_t r = j + d.dy - g.j0;
+  bool Processed(int64_t i, int64_t j, int dx, int dy) const {
+    const int64_t r = j + dy - g.j0;
     if (r < 0 || r >= static_cast<int64_t>(spans.size())) return false;
-    return i + d.dx >= spans[static_cast<size_t>(r)].ia && i + d.dx < spans[static_cast<size_t>(r)].ib;
+    return i + dx >= spans[static_cast<size_t>(r)].ia && i + dx < spans[static_cast<size_t>(r)].ib;
   }
   int64_t Slot(int64_t label, int pos) const { return topo.begin[static_cast<size_t>(label)] + pos; }
   int32_t Resolve(int64_t slot) const {
@@ -254,32 +217,37 @@ struct Pass {
 };
 
 // Cell (i, j): owns or points to each vertex; kept whole, clipped, or dropped.
-void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<int64_t, 3>>& triples, CellWork& w) {
+void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<Member, 3>>& triples, CellWork& w) {
   const Grid& g = P.g;
   const int64_t j = g.j0 + r, self = g.Label(i, j);
   RowOut& out = P.rows[static_cast<size_t>(r)];
   int n;
   const uint8_t* ring = P.topo.Ring(self, &n);
   GLASSGEN_CHECK(ring != nullptr);
-  triples.resize(static_cast<size_t>(n));
-  for (int k = 0; k < n; ++k) {
-    Around v = WalkVertex(P.topo, self, ring, n, k);
-    if (v.owner != self && !P.Processed(i, j, Split(g, v.owner - self))) v.owner = self, v.pos = k;
-    int32_t& slot = P.vid[static_cast<size_t>(P.Slot(self, k))];
-    if (v.owner == self) {
-      slot = static_cast<int32_t>(out.owned.size());
-      out.owned.push_back(VoronoiVertex(g, v.triple, self, i, j));
-    } else {
-      slot = static_cast<int32_t>(-1 - P.Slot(v.owner, v.pos));
-    }
-    triples[static_cast<size_t>(k)] = v.triple;
-  }
   const RowBand& band = P.spans[static_cast<size_t>(r)].band;
   const Vec2 off = g.Offset(i, j);
   const Vec2 site{static_cast<double>(i) + off.x, static_cast<double>(j) + off.y};
-  if (site.x - kVertexReach >= band.inner_lo && site.x + kVertexReach <= band.inner_hi &&
-      site.y - kVertexReach >= band.y0 && site.y + kVertexReach <= band.y1) {
-    out.cells.push_back({static_cast<int32_t>(i), -1, n});
+  const bool whole = site.x - kVertexReach >= band.inner_lo && site.x + kVertexReach <= band.inner_hi &&
+                     site.y - kVertexReach >= band.y0 && site.y + kVertexReach <= band.y1;
+  if (!whole) triples.resize(static_cast<size_t>(n));  // the keys of the clipped ring
+  for (int k = 0; k < n; ++k) {
+    Around v = WalkVertex(P.topo, self, ring, n, k);
+    if (v.owner.label != self && !P.Processed(i, j, v.owner.dx, v.owner.dy)) v.owner = {self, 0, 0}, v.pos = k;
+    int32_t& slot = P.vid[static_cast<size_t>(P.Slot(self, k))];
+    if (v.owner.label == self) {
+      slot = static_cast<int32_t>(out.owned.size());
+      out.owned.push_back(VoronoiVertex(g, v.triple, i, j));
+    } else {
+      slot = static_cast<int32_t>(-1 - P.Slot(v.owner.label, v.pos));
+    }
+    if (!whole) triples[static_cast<size_t>(k)] = v.triple;
+  }
+  if (whole) {
+    if (!out.cells.empty() && out.cells.back().whole() && out.cells.back().i + out.cells.back().size == i)
+      ++out.cells.back().size;
+    else
+      out.cells.push_back({static_cast<int32_t>(i), -1, 1});
+    ++out.cell_count;
     out.half_edges += static_cast<size_t>(n);
     return;
   }
@@ -287,11 +255,11 @@ void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<int64_t, 3>>&
   w.poly.resize(static_cast<size_t>(n));
   double bx0 = INFINITY, bx1 = -INFINITY, by0 = INFINITY, by1 = -INFINITY;
   for (int k = 0; k < n; ++k) {
-    const std::array<int64_t, 3>& s = triples[static_cast<size_t>(k)];
+    const std::array<Member, 3>& s = triples[static_cast<size_t>(k)];
     const int64_t slot = P.Slot(self, k);
     const int32_t own = P.vid[static_cast<size_t>(slot)];
-    const Vec2 v = own >= 0 ? out.owned[static_cast<size_t>(own)] : VoronoiVertex(g, s, self, i, j);
-    w.poly[static_cast<size_t>(k)] = {v, VertexKey::Of(s[0], s[1], s[2]), P.topo.Label(self, ring[k]), slot};
+    const Vec2 v = own >= 0 ? out.owned[static_cast<size_t>(own)] : VoronoiVertex(g, s, i, j);
+    w.poly[static_cast<size_t>(k)] = {v, VertexKey::Of(s[0].label, s[1].label, s[2].label), P.topo.Label(self, ring[k]), slot};
     bx0 = std::min(bx0, v.x), bx1 = std::max(bx1, v.x);
     by0 = std::min(by0, v.y), by1 = std::max(by1, v.y);
   }
@@ -304,6 +272,7 @@ void RowCell(Pass& P, int64_t r, int64_t i, std::vector<std::array<int64_t, 3>>&
   out.cells.push_back({static_cast<int32_t>(i), static_cast<int32_t>(out.keyed.size()),
                        static_cast<int32_t>(w.poly.size())});
   out.keyed.insert(out.keyed.end(), w.poly.begin(), w.poly.end());
+  ++out.cell_count;
   out.half_edges += w.poly.size();
 }
 
@@ -332,35 +301,67 @@ std::vector<std::pair<int32_t, Vec2>> NumberClipVertices(std::vector<RowOut>& ro
   return clip;
 }
 
-// Row r's rings into the flat arrays from cell `cell` and half-edge `h` on.
-void WriteRow(const Pass& P, int64_t r, const std::vector<int32_t>& cell_of, int32_t cell, int32_t h,
-              const Vec2 to_mm, Subdivision& s) {
+// Row r's cells into the per-cell arrays and `across`, from cell `cell` and
+// half-edge `h` on.
+void WriteCells(const Pass& P, int64_t r, const std::vector<int32_t>& cell_of, int32_t cell, int32_t h,
+                const Vec2 to_mm, Subdivision& s) {
   const Grid& g = P.g;
   const int64_t j = g.j0 + r;
   const RowOut& row = P.rows[static_cast<size_t>(r)];
   auto across = [&](int64_t label) { return label < 0 ? kBorder : cell_of[static_cast<size_t>(label)]; };
-  for (const Emit& e : row.cells) {
-    const int64_t self = g.Label(e.i, j);
-    const Vec2 off = g.Offset(e.i, j);
-    s.sites[static_cast<size_t>(cell)] = {(static_cast<double>(e.i) + off.x) * to_mm.x,
+  auto begin_cell = [&](int64_t i) {
+    const Vec2 off = g.Offset(i, j);
+    s.sites[static_cast<size_t>(cell)] = {(static_cast<double>(i) + off.x) * to_mm.x,
                                           (static_cast<double>(j) + off.y) * to_mm.y};
-    s.index[static_cast<size_t>(cell)] = {e.i, j};
-    if (e.first < 0) {
-      int n;
-      const uint8_t* ring = P.topo.Ring(self, &n);
-      for (int k = 0; k < n; ++k, ++h) {
-        s.ring[static_cast<size_t>(h)] = P.Resolve(P.Slot(self, k));
-        s.across[static_cast<size_t>(h)] = across(P.topo.Label(self, ring[k]));
+    s.index[static_cast<size_t>(cell)] = {i, j};
+  };
+  for (const Emit& e : row.cells) {
+    if (e.whole()) {
+      for (int64_t i = e.i; i < e.i + e.size; ++i) {
+        begin_cell(i);
+        const int64_t self = g.Label(i, j);
+        int n;
+        const uint8_t* ring = P.topo.Ring(self, &n);
+        for (int k = 0; k < n; ++k, ++h) s.across[static_cast<size_t>(h)] = across(P.topo.Label(self, ring[k]));
+        s.ring_begin[static_cast<size_t>(++cell)] = h;
       }
-    } else {
-      for (int32_t k = 0; k < e.size; ++k, ++h) {
-        const KeyedVertex& v = row.keyed[static_cast<size_t>(e.first + k)];
-        s.ring[static_cast<size_t>(h)] = v.slot >= 0 ? P.Resolve(v.slot) : static_cast<int32_t>(-1 - v.slot);
-        s.across[static_cast<size_t>(h)] = across(v.label);
-      }
+      continue;
     }
+    begin_cell(e.i);
+    for (int32_t k = 0; k < e.size; ++k, ++h)
+      s.across[static_cast<size_t>(h)] = across(row.keyed[static_cast<size_t>(e.first + k)].label);
     s.ring_begin[static_cast<size_t>(++cell)] = h;
   }
+}
+
+// Row r's rings (vertex ids) from half-edge `h` on: only the vertex table
+// and the topology's ring offsets are read.
+void WriteRings(const Pass& P, int64_t r, int32_t h, Subdivision& s) {
+  const Grid& g = P.g;
+  const int64_t j = g.j0 + r;
+  const RowOut& row = P.rows[static_cast<size_t>(r)];
+  for (const Emit& e : row.cells) {
+    if (e.whole()) {
+      for (int64_t i = e.i; i < e.i + e.size; ++i) {
+        const int64_t self = g.Label(i, j);
+        const int n = P.topo.count[static_cast<size_t>(self)];
+        for (int k = 0; k < n; ++k, ++h) s.ring[static_cast<size_t>(h)] = P.Resolve(P.Slot(self, k));
+      }
+      continue;
+    }
+    for (int32_t k = 0; k < e.size; ++k, ++h) {
+      const KeyedVertex& v = row.keyed[static_cast<size_t>(e.first + k)];
+      s.ring[static_cast<size_t>(h)] = v.slot >= 0 ? P.Resolve(v.slot) : static_cast<int32_t>(-1 - v.slot);
+    }
+  }
+}
+
+// Gives free heap pages back (the rows' buffers are small blocks, freed but
+// kept by malloc) before the next big arrays are allocated.
+void ReturnFreePages() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
 }
 
 }  // namespace
@@ -368,7 +369,7 @@ void WriteRow(const Pass& P, int64_t r, const std::vector<int32_t>& cell_of, int
 Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptions& so) {
   const int threads = std::max(1, so.threads);
   const int64_t nrows = g.j1 - g.j0;
-  GLASSGEN_CHECK(g.gnx > 12);  // Split's premise
+  GLASSGEN_CHECK(g.gnx > 12);  // a label difference of up to 6 cells each way names one offset
   Pass P{g, topo, std::vector<RowSpan>(static_cast<size_t>(nrows)), std::vector<int32_t>(topo.gens.size(), 0),
          std::vector<RowOut>(static_cast<size_t>(nrows))};
   for (int64_t r = 0; r < nrows; ++r) {
@@ -389,16 +390,18 @@ Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptio
     sp.ia = ia, sp.ib = ib;
   }
   ParallelFor(nrows, threads, [&](int64_t r) {
-    std::vector<std::array<int64_t, 3>> triples;
+    std::vector<std::array<Member, 3>> triples;
     CellWork work;
     const RowSpan& sp = P.spans[static_cast<size_t>(r)];
+    // A cell owns two vertices on average (a vertex per three cells, six per cell).
+    P.rows[static_cast<size_t>(r)].owned.reserve(static_cast<size_t>(2 * (sp.ib - sp.ia) + 16));
     for (int64_t i = sp.ia; i < sp.ib; ++i) RowCell(P, r, i, triples, work);
   });
   // Row offsets of vertices, cells and half-edges.
   std::vector<int64_t> vbase, cbase(static_cast<size_t>(nrows) + 1, 0), hbase = cbase;
   for (int64_t r = 0; r < nrows; ++r) {
     const RowOut& row = P.rows[static_cast<size_t>(r)];
-    cbase[static_cast<size_t>(r) + 1] = cbase[static_cast<size_t>(r)] + static_cast<int64_t>(row.cells.size());
+    cbase[static_cast<size_t>(r) + 1] = cbase[static_cast<size_t>(r)] + static_cast<int64_t>(row.cell_count);
     hbase[static_cast<size_t>(r) + 1] = hbase[static_cast<size_t>(r)] + static_cast<int64_t>(row.half_edges);
   }
   const std::vector<std::pair<int32_t, Vec2>> clip = NumberClipVertices(P.rows, vbase);
@@ -412,7 +415,7 @@ Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptio
     RowOut& row = P.rows[static_cast<size_t>(r)];
     const int32_t base = static_cast<int32_t>(vbase[static_cast<size_t>(r)]);
     std::copy(row.owned.begin(), row.owned.end(), s.vertices.begin() + base);
-    row.owned = {};
+    Release(row.owned);
     const RowSpan& sp = P.spans[static_cast<size_t>(r)];
     for (int64_t i = sp.ia; i < sp.ib; ++i) {
       const int64_t self = g.Label(i, g.j0 + r);
@@ -423,24 +426,31 @@ Subdivision BuildGridSubdivision(Grid& g, Topology& topo, const SubdivisionOptio
       }
     }
     int32_t c = static_cast<int32_t>(cbase[static_cast<size_t>(r)]);
-    for (const Emit& e : row.cells) cell_of[static_cast<size_t>(g.Label(e.i, g.j0 + r))] = c++;
+    for (const Emit& e : row.cells)
+      for (int32_t k = 0; k < e.cells(); ++k) cell_of[static_cast<size_t>(g.Label(e.i + k, g.j0 + r))] = c++;
   });
-  s.ring.resize(static_cast<size_t>(half_edges));
+  // The output arrays in two steps, each freeing what only it needed, so
+  // that the peak holds one step's scratch (memory per cell is the bench's
+  // figure): per-cell arrays and across labels (sites, topology rings),
+  // then the rings (vertex table).
+  ReturnFreePages();
   s.across.resize(static_cast<size_t>(half_edges));
   s.ring_begin.assign(static_cast<size_t>(cells) + 1, 0);
   s.sites.resize(static_cast<size_t>(cells));
   s.index.resize(static_cast<size_t>(cells));
   ParallelFor(nrows, threads, [&](int64_t r) {
-    WriteRow(P, r, cell_of, static_cast<int32_t>(cbase[static_cast<size_t>(r)]),
-             static_cast<int32_t>(hbase[static_cast<size_t>(r)]), so.to_mm, s);
+    WriteCells(P, r, cell_of, static_cast<int32_t>(cbase[static_cast<size_t>(r)]),
+               static_cast<int32_t>(hbase[static_cast<size_t>(r)]), so.to_mm, s);
+  });
+  Release(cell_of), Release(g.offsets), Release(topo.gens);
+  ReturnFreePages();
+  s.ring.resize(static_cast<size_t>(half_edges));
+  ParallelFor(nrows, threads, [&](int64_t r) {
+    WriteRings(P, r, static_cast<int32_t>(hbase[static_cast<size_t>(r)]), s);
     P.rows[static_cast<size_t>(r)] = {};
   });
-  P.vid = {}, cell_of = {}, topo = Topology(), g.offsets = {};
-#ifdef __GLIBC__
-  // The rows' buffers were small heap blocks, freed but not given back:
-  // return their pages before FinishRings allocates (44 B a cell).
-  malloc_trim(0);
-#endif
+  Release(P.vid), topo = Topology();
+  ReturnFreePages();  // before FinishRings allocates (44 B a cell)
   FinishRings(s, so);
   return s;
 }
