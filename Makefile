@@ -3,6 +3,7 @@
 # Debian 12 machine needs nothing but these commands.
 #   WERROR=ON       warnings fail the build (CI: .ci/run)
 #   SANITIZE=address,undefined  an ASan+UBSan build in build-san
+#   TEST_JOBS=N     tests `make test` runs at once (default twice the cores)
 
 SHELL      := /bin/bash
 JOBS       ?= $(shell nproc)
