@@ -1,5 +1,5 @@
 // Image reading is loaded on first use (image/image_io.h) and PNGs are written
-// on zlib alone (image/png_file.h): json and PNG runs do not map OpenImageIO,
+// by our own writer (image/png_file.h): json and PNG runs do not map OpenImageIO,
 // and OpenImageIO reads the PNGs back with the same pixels and tags; the
 // first read loads the library.
 #include <gtest/gtest.h>

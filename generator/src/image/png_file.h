@@ -1,13 +1,17 @@
-// PNG writer on zlib alone: the image layers are written without loading
-// OpenImageIO (image/image_io.h says why that matters).
+// PNG writer of our own (image/deflate_rle.h for the compression): the
+// image layers are written without loading OpenImageIO (image/image_io.h
+// says why that matters).
 //
 // Files carry the chunks OpenImageIO 2.4 wrote before (gAMA, sRGB and cHRM
 // for sRGB; gAMA 1.0 for linear data; oFFs; tEXt oiio:ColorSpace), so readers
 // see the same images; the pixels decode to the same values.
-// Encoding, chosen by measurement (bench section 0, notes/fast-cells.md):
-// every row Up-filtered, zlib level 1 with the RLE strategy. libpng's
-// adaptive filter search (OIIO's default) was a quarter of the layers' CPU
-// time; Up + RLE encodes in under half the time at a smaller file.
+// Encoding, chosen by measurement on the 8 px/mm layers of the 600x900 mm
+// bench window (../shared/notes/layers-png.md has the table): one filter
+// for every row, no per-row search (libpng's adaptive search was a quarter
+// of the layers' CPU), run-length matches only. Up gives the smallest files
+// for colour, filter and id, None for the lead; zlib level 1 (default or
+// RLE strategy) and libdeflate levels 1-6 took 3-8.5x the CPU for files
+// 0.94-1.32x the size.
 #pragma once
 #include <cstdint>
 #include <functional>
