@@ -217,6 +217,28 @@ TEST(IncOverrides, EveryDeclarationAScenesMayMakeFirstTakesEffect) {
   }
 }
 
+// With copper foil the lines painted into the layers are solder: bright
+// tin-lead where lead is near black, in the same front light.
+TEST(IncOverrides, FoilPaintsSolderNotLead) {
+  if (!HavePovray()) GTEST_SKIP() << "povray not installed";
+  const std::string lead = ScratchDir("paint_lead"), foil = ScratchDir("paint_foil");
+  const std::string args = "--name Ov --size 200x300 --cell 50 --came 8 --glass-amount 1 --formats inc,png --px-per-mm 1";
+  Generate(lead, args);
+  Generate(foil, args + " --joining foil");
+  EXPECT_NE(glassgen_test::Slurp(foil + "/Ov.inc").find("#declare Ov_Lead_Color = SG_C_Solder;"), std::string::npos);
+  EXPECT_NE(glassgen_test::Slurp(lead + "/Ov.inc").find("#declare Ov_Lead_Color = SG_C_Lead;"), std::string::npos);
+  const Render l = RenderPov(lead, "paint", OverrideScene("", true), "-A +W100 +H150");
+  const Render f = RenderPov(foil, "paint", OverrideScene("", true), "-A +W100 +H150");
+  ASSERT_EQ(l.image.w, 100) << l.log;
+  ASSERT_EQ(f.image.w, 100) << f.log;
+  EXPECT_EQ(l.warnings + f.warnings, 0) << l.log << f.log;
+  // The same cells (same seed, no nudge for inc,png): the painted lines sit on the same pixels.
+  const auto painted = [&](int x, int y) { return MaxChannel(l.image, x, y) < 0.55; };
+  const double in_lead = MeanWhere(l.image, painted, 3), in_foil = MeanWhere(f.image, painted, 3);
+  ASSERT_GE(in_lead, 0) << "no painted lines";
+  EXPECT_GT(in_foil - in_lead, 0.2) << in_lead << " -> " << in_foil;
+}
+
 // A window on a surface of revolution (Win_On_Surface), backlit by a white
 // disc filling the surface's rim, seen from above against black: with the
 // glass and came both opaque black, any light seen is a leak through the

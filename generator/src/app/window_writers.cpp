@@ -48,7 +48,7 @@ std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowRe
                                 "_Clear_Color, " + (o.Wants("png") ? n + "_Color_Pigment, " + n + "_Glass_Pigment, " : "") +
                                 n + "_Pigment, " + n + "_Texture";
   return {
-      {layer_ids, TextureInc(n, *r.image_size, o.Wants("png"))},
+      {layer_ids, TextureInc(n, *r.image_size, o.Wants("png"), o.core.joining == "foil")},
       {n + "_Came_Depth, " + n + "_Has_Came, " + n + "_Came_Texture, " + n + "_Came" + data_ids, CameInc(n, o.came, object)},
       {n + "_Outline, " + n + "_Outline_Points, " + n + "_Glass, " + n + ", " + n + "_On_Surface(Surf)",
        WindowInc(r.layout, n, data, pieces)},

@@ -376,7 +376,7 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
 }
 
 // ---- NAME.inc section.
-std::string TextureInc(const std::string& n, const LayerSize& size, bool with_images) {
+std::string TextureInc(const std::string& n, const LayerSize& size, bool with_images, bool foil) {
   // Each material is the scene's when it declared one first, else the
   // library's (stainedglass.inc, which NAME.inc includes).
   auto guarded = [&n](const std::string& id, const std::string& value) {
@@ -386,8 +386,9 @@ std::string TextureInc(const std::string& n, const LayerSize& size, bool with_im
   s += "#declare " + n + "_Px_Per_Mm = " + Shortest(size.px_per_mm) + ";  // image-layer texels per mm\n";
   s += "// The glass is lit through: little diffuse, a sharp highlight, a faint reflection.\n";
   s += guarded("_Finish", "finish { SG_F_Glass }");
-  s += guarded("_Lead_Finish", "finish { SG_F_Lead }");
-  s += guarded("_Lead_Color", "SG_C_Lead;");
+  // With copper foil the lines between pieces are solder, not lead.
+  s += guarded("_Lead_Finish", foil ? "finish { SG_F_Solder }" : "finish { SG_F_Lead }");
+  s += guarded("_Lead_Color", foil ? "SG_C_Solder;" : "SG_C_Lead;");
   s += guarded("_Clear_Color", "SG_C_Clear;");
   if (!with_images) {
     s += "// No image layers were written (--formats without png): plain glass.\n";

@@ -105,7 +105,8 @@ void WriteImageLayers(const Layers& l, const std::string& name, OutputSet& out, 
 std::string ImagesJson(const std::string& name, const LayerSize& size);
 
 // The NAME.inc section declaring NAME_Pigment, NAME_Finish, NAME_Texture.
-std::string TextureInc(const std::string& name, const LayerSize& size, bool with_images);
+// foil (--joining foil): the painted lines default to solder's colour and finish.
+std::string TextureInc(const std::string& name, const LayerSize& size, bool with_images, bool foil = false);
 
 namespace detail {
 // Area of a convex polygon inside the axis box [x0, x1] x [y0, y1].
