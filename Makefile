@@ -70,7 +70,9 @@ endef
 # $(call configure,TESTS): configures BUILD when it has no build.ninja or
 # the settings changed. TESTS=OFF (make scene) keeps a build folder that
 # already has the tests, so scene and test never undo each other's work.
-CCACHE := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# ccache caches precompiled-header builds only with this sloppiness (its manual).
+CCACHE_ENV := CCACHE_SLOPPINESS=pch_defines,time_macros
+CCACHE := $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=env;$(CCACHE_ENV);ccache)
 define configure
 	@tests=$(1); grep -qs '^GLASSGEN_BUILD_TESTS:BOOL=ON' $(BUILD)/CMakeCache.txt && tests=ON; \
 	flags="-DGLASSGEN_BUILD_TESTS=$$tests -DGLASSGEN_SANITIZE=$(SANITIZE) -DGLASSGEN_WERROR=$(WERROR) $(CCACHE)"; \

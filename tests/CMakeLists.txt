@@ -22,8 +22,8 @@ set(GLASSGEN_COST_cli 2)
 set(GLASSGEN_COST_render 5)
 set(GLASSGEN_COST_cluster 5)
 # A binary whose tests are longer still (COST for all its tests): the bench
-# smoke run is the longest single test, so it starts first.
-set(bench_quick_test_COST 50)
+# smoke runs (6-12 s each, mostly POV-Ray start-up waits) start first.
+set(bench_quick_test_COST 12)
 
 # Helpers every test may use (tests/support/): images, subprocesses, scratch folders, files.
 # OpenImageIO only in libglassgen_test_image.so, opened on first use (PNGs are
@@ -38,9 +38,20 @@ find_package(PNG REQUIRED)  # PNGs are read with libpng (support/png_read.h)
 target_link_libraries(glassgen_test_support PUBLIC GTest::gtest PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
 target_compile_definitions(glassgen_test_support PUBLIC
   GLASSGEN_BIN="$<TARGET_FILE:glassgen>"
-  GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  PRIVATE GLASSGEN_TEST_IMAGE_LIB="$<TARGET_FILE:glassgen_test_image>")
+  GLASSGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# On the one file that opens it: a target-wide definition would have to be
+# defined in every test too, to use the precompiled header below.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/support/image.cpp PROPERTIES
+  COMPILE_DEFINITIONS GLASSGEN_TEST_IMAGE_LIB="$<TARGET_FILE:glassgen_test_image>")
 add_dependencies(glassgen_test_support glassgen_test_image)
+# GoogleTest and the common std headers, precompiled once for every test
+# binary (GLASSGEN_PCH: generator/src/CMakeLists.txt).
+set(GLASSGEN_TEST_PCH OFF)
+if(GLASSGEN_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(GLASSGEN_TEST_PCH ON)
+  target_precompile_headers(glassgen_test_support PRIVATE <gtest/gtest.h> <algorithm> <cmath> <cstdio> <fstream>
+                            <functional> <map> <sstream> <string> <vector>)
+endif()
 
 # What a unit test links: its folder's library (and what it reads files
 # with). Tests not listed (the black-box ones run bin/glassgen) get the
@@ -89,6 +100,9 @@ file(GLOB GLASSGEN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cp
 foreach(src ${GLASSGEN_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
+  if(GLASSGEN_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM glassgen_test_support)
+  endif()
   if(NOT DEFINED ${name}_LIBS)
     set(${name}_LIBS glassgen_app nlohmann_json::nlohmann_json)
   endif()

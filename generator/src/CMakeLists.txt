@@ -45,6 +45,9 @@ add_library(glassgen_app_options OBJECT app/options.cpp)
 target_include_directories(glassgen_app_options PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glassgen_app_options PRIVATE CLI11::CLI11)
 target_compile_definitions(glassgen_app_options PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")
+# -O0: CLI11 is header-only, so this file compiles all of its parser (-O1
+# 8.6 -> 6.0 CPU s); it runs once per call, in well under a millisecond.
+target_compile_options(glassgen_app_options PRIVATE $<$<CONFIG:Release>:-O0>)
 # libglassgen_image.so: the only code that links OpenImageIO, next to the
 # binaries (bin/) where image/image_io.cpp finds it via /proc/self/exe.
 add_library(glassgen_image_oiio MODULE ${CMAKE_CURRENT_SOURCE_DIR}/image/oiio/oiio_plugin.cpp)
@@ -116,7 +119,7 @@ endforeach()
 # -O1 (~30% cheaper again: svg.cpp 2.7 -> 1.8 s, the JSON reader 7.3 -> 4.2 s)
 # for code that runs once per call or formats text: the command line and
 # pipeline (app), reading NAME.json (nlohmann), the pattern files' writers.
-set_source_files_properties(app/options.cpp app/cli.cpp app/window.cpp app/window_writers.cpp
+set_source_files_properties(app/cli.cpp app/window.cpp app/window_writers.cpp
   layout/layout_json_read.cpp pattern/svg.cpp pattern/dxf.cpp pattern/bom.cpp
   pattern/print_plan.cpp pattern/stage.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
 # The per-texel row loops (clamps, float-to-byte) vectorise only when the
@@ -127,6 +130,21 @@ target_compile_options(glassgen_raster PRIVATE -fno-trapping-math)
 foreach(m pattern pov app)
   target_compile_definitions(glassgen_${m} PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")
 endforeach()
+
+# Precompiled standard headers (GCC): the ones most files include, parsed
+# once per build instead of in each of ~55 files (pieces.cpp 2.0 -> 1.7 CPU
+# s). One header serves every -O1/-O2/-O3 file (GCC accepts it across those,
+# not at -O0 or across sanitizer flags, so each build folder makes its own).
+# Only std headers: a project header here would rebuild everything it touches.
+option(GLASSGEN_PCH "precompile the common standard headers (GCC)" ON)
+if(GLASSGEN_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_precompile_headers(glassgen_util PRIVATE <algorithm> <array> <cmath> <cstdint> <cstdio> <cstring>
+                            <functional> <memory> <numeric> <optional> <string> <utility> <vector>)
+  foreach(t geom cells cgal_delaunay layout image color raster came pattern pov photo app)
+    target_precompile_headers(glassgen_${t} REUSE_FROM glassgen_util)
+  endforeach()
+  set_source_files_properties(${udn_table} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)  # -O0
+endif()
 
 # A new folder needs its own glassgen_module line above (with what it uses),
 # or its sources would silently be left out of every binary.

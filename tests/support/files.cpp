@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <vector>
 
@@ -50,6 +51,43 @@ void RemoveTree(const std::string& path) {
   rmdir(path.c_str());
 }
 
+namespace {
+// Every ScratchDir of this process, removed when the last test ended (kept
+// and named when any test failed): a folder may be shared by the tests of a
+// suite or a function-local static, so none goes before the program's end.
+class ScratchCleaner : public ::testing::EmptyTestEventListener {
+ public:
+  void Add(const std::string& path) {
+    std::lock_guard<std::mutex> lock(mu_);
+    paths_.push_back(path);
+  }
+  void OnTestProgramEnd(const ::testing::UnitTest& unit) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const std::string& p : paths_) {
+      if (unit.Failed())
+        std::printf("kept %s for inspection\n", p.c_str());
+      else
+        RemoveTree(p);
+    }
+    paths_.clear();
+  }
+
+ private:
+  std::mutex mu_;
+  std::vector<std::string> paths_;
+};
+
+ScratchCleaner& Cleaner() {
+  // Owned by gtest's listener list from the first call on.
+  static ScratchCleaner* cleaner = [] {
+    auto* c = new ScratchCleaner;
+    ::testing::UnitTest::GetInstance()->listeners().Append(c);
+    return c;
+  }();
+  return *cleaner;
+}
+}  // namespace
+
 std::string ScratchDir(const std::string& tag) {
   const char* base = std::getenv("TMPDIR");
   std::string templ = std::string(base && *base ? base : "/tmp") + "/glassgen-" + tag + "-XXXXXX";
@@ -59,6 +97,7 @@ std::string ScratchDir(const std::string& tag) {
     ADD_FAILURE() << templ << ": mkdtemp failed";
     return "";
   }
+  Cleaner().Add(buf.data());
   return buf.data();
 }
 

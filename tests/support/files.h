@@ -15,7 +15,8 @@ bool Exists(const std::string& path);
 void RemoveTree(const std::string& path);
 
 // A fresh empty folder $TMPDIR/glassgen-TAG-XXXXXX (mkdtemp: unique across
-// processes, so parallel ctest runs never share one).
+// processes, so parallel ctest runs never share one), removed when the test
+// program ends, or kept and named on stdout when any of its tests failed.
 std::string ScratchDir(const std::string& tag);
 
 // A scratch folder that removes itself at the end of the test, or is kept
