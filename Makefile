@@ -28,8 +28,9 @@ THREADS    ?=
 BUILD_PACKAGES  := cmake ninja-build g++ make pkg-config libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
   libopenimageio-dev libcli11-dev nlohmann-json3-dev
 # Portable SIMD with runtime dispatch (the cell kernel); PNG layers' checksums
-# on libdeflate (image/png_file.cpp); the print PDF (NAME_pattern.pdf) on cairo.
-BUILD_PACKAGES  += libhwy-dev zlib1g-dev libdeflate-dev libcairo2-dev
+# on libdeflate (image/png_file.cpp); the print PDF (NAME_pattern.pdf) on cairo;
+# PNG photos read on libpng (image/png_read.cpp).
+BUILD_PACKAGES  += libhwy-dev zlib1g-dev libdeflate-dev libcairo2-dev libpng-dev
 RENDER_PACKAGES := povray povray-includes
 # Tiled and animated renders (scripts/render_tiles.sh, scripts/animate.sh):
 # GNU parallel, rsync for its --basefile/--return, oiiotool for the contact

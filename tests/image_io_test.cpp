@@ -1,7 +1,7 @@
-// Image reading is loaded on first use (image/image_io.h) and PNGs are written
-// by our own writer (image/png_file.h): json and PNG runs do not map OpenImageIO,
-// and OpenImageIO reads the PNGs back with the same pixels and tags; the
-// first read loads the library.
+// Image reading is loaded on first use (image/image_io.h), PNGs are read on
+// libpng (image/png_read.h) and written by our own writer (image/png_file.h):
+// json and PNG runs do not map OpenImageIO, and OpenImageIO reads the PNGs
+// back with the same pixels and tags; the first non-PNG read loads the library.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,11 +52,21 @@ TEST(ImageIo, FirstReadLoadsTheLibraryAndPixelsRoundTrip) {
   EXPECT_FALSE(glassgen::ImageLibraryLoaded());
   glassgen::ImageInfo info;
   std::vector<float> back;
+  // A PNG is read on libpng: still no OpenImageIO.
   ASSERT_TRUE(glassgen::ReadImagePixels(root + "/a.png", &info, &back, &error)) << error;
-  EXPECT_TRUE(glassgen::ImageLibraryLoaded());
+  EXPECT_FALSE(glassgen::ImageLibraryLoaded());
   ASSERT_EQ(back.size(), px.size());
   EXPECT_EQ(info.color_space, "Linear");
   for (size_t k = 0; k < px.size(); ++k) ASSERT_EQ(static_cast<int>(back[k] * 65535 + 0.5f), px[k]) << k;
+  // The same samples as a 16-bit PGM: the first other format loads the library.
+  std::string pgm = "P5 37 11 65535\n";
+  for (uint16_t v : px) pgm += static_cast<char>(v >> 8), pgm += static_cast<char>(v & 0xff);
+  ASSERT_TRUE(glassgen_test::WriteFile(root + "/a.pgm", pgm));
+  ASSERT_TRUE(glassgen::ReadImagePixels(root + "/a.pgm", &info, &back, &error)) << error;
+  EXPECT_TRUE(glassgen::ImageLibraryLoaded());
+  ASSERT_EQ(back.size(), px.size());
+  // (OpenImageIO's PNM reader scales by maxval in its own rounding.)
+  for (size_t k = 0; k < px.size(); ++k) ASSERT_NEAR(back[k] * 65535, px[k], 1.01) << k;
   EXPECT_FALSE(glassgen::ReadImageInfo(root + "/missing.png", &info, &error));
   EXPECT_FALSE(error.empty());
   RemoveTree(root);
@@ -131,6 +141,89 @@ TEST(ImageIo, PngWriterRoundTripsRunsNoiseBlocksAndFilters) {
     }
   }
   RemoveTree(root);
+}
+
+// PNGs are read on libpng, not OpenImageIO (image/png_read.h), with what
+// OpenImageIO gives: every colour type and depth, palettes with and without
+// tRNS, each colour-space tag. Alpha is handed unassociated, OpenImageIO
+// premultiplies: opaque pixels and the alpha channel itself must agree.
+TEST(ImageIo, PngReaderGivesWhatOpenImageIoGives) {
+  const std::string root = glassgen_test::ScratchDir("pngread");
+  // type depth tags name: PNGs written by Python's zlib, 37 x 9 pixels of every sample value.
+  const std::string script = R"PY(
+import struct, sys, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+W, H = 37, 9
+def png(name, ctype, depth, extra=b'', plte=None, trns=None):
+    ch = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}[ctype]
+    rows = b''
+    for y in range(H):
+        bits = []
+        for x in range(W):
+            for c in range(ch):
+                v = (x * 7 + y * 13 + c * 29) * (2347 if depth == 16 else 1) % (1 << depth)
+                if ctype in (4, 6) and c == ch - 1 and x % 3 == 0: v = (1 << depth) - 1  # opaque
+                bits.append(v if ctype != 3 else (x + y) % len(plte))
+        if depth >= 8:
+            rows += b'\0' + b''.join(v.to_bytes(depth // 8, 'big') for v in bits)
+        else:
+            acc, n, out = 0, 0, b''
+            for v in bits:
+                acc, n = (acc << depth) | v, n + depth
+                if n == 8: out, acc, n = out + bytes([acc]), 0, 0
+            if n: out += bytes([acc << (8 - n)])
+            rows += b'\0' + out
+    body = chunk(b'IHDR', struct.pack('>IIBBBBB', W, H, depth, ctype, 0, 0, 0)) + extra
+    if plte: body += chunk(b'PLTE', b''.join(bytes(c) for c in plte))
+    if trns: body += chunk(b'tRNS', trns)
+    body += chunk(b'IDAT', zlib.compress(rows)) + chunk(b'IEND', b'')
+    open(sys.argv[1] + '/' + name + '.png', 'wb').write(b'\x89PNG\r\n\x1a\n' + body)
+pal = [(i * 37 % 256, i * 91 % 256, i * 53 % 256) for i in range(11)]
+png('rgb8', 2, 8); png('rgb16', 2, 16); png('grey8', 0, 8); png('grey16', 0, 16); png('grey1', 0, 1)
+png('grey4', 0, 4); png('ga8', 4, 8); png('rgba8', 6, 8); png('rgba16', 6, 16)
+png('pal', 3, 8, plte=pal); png('pal4', 3, 4, plte=pal); png('paltrns', 3, 8, plte=pal, trns=bytes([255, 0, 128, 255, 255]))
+png('lin', 2, 8, extra=chunk(b'gAMA', struct.pack('>I', 100000)))
+png('g22', 2, 8, extra=chunk(b'gAMA', struct.pack('>I', 45455)))
+png('g18', 2, 8, extra=chunk(b'gAMA', struct.pack('>I', 55556)))
+png('srgb', 2, 8, extra=chunk(b'sRGB', b'\0') + chunk(b'gAMA', struct.pack('>I', 45455)))
+png('text', 2, 8, extra=chunk(b'gAMA', struct.pack('>I', 100000)) + chunk(b'tEXt', b'oiio:ColorSpace\0Linear'))
+)PY";
+  ASSERT_TRUE(glassgen_test::WriteFile(root + "/make.py", script));
+  ASSERT_EQ(glassgen_test::Shell("/usr/bin/python3 " + root + "/make.py " + root).code, 0);
+  for (const char* name : {"rgb8", "rgb16", "grey8", "grey16", "grey1", "grey4", "ga8", "rgba8", "rgba16", "pal", "pal4",
+                           "paltrns", "lin", "g22", "g18", "srgb", "text"}) {
+    SCOPED_TRACE(name);
+    const std::string path = root + "/" + name + ".png";
+    glassgen::ImageInfo ours, theirs;
+    std::vector<float> a, b;
+    std::string error;
+    ASSERT_TRUE(glassgen::ReadImagePixels(path, &ours, &a, &error)) << error;
+    ASSERT_TRUE(glassgen::detail::ReadWithOpenImageIo(path, &theirs, &b, &error)) << error;
+    EXPECT_EQ(ours.width, theirs.width);
+    EXPECT_EQ(ours.height, theirs.height);
+    ASSERT_EQ(ours.channels, theirs.channels);
+    EXPECT_EQ(ours.alpha_channel, theirs.alpha_channel);
+    EXPECT_EQ(ours.color_space, theirs.color_space);
+    EXPECT_TRUE(ours.unassociated_alpha);
+    ASSERT_EQ(a.size(), b.size());
+    const int nc = ours.channels, alpha = ours.alpha_channel;
+    int opaque = 0;
+    for (size_t p = 0; p < a.size() / nc; ++p) {
+      if (alpha >= 0 && a[p * nc + alpha] != 1.0f) {
+        ASSERT_EQ(a[p * nc + alpha], b[p * nc + alpha]) << "alpha at pixel " << p;
+        continue;
+      }
+      ++opaque;
+      for (int c = 0; c < nc; ++c) ASSERT_EQ(a[p * nc + c], b[p * nc + c]) << "pixel " << p << " channel " << c;
+    }
+    EXPECT_GT(opaque, 0);
+  }
+  std::string error;
+  glassgen::ImageInfo info;
+  ASSERT_TRUE(glassgen_test::WriteFile(root + "/cut.png", Slurp(root + "/rgb8.png").substr(0, 60)));
+  std::vector<float> px;
+  EXPECT_FALSE(glassgen::ReadImagePixels(root + "/cut.png", &info, &px, &error)) << "a truncated PNG";
+  EXPECT_FALSE(error.empty());
 }
 
 }  // namespace

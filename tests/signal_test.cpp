@@ -136,15 +136,20 @@ INSTANTIATE_TEST_SUITE_P(Signals, Interrupt, ::testing::Values(SIGINT, SIGTERM),
 TEST(Interrupt, AllOrNothingAtAnyMoment) {
   const std::string d = glassgen_test::ScratchDir("sig3");
   const std::string out = d + "/out";
-  std::vector<std::string> args = {"window", "--size", "400x400", "--cell", "2.5", "--came", "0.5", "--heart", "0.2",
+  std::vector<std::string> args = {"window", "--size", "250x250", "--cell", "2.5", "--came", "0.5", "--heart", "0.2",
                                    "--formats", AllFormats(), "--out", out, "--threads", "2", "-q"};
-  // The full set of outputs, from an uninterrupted run.
+  // The full set of outputs, from an uninterrupted run, and how long it takes.
+  const auto t0 = std::chrono::steady_clock::now();
   auto full = glassgen_test::Glassgen(args, {d, 240});
+  const double run_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(full.code, 0) << full.err;
   const auto complete = glassgen_test::TakeSnapshot(out);
   ASSERT_FALSE(complete.empty());
   int interrupted = 0;
-  for (int delay_ms : {30, 150, 400, 800, 1500}) {
+  // Moments spread over the run as this machine times it (early: computing
+  // cells; late: writing, renaming).
+  for (double at : {0.05, 0.35, 0.75, 0.95}) {
+    const int delay_ms = static_cast<int>(at * run_ms);
     glassgen_test::RemoveTree(out);
     auto child = glassgen_test::Spawn(glassgen_test::GlassgenArgv(args), {d});
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));

@@ -71,7 +71,8 @@ glassgen_module(cells PUBLIC glassgen_geom glassgen_hwy_headers PRIVATE CGAL::CG
                 EXCLUDE cells/verify.cpp cells/delaunay.cpp)
 target_sources(glassgen_cells PRIVATE $<TARGET_OBJECTS:glassgen_cgal_delaunay>)
 glassgen_module(layout PUBLIC glassgen_cells PRIVATE nlohmann_json::nlohmann_json)
-glassgen_module(image PUBLIC glassgen_util PRIVATE PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
+find_package(PNG REQUIRED)  # PNGs are read on libpng (image/png_read.h)
+glassgen_module(image PUBLIC glassgen_util PRIVATE PkgConfig::LIBDEFLATE PNG::PNG ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
 # udn colours' noise distribution is computed once at build time by the
 # same object code (color/udn_noise.cpp, compiled once for both) instead of
 # in every run (color/udn_noise.h).

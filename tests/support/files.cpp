@@ -63,8 +63,9 @@ class ScratchCleaner : public ::testing::EmptyTestEventListener {
   }
   void OnTestProgramEnd(const ::testing::UnitTest& unit) override {
     std::lock_guard<std::mutex> lock(mu_);
+    const char* keep = std::getenv("GLASSGEN_KEEP_SCRATCH");
     for (const std::string& p : paths_) {
-      if (unit.Failed())
+      if (unit.Failed() || (keep && *keep))
         std::printf("kept %s for inspection\n", p.c_str());
       else
         RemoveTree(p);

@@ -16,7 +16,8 @@ void RemoveTree(const std::string& path);
 
 // A fresh empty folder $TMPDIR/glassgen-TAG-XXXXXX (mkdtemp: unique across
 // processes, so parallel ctest runs never share one), removed when the test
-// program ends, or kept and named on stdout when any of its tests failed.
+// program ends, or kept and named on stdout when any of its tests failed
+// (or GLASSGEN_KEEP_SCRATCH=1 is set).
 std::string ScratchDir(const std::string& tag);
 
 // A scratch folder that removes itself at the end of the test, or is kept

@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include "image/png_read.h"
 #include "util/plugin.h"
 
 namespace glassgen {
@@ -26,13 +27,22 @@ bool Call(std::string* error, F&& f) {
 
 }  // namespace
 
+// PNGs are read on libpng (image/png_read.h); OpenImageIO reads the rest.
 bool ReadImageInfo(const std::string& path, ImageInfo* info, std::string* error) {
+  if (IsPngFile(path)) return ReadPngInfo(path, info, error);
   return Call(error, [&](const detail::ImageApi& a) { return a.read_info(path, info, error); });
 }
 
 bool ReadImagePixels(const std::string& path, ImageInfo* info, std::vector<float>* pixels, std::string* error) {
+  if (IsPngFile(path)) return ReadPngPixels(path, info, pixels, error);
   return Call(error, [&](const detail::ImageApi& a) { return a.read_pixels(path, info, pixels, error); });
 }
+
+namespace detail {
+bool ReadWithOpenImageIo(const std::string& path, ImageInfo* info, std::vector<float>* pixels, std::string* error) {
+  return Call(error, [&](const detail::ImageApi& a) { return a.read_pixels(path, info, pixels, error); });
+}
+}  // namespace detail
 
 bool ImageLibraryLoaded() {
   void* h = dlopen(kLibName, RTLD_NOW | RTLD_NOLOAD);

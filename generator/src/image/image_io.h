@@ -1,5 +1,5 @@
 // Reading images (any format OpenImageIO reads), loaded on first use; PNGs
-// are written without it (image/png_file.h).
+// are read (image/png_read.h) and written (image/png_file.h) without it.
 //
 // Why a separate library: Debian's OpenImageIO pulls in ~250 shared
 // libraries (OpenCV, ffmpeg, GDAL, ...). Linked into glassgen, every run paid
@@ -29,6 +29,7 @@ struct ImageInfo {
 bool ReadImageInfo(const std::string& path, ImageInfo* info, std::string* error);
 
 // The whole first subimage as float, channels interleaved, row 0 at the top.
+// Alpha comes premultiplied unless info->unassociated_alpha (always so for PNGs).
 bool ReadImagePixels(const std::string& path, ImageInfo* info, std::vector<float>* pixels, std::string* error);
 
 // Whether libglassgen_image.so (and so OpenImageIO) is mapped in this process.
@@ -43,6 +44,8 @@ struct ImageApi {
   bool (*read_pixels)(const std::string&, ImageInfo*, std::vector<float>*, std::string*);
 };
 constexpr int kImageApiVersion = 1;
+// Any file, PNGs included, through OpenImageIO: the reference the PNG reader is tested against.
+bool ReadWithOpenImageIo(const std::string& path, ImageInfo* info, std::vector<float>* pixels, std::string* error);
 }  // namespace detail
 
 }  // namespace glassgen
