@@ -31,9 +31,13 @@ std::vector<uint32_t> ImageColors(const Layout& layout, const std::string& path)
   const std::string cs = spec.color_space.empty() ? "sRGB" : spec.color_space;
   const bool linear = cs == "Linear" || cs == "linear";
   auto lin = [&](float c) { return linear ? static_cast<double>(c) : SrgbToLinear(std::clamp<double>(c, 0, 1)); };
+  // The stored colour under any alpha, whichever reader (PNGs: unassociated; OIIO: premultiplied).
+  const int alpha = spec.alpha_channel;
+  const bool premultiplied = alpha >= 0 && !spec.unassociated_alpha;
   auto sample = [&](int x, int y, double out[3]) {
     const float* p = &px[(static_cast<size_t>(y) * w + x) * nch];
-    for (int k = 0; k < 3; ++k) out[k] = lin(p[nch >= 3 ? k : 0]);
+    const float a = premultiplied ? p[alpha] : 1.0f;
+    for (int k = 0; k < 3; ++k) out[k] = lin(a > 0 ? p[nch >= 3 ? k : 0] / a : 0.0f);
   };
   const double W = layout.outline.width, H = layout.outline.height;
   const Subdivision& sub = layout.subdivision;
