@@ -462,11 +462,19 @@
   #local P = 0; #local N = 0; #local Tr = 0; #local Tp = 0; #local Phi = 0;
   #for (I, 0, NV - 1)
     #local Q = Vs[I];
-    SG_Surface_Frame(Surf, Q.x / W, Q.y / H, P, N, Tr, Tp, Phi)
+    // The came's points come in front/back pairs over one (x, y): the frame
+    // there is computed once (the same numbers, half the parse time).
+    #if (I > 0 & Q.x = Vs[max(I - 1, 0)].x & Q.y = Vs[max(I - 1, 0)].y)
+      #local BX[I] = BX[I - 1];
+      #local BY[I] = BY[I - 1];
+      #local BZ[I] = BZ[I - 1];
+    #else
+      SG_Surface_Frame(Surf, Q.x / W, Q.y / H, P, N, Tr, Tp, Phi)
+      #local BX[I] = cos(Phi) * Tr - sin(Phi) * Tp;
+      #local BY[I] = sin(Phi) * Tr + cos(Phi) * Tp;
+      #local BZ[I] = -N;
+    #end
     #local MP[I] = P - Q.z * Sc * N;
-    #local BX[I] = cos(Phi) * Tr - sin(Phi) * Tp;
-    #local BY[I] = sin(Phi) * Tr + cos(Phi) * Tp;
-    #local BZ[I] = -N;
   #end
   mesh2 {
     vertex_vectors { NV, #for (I, 0, NV - 1) MP[I], #end }
