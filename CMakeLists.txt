@@ -56,9 +56,16 @@ target_link_libraries(glassgen PRIVATE glassgen_app)
 # OpenImageIO is loaded on first use from bin/libglassgen_image.so (image/image_io.h).
 add_dependencies(glassgen glassgen_image_oiio)
 
-# stitch: assembles tiled renders (scripts/render_tiles.sh); OpenImageIO only.
-add_executable(stitch ${CMAKE_SOURCE_DIR}/generator/tools/stitch.cpp)
-target_link_libraries(stitch PRIVATE PkgConfig::OIIO)
+# stitch: assembles tiled renders (scripts/render_tiles.sh). PNG jobs with
+# libpng alone; it execs bin/stitch_oiio (OpenImageIO) for any other format,
+# so building stitch builds both.
+find_package(PNG REQUIRED)
+add_library(stitch_common STATIC ${CMAKE_SOURCE_DIR}/generator/tools/stitch_common.cpp)
+add_executable(stitch ${CMAKE_SOURCE_DIR}/generator/tools/stitch.cpp ${CMAKE_SOURCE_DIR}/generator/tools/stitch_png.cpp)
+target_link_libraries(stitch PRIVATE stitch_common glassgen_util PNG::PNG)
+add_executable(stitch_oiio ${CMAKE_SOURCE_DIR}/generator/tools/stitch_oiio.cpp)
+target_link_libraries(stitch_oiio PRIVATE stitch_common PkgConfig::OIIO)
+add_dependencies(stitch stitch_oiio)
 
 # Tests (GoogleTest, ctest labels unit/cli/render/cluster): tests/CMakeLists.txt.
 if(GLASSGEN_BUILD_TESTS)

@@ -359,6 +359,85 @@ TEST_F(TilesTest, StitchRejectsBadManifests) {
   EXPECT_NE(bad.out.find("glassgen: TILES: 40x2"), std::string::npos) << bad.out;
 }
 
+// ---- the two stitch paths: PNGs with libpng (bin/stitch), others with OpenImageIO (bin/stitch_oiio)
+
+// No background, so that +UA gives clear and partly clear pixels
+// (tiles_scene.pov's sky covers every pixel with alpha 1).
+const char kAlphaScene[] =
+    "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+    "camera { location <0, 1.2, -5> look_at <0, 0.8, 0> angle 50 }\nlight_source { <6, 9, -8>, rgb 1 }\n"
+    "sphere { <-0.8, 0.9, 0>, 0.9 pigment { rgbt <1, 0.3, 0.2, 0.5> } }\n"
+    "sphere { <0.9, 0.8, 0.5>, 0.8 pigment { checker rgb <0.2, 0.6, 1> rgb 1 scale 0.3 } }\n";
+
+TEST_F(TilesTest, StitchCopiesPngTilesWithoutOpenImageIOAndOtherFormatsThroughIt) {
+  // bin/stitch does not map OpenImageIO (~0.45 s of CPU at every start); stitch_oiio does.
+  Result ldd = Shell("ldd " + Q(kBinDir + "/stitch")), ldd_oiio = Shell("ldd " + Q(kBinDir + "/stitch_oiio"));
+  ASSERT_EQ(ldd.code, 0) << ldd.out;
+  EXPECT_EQ(ldd.out.find("libOpenImageIO"), std::string::npos) << ldd.out;
+  EXPECT_NE(ldd.out.find("libpng"), std::string::npos) << ldd.out;
+  EXPECT_NE(ldd_oiio.out.find("libOpenImageIO"), std::string::npos) << ldd_oiio.out;
+  // 16-bit RGBA tiles (+UA +FN16); references: the same single render, and
+  // one at 8 bits (a REF of another depth: most pixels differ a little).
+  const std::string scene = dir + "/alpha.pov";
+  std::ofstream(scene) << kAlphaScene;
+  auto single = [&](const std::string& opts, const std::string& name) {
+    return Start("cd " + Q(assets) + " && povray " + Q(ini) + " +I" + Q(scene) + " +O" + Q(dir + "/" + name) +
+                 " +W64 +H64 -D +WT1 " + opts);
+  };
+  Beside ref16 = single("+UA +FN16", "ref16.png"), ref8 = single("+UA", "ref8.png");
+  Result r = Tiles(dir + "/job", dir + "/tiled.png",
+                   "--pov " + Q(scene) + " --size 64x64 --tiles 2x2 --povray-opts " + Q("+UA +FN16"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(ref16.Finish().code, 0);
+  ASSERT_EQ(ref8.Finish().code, 0);
+  Image t = ReadImage(dir + "/tiled.png"), ref = ReadImage(dir + "/ref16.png");
+  ASSERT_EQ(t.nc, 4);
+  EXPECT_EQ(t.format, "uint16");
+  EXPECT_TRUE(t.px == ref.px) << Str(Compare(t, ref, 2, 2));
+  long clear = 0, partial = 0;
+  for (size_t k = 3; k < ref.px.size(); k += 4) clear += ref.px[k] == 0, partial += ref.px[k] > 0 && ref.px[k] < 1;
+  EXPECT_GT(clear, 0);
+  EXPECT_GT(partial, 0);
+  auto chunks = [](const std::string& path) {
+    std::vector<std::string> c = PngChunks(path);
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+    return c;
+  };
+  EXPECT_EQ(chunks(dir + "/tiled.png"), chunks(dir + "/ref16.png"));
+  // The OpenImageIO path on the same tiles: the same samples as stored
+  // (a one-tile job of it, compared by --diff, sees colour under alpha 0).
+  const std::string manifest = Q(dir + "/job/manifest.txt");
+  ASSERT_EQ(Shell(Q(kBinDir + "/stitch_oiio") + " -q --manifest " + manifest + " -o " + Q(dir + "/oiio.png")).code, 0);
+  EXPECT_TRUE(ReadImage(dir + "/oiio.png").px == t.px);
+  auto one_tile = [&](const std::string& image) {
+    std::ofstream(dir + "/one.txt") << "size 64 64\ntile all " << image << " 0 0 64 64\n";
+    return Q(dir + "/one.txt");
+  };
+  const std::string same = "diff max=0.000000 mean=0.000000 border_max=0.000000 differing=0\n";
+  EXPECT_EQ(Shell(Q(kBinDir + "/stitch") + " -q --manifest " + one_tile("oiio.png") + " --diff " +
+                  Q(dir + "/tiled.png")).out, same);
+  EXPECT_EQ(Shell(Q(kBinDir + "/stitch") + " -q --manifest " + one_tile("tiled.png") + " --diff " +
+                  Q(dir + "/ref16.png")).out, same);
+  // --diff prints the same numbers on both paths.
+  Result d = Shell(Q(kBinDir + "/stitch") + " -q --manifest " + manifest + " --diff " + Q(dir + "/ref8.png"));
+  Result d_oiio = Shell(Q(kBinDir + "/stitch_oiio") + " -q --manifest " + manifest + " --diff " + Q(dir + "/ref8.png"));
+  ASSERT_EQ(d.code, 0) << d.out;
+  EXPECT_EQ(d.out, d_oiio.out);
+  EXPECT_EQ(d.out.find("differing=0\n"), std::string::npos) << d.out;
+  // OpenEXR, out and in, runs through stitch_oiio: half floats.
+  ASSERT_EQ(Shell(Q(kBinDir + "/stitch") + " -q --manifest " + manifest + " -o " + Q(dir + "/tiled.exr")).code, 0);
+  Image e = ReadImage(dir + "/tiled.exr");
+  ASSERT_EQ(e.w, 64);
+  EXPECT_EQ(e.format, "half");
+  EXPECT_LT(Compare(e, t, 2, 2).max, 1e-3);
+  Result exr = Shell(Q(kBinDir + "/stitch") + " -q --manifest " + one_tile("tiled.exr") + " --diff " +
+                     Q(dir + "/tiled.png"));
+  ASSERT_EQ(exr.code, 0) << exr.out;
+  double max = 1;
+  ASSERT_EQ(std::sscanf(exr.out.c_str(), "diff max=%lf", &max), 1) << exr.out;
+  EXPECT_LT(max, 1e-3) << exr.out;
+}
+
 // ---- radiosity: one pretrace (+RFO), every tile loads it (+RFI)
 
 TEST_F(TilesTest, RadiosityTilesShareOnePretraceWithinBound) {
@@ -403,7 +482,7 @@ TEST_F(TilesTest, PretraceUsesEveryCoreOrThreads) {
   std::vector<std::string> jobs;  // the two jobs side by side
   for (const std::string& threads : variants)
     jobs.push_back(TilesCmd(dir + "/job" + threads, dir + "/tiled" + threads + ".png",
-                            "--size 64x48 --tiles 2x2 --povray-opts Declare=Radiosity=1" +
+                            "--size 64x64 --tiles 2x2 --povray-opts Declare=Radiosity=1" +
                                 (threads.empty() ? "" : " --threads " + threads)));
   const std::vector<Result> runs = glassgen_test::ShellAll(jobs);
   for (size_t k = 0; k < variants.size(); ++k) {
