@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # render_tiles.sh: renders one POV-Ray image as CxR tiles (+SC/+EC/+SR/+ER
 # partial renders) through GNU parallel (here, or over ssh with --hosts) or
-# as a Slurm job array, and stitches them with OpenImageIO (bin/stitch)
+# as a Slurm job array, and stitches them (bin/stitch: PNG on libpng, other formats with OpenImageIO)
 # into one image of the same size, format and metadata as a single render.
 #
 #   scripts/render_tiles.sh [options] SCENE        scenes/SCENE.pov
