@@ -45,9 +45,10 @@ add_library(glassgen_app_options OBJECT app/options.cpp)
 target_include_directories(glassgen_app_options PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glassgen_app_options PRIVATE CLI11::CLI11)
 target_compile_definitions(glassgen_app_options PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")
-# -O0: CLI11 is header-only, so this file compiles all of its parser (-O1
-# 8.6 -> 6.0 CPU s); it runs once per call, in well under a millisecond.
-target_compile_options(glassgen_app_options PRIVATE $<$<CONFIG:Release>:-O0>)
+# -Og: CLI11 is header-only, so this file compiles all of its parser: -O1
+# 8.6, -Og 6.5, -O0 6.0 CPU s. -O0 cost every run 0.6 ms more than -O1
+# (`glassgen --version` 1.33 -> 1.97 ms CPU), -Og 0.2 ms.
+target_compile_options(glassgen_app_options PRIVATE $<$<CONFIG:Release>:-Og>)
 # libglassgen_image.so: the only code that links OpenImageIO, next to the
 # binaries (bin/) where image/image_io.cpp finds it via /proc/self/exe.
 add_library(glassgen_image_oiio MODULE ${CMAKE_CURRENT_SOURCE_DIR}/image/oiio/oiio_plugin.cpp)
