@@ -52,40 +52,39 @@ void RemoveTree(const std::string& path) {
 }
 
 namespace {
-// Every ScratchDir of this process, removed when the last test ended (kept
-// and named when any test failed): a folder may be shared by the tests of a
-// suite or a function-local static, so none goes before the program's end.
-class ScratchCleaner : public ::testing::EmptyTestEventListener {
- public:
-  void Add(const std::string& path) {
-    std::lock_guard<std::mutex> lock(mu_);
-    paths_.push_back(path);
-  }
-  void OnTestProgramEnd(const ::testing::UnitTest& unit) override {
-    std::lock_guard<std::mutex> lock(mu_);
-    const char* keep = std::getenv("GLASSGEN_KEEP_SCRATCH");
-    for (const std::string& p : paths_) {
-      if (unit.Failed() || (keep && *keep))
-        std::printf("kept %s for inspection\n", p.c_str());
-      else
-        RemoveTree(p);
-    }
-    paths_.clear();
-  }
-
- private:
-  std::mutex mu_;
-  std::vector<std::string> paths_;
+// Every ScratchDir of this process, removed at exit (kept and named when any
+// test failed): a folder may be shared by the tests of a suite or a
+// function-local static, so none goes before the program's end. An atexit
+// handler rather than a gtest listener: with a listener appended mid-run,
+// LeakSanitizer's exit check crashed ("Tracer caught signal 11") in every
+// ASan run of image_support_test.
+struct ScratchRegistry {
+  std::mutex mu;
+  std::vector<std::string> paths;
 };
 
-ScratchCleaner& Cleaner() {
-  // Owned by gtest's listener list from the first call on.
-  static ScratchCleaner* cleaner = [] {
-    auto* c = new ScratchCleaner;
-    ::testing::UnitTest::GetInstance()->listeners().Append(c);
-    return c;
+ScratchRegistry& Registry() {
+  static ScratchRegistry registry;
+  static const bool registered = [] {
+    // Runs before `registry` is destroyed (atexit order is the reverse of registration)
+    // and while gtest's UnitTest still exists (it was constructed before any test ran).
+    std::atexit([] {
+      ScratchRegistry& r = Registry();
+      std::lock_guard<std::mutex> lock(r.mu);
+      const char* keep = std::getenv("GLASSGEN_KEEP_SCRATCH");
+      const bool failed = ::testing::UnitTest::GetInstance()->Failed();
+      for (const std::string& p : r.paths) {
+        if (failed || (keep && *keep))
+          std::printf("kept %s for inspection\n", p.c_str());
+        else
+          RemoveTree(p);
+      }
+      r.paths.clear();
+    });
+    return true;
   }();
-  return *cleaner;
+  (void)registered;
+  return registry;
 }
 }  // namespace
 
@@ -98,7 +97,11 @@ std::string ScratchDir(const std::string& tag) {
     ADD_FAILURE() << templ << ": mkdtemp failed";
     return "";
   }
-  Cleaner().Add(buf.data());
+  {
+    ScratchRegistry& r = Registry();
+    std::lock_guard<std::mutex> lock(r.mu);
+    r.paths.push_back(buf.data());
+  }
   return buf.data();
 }
 
