@@ -54,10 +54,11 @@ std::string Shortest(double v) {
 double EstimateCells(const CoreOptions& o) { return (o.width / o.cell_w + 4) * (o.height / o.cell_h + 4); }
 
 // Peak bytes per cell, measured with /usr/bin/time -v (peak RSS over cells),
-// rounded up. Grid cells: 224 B at 4e6 cells and 231 B at 1e6, `--formats
-// none` or `json` alike (NAME.json is streamed to its file, never held
-// whole). Photo sites still go through SubdivisionBuilder's keyed corners:
-// the builder's figure (0.56 GB for 1e6 cells).
+// rounded up. Grid cells (make bench, session 4): 144 B at 4e6 cells with
+// `--formats none`, 202 B at 1e6 with json (NAME.json is streamed to its
+// file, never held whole); 250 leaves room for the other writers' buffers.
+// Photo sites still go through SubdivisionBuilder's keyed corners: the
+// builder's figure (0.56 GB for 1e6 cells).
 double EstimateBytesPerCell(bool photo_sites) { return photo_sites ? 640.0 : 250.0; }
 
 // Budgets are checked before anything is allocated: refusing is better than
