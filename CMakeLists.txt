@@ -62,7 +62,7 @@ add_dependencies(glassgen glassgen_image_oiio)
 find_package(PNG REQUIRED)
 add_library(stitch_common STATIC ${CMAKE_SOURCE_DIR}/generator/tools/stitch_common.cpp)
 add_executable(stitch ${CMAKE_SOURCE_DIR}/generator/tools/stitch.cpp ${CMAKE_SOURCE_DIR}/generator/tools/stitch_png.cpp)
-target_link_libraries(stitch PRIVATE stitch_common glassgen_util PNG::PNG)
+target_link_libraries(stitch PRIVATE stitch_common glassgen_image PNG::PNG)  # image: the PNG writer
 add_executable(stitch_oiio ${CMAKE_SOURCE_DIR}/generator/tools/stitch_oiio.cpp)
 target_link_libraries(stitch_oiio PRIVATE stitch_common PkgConfig::OIIO)
 add_dependencies(stitch stitch_oiio)

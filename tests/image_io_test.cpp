@@ -104,14 +104,16 @@ TEST(ImageIo, PngRunWritesPngsOpenImageIoReads) {
 // The run-length deflate (image/deflate_rle.h) under libpng's inflate: runs
 // of every length around the 3..258 match limits, noise, rows that start in
 // the middle of a run, several Huffman blocks (> 128K symbols), a short
-// literal/length tree, each filter and sample layout, and a 1x1 image.
+// literal/length tree, each filter and sample layout (grey, grey + alpha,
+// RGB, RGBA; 8 and 16 bit), and a 1x1 image.
 TEST(ImageIo, PngWriterRoundTripsRunsNoiseBlocksAndFilters) {
   const std::string root = glassgen_test::ScratchDir("pngrle");
   // max_run 40: no run reaches the long length codes, so the literal/length
   // tree is cut short (HLIT < 286) and the distance lengths follow early.
   struct Case { int w, h, channels, bits; size_t max_run; };
   for (const Case c : {Case{701, 389, 1, 8, 600}, Case{233, 211, 3, 8, 600}, Case{157, 149, 1, 16, 600},
-                       Case{301, 97, 1, 8, 40}, Case{1, 1, 1, 8, 600}}) {
+                       Case{301, 97, 1, 8, 40}, Case{1, 1, 1, 8, 600}, Case{97, 61, 2, 8, 600},
+                       Case{89, 53, 4, 16, 600}}) {
     const size_t row = static_cast<size_t>(c.w) * c.channels * (c.bits / 8), n = row * c.h;
     std::vector<uint8_t> bytes(n);
     uint64_t state = 0x9E3779B97F4A7C15ull;

@@ -1,11 +1,14 @@
-// libpng reading and writing for bin/stitch (stitch_png.h). No libpng
-// transformation is asked for: rows are copied as stored (16-bit samples
-// big-endian), which is what OpenImageIO's path gives for these PNGs.
+// libpng reading for bin/stitch (stitch_png.h); OUT is written by glassgen's
+// own PNG writer. No libpng transformation is asked for: rows are copied as
+// stored (16-bit samples big-endian), which is what OpenImageIO's path gives
+// for these PNGs.
 //
 // libpng reports errors by longjmp: every call that may fail runs in a small
 // function that does the setjmp and holds no C++ object, so nothing with a
 // destructor is jumped over; the message is kept in the reader or writer.
 #include "stitch_png.h"
+
+#include "image/png_file.h"
 
 #include <png.h>
 
@@ -83,66 +86,6 @@ class PngReader {
   bool ok_ = false, simple_ = false;
 };
 
-class PngWriter {
- public:
-  PngWriter(const std::string& path, const PngHeader& h) {
-    file_ = std::fopen(path.c_str(), "wb");
-    if (!file_) {
-      std::snprintf(message_, sizeof message_, "%s", std::strerror(errno));
-      return;
-    }
-    png_ = png_create_write_struct(PNG_LIBPNG_VER_STRING, message_, KeepMessage, IgnoreWarning);
-    info_ = png_ ? png_create_info_struct(png_) : nullptr;
-    ok_ = info_ && WriteHeader(h);
-  }
-  ~PngWriter() {
-    if (png_) png_destroy_write_struct(&png_, info_ ? &info_ : nullptr);
-    if (file_) std::fclose(file_);
-  }
-  PngWriter(const PngWriter&) = delete;
-  PngWriter& operator=(const PngWriter&) = delete;
-
-  bool ok() const { return ok_; }
-  std::string error() const { return message_[0] ? message_ : "cannot write the PNG"; }
-
-  bool WriteRow(const unsigned char* row) {
-    if (setjmp(png_jmpbuf(png_))) return false;
-    png_write_row(png_, row);
-    return true;
-  }
-  // Ends the file; false when any of it could not be written.
-  bool Finish() {
-    if (!WriteEnd()) return false;
-    const bool closed = std::fclose(file_) == 0;
-    file_ = nullptr;
-    if (!closed) std::snprintf(message_, sizeof message_, "%s", std::strerror(errno));
-    return closed;
-  }
-
- private:
-  bool WriteHeader(const PngHeader& h) {
-    if (setjmp(png_jmpbuf(png_))) return false;
-    static const int kType[] = {0, PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB,
-                                PNG_COLOR_TYPE_RGB_ALPHA};
-    png_init_io(png_, file_);
-    png_set_IHDR(png_, info_, png_uint_32(h.width), png_uint_32(h.height), h.bits, kType[h.channels],
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png_, info_);
-    return true;
-  }
-  bool WriteEnd() {
-    if (setjmp(png_jmpbuf(png_))) return false;
-    png_write_end(png_, nullptr);
-    return true;
-  }
-
-  FILE* file_ = nullptr;
-  png_structp png_ = nullptr;
-  png_infop info_ = nullptr;
-  char message_[256] = "";
-  bool ok_ = false;
-};
-
 // The stitched frame: rows as the tiles store them.
 struct Frame {
   PngHeader header;
@@ -176,17 +119,20 @@ void ReadTile(const Tile& t, const Manifest& m, bool first, Frame& out) {
   }
 }
 
+// Written by glassgen's own PNG writer (image/png_file.h), then given the
+// first tile's header chunks (stitch_common.h).
 void WritePng(const Frame& f, const std::string& path, const std::string& model) {
   const std::string tmp = TempPath(path);
+  const glassgen::PngImage img{f.header.width, f.header.height, f.header.channels, f.header.bits,
+                               [&](int y, uint8_t* row) {
+                                 std::memcpy(row, &f.pixels[size_t(y) * f.RowBytes()], f.RowBytes());
+                               }};
   std::string why;
-  {
-    PngWriter o(tmp, f.header);
-    bool ok = o.ok();
-    for (int y = 0; ok && y < f.header.height; ++y) ok = o.WriteRow(&f.pixels[y * f.RowBytes()]);
-    if (!ok || !o.Finish()) why = o.error();
+  if (glassgen::WritePngFile(tmp, img, glassgen::PngEncoding{}, &why)) {
+    why.clear();
+    TransplantPngHeader(model, tmp);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) why = std::strerror(errno);
   }
-  if (why.empty()) TransplantPngHeader(model, tmp);
-  if (why.empty() && std::rename(tmp.c_str(), path.c_str()) != 0) why = std::strerror(errno);
   if (!why.empty()) {
     std::remove(tmp.c_str());
     throw Failure(kOutputFailed, path + ": cannot write: " + why);

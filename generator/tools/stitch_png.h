@@ -1,5 +1,6 @@
-// The PNG path of bin/stitch (stitch.cpp): tiles, --diff reference and OUT
-// read and written with libpng, samples copied as the files store them.
+// The PNG path of bin/stitch (stitch.cpp): tiles and the --diff reference
+// read with libpng, OUT written by glassgen's PNG writer (image/png_file.h),
+// samples copied as the files store them.
 #pragma once
 #include <optional>
 #include <string>

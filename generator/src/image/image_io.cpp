@@ -35,7 +35,7 @@ bool ReadImageInfo(const std::string& path, ImageInfo* info, std::string* error)
 
 bool ReadImagePixels(const std::string& path, ImageInfo* info, std::vector<float>* pixels, std::string* error) {
   if (IsPngFile(path)) return ReadPngPixels(path, info, pixels, error);
-  return Call(error, [&](const detail::ImageApi& a) { return a.read_pixels(path, info, pixels, error); });
+  return detail::ReadWithOpenImageIo(path, info, pixels, error);
 }
 
 namespace detail {

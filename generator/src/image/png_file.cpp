@@ -116,7 +116,7 @@ void CompressRows(const PngImage& img, const PngEncoding& enc, File& file) {
 }  // namespace
 
 bool WritePngFile(const std::string& path, const PngImage& img, const PngEncoding& enc, std::string* error) {
-  if (img.width <= 0 || img.height <= 0 || (img.channels != 1 && img.channels != 3) ||
+  if (img.width <= 0 || img.height <= 0 || img.channels < 1 || img.channels > 4 ||
       (img.bits != 8 && img.bits != 16) || !img.row) {
     *error = "unsupported PNG layout";
     return false;
@@ -125,7 +125,9 @@ bool WritePngFile(const std::string& path, const PngImage& img, const PngEncodin
   std::vector<uint8_t> ihdr;
   Put32(ihdr, static_cast<uint32_t>(img.width));
   Put32(ihdr, static_cast<uint32_t>(img.height));
-  ihdr.insert(ihdr.end(), {static_cast<uint8_t>(img.bits), static_cast<uint8_t>(img.channels == 3 ? 2 : 0), 0, 0, 0});
+  // PNG colour types: grey 0, grey + alpha 4, RGB 2, RGBA 6.
+  static const uint8_t kColorType[] = {0, 0, 4, 2, 6};
+  ihdr.insert(ihdr.end(), {static_cast<uint8_t>(img.bits), kColorType[img.channels], 0, 0, 0});
   Chunk(head, "IHDR", ihdr);
   Metadata(head, std::strcmp(img.color_space, "sRGB") == 0);
   File file{std::fopen(path.c_str(), "wb")};

@@ -20,7 +20,7 @@
 namespace glassgen {
 
 struct PngImage {
-  int width = 0, height = 0, channels = 0;  // channels 1 (grey) or 3 (RGB)
+  int width = 0, height = 0, channels = 0;  // 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA (unassociated)
   int bits = 8;                      // 8 or 16
   // Fills row y (0 at the top) as the file stores it: channels interleaved,
   // 16-bit samples big-endian; width * channels * bits / 8 bytes. Rows are
