@@ -68,45 +68,44 @@ void ClipHalfPlane(LabeledPolygon& poly, Vec2 n, double c, long long label, doub
     poly.labels.clear();
     return;
   }
-  LabeledPolygon out;
-  out.vertices.reserve(m + 1);
-  out.labels.reserve(m + 1);
+  // One pass into a reused buffer (no allocation once warm); its storage
+  // and the input's are swapped at the end.
+  thread_local LabeledPolygon out;
+  out.vertices.clear();
+  out.labels.clear();
+  // Exact duplicates (a vertex on the line followed by an outside run) are
+  // dropped as they come: the later one's outgoing label wins.
+  auto push = [&](Vec2 v, long long l) {
+    if (!out.vertices.empty() && out.vertices.back() == v) {
+      out.labels.back() = l;
+      return;
+    }
+    out.vertices.push_back(v);
+    out.labels.push_back(l);
+  };
   for (size_t k = 0; k < m; ++k) {
     const size_t k1 = (k + 1) % m;
     const Vec2 a = poly.vertices[k], b = poly.vertices[k1];
     const double sa = side[k], sb = side[k1];
-    if (sa <= 0) {
-      out.vertices.push_back(a);
+    if (sa <= 0)
       // Edge a->b leaves the half-plane: it keeps its label up to the crossing,
       // and from there the clip line runs.
-      out.labels.push_back(sb > 0 && sa == 0 ? label : poly.labels[k]);
-    }
+      push(a, sb > 0 && sa == 0 ? label : poly.labels[k]);
     if ((sa < 0 && sb > 0) || (sa > 0 && sb < 0)) {
       const double t = sa / (sa - sb);
-      out.vertices.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
-      out.labels.push_back(sa < 0 ? label : poly.labels[k]);
+      push({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, sa < 0 ? label : poly.labels[k]);
     }
   }
-  // A vertex on the line followed by an outside run: its outgoing label was
-  // set to the clip label above. Drop exact duplicates.
-  LabeledPolygon clean;
-  for (size_t k = 0; k < out.vertices.size(); ++k) {
-    if (!clean.vertices.empty() && clean.vertices.back() == out.vertices[k]) {
-      clean.labels.back() = out.labels[k];
-      continue;
-    }
-    clean.vertices.push_back(out.vertices[k]);
-    clean.labels.push_back(out.labels[k]);
+  while (out.vertices.size() > 1 && out.vertices.front() == out.vertices.back()) {
+    out.vertices.pop_back();
+    out.labels.pop_back();
   }
-  while (clean.vertices.size() > 1 && clean.vertices.front() == clean.vertices.back()) {
-    clean.vertices.pop_back();
-    clean.labels.pop_back();
+  if (out.vertices.size() < 3) {
+    out.vertices.clear();
+    out.labels.clear();
   }
-  if (clean.vertices.size() < 3) {
-    clean.vertices.clear();
-    clean.labels.clear();
-  }
-  poly = std::move(clean);
+  poly.vertices.swap(out.vertices);
+  poly.labels.swap(out.labels);
 }
 
 void ClipConvex(LabeledPolygon& poly, const Polygon& clip, long long border_label_base, double eps) {

@@ -4,73 +4,15 @@
 #include <cmath>
 
 #include "cells/delaunay.h"
+#include "pattern/nudge_local.h"
 #include "pattern/pieces.h"
+#include "util/parallel.h"
 
 namespace glassgen {
 namespace {
 
-constexpr double kMargin = 1.05;  // aim a little past each limit
-
-// Site c's cell among the candidates, clipped to the outline; labels: the
-// site across each edge, or -1 - e for outline edge e.
-// The bisectors are those of the metric |((x - p).x / ax, (x - p).y / ay)|
-// (NudgeOptions::axis_scale): a lattice's diagram is taken in lattice units.
-LabeledPolygon NearCell(const Outline& outline, const std::vector<Vec2>& sites, int c, const std::vector<int>& cand,
-                        const NudgeOptions& o) {
-  LabeledPolygon poly;
-  const Vec2 p = sites[size_t(c)];
-  const Vec2 w{1 / (o.axis_scale.x * o.axis_scale.x), 1 / (o.axis_scale.y * o.axis_scale.y)};
-  for (Vec2 v : outline.polygon) poly.vertices.push_back(v - p);
-  for (size_t e = 0; e < outline.polygon.size(); ++e) poly.labels.push_back(-1 - static_cast<long long>(e));
-  for (int j : cand) {
-    if (j == c) continue;
-    const Vec2 d = sites[size_t(j)] - p, n{w.x * d.x, w.y * d.y};
-    ClipHalfPlane(poly, n, 0.5 * Dot(n, d), j, 0);
-  }
-  for (Vec2& v : poly.vertices) v = v + p;
-  // A bisector through a vertex leaves a zero-length edge: not lead.
-  MergeShortEdges(poly, 1e-9 * std::max(1.0, outline.width + outline.height));
-  MergeSameLabelRuns(poly);
-  return poly;
-}
-
-double Shortfall(double value, double limit) {
-  return limit > 0 && value < kMargin * limit ? 1 - value / (kMargin * limit) : 0;
-}
-
-bool OnOutline(const LabeledPolygon& cell) {
-  for (long long l : cell.labels)
-    if (l < 0) return true;
-  return false;
-}
-
-// The violation of one cell: its glass template and its lead edges.
-double CellViolation(const LabeledPolygon& cell, const Polygon& inner, const Outline& outline, const NudgeOptions& o) {
-  const bool may_vanish = o.border_may_vanish && (cell.vertices.size() < 3 || OnOutline(cell));
-  if (cell.vertices.size() < 3) return may_vanish ? 0 : 3;  // a vanished cell: as bad as it gets
-  std::vector<double> dist(cell.vertices.size());
-  const double joint = JointAllowance(o.pieces);
-  for (size_t e = 0; e < dist.size(); ++e) dist[e] = cell.labels[e] >= 0 ? joint : 0;
-  const Polygon cut = InsetPiece(cell.vertices, dist, outline.polygon, BorderAllowance(o.pieces));
-  const double area = cut.size() >= 3 ? SignedArea(cut) : 0;
-  const double width = detail::CaliperWidth(cut);
-  double v = Shortfall(area, o.cut.min_piece) + Shortfall(width, o.cut.min_width);
-  if (cut.size() >= 3) v += Shortfall(detail::MinInteriorAngle(cut), o.cut.min_angle);
-  // Little glass under the border came may as well go: the cheaper way out.
-  if (may_vanish && v > 0 && o.cut.min_width > 0) v = std::min(v, 2 * width / (kMargin * o.cut.min_width));
-  const size_t n = cell.vertices.size();
-  for (size_t e = 0; e < n; ++e) {
-    if (cell.labels[e] < 0) continue;
-    Vec2 a = cell.vertices[e], b = cell.vertices[(e + 1) % n];
-    const double full = Length(b - a);
-    if (!ClipSegmentConvex(a, b, inner)) continue;
-    const double len = Length(b - a);
-    const double s = Shortfall(len, o.cut.min_edge);
-    // An edge the border came shortens may also vanish under it.
-    v += 0.5 * (len < full * (1 - 1e-9) ? std::min(s, len / (kMargin * o.cut.min_edge)) : s);
-  }
-  return v;
-}
+using nudge::Frame;
+using nudge::Hood;
 
 // Points in the metric's frame (x / ax, y / ay), where the diagram is Euclidean.
 std::vector<Vec2> InMetric(const std::vector<Vec2>& pts, const NudgeOptions& o) {
@@ -94,18 +36,6 @@ std::vector<int> TwoRing(const SiteDelaunay& dt, const std::vector<int>& near) {
   return out;
 }
 
-double Violation(const Outline& outline, const Polygon& inner, const std::vector<Vec2>& sites,
-                 const std::vector<int>& cells, const std::vector<int>& cand, const NudgeOptions& o) {
-  double v = 0;
-  for (int c : cells) v += CellViolation(NearCell(outline, sites, c, cand, o), inner, outline, o);
-  return v;
-}
-
-Polygon InnerOutline(const Outline& outline, const NudgeOptions& o) {
-  Polygon inner = o.pieces.border_came > 0 ? InsetConvex(outline.polygon, o.pieces.border_came / 2) : outline.polygon;
-  return inner.size() >= 3 ? inner : outline.polygon;
-}
-
 // Where a site may go: the caller's rule, else inside `keep_in`.
 struct Allowed {
   const NudgeOptions& o;
@@ -113,24 +43,18 @@ struct Allowed {
   bool operator()(int k, Vec2 p) const { return o.allowed ? o.allowed(k, p) : ContainsConvex(keep_in, p); }
 };
 
-// One least-norm step on the sites `movable` for the neighbourhood `cells`.
-bool Step(const Outline& outline, const Polygon& inner, const Allowed& keep_in, std::vector<Vec2>& sites,
-          const std::vector<int>& cells, const std::vector<int>& movable, const std::vector<int>& cand,
-          double scale, const NudgeOptions& o) {
-  const double v0 = Violation(outline, inner, sites, cells, cand, o);
+// One least-norm step on the sites of `hood`'s cells, kept in `hood`.
+bool Step(const Frame& f, const Allowed& keep_in, std::vector<Vec2>& sites, Hood& hood, double scale) {
+  const double v0 = hood.Total();
   if (v0 <= 0) return false;
   const double h = 1e-4 * scale;
-  std::vector<Vec2> g(movable.size());
+  const std::vector<int>& movable = hood.cells();
+  std::vector<Vec2> g(movable.size()), before(movable.size());
   double g2 = 0;
   for (size_t m = 0; m < movable.size(); ++m) {
-    Vec2& s = sites[size_t(movable[m])];
-    const Vec2 keep = s;
-    s.x += h;
-    g[m].x = (Violation(outline, inner, sites, cells, cand, o) - v0) / h;
-    s = keep;
-    s.y += h;
-    g[m].y = (Violation(outline, inner, sites, cells, cand, o) - v0) / h;
-    s = keep;
+    const Vec2 s = before[m] = sites[size_t(movable[m])];
+    g[m].x = (hood.With(sites, movable[m], {s.x + h, s.y}) - v0) / h;
+    g[m].y = (hood.With(sites, movable[m], {s.x, s.y + h}) - v0) / h;
     g2 += Dot(g[m], g[m]);
   }
   if (!(g2 > 0)) return false;
@@ -138,15 +62,15 @@ bool Step(const Outline& outline, const Polygon& inner, const Allowed& keep_in, 
   double t = v0 / g2, longest = 0;
   for (const Vec2& d : g) longest = std::max(longest, t * Length(d));
   if (longest > 0.2 * scale) t *= 0.2 * scale / longest;
-  const std::vector<Vec2> before = sites;
   for (int half = 0; half < 6; ++half, t *= 0.5) {
     for (size_t m = 0; m < movable.size(); ++m) {
-      Vec2 p = before[size_t(movable[m])] - t * g[m];
-      sites[size_t(movable[m])] = keep_in(movable[m], p) ? p : before[size_t(movable[m])];
+      Vec2 p = before[m] - t * g[m];
+      sites[size_t(movable[m])] = keep_in(movable[m], p) ? p : before[m];
     }
-    if (Violation(outline, inner, sites, cells, cand, o) < v0) return true;
+    if (hood.Refresh(sites) < v0) return true;
   }
-  sites = before;
+  for (size_t m = 0; m < movable.size(); ++m) sites[size_t(movable[m])] = before[m];
+  hood.Refresh(sites);
   return false;
 }
 
@@ -169,65 +93,106 @@ bool Escape(const SiteDelaunay& dt, int k, double dist, const Allowed& keep_in, 
 
 // Where that is not allowed (a lattice site near its cell's edge) or there
 // is a local minimum with V > 0 (a kink: forward differences see no way
-// down): a single move of one site of `cells` (16 directions, distances
-// dist/4 up to 2 dist), the shortest that clears V, else the one that
-// lowers V most.
-void EscapeSearch(const Outline& outline, const Polygon& inner, const Allowed& keep_in, std::vector<Vec2>& sites,
-                  const std::vector<int>& cells, const std::vector<int>& cand, double dist, const NudgeOptions& o) {
-  double best = Violation(outline, inner, sites, cells, cand, o);
+// down): a single move of one site of the hood's cells (16 directions,
+// distances dist/4 up to 2 dist), the shortest that clears V, else the one
+// that lowers V most.
+void EscapeSearch(const Allowed& keep_in, std::vector<Vec2>& sites, const Hood& hood, double dist) {
+  double best = hood.Total();
   int best_site = -1;
   Vec2 best_at;
   for (double f : {0.25, 0.5, 1.0, 2.0}) {
-    for (int k : cells) {
+    for (int k : hood.cells()) {
       const Vec2 p = sites[size_t(k)];
       for (int a = 0; a < 16; ++a) {
         const double ang = a * (M_PI / 8);
         const Vec2 to{p.x + f * dist * std::cos(ang), p.y + f * dist * std::sin(ang)};
         if (!keep_in(k, to)) continue;
-        sites[size_t(k)] = to;
-        const double v = Violation(outline, inner, sites, cells, cand, o);
+        const double v = hood.With(sites, k, to);
         if (v < best) best = v, best_site = k, best_at = to;
       }
-      sites[size_t(k)] = p;
     }
     if (best <= 0) break;
   }
   if (best_site >= 0) sites[size_t(best_site)] = best_at;
 }
 
+// Site k and its Delaunay neighbours, the cells a move of k is judged on.
+std::vector<int> Ring(const SiteDelaunay& dt, int k) {
+  std::vector<int> cells{k};
+  for (const int* q = dt.NeighborsBegin(k); q != dt.NeighborsEnd(k); ++q) cells.push_back(*q);
+  return cells;
+}
+
 // Moves the end result does not need go back: each moved site, smallest
 // move first, returns to its start (else half way) when its neighbourhood's
 // violation gets no worse. Returns whether any site moved back.
-bool PullBack(const Outline& outline, const Polygon& inner, std::vector<Vec2>& sites, const std::vector<Vec2>& start,
-              const NudgeOptions& o) {
-  const SiteDelaunay dt(InMetric(sites, o), InMetric(outline.polygon, o));
+bool PullBack(const Frame& f, std::vector<Vec2>& sites, const std::vector<Vec2>& start) {
+  const SiteDelaunay dt(InMetric(sites, f.o), InMetric(f.outline.polygon, f.o));
   std::vector<std::pair<double, int>> order;
   for (size_t k = 0; k < sites.size(); ++k)
     if (!(sites[k] == start[k])) order.push_back({Length(sites[k] - start[k]), static_cast<int>(k)});
   std::sort(order.begin(), order.end());
   bool any = false;
   for (const auto& [d, k] : order) {
-    std::vector<int> cells{k};
-    for (const int* q = dt.NeighborsBegin(k); q != dt.NeighborsEnd(k); ++q) cells.push_back(*q);
-    const std::vector<int> cand = TwoRing(dt, cells);
-    const double v0 = Violation(outline, inner, sites, cells, cand, o);
+    std::vector<int> cells = Ring(dt, k);
+    std::vector<int> cand = TwoRing(dt, cells);
+    Hood hood(f, std::move(cells), std::move(cand));
+    const double v0 = hood.Refresh(sites);
     const Vec2 moved = sites[size_t(k)];
-    bool back = false;
-    for (double f : {0.0, 0.5}) {
-      sites[size_t(k)] = f == 0 ? start[size_t(k)] : start[size_t(k)] + f * (moved - start[size_t(k)]);
-      if ((back = Violation(outline, inner, sites, cells, cand, o) <= v0)) break;
+    for (double t : {0.0, 0.5}) {
+      const Vec2 to = t == 0 ? start[size_t(k)] : start[size_t(k)] + t * (moved - start[size_t(k)]);
+      if (hood.With(sites, k, to) <= v0) {
+        sites[size_t(k)] = to;
+        any = true;
+        break;
+      }
     }
-    if (!back) sites[size_t(k)] = moved;
-    any |= back;
   }
   return any;
+}
+
+// The flagged sites of one round in waves: a site's wave follows the waves
+// of every earlier site whose moves it reads (its candidates) or whose reads
+// it would change (its cells). The sites of one wave touch disjoint sites,
+// so running a wave in parallel gives what running the list in order gives.
+std::vector<std::vector<size_t>> Waves(const std::vector<std::vector<int>>& reads,
+                                       const std::vector<std::vector<int>>& writes, size_t sites) {
+  std::vector<int> last_write(sites, -1), last_read(sites, -1);
+  std::vector<std::vector<size_t>> waves;
+  for (size_t i = 0; i < reads.size(); ++i) {
+    int wave = 0;
+    for (int s : reads[i]) wave = std::max(wave, last_write[size_t(s)] + 1);
+    for (int s : writes[i]) wave = std::max(wave, last_read[size_t(s)] + 1);
+    if (size_t(wave) >= waves.size()) waves.resize(size_t(wave) + 1);
+    waves[size_t(wave)].push_back(i);
+    for (int s : reads[i]) last_read[size_t(s)] = std::max(last_read[size_t(s)], wave);
+    for (int s : writes[i]) last_write[size_t(s)] = std::max(last_write[size_t(s)], wave);
+  }
+  return waves;
+}
+
+// Steps, then escapes, for flagged site k's neighbourhood; returns the steps taken.
+int FixSite(const Frame& f, const SiteDelaunay& dt, const Allowed& keep_in, std::vector<Vec2>& sites, int k,
+            std::vector<int> cells, std::vector<int> cand, double scale) {
+  Hood hood(f, std::move(cells), std::move(cand));
+  const double v_before = hood.Refresh(sites);
+  int steps = 0;
+  while (steps < 4 && Step(f, keep_in, sites, hood, scale)) ++steps;
+  // Stuck on a plateau (e.g. a vanished cell): step away from the nearest site. Stuck at a
+  // kink or a bound (steps that gain under 10%): the best nearby position.
+  const double v_after = hood.Total();
+  if (v_after > 0 && (steps == 0 || v_after > 0.9 * v_before) && !(steps == 0 && Escape(dt, k, 0.25 * scale, keep_in, sites)))
+    EscapeSearch(keep_in, sites, hood, 0.25 * scale);
+  return steps;
 }
 
 }  // namespace
 
 double LocalViolation(const Outline& outline, const std::vector<Vec2>& sites, int k, const std::vector<int>& near,
                       const NudgeOptions& o) {
-  return CellViolation(NearCell(outline, sites, k, near, o), InnerOutline(outline, o), outline, o);
+  const Polygon inner = nudge::InnerOutline(outline, o);
+  const Frame f{outline, inner, o};
+  return nudge::CellViolation(f, nudge::NearCell(f, sites, k, near));
 }
 
 std::vector<int> FlaggedCells(const Layout& layout, const PieceOptions& pieces, const CutOptions& cut) {
@@ -247,7 +212,8 @@ NudgeResult NudgeSites(const Outline& outline, std::vector<Vec2>& sites, const N
   NudgeResult r;
   if (sites.empty()) return r;
   const std::vector<Vec2> start = sites;
-  const Polygon inner = InnerOutline(outline, o);
+  const Polygon inner = nudge::InnerOutline(outline, o);
+  const Frame f{outline, inner, o};
   const double scale = o.spacing > 0 ? o.spacing : std::sqrt(outline.Area() / static_cast<double>(sites.size()));
   // Sites stay a hair inside the outline (a cell needs its site inside).
   Polygon keep_in_poly = InsetConvex(outline.polygon, 1e-3 * scale);
@@ -258,25 +224,20 @@ NudgeResult NudgeSites(const Outline& outline, std::vector<Vec2>& sites, const N
     r.flagged_left = bad.size();
     if (bad.empty() || r.rounds >= o.max_rounds) break;
     const SiteDelaunay dt(InMetric(sites, o), InMetric(outline.polygon, o));
-    for (int k : bad) {
-      std::vector<int> cells{k};
-      for (const int* q = dt.NeighborsBegin(k); q != dt.NeighborsEnd(k); ++q) cells.push_back(*q);
-      const std::vector<int> cand = TwoRing(dt, cells);
-      const double v_before = Violation(outline, inner, sites, cells, cand, o);
-      int steps = 0;
-      while (steps < 4 && Step(outline, inner, keep_in, sites, cells, cells, cand, scale, o)) ++steps;
-      r.moves += steps;
-      // Stuck on a plateau (e.g. a vanished cell): step away from the nearest site. Stuck at a
-      // kink or a bound (steps that gain under 10%): the best nearby position.
-      const double v_after = Violation(outline, inner, sites, cells, cand, o);
-      if (v_after > 0 && (steps == 0 || v_after > 0.9 * v_before) && !(steps == 0 && Escape(dt, k, 0.25 * scale, keep_in, sites)))
-        EscapeSearch(outline, inner, keep_in, sites, cells, cand, 0.25 * scale, o);
-    }
+    std::vector<std::vector<int>> cells(bad.size()), cand(bad.size());
+    for (size_t i = 0; i < bad.size(); ++i) cells[i] = Ring(dt, bad[i]), cand[i] = TwoRing(dt, cells[i]);
+    std::vector<int> steps(bad.size());
+    for (const std::vector<size_t>& wave : Waves(cand, cells, sites.size()))
+      ParallelFor(static_cast<int64_t>(wave.size()), o.threads, [&](int64_t w) {
+        const size_t i = wave[size_t(w)];
+        steps[i] = FixSite(f, dt, keep_in, sites, bad[i], cells[i], cand[i], scale);
+      });
+    for (int n : steps) r.moves += n;
   }
   // Undone when the exact check disagrees with the local one.
   if (o.pull_back && r.flagged_left == 0) {
     const std::vector<Vec2> nudged = sites;
-    if (PullBack(outline, inner, sites, start, o)) {
+    if (PullBack(f, sites, start)) {
       ++r.rounds;
       if (!flagged(sites).empty()) sites = nudged;
     }

@@ -16,6 +16,11 @@
 // Rounds repeat until the exact check passes or max_rounds is reached. A
 // site stuck at a kink or plateau steps away from its nearest neighbour, or
 // (where that is not allowed) to the best of a few nearby positions.
+// Cost (pattern/nudge_local.h): a cell takes its candidates nearest first
+// and stops where no farther bisector can reach it; a trial move of one
+// site recomputes only the cells whose bisectors it can change. The
+// flagged sites of a round run in waves of disjoint neighbourhoods, each
+// wave in parallel: the result is the in-order one for any thread count.
 // Lattice sites may vanish under the border came and are pulled back
 // afterwards (NudgeOptions::pull_back), so the moves are the ones needed.
 #pragma once
@@ -46,6 +51,8 @@ struct NudgeOptions {
   // When nothing is flagged: moves the result does not need go back (each
   // site to its start or half way, where the local violation is no worse).
   bool pull_back = false;
+  // Threads for the local moves (same result for any count).
+  int threads = 1;
 };
 
 struct NudgeResult {

@@ -61,6 +61,7 @@ LatticeNudge NudgeLattice(Layout& layout, const PieceOptions& pieces, NudgeOptio
   o.border_may_vanish = true;
   o.pull_back = true;
   o.spacing = std::sqrt(base.cell_w * base.cell_h);
+  o.threads = cells.threads;
   o.axis_scale = {base.cell_w / o.spacing, base.cell_h / o.spacing};  // the diagram is taken in lattice units
   auto flagged = [&](const std::vector<Vec2>& s) {
     const Layout l = ComputeCells(outline, WithMoves(base, b, start, s), cells);
