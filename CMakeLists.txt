@@ -43,7 +43,7 @@ find_package(CLI11 REQUIRED)
 find_package(hwy REQUIRED)
 # PNG layers are written on zlib alone (image/png_file.cpp).
 find_package(ZLIB REQUIRED)
-# The print PDF is drawn on cairo's PDF surface by libglassgen_pdf.so (pattern/cairo/).
+# The print PDF is drawn on cairo's PDF surface by libglassgen_pdf.so (export/cairo/).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(benchmark QUIET)
 

@@ -26,7 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "came/came.h"
-#include "layout/layout_json.h"
+#include "layout_json/layout_json.h"
 
 namespace glassgen {
 namespace {

@@ -21,12 +21,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pattern/bom.h"
+#include "export/bom.h"
 #include "cells/cells.h"
-#include "pattern/cuttability.h"
-#include "pattern/dxf.h"
-#include "pattern/svg.h"
-#include "pattern/pieces.h"
+#include "design/cuttability.h"
+#include "export/dxf.h"
+#include "export/svg.h"
+#include "design/pieces.h"
 #include "support/support.h"
 
 namespace glassgen {

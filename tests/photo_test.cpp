@@ -9,7 +9,7 @@
 #include "cells/delaunay.h"
 #include "color/palette.h"
 #include "geom/outline.h"
-#include "pattern/nudge.h"
+#include "design/nudge.h"
 #include "photo/image.h"
 #include "photo/placement.h"
 #include "support/support.h"

@@ -1,4 +1,4 @@
-// The print plan (pattern/print_plan.h) in-process: every cut vertex is on a
+// The print plan (export/print_plan.h) in-process: every cut vertex is on a
 // printed tile, registration marks sit inside both pages of their overlap,
 // the test square is inside the printable area and off the pattern area,
 // and the 1:1 page is the pattern plus margins. pdf_test checks the same
@@ -8,8 +8,8 @@
 #include <map>
 #include <set>
 
-#include "pattern/print_plan.h"
-#include "pattern/stage.h"
+#include "export/print_plan.h"
+#include "export/stage.h"
 
 namespace glassgen {
 namespace {

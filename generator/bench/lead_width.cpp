@@ -30,7 +30,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "geom/geometry.h"
-#include "layout/layout_json.h"
+#include "layout_json/layout_json.h"
 #include "util/error.h"
 
 namespace glassgen {

@@ -34,7 +34,7 @@ add_subdirectory(${ROOT}/generator/src ${CMAKE_BINARY_DIR}/src)
 
 set(fuzz_options_LIBS glassgen_app)
 set(fuzz_palette_LIBS glassgen_color)
-set(fuzz_layout_LIBS glassgen_layout)
+set(fuzz_layout_LIBS glassgen_layout_json)
 set(fuzz_cells_LIBS glassgen_cells)
 file(GLOB TARGETS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/fuzz_*.cpp)
 foreach(src ${TARGETS})

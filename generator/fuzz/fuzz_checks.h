@@ -14,7 +14,7 @@
 
 #include "cells/cells.h"
 #include "app/cli.h"
-#include "layout/layout_json.h"
+#include "layout_json/layout_json.h"
 #include "geom/outline.h"
 #include "color/palette.h"
 #include "util/error.h"

@@ -1,17 +1,20 @@
 # One static library per folder, dependencies one way (a folder uses only
 # the folders left of it):
 #
-#   util <- geom <- cells <- layout, image, color, raster, came, pattern, pov, photo <- app
+#   util <- geom <- cells <- layout_json, image, color, design, raster, came <- photo, export <- app
 #
-# photo (--sites photo, --colors photo) reads the picture through image/ and
-# uses color's palettes and pattern's cuttability checks and site nudging.
-# raster uses color's noise and palette; pov (NAME.inc) assembles raster's
-# texture and came's SDL. geom and cells know nothing of OpenImageIO or
-# CLI11; OpenImageIO is linked by no library at all: image/ opens
-# libglassgen_image.so (image/oiio/) on the first image read, and writes
-# PNGs with its own run-length deflate (image/deflate_rle.h); cairo likewise
-# only by libglassgen_pdf.so (pattern/cairo/), opened on the first PDF. CLI11 is private to app. Included by the top-level CMakeLists.txt and
-# by generator/fuzz/CMakeLists.txt (GLASSGEN_VERSION set by either).
+# design (pieces, cuttability, site nudging) runs before colours; photo
+# (--sites photo, --colors photo) reads the picture through image/ and uses
+# color's palettes and design's cuttability checks and site nudging. raster
+# uses color's noise and palette. export writes the files last: NAME.inc,
+# the SVG, DXF, PDF and BOM cutting patterns and the print plan. geom and
+# cells know nothing of OpenImageIO or CLI11; OpenImageIO is linked by no
+# library at all: image/ opens libglassgen_image.so (image/oiio/) on the
+# first image read, and writes PNGs with its own run-length deflate
+# (image/deflate_rle.h); cairo likewise only by libglassgen_pdf.so
+# (export/cairo/), opened on the first PDF. CLI11 is private to app.
+# Included by the top-level CMakeLists.txt and by
+# generator/fuzz/CMakeLists.txt (GLASSGEN_VERSION set by either).
 
 # glassgen_module(NAME [PUBLIC deps...] [PRIVATE deps...] [EXCLUDE files...]):
 # glassgen_NAME from generator/src/NAME/*.cpp but the EXCLUDEd ones (built
@@ -71,7 +74,7 @@ glassgen_module(geom PUBLIC glassgen_util PRIVATE CGAL::CGAL)       # exact pred
 glassgen_module(cells PUBLIC glassgen_geom glassgen_hwy_headers PRIVATE CGAL::CGAL  # verify: CGAL's Delaunay; SIMD kernel
                 EXCLUDE cells/verify.cpp cells/delaunay.cpp)
 target_sources(glassgen_cells PRIVATE $<TARGET_OBJECTS:glassgen_cgal_delaunay>)
-glassgen_module(layout PUBLIC glassgen_cells PRIVATE nlohmann_json::nlohmann_json)
+glassgen_module(layout_json PUBLIC glassgen_cells PRIVATE nlohmann_json::nlohmann_json)
 find_package(PNG REQUIRED)  # PNGs are read on libpng (image/png_read.h)
 glassgen_module(image PUBLIC glassgen_util PRIVATE PkgConfig::LIBDEFLATE PNG::PNG ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
 # udn colours' noise distribution is computed once at build time by the
@@ -90,11 +93,11 @@ glassgen_module(color PUBLIC glassgen_cells PRIVATE glassgen_image EXCLUDE color
 target_sources(glassgen_color PRIVATE $<TARGET_OBJECTS:glassgen_udn_noise> ${udn_table})
 glassgen_module(raster PUBLIC glassgen_color PRIVATE glassgen_image)    # PNG layers
 glassgen_module(came PUBLIC glassgen_cells)
-glassgen_module(pattern PUBLIC glassgen_cells)
-# NAME_pattern.pdf is drawn by libglassgen_pdf.so (pattern/cairo/), the only
+glassgen_module(design PUBLIC glassgen_cells)
+# NAME_pattern.pdf is drawn by libglassgen_pdf.so (export/cairo/), the only
 # code that links cairo, opened on the first PDF; built with every binary
-# that links the pattern code.
-add_library(glassgen_pdf_cairo MODULE ${CMAKE_CURRENT_SOURCE_DIR}/pattern/cairo/pdf_cairo.cpp)
+# that links the export code.
+add_library(glassgen_pdf_cairo MODULE ${CMAKE_CURRENT_SOURCE_DIR}/export/cairo/pdf_cairo.cpp)
 target_include_directories(glassgen_pdf_cairo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glassgen_pdf_cairo PRIVATE PkgConfig::CAIRO)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT GLASSGEN_SANITIZE)
@@ -104,10 +107,10 @@ target_compile_definitions(glassgen_pdf_cairo PRIVATE GLASSGEN_VERSION="${GLASSG
 target_compile_options(glassgen_pdf_cairo PRIVATE $<$<CONFIG:Release>:-O1>)
 set_target_properties(glassgen_pdf_cairo PROPERTIES OUTPUT_NAME glassgen_pdf
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin CXX_VISIBILITY_PRESET hidden)
-add_dependencies(glassgen_pattern glassgen_pdf_cairo)
-glassgen_module(pov PUBLIC glassgen_raster glassgen_came)
-glassgen_module(photo PUBLIC glassgen_color glassgen_pattern PRIVATE glassgen_image)
-glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo PRIVATE CLI11::CLI11
+glassgen_module(photo PUBLIC glassgen_color glassgen_design PRIVATE glassgen_image)
+glassgen_module(export PUBLIC glassgen_design glassgen_raster glassgen_came)
+add_dependencies(glassgen_export glassgen_pdf_cairo)
+glassgen_module(app PUBLIC glassgen_layout_json glassgen_export glassgen_photo PRIVATE CLI11::CLI11
                 EXCLUDE app/options.cpp)
 target_sources(glassgen_app PRIVATE $<TARGET_OBJECTS:glassgen_app_options>)
 # Build time (`make scene` compiles only bin/glassgen): CPU seconds per file
@@ -115,21 +118,21 @@ target_sources(glassgen_app PRIVATE $<TARGET_OBJECTS:glassgen_app_options>)
 # Release is -O3 where the numeric kernels are (cells, geom, raster, image,
 # photo: make bench measures them) and -O2, ~20% cheaper to compile, for the
 # writers and the command, whose run time is I/O and formatting.
-foreach(m util layout color came pattern pov app)
+foreach(m util layout_json color came design export app)
   target_compile_options(glassgen_${m} PRIVATE $<$<CONFIG:Release>:-O2>)
 endforeach()
 # -O1 (~30% cheaper again: svg.cpp 2.7 -> 1.8 s, the JSON reader 7.3 -> 4.2 s)
 # for code that runs once per call or formats text: the command line and
 # pipeline (app), reading NAME.json (nlohmann), the pattern files' writers.
 set_source_files_properties(app/cli.cpp app/window.cpp app/window_writers.cpp
-  layout/layout_json_read.cpp pattern/svg.cpp pattern/dxf.cpp pattern/bom.cpp
-  pattern/print_plan.cpp pattern/stage.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
+  layout_json/layout_json_read.cpp export/svg.cpp export/dxf.cpp export/bom.cpp
+  export/print_plan.cpp export/stage.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
 # The per-texel row loops (clamps, float-to-byte) vectorise only when the
 # compiler may assume no floating-point traps (none are enabled): the same
 # results, no fast-math.
 target_compile_options(glassgen_raster PRIVATE -fno-trapping-math)
 # The version, for file headers and --version.
-foreach(m pattern pov app)
+foreach(m export app)
   target_compile_definitions(glassgen_${m} PRIVATE GLASSGEN_VERSION="${GLASSGEN_VERSION}")
 endforeach()
 
@@ -142,7 +145,7 @@ option(GLASSGEN_PCH "precompile the common standard headers (GCC)" ON)
 if(GLASSGEN_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_precompile_headers(glassgen_util PRIVATE <algorithm> <array> <cmath> <cstdint> <cstdio> <cstring>
                             <functional> <memory> <numeric> <optional> <string> <utility> <vector>)
-  foreach(t geom cells cgal_delaunay layout image color raster came pattern pov photo app)
+  foreach(t geom cells cgal_delaunay layout_json image color raster came design export photo app)
     target_precompile_headers(glassgen_${t} REUSE_FROM glassgen_util)
   endforeach()
   set_source_files_properties(${udn_table} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)  # -O0

@@ -9,7 +9,7 @@
 
 #include "app/window.h"
 #include "cells/verify.h"
-#include "layout/layout_json.h"
+#include "layout_json/layout_json.h"
 #include "util/error.h"
 #include "util/parse.h"
 

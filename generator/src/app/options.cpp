@@ -13,9 +13,9 @@
 
 #include "app/window.h"
 #include "color/palette.h"
-#include "pattern/nudge_lattice.h"
+#include "design/nudge_lattice.h"
 #include "geom/outline.h"
-#include "pattern/svg.h"
+#include "export/svg.h"
 #include "util/error.h"
 #include "util/parse.h"
 

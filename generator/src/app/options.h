@@ -16,7 +16,7 @@
 #include "came/came.h"
 #include "color/colors.h"
 #include "geom/outline.h"
-#include "pattern/stage.h"
+#include "export/stage.h"
 #include "photo/photo.h"
 #include "raster/layers.h"
 

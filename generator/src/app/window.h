@@ -17,10 +17,10 @@
 #include "came/came.h"
 #include "cells/cells.h"
 #include "color/colors.h"
-#include "pattern/nudge_lattice.h"
-#include "pattern/stage.h"
+#include "design/nudge_lattice.h"
+#include "export/stage.h"
 #include "photo/photo.h"
-#include "pov/inc_writer.h"
+#include "export/inc_writer.h"
 #include "raster/layers.h"
 #include "util/json_writer.h"
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "app/window.h"
-#include "layout/layout_json.h"
+#include "layout_json/layout_json.h"
 #include "util/json_writer.h"
 #include "util/output_set.h"
 

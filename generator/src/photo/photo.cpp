@@ -6,7 +6,7 @@
 
 #include "cells/site_cells.h"
 #include "color/palette.h"
-#include "pattern/cuttability.h"
+#include "design/cuttability.h"
 #include "photo/glass.h"
 #include "util/error.h"
 

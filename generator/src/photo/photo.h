@@ -2,7 +2,7 @@
 // construction. Reads and frames the photo (image.h), places N sites down
 // the flat-colour error (placement.h) within spacing and edge-length limits
 // derived from the cuttability limits, then moves any site the exact check
-// still flags (pattern/nudge.h) and builds the exact cells
+// still flags (design/nudge.h) and builds the exact cells
 // (cells/site_cells.h). And --colors photo: the pieces' glass colours
 // (glass.h).
 #pragma once
@@ -11,8 +11,8 @@
 
 #include "cells/cells.h"
 #include "color/colors.h"
-#include "pattern/nudge.h"
-#include "pattern/pieces.h"
+#include "design/nudge.h"
+#include "design/pieces.h"
 #include "photo/image.h"
 #include "photo/placement.h"
 

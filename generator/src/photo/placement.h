@@ -18,7 +18,7 @@
 // min_spacing are pushed apart, and the four sites of each Voronoi edge
 // shorter than min_edge take the least-norm step that makes it that long
 // (summed over edges; settle_rounds more rounds of these alone at the end): pieces stay cuttable (the exact checks and repairs follow in
-// pattern/nudge.h).
+// design/nudge.h).
 //
 // Deterministic: single-threaded, the seed only moves the start sequence.
 #pragma once

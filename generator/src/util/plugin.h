@@ -1,6 +1,6 @@
 // Libraries of glassgen opened on first use (dlopen), so that a run loads
 // only the shared libraries it needs: libglassgen_image.so (OpenImageIO,
-// image/image_io.h) and libglassgen_pdf.so (cairo, pattern/pdf.h).
+// image/image_io.h) and libglassgen_pdf.so (cairo, export/pdf.h).
 //
 // A plugin exports `const T* SYMBOL()`, a table of functions whose first
 // member is an int version; it is found as $ENV_VAR, else next to

@@ -1,5 +1,5 @@
 // The print plan (print_plan.h).
-#include "pattern/print_plan.h"
+#include "export/print_plan.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-#include "pattern/dxf.h"
+#include "export/dxf.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
-#include "pattern/bom.h"
+#include "export/bom.h"
 
 namespace glassgen {
 

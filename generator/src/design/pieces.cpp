@@ -1,4 +1,4 @@
-#include "pattern/pieces.h"
+#include "design/pieces.h"
 
 #include <algorithm>
 #include <cmath>

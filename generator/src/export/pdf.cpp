@@ -1,6 +1,6 @@
 // The print PDF (pdf.h): what the PDF library needs of pattern code, then
 // the library's drawing.
-#include "pattern/pdf.h"
+#include "export/pdf.h"
 
 #include "util/error.h"
 #include "util/plugin.h"

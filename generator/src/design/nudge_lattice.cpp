@@ -1,4 +1,4 @@
-#include "pattern/nudge_lattice.h"
+#include "design/nudge_lattice.h"
 
 #include <algorithm>
 #include <cmath>

@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
-#include "pattern/bom.h"
-#include "pattern/cuttability.h"
-#include "pattern/pieces.h"
+#include "export/bom.h"
+#include "design/cuttability.h"
+#include "design/pieces.h"
 
 namespace glassgen {
 

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "pattern/pieces.h"
+#include "design/pieces.h"
 
 namespace glassgen {
 

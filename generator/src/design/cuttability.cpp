@@ -1,4 +1,4 @@
-#include "pattern/cuttability.h"
+#include "design/cuttability.h"
 
 #include <algorithm>
 #include <cmath>

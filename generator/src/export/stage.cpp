@@ -1,12 +1,12 @@
 // The cutting-pattern stage (stage.h).
-#include "pattern/stage.h"
+#include "export/stage.h"
 
 #include <algorithm>
 #include <cstdio>
 
-#include "pattern/dxf.h"
-#include "pattern/pdf.h"
-#include "pattern/svg.h"
+#include "export/dxf.h"
+#include "export/pdf.h"
+#include "export/svg.h"
 #include "util/json_writer.h"
 #include "util/output_set.h"
 

@@ -1,4 +1,4 @@
-#include "pattern/bom.h"
+#include "export/bom.h"
 
 #include <algorithm>
 #include <cmath>

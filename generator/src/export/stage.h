@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "cells/cells.h"
-#include "pattern/bom.h"
-#include "pattern/cuttability.h"
-#include "pattern/dxf.h"
-#include "pattern/pieces.h"
+#include "export/bom.h"
+#include "design/cuttability.h"
+#include "export/dxf.h"
+#include "design/pieces.h"
 
 namespace glassgen {
 

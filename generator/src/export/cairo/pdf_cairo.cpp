@@ -1,4 +1,4 @@
-// libglassgen_pdf.so: the print PDF (pattern/pdf.h) drawn with cairo, the
+// libglassgen_pdf.so: the print PDF (export/pdf.h) drawn with cairo, the
 // only code of glassgen that links cairo (and through it fontconfig,
 // freetype, pixman, X11: 18 libraries whose loading cost every run ~1.8 ms
 // of CPU). Exports glassgen_pdf_api.
@@ -8,7 +8,7 @@
 #include <memory>
 #include <new>
 
-#include "pattern/pdf.h"
+#include "export/pdf.h"
 
 namespace glassgen {
 namespace {

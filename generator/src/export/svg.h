@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "pattern/print_plan.h"
+#include "export/print_plan.h"
 
 namespace glassgen {
 

@@ -1,7 +1,7 @@
 // Reading NAME.json (layout_json.h): nlohmann::json, the costliest code of
 // the build to compile, kept apart from the writer so it alone builds at
 // -O1 (generator/src/CMakeLists.txt); it runs once per `glassgen verify`.
-#include "layout/layout_json.h"
+#include "layout_json/layout_json.h"
 
 #include <cmath>
 #include <fstream>

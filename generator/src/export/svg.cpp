@@ -1,4 +1,4 @@
-#include "pattern/svg.h"
+#include "export/svg.h"
 
 #include <algorithm>
 #include <charconv>

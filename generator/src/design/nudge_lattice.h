@@ -1,4 +1,4 @@
-// --fix-small nudge for a jittered lattice: the nudge (pattern/nudge.h) over
+// --fix-small nudge for a jittered lattice: the nudge (design/nudge.h) over
 // the lattice's sites, each kept inside its own lattice cell, the moves
 // recorded in Lattice::moved. The cells stay the exact Voronoi cells of the
 // moved sites: ComputeCells, the SIMD kernel and verify all read sites
@@ -8,7 +8,7 @@
 #include <cstddef>
 
 #include "cells/cells.h"
-#include "pattern/nudge.h"
+#include "design/nudge.h"
 
 namespace glassgen {
 

@@ -1,5 +1,5 @@
 // Writing NAME.json (layout_json.h), streamed; the reader is layout_json_read.cpp.
-#include "layout/layout_json.h"
+#include "layout_json/layout_json.h"
 
 namespace glassgen {
 

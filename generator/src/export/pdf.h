@@ -9,14 +9,14 @@
 // Deterministic: no timestamps (the creation date is fixed), so the bytes
 // depend on the inputs only.
 //
-// The drawing is in libglassgen_pdf.so (pattern/cairo/), opened on the
+// The drawing is in libglassgen_pdf.so (export/cairo/), opened on the
 // first PDF like the image library (util/plugin.h; $GLASSGEN_PDF_LIB, else
 // next to the binary): cairo and the 17 libraries it needs load only then.
 #pragma once
 #include <string>
 #include <vector>
 
-#include "pattern/print_plan.h"
+#include "export/print_plan.h"
 
 namespace glassgen {
 

@@ -1,5 +1,5 @@
 // NAME.inc (inc_writer.h).
-#include "pov/inc_writer.h"
+#include "export/inc_writer.h"
 
 #include "util/format.h"
 

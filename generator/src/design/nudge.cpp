@@ -1,10 +1,10 @@
-#include "pattern/nudge.h"
+#include "design/nudge.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "cells/delaunay.h"
-#include "pattern/pieces.h"
+#include "design/pieces.h"
 
 namespace glassgen {
 namespace {

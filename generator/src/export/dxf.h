@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "pattern/pieces.h"
+#include "design/pieces.h"
 
 namespace glassgen {
 

@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "geom/outline.h"
-#include "pattern/cuttability.h"
-#include "pattern/pieces.h"
+#include "design/cuttability.h"
+#include "design/pieces.h"
 
 namespace glassgen {
 
@@ -33,7 +33,7 @@ struct NudgeOptions {
   PieceOptions pieces;  // the insets of the glass templates (lead or foil), the border came
   int max_rounds = 40;
   // Where site k may go (default: a hair inside the outline). A lattice
-  // keeps each site in its own lattice cell (pattern/nudge_lattice.h).
+  // keeps each site in its own lattice cell (design/nudge_lattice.h).
   std::function<bool(int k, Vec2 p)> allowed;
   // Cells on the outline may vanish or lie all under the border came (a
   // lattice's sites outside the window): no violation when their glass is
