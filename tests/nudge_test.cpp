@@ -1,4 +1,4 @@
-// The nudge's local model (pattern/nudge_local.h): cells built nearest
+// The nudge's local model (design/nudge_local.h): cells built nearest
 // candidate first with an early stop are the cells of all candidates; a
 // neighbourhood's cached violations with one site moved match recomputing
 // them; and the waves of flagged sites give the same sites on any number of
@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "cells/delaunay.h"
-#include "pattern/nudge.h"
-#include "pattern/nudge_local.h"
+#include "design/nudge.h"
+#include "design/nudge_local.h"
 #include "photo/placement.h"
 
 namespace glassgen {

@@ -1,11 +1,11 @@
-#include "pattern/nudge_local.h"
+#include "design/nudge_local.h"
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
-#include "pattern/cuttability.h"
-#include "pattern/pieces.h"
+#include "design/cuttability.h"
+#include "design/pieces.h"
 
 namespace glassgen {
 namespace nudge {

@@ -16,7 +16,7 @@
 // Rounds repeat until the exact check passes or max_rounds is reached. A
 // site stuck at a kink or plateau steps away from its nearest neighbour, or
 // (where that is not allowed) to the best of a few nearby positions.
-// Cost (pattern/nudge_local.h): a cell takes its candidates nearest first
+// Cost (design/nudge_local.h): a cell takes its candidates nearest first
 // and stops where no farther bisector can reach it; a trial move of one
 // site recomputes only the cells whose bisectors it can change. The
 // flagged sites of a round run in waves of disjoint neighbourhoods, each
@@ -28,8 +28,8 @@
 #include <vector>
 
 #include "geom/outline.h"
-#include "pattern/cuttability.h"
-#include "pattern/pieces.h"
+#include "design/cuttability.h"
+#include "design/pieces.h"
 
 namespace glassgen {
 
@@ -38,7 +38,7 @@ struct NudgeOptions {
   PieceOptions pieces;  // the insets of the glass templates (lead or foil), the border came
   int max_rounds = 40;
   // Where site k may go (default: a hair inside the outline). A lattice
-  // keeps each site in its own lattice cell (pattern/nudge_lattice.h).
+  // keeps each site in its own lattice cell (design/nudge_lattice.h).
   std::function<bool(int k, Vec2 p)> allowed;
   // Cells on the outline may vanish or lie all under the border came (a
   // lattice's sites outside the window): no violation when their glass is

@@ -1,11 +1,11 @@
-#include "pattern/nudge.h"
+#include "design/nudge.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "cells/delaunay.h"
-#include "pattern/nudge_local.h"
-#include "pattern/pieces.h"
+#include "design/nudge_local.h"
+#include "design/pieces.h"
 #include "util/parallel.h"
 
 namespace glassgen {

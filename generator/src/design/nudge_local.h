@@ -1,4 +1,4 @@
-// The local model of the nudge (pattern/nudge.h): the cells of a flagged
+// The local model of the nudge (design/nudge.h): the cells of a flagged
 // site's neighbourhood computed from nearby sites alone, each cell's
 // violation of the cutting limits, and a neighbourhood that keeps both for
 // the current sites so that a move of one site recomputes only the cells it
@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "geom/outline.h"
-#include "pattern/nudge.h"
+#include "design/nudge.h"
 
 namespace glassgen {
 namespace nudge {
