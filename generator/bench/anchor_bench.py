@@ -9,6 +9,7 @@ CPU time (user + sys, /usr/bin/time), robust on a shared machine; the 2-thread
 rate is wall time, compared with the anchor's 1-thread CPU time.
 """
 import os
+import re
 import shutil
 
 
@@ -33,6 +34,44 @@ def _glassgen(ctx, work, side, fmt, threads, extra=(), cell=50):
         ["--size", "%dx%d" % (side[0], side[1]), "--cell", "%g" % cell, "--formats", fmt, "--threads", str(threads),
          "--max-memory", "60000"] + list(extra), work, timeout=1800)
     return cells, max(ctx["last_cpu"][0], 0.01), wall, rss
+
+
+def _median(xs):
+    xs = sorted(xs)
+    return xs[len(xs) // 2] if len(xs) % 2 else 0.5 * (xs[len(xs) // 2 - 1] + xs[len(xs) // 2])
+
+
+def _nudge_windows(ctx, work, quick):
+    """Cuttable lattice windows (--formats svg, --fix-small nudge) against the same window with
+    --fix-small none, in turn (nudge, none, nudge, none, ...): medians of wall and process CPU."""
+    wins = [("600x900", 60)] if quick else [("600x900", 60), ("1500x1500", 150)]
+    pairs = 1 if quick else 5
+    rows = []
+    for size, aim_ms in wins:
+        for threads in (1, 2):
+            fig = {"nudge": ([], []), "none": ([], [])}
+            cells = moved = 0
+            for _ in range(pairs):
+                for mode in ("nudge", "none"):
+                    shutil.rmtree(work, ignore_errors=True)
+                    os.makedirs(work, exist_ok=True)
+                    cmd = [os.path.join(ctx["build"], "bin", "glassgen"), "window", "--size", size, "--cell", "50",
+                           "--formats", "svg", "--fix-small", mode, "--threads", str(threads), "--out", work]
+                    out, err, wall, rss = ctx["timed"](cmd, timeout=900)
+                    fig[mode][0].append(wall)
+                    fig[mode][1].append(ctx["last_cpu"][0])
+                    if mode == "nudge":
+                        m = re.search(r"(\d+) cells \(", out)
+                        n = re.search(r"nudge moved (\d+) sites", out)
+                        cells, moved = (int(m.group(1)) if m else 0), (int(n.group(1)) if n else 0)
+            w1, c1, w0, c0 = (_median(fig["nudge"][0]), _median(fig["nudge"][1]), _median(fig["none"][0]),
+                              _median(fig["none"][1]))
+            rows.append(["%s mm, %d cells, %d sites moved, %d thread%s" % (size, cells, moved, threads,
+                                                                          "s" if threads > 1 else ""),
+                         "%.0f ms wall, %.0f ms CPU (without the nudge %.0f / %.0f ms)" % (w1 * 1e3, c1 * 1e3,
+                                                                                           w0 * 1e3, c0 * 1e3),
+                         "<= %d ms" % aim_ms, "yes" if w1 * 1e3 <= aim_ms else "no"])
+    return rows
 
 
 def _kernel(ctx, args, n, cgal_rate):
@@ -110,6 +149,11 @@ def section(args, H, ctx):
     head = ["cells", "glassgen 1 thread", "glassgen 2 threads (wall)", "minimal CGAL (1 thread)", "ratio 1 thread",
             "ratio 2 threads", "peak RSS MB, glassgen / CGAL"]
     H["anchor"] = (table(head, rows) + "\n" + table(["figure (issue 13)", "measured", "aim"], aims))
+    nudge_rows = _nudge_windows(ctx, work, quick)
+    shutil.rmtree(work, ignore_errors=True)
+    H["anchor"] += ("\nA cuttable window (`--formats svg --fix-small nudge`, 50 mm cells) where a designer waits: "
+                    "medians of %s paired runs, the same window with `--fix-small none` in turn:\n\n"
+                    % ("1" if quick else "5") + table(["window", "measured", "aim", "reached"], nudge_rows))
     s = "## 0. Against minimal CGAL (issue 13)\n\n"
     s += __doc__.split("\n\n", 1)[1].strip() + "\n\n"
     s += ("Load average %.1f / %.1f / %.1f at the start of this section (2 cores shared: the 2-thread wall figure "
