@@ -67,6 +67,15 @@ add_executable(stitch_oiio ${CMAKE_SOURCE_DIR}/generator/tools/stitch_oiio.cpp)
 target_link_libraries(stitch_oiio PRIVATE stitch_common PkgConfig::OIIO)
 add_dependencies(stitch stitch_oiio)
 
+# make install PREFIX=...: glassgen in bin/, the plugins it opens on first
+# use in lib/glassgen/ (util/plugin.cpp looks there, beside ../lib/glassgen
+# of the binary), the POV-Ray library in share/glassgen/pov/ (README: the
+# Library_Path line that lets POV-Ray find it).
+install(TARGETS glassgen RUNTIME DESTINATION bin)
+install(TARGETS glassgen_image_oiio glassgen_pdf_cairo LIBRARY DESTINATION lib/glassgen)
+install(FILES ${CMAKE_SOURCE_DIR}/pov/stainedglass.inc ${CMAKE_SOURCE_DIR}/pov/glass_surfaces.inc
+        DESTINATION share/glassgen/pov)
+
 # Tests (GoogleTest, ctest labels unit/cli/render/cluster): tests/CMakeLists.txt.
 if(GLASSGEN_BUILD_TESTS)
   enable_testing()

@@ -82,7 +82,7 @@ define configure
 endef
 
 .PHONY: all deps deps-build deps-render deps-tiles deps-test deps-bench build build-glassgen build-tiles \
-  test scene scenes bench fuzz clean
+  test scene scenes bench fuzz clean install
 all: build
 
 deps: ; $(call install,$(DEBIAN_PACKAGES))
@@ -113,6 +113,16 @@ $(BUILD)/venv/.ezdxf: Makefile | deps-test
 
 test: build $(BUILD)/venv/.ezdxf
 	cd $(BUILD) && ctest --output-on-failure -j $(TEST_JOBS)
+
+# make install PREFIX=/opt/glassgen (default /usr/local; DESTDIR for staging):
+# bin/glassgen, its plugins in lib/glassgen/, the POV-Ray library in
+# share/glassgen/pov/.
+PREFIX ?= /usr/local
+install: build-glassgen
+	cmake --install $(BUILD) --prefix $(PREFIX)
+	@echo "make install: for POV-Ray to find stainedglass.inc from any folder, add to ~/.povray/3.7/povray.ini:"
+	@echo "  Library_Path=$(PREFIX)/share/glassgen/pov"
+	@echo "(a new povray.ini starts with Include_Ini=/etc/povray/3.7/povray.ini, which keeps the standard includes)"
 
 # One render per scene and quality: BUILD/renders/SCENE_QUALITY.png.
 scene: build-glassgen

@@ -12,7 +12,7 @@ set(GLASSGEN_UNIT_TESTS cells_test colors_test layers_test came_test pattern_tes
   fast_cells_test subdivision_test photo_test image_support_test print_plan_test)
 set(GLASSGEN_CLI_TESTS bad_input_test determinism_test signal_test verify_cli_test bench_quick_test dxf_test
   reentrant_test image_io_test shared_vertices_test photo_cli_test pdf_test nudge_cli_test)
-set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test pov_library_test)
+set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test pov_library_test install_test)
 set(GLASSGEN_CLUSTER_TESTS tiles_test)
 set(GLASSGEN_CLI_SUITES CameCommand PatternCli LayersCli)
 # Slow labels first, so that -j2 does not end on one long test (ctest keeps

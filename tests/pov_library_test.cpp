@@ -346,18 +346,21 @@ INSTANTIATE_TEST_SUITE_P(
                     "SG_Revolution(SG_Profile_Dome(0.3, 0.42, 64), 0.5, 0.39)", 0, 0.5, 0.39}),
     [](const ::testing::TestParamInfo<SurfaceCase>& i) { return std::string(i.param.name); });
 
-// README's "A window in your own scene": its glassgen command and its scene,
-// exactly as printed, render without warnings and show the coloured glass.
+// README's first render and "A window in your own scene": its glassgen
+// command and its scene, exactly as printed, render without warnings and
+// show the coloured glass.
 TEST(Readme, TheTenLineSceneRenders) {
   if (!HavePovray()) GTEST_SKIP() << "povray not installed";
   const std::string readme = Slurp(kSource + "/README.md");
-  const size_t sec = readme.find("### A window in your own scene");
+  const size_t first = readme.find("## Install and first render"), sec = readme.find("## A window in your own scene");
+  ASSERT_NE(first, std::string::npos);
   ASSERT_NE(sec, std::string::npos);
-  const size_t cmd = readme.find("`glassgen window ", sec), cmd_end = readme.find('`', cmd + 1);
+  const std::string kCmd = "\nglassgen window ";
+  const size_t cmd = readme.find(kCmd, first), cmd_end = readme.find('\n', cmd + 1);
   const size_t code = readme.find("```pov\n", sec), code_end = readme.find("```\n", code + 7);
-  ASSERT_NE(cmd, std::string::npos);
+  ASSERT_LT(cmd, sec) << "no glassgen command in the README's first render";
   ASSERT_NE(code, std::string::npos);
-  const std::string args = readme.substr(cmd + 17, cmd_end - cmd - 17);
+  const std::string args = readme.substr(cmd + kCmd.size(), cmd_end - cmd - kCmd.size());
   const std::string scene = readme.substr(code + 7, code_end - code - 7);
   const std::string dir = ScratchDir("readme_scene");
   Generate(dir, args + " --max-screen-px 160");

@@ -462,7 +462,7 @@ TEST_F(TilesTest, RadiosityTilesShareOnePretraceWithinBound) {
   Diff naive = Compare(ReadImage(dir + "/naive.png"), ref, 2, 2);
   std::printf("radiosity, 128x96, 2x2 tiles vs single render:\n  +RFO/+RFI: %s\n  own pretraces: %s\n",
               Str(shared).c_str(), Str(naive).c_str());
-  // The stated bound (README): across tile borders at most 3/255; mean
+  // The stated bound (docs/tiles.md): across tile borders at most 3/255; mean
   // under 0.001; under 0.5% of the pixels off by more than 2/255 (measured:
   // border 1/255, mean 0.0003, 0.2%). A few isolated pixels elsewhere can
   // differ more: a slightly different radiosity value flips the adaptive

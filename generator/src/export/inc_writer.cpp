@@ -36,7 +36,7 @@ std::string IncludeFile(const std::string& n, const std::string& command_line, c
   s += "// Command: " + command_line + "\n";
   s += "// Units: millimetres; window in the x-y plane, lower-left corner at the origin,\n";
   s += "// glass facing -z. Place it with the macros in stainedglass.inc (included here:\n";
-  s += "// render with +L<glassgen>/pov).\n";
+  s += "// POV-Ray finds it through the Library_Path that make install prints).\n";
   s += "// Contents:\n";
   s += "//   " + n + "_Width, " + n + "_Height, " + n + "_Cells\n";
   for (const auto& sec : sections) s += CommentList("  ", sec.title);
