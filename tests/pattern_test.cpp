@@ -403,7 +403,9 @@ TEST_P(PatternGeometry, BomTotalsMatchTheLayout) {
   std::string csv = BomToCsv(bom);
   EXPECT_NE(csv.find("glass,total,," + std::to_string(live) + ","), std::string::npos) << csv;
   EXPECT_NE(csv.find("pieces,total,,,,,,,," + std::to_string(live)), std::string::npos) << csv;
-  auto j = nlohmann::json::parse(BomToJson(bom));
+  JsonWriter w;
+  WriteBomJson(bom, w);
+  auto j = nlohmann::json::parse(w.str());
   EXPECT_EQ(j["pieces"].get<int>(), live);
   EXPECT_NEAR(j["came"]["inner"]["length_m"].get<double>(), shared * 1e-3, 1e-9);
 }

@@ -11,6 +11,7 @@
 #include "cells/verify.h"
 #include "layout_json/layout_json.h"
 #include "util/error.h"
+#include "util/format.h"
 #include "util/parse.h"
 
 namespace glassgen {
@@ -54,13 +55,6 @@ std::string JoinCommandLine(const std::vector<std::string>& args) {
     s += '\'';
   }
   return s;
-}
-
-std::string ApproxCount(double v) {
-  char buf[64];
-  if (v < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
-  else std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
 }
 
 int RunVerify(const RawVerify& v, std::ostream& out, std::ostream& err) {

@@ -17,6 +17,7 @@
 #include "geom/outline.h"
 #include "export/svg.h"
 #include "util/error.h"
+#include "util/format.h"
 #include "util/parse.h"
 
 namespace glassgen {
@@ -24,12 +25,6 @@ namespace glassgen {
 const char* const kFormats[] = {"bom", "dxf", "inc", "json", "none", "pdf", "png", "svg", nullptr};
 
 namespace {
-
-std::string Approx(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 // ---- CLI11 bindings, one group per stage in --help.
 
@@ -201,8 +196,8 @@ void ParseLattice(const RawCore& raw, CoreOptions& o) {
   o.tolerance = ParseDouble("--tolerance", raw.tolerance);
   CheckPositive("--tolerance", o.tolerance, kMaxMm);
   if (o.outline != OutlineKind::Rect && o.tolerance > std::min(o.width, o.height) / 20)
-    throw InputError("--tolerance: " + Approx(o.tolerance) + " mm is too coarse for a " +
-                     Approx(std::min(o.width, o.height)) + " mm curved window (at most a 20th of its size)");
+    throw InputError("--tolerance: " + Significant(o.tolerance, 6) + " mm is too coarse for a " +
+                     Significant(std::min(o.width, o.height), 6) + " mm curved window (at most a 20th of its size)");
 }
 
 void ParseCame(const RawCore& raw, CoreOptions& o) {
@@ -216,7 +211,7 @@ void ParseCame(const RawCore& raw, CoreOptions& o) {
   CheckRange("--heart", o.heart, 0, 100);
   // With foil the heart is the border came's: the bead has none.
   if (!foil && o.came > 0 && o.heart > o.came)
-    throw InputError("--heart: the heart (" + raw.heart + " mm) is wider than the came face (--came " + Approx(o.came) +
+    throw InputError("--heart: the heart (" + raw.heart + " mm) is wider than the came face (--came " + Significant(o.came, 6) +
                      " mm)");
   o.came_depth = raw.came_depth == "auto" ? (foil ? kSolderBeadDepth : 6.0) : ParseDouble("--came-depth", raw.came_depth);
   CheckRange("--came-depth", o.came_depth, 0, 1000);

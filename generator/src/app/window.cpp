@@ -11,6 +11,7 @@
 
 #include "geom/outline.h"
 #include "util/error.h"
+#include "util/format.h"
 #include "util/output_set.h"
 
 namespace glassgen {
@@ -35,19 +36,6 @@ std::string IdList(const std::vector<int>& ids, size_t most) {
 
 namespace {
 
-std::string Approx(double v) {
-  char buf[64];
-  if (v < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
-  else std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
-
-std::string Shortest(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 // ---- Checks before computing.
 
 // Cells the window will have, roughly, before computing anything.
@@ -66,11 +54,11 @@ double EstimateBytesPerCell(bool photo_sites) { return photo_sites ? 640.0 : 250
 void CheckBudgets(const CoreOptions& o, const PhotoOptions& photo) {
   const double cells = photo.sites ? static_cast<double>(photo.pieces) : EstimateCells(o);
   if (!(cells <= static_cast<double>(o.max_cells)))
-    throw InputError("--size/--cell: about " + Approx(cells) + " cells exceed the budget of " +
+    throw InputError("--size/--cell: about " + ApproxCount(cells) + " cells exceed the budget of " +
                      std::to_string(o.max_cells) + " cells (raise it with --max-cells)");
   const double mb = cells * EstimateBytesPerCell(photo.sites) / (1024.0 * 1024.0);
   if (!(mb <= static_cast<double>(o.max_memory_mb)))
-    throw InputError("--size/--cell: about " + Approx(cells) + " cells need about " + Approx(mb) +
+    throw InputError("--size/--cell: about " + ApproxCount(cells) + " cells need about " + ApproxCount(mb) +
                      " MB, over the budget of " + std::to_string(o.max_memory_mb) +
                      " MB (raise it with --max-memory)");
 }
@@ -80,8 +68,8 @@ void CheckBudgets(const CoreOptions& o, const PhotoOptions& photo) {
 // inset by half the face is empty) is refused by name.
 void CheckCameFitsCells(const CoreOptions& o) {
   if (o.came > 0 && o.came_style != "none" && o.came >= std::min(o.cell_w, o.cell_h))
-    throw InputError("--came: a " + Shortest(o.came) + " mm came face is as wide as the cells (--cell " +
-                     Shortest(o.cell_w) + "x" + Shortest(o.cell_h) +
+    throw InputError("--came: a " + Significant(o.came, 6) + " mm came face is as wide as the cells (--cell " +
+                     Significant(o.cell_w, 6) + "x" + Significant(o.cell_h, 6) +
                      "): every piece would vanish under the lead (lower --came or raise --cell)");
 }
 
@@ -90,9 +78,9 @@ void CheckNudgeFits(const WindowOptions& o) {
   if (!o.pattern.nudge || o.photo.sites) return;
   const double need = MinNudgeCellArea(o.pattern.cut, o.core.heart), have = o.core.cell_w * o.core.cell_h;
   if (have < need)
-    throw InputError("--fix-small: nudge needs lattice cells of at least " + Approx(need) + " mm2 for --min-piece " +
-                     Shortest(o.pattern.cut.min_piece) + " and --min-width " + Shortest(o.pattern.cut.min_width) +
-                     " (--cell gives " + Shortest(have) + " mm2): raise --cell, lower the limits or use --fix-small none");
+    throw InputError("--fix-small: nudge needs lattice cells of at least " + ApproxCount(need) + " mm2 for --min-piece " +
+                     Significant(o.pattern.cut.min_piece, 6) + " and --min-width " + Significant(o.pattern.cut.min_width, 6) +
+                     " (--cell gives " + Significant(have, 6) + " mm2): raise --cell, lower the limits or use --fix-small none");
 }
 
 void CheckCameDepth(const CoreOptions& o) {
@@ -171,11 +159,11 @@ std::vector<int> CheckPiecesUnderCame(const CoreOptions& o, const Layout& layout
   std::vector<int> gone = PiecesUnderCame(o, layout);
   const size_t cells = layout.subdivision.sites.size();
   if (gone.size() * 20 > cells)
-    throw InputError("--came: the " + Shortest(o.came) + " mm came face covers " + std::to_string(gone.size()) +
+    throw InputError("--came: the " + Significant(o.came, 6) + " mm came face covers " + std::to_string(gone.size()) +
                      " of " + std::to_string(cells) + " pieces entirely (cells " + IdList(gone, 5) +
                      "): lower --came, raise --cell or lower --jitter");
   if (!gone.empty())
-    PrintMessage(err, "warning: --came: the " + Shortest(o.came) + " mm came face covers " +
+    PrintMessage(err, "warning: --came: the " + Significant(o.came, 6) + " mm came face covers " +
                           std::to_string(gone.size()) + " piece" + (gone.size() > 1 ? "s" : "") + " entirely (cells " +
                           IdList(gone, 8) +
                           (o.formats.count("json") ? "; listed in " + o.name + ".json as covered_by_came)" : ")"));

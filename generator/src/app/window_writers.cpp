@@ -13,14 +13,22 @@ namespace glassgen {
 void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter& w) {
   const std::string& n = o.core.name;
   LayoutJsonExtras extras;
-  // Top-level sections in data order.
+  // Top-level sections in file order.
   if (!r.under_came.empty())
-    extras.top_level.push_back({"covered_by_came", "[" + IdList(r.under_came, r.under_came.size()) + "]"});
-  if (o.Wants("png")) extras.top_level.push_back({"images", ImagesJson(n, *r.image_size)});
-  extras.top_level.push_back({"came", CameJson(o.came, r.came ? &*r.came : nullptr)});
+    extras.top_level.push_back({"covered_by_came", [&r](JsonWriter& w) {
+                                  w.Raw("[");
+                                  for (size_t k = 0; k < r.under_came.size(); ++k) {
+                                    if (k) w.Raw(", ");
+                                    w.Int(r.under_came[k]);
+                                  }
+                                  w.Raw("]");
+                                }});
+  if (o.Wants("png"))
+    extras.top_level.push_back({"images", [&](JsonWriter& w) { WriteImagesJson(n, *r.image_size, w); }});
+  extras.top_level.push_back({"came", [&](JsonWriter& w) { WriteCameJson(o.came, r.came ? &*r.came : nullptr, w); }});
   if (r.pattern) {
-    extras.top_level.push_back({"bom", BomToJson(r.pattern->bom)});
-    extras.top_level.push_back({"cuttability", CuttabilityJson(*r.pattern, o.pattern)});
+    extras.top_level.push_back({"bom", [&r](JsonWriter& w) { WriteBomJson(r.pattern->bom, w); }});
+    extras.top_level.push_back({"cuttability", [&](JsonWriter& w) { WriteCuttabilityJson(*r.pattern, o.pattern, w); }});
   }
   // Per cell after the layout's own fields: colours, then the piece.
   const CellColors& c = r.colors;
@@ -36,22 +44,16 @@ void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter&
 
 std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowResults& r) {
   const std::string& n = o.core.name;
-  const std::string object = r.came ? CameObjectSdl(r.layout, *r.came, o.came.params, o.came.repr, n) : "";
-  const bool data = !object.empty();
+  const bool data = r.came && r.came->facet_count > 0;  // came geometry: NAME_came.inc holds it
+  const std::string object = data ? CameObjectSdl(r.layout, *r.came, o.came.params, o.came.repr, n) : "";
   const bool pieces = data && std::any_of(r.came->cells.begin(), r.came->cells.end(),
                                           [](const CameCell& c) { return c.inset.size() >= 3; });
-  std::string data_ids;
-  if (data)
-    data_ids = ", from " + n + "_came.inc: " + n + "_Came_Vertices, " + n + "_Came_Normals, " + n + "_Came_Faces, " +
-               n + "_Came_Face_Normals" + (pieces ? ", " + n + "_Glass_Vertices, " + n + "_Glass_Faces" : std::string());
-  const std::string layer_ids = n + "_Px_Per_Mm, " + n + "_Finish, " + n + "_Lead_Finish, " + n + "_Lead_Color, " + n +
-                                "_Clear_Color, " + (o.Wants("png") ? n + "_Color_Pigment, " + n + "_Glass_Pigment, " : "") +
-                                n + "_Pigment, " + n + "_Texture";
+  IncSection came{CameInc(n, o.came, object), "", ""};
+  if (data) came.data_file = n + "_came.inc", came.data_text = CameDataInc(r.layout, *r.came, o.came.params, n);
   return {
-      {layer_ids, TextureInc(n, *r.image_size, o.Wants("png"), o.core.joining == "foil")},
-      {n + "_Came_Depth, " + n + "_Has_Came, " + n + "_Came_Texture, " + n + "_Came" + data_ids, CameInc(n, o.came, object)},
-      {n + "_Outline, " + n + "_Outline_Points, " + n + "_Glass, " + n + ", " + n + "_On_Surface(Surf)",
-       WindowInc(r.layout, n, data, pieces)},
+      {TextureInc(n, *r.image_size, o.Wants("png"), o.core.joining == "foil"), "", ""},
+      std::move(came),
+      {WindowInc(r.layout, n, data, pieces), "", ""},
   };
 }
 
@@ -61,9 +63,10 @@ void WriteWindowFiles(const WindowOptions& o, WindowResults& r, OutputSet& files
     r.pages = WritePatternFiles(r.layout, *r.pattern, o.pattern, {o.Wants("svg"), o.Wants("dxf"), o.Wants("bom"), o.Wants("pdf")}, n,
                                 files);
   if (o.Wants("inc")) {
-    files.WriteFile(n + ".inc", IncludeFile(n, o.core.command_line, r.layout, WindowIncSections(o, r)));
-    if (r.came && r.came->facet_count > 0)
-      files.WriteFile(n + "_came.inc", CameDataInc(r.layout, *r.came, o.came.params, n));
+    const std::vector<IncSection> sections = WindowIncSections(o, r);
+    files.WriteFile(n + ".inc", IncludeFile(n, o.core.command_line, r.layout, sections));
+    for (const IncSection& sec : sections)
+      if (!sec.data_file.empty()) files.WriteFile(sec.data_file, sec.data_text);
   }
   if (o.Wants("json"))
     files.WriteFileWith(n + ".json", [&](std::ostream& out) {

@@ -336,23 +336,18 @@ std::string Fmt(double v) {
 
 }  // namespace
 
-std::string CameJson(const CameOptions& o, const CameGeometry* geo) {
+void WriteCameJson(const CameOptions& o, const CameGeometry* geo, JsonWriter& w) {
   // The dimensions whatever --formats asks; the model's figures (facets,
   // areas) only when NAME.inc has the model.
   const CameParams& p = o.params;
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "{\"style\": \"%s\", \"repr\": \"%s\", \"face\": %.17g, \"heart\": %.17g, \"border\": %.17g, "
-                "\"depth\": %.17g",
-                o.style.c_str(), ToString(o.repr).c_str(), p.face, o.heart, p.border, p.depth);
-  std::string json = buf;
-  if (o.foil) json += ", \"joining\": \"foil\"";  // only then: lead runs keep their bytes
+  w.Raw("{").Key("style", false).String(o.style).Key("repr").String(ToString(o.repr));
+  w.Key("face").Number(p.face).Key("heart").Number(o.heart).Key("border").Number(p.border).Key("depth").Number(p.depth);
+  if (o.foil) w.Key("joining").String("foil");
   if (geo) {
-    std::snprintf(buf, sizeof buf, ", \"facets\": %zu, \"lead_area\": %.17g, \"glass_area\": %.17g", geo->facet_count,
-                  geo->lead_area, geo->glass_area);
-    json += buf;
+    w.Key("facets").Int(static_cast<int64_t>(geo->facet_count));
+    w.Key("lead_area").Number(geo->lead_area).Key("glass_area").Number(geo->glass_area);
   }
-  return json + "}";
+  w.Raw("}");
 }
 
 std::string CameInc(const std::string& n, const CameOptions& o, const std::string& object) {

@@ -25,6 +25,7 @@
 
 #include "cells/cells.h"
 #include "geom/geometry.h"
+#include "util/json_writer.h"
 
 namespace glassgen {
 
@@ -108,8 +109,8 @@ CameGeometry BuildCame(const Layout& layout, const CameParams& params);
 std::string CameObjectSdl(const Layout& layout, const CameGeometry& geo, const CameParams& params,
                           CameRepr repr, const std::string& name);
 
-// NAME.json's "came" section; `geo` is null when no geometry was built.
-std::string CameJson(const CameOptions& options, const CameGeometry* geo);
+// NAME.json's "came" value; `geo` is null when no geometry was built.
+void WriteCameJson(const CameOptions& options, const CameGeometry* geo, JsonWriter& w);
 // The NAME.inc section declaring NAME_Came_Depth, NAME_Has_Came,
 // NAME_Came_Texture and NAME_Came; `object` is CameObjectSdl's text, or ""
 // for an invisible placeholder (no geometry).

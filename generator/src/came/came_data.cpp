@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "came/came.h"
+#include "util/format.h"
 
 namespace glassgen {
 
@@ -19,15 +20,7 @@ SdlNum::SdlNum(const Layout& layout) {
   decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step))), 2, 12);
 }
 
-void SdlNum::Put(std::string& s, double v) const {
-  char buf[64];
-  int len = std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  // Trim trailing zeros (and a bare point) to keep the include small.
-  while (len > 1 && buf[len - 1] == '0') --len;
-  if (len > 1 && buf[len - 1] == '.') --len;
-  if (len == 2 && buf[0] == '-' && buf[1] == '0') buf[0] = '0', len = 1;
-  s.append(buf, static_cast<size_t>(len));
-}
+void SdlNum::Put(std::string& s, double v) const { AppendTrimmedFixed(s, v, decimals); }
 
 void SdlNum::Vec(std::string& s, double x, double y, double z) const {
   s += '<';

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <map>
 
+#include "color/palette.h"
+#include "util/format.h"
 #include "util/json_writer.h"
 
 namespace glassgen {
@@ -89,49 +91,35 @@ Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std:
   return b;
 }
 
-namespace {
-std::string Hex(uint32_t c) {
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "#%06x", c & 0xFFFFFFu);
-  return buf;
-}
-std::string F(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-}  // namespace
-
 std::string BomToCsv(const Bom& b) {
   std::string s = "section,item,color,pieces,area_m2,waste_factor,order_area_m2,length_m,lengths_6ft,count\n";
   for (const BomGlass& g : b.glass)
-    s += "glass," + g.code + "," + Hex(g.color) + "," + std::to_string(g.pieces) + "," +
-         F("%.6f", g.area_mm2 * 1e-6) + "," + F("%.2f", b.waste) + "," +
-         F("%.6f", g.area_mm2 * 1e-6 * (1 + b.waste)) + ",,,\n";
-  s += "glass,total,," + std::to_string(b.pieces) + "," + F("%.6f", b.glass_area_mm2 * 1e-6) + "," +
-       F("%.2f", b.waste) + "," + F("%.6f", b.glass_area_mm2 * 1e-6 * (1 + b.waste)) + ",,,\n";
+    s += "glass," + g.code + "," + HexColor(g.color) + "," + std::to_string(g.pieces) + "," +
+         Fixed(g.area_mm2 * 1e-6, 6) + "," + Fixed(b.waste, 2) + "," +
+         Fixed(g.area_mm2 * 1e-6 * (1 + b.waste), 6) + ",,,\n";
+  s += "glass,total,," + std::to_string(b.pieces) + "," + Fixed(b.glass_area_mm2 * 1e-6, 6) + "," +
+       Fixed(b.waste, 2) + "," + Fixed(b.glass_area_mm2 * 1e-6 * (1 + b.waste), 6) + ",,,\n";
   if (b.foil) {
-    s += "foil,copper foil 7/32 in (" + F("%.2f", kFoilWidthMm) + " mm) round every piece,," + std::to_string(b.pieces) +
-         ",,,," + F("%.4f", b.foil_m) + ",,\n";
-    s += "foil,order in 36 yd rolls (1/4 in lap per piece),,,," + F("%.2f", kFoilWaste) + ",," +
-         F("%.3f", b.foil_order_m) + ",," + std::to_string(b.foil_rolls) + "\n";
+    s += "foil,copper foil 7/32 in (" + Fixed(kFoilWidthMm, 2) + " mm) round every piece,," + std::to_string(b.pieces) +
+         ",,,," + Fixed(b.foil_m, 4) + ",,\n";
+    s += "foil,order in 36 yd rolls (1/4 in lap per piece),,,," + Fixed(kFoilWaste, 2) + ",," +
+         Fixed(b.foil_order_m, 3) + ",," + std::to_string(b.foil_rolls) + "\n";
   } else {
-    s += "came,inner H came " + F("%g", b.inner_came_face) + " mm,,,,,," + F("%.3f", b.inner_came_m) + "," +
+    s += "came,inner H came " + Shortest(b.inner_came_face) + " mm,,,,,," + Fixed(b.inner_came_m, 3) + "," +
          std::to_string(b.inner_lengths) + ",\n";
   }
-  s += "came,border came " + F("%g", b.border_came_face) + " mm,,,,,," + F("%.3f", b.border_came_m) + "," +
+  s += "came,border came " + Shortest(b.border_came_face) + " mm,,,,,," + Fixed(b.border_came_m, 3) + "," +
        std::to_string(b.border_lengths) + ",\n";
   s += "solder,joints,,,,,,,," + std::to_string(b.joints) + "\n";
   s += "pieces,total,,,,,,,," + std::to_string(b.pieces) + "\n";
   return s;
 }
 
-std::string BomToJson(const Bom& b) {
-  JsonWriter w;
+void WriteBomJson(const Bom& b, JsonWriter& w) {
   w.Raw("{").Key("glass", false).Raw("[");
   for (size_t k = 0; k < b.glass.size(); ++k) {
     const BomGlass& g = b.glass[k];
-    w.Raw(k ? ", {" : "{").Key("code", false).String(g.code).Key("color").String(Hex(g.color));
+    w.Raw(k ? ", {" : "{").Key("code", false).String(g.code).Key("color").String(HexColor(g.color));
     w.Key("pieces").Int(g.pieces).Key("area_m2").Number(g.area_mm2 * 1e-6);
     w.Key("order_area_m2").Number(g.area_mm2 * 1e-6 * (1 + b.waste)).Raw("}");
   }
@@ -149,7 +137,6 @@ std::string BomToJson(const Bom& b) {
   w.Raw("{").Key("face_mm", false).Number(b.border_came_face);
   w.Key("length_m").Number(b.border_came_m).Key("lengths_6ft").Int(b.border_lengths).Raw("}}");
   w.Key("solder_joints").Int(b.joints).Key("pieces").Int(b.pieces).Raw("}");
-  return std::move(w.str());
 }
 
 }  // namespace glassgen

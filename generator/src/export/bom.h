@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "design/pieces.h"
+#include "util/json_writer.h"
 
 namespace glassgen {
 
@@ -61,7 +62,7 @@ Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std:
                bool foil = false);
 
 std::string BomToCsv(const Bom& bom);
-std::string BomToJson(const Bom& bom);  // raw JSON object for NAME.json "bom"
+void WriteBomJson(const Bom& bom, JsonWriter& w);  // NAME.json's "bom" value
 
 // Natural order of colour codes: letters, then the number ("G2" < "G10").
 bool CodeLess(const std::string& a, const std::string& b);

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "export/bom.h"
+#include "util/format.h"
 
 namespace glassgen {
 
@@ -44,9 +45,7 @@ struct Groups {
   void I(int code, long long v) { G(code, std::to_string(v)); }
   // Shortest round-trip form; a reader gets the same double back.
   void R(int code, double v) {
-    char buf[32];
-    auto r = std::to_chars(buf, buf + sizeof buf, v == 0 ? 0.0 : v);
-    std::string t(buf, r.ptr);
+    std::string t = Shortest(v == 0 ? 0.0 : v);  // never "-0"
     if (t.find_first_of(".e") == std::string::npos) t += ".0";
     G(code, t);
   }

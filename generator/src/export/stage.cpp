@@ -70,10 +70,9 @@ int WritePatternFiles(const Layout& layout, const Pattern& p, const PatternOptio
   return static_cast<int>(svg_pages.size());
 }
 
-std::string CuttabilityJson(const Pattern& p, const PatternOptions& o) {
+void WriteCuttabilityJson(const Pattern& p, const PatternOptions& o, JsonWriter& w) {
   const CutReport& report = p.report;
   const PieceSet& set = p.set;
-  JsonWriter w;
   w.Raw("{").Key("min_piece_mm2", false).Number(o.cut.min_piece).Key("min_width_mm").Number(o.cut.min_width);
   w.Key("min_angle_deg").Number(o.cut.min_angle).Key("min_edge_mm").Number(o.cut.min_edge);
   w.Key("small").Int(report.small).Key("narrow").Int(report.narrow).Key("acute").Int(report.acute);
@@ -86,7 +85,6 @@ std::string CuttabilityJson(const Pattern& p, const PatternOptions& o) {
     w.String(set.changes[k]);
   }
   w.Raw("]}");
-  return w.str();
 }
 
 void WritePieceFields(const Pattern& pattern, int id, JsonWriter& w) {

@@ -52,7 +52,7 @@ int WritePatternFiles(const Layout& layout, const Pattern& pattern, const Patter
                       PatternFiles files, const std::string& name, OutputSet& out);
 
 // NAME.json: the "cuttability" section, and the per-cell fields of cell `id`.
-std::string CuttabilityJson(const Pattern& pattern, const PatternOptions& options);
+void WriteCuttabilityJson(const Pattern& pattern, const PatternOptions& options, JsonWriter& w);
 void WritePieceFields(const Pattern& pattern, int id, JsonWriter& w);
 
 // Pieces of the final summary line.

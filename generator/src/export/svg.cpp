@@ -5,31 +5,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "color/palette.h"
+#include "util/format.h"
+
 namespace glassgen {
 namespace {
 
-// ---- Number formatting
-std::string Exact(double v) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v == 0 ? 0.0 : v);
-  return std::string(buf, r.ptr);
-}
-std::string Fix(double v, int digits = 3) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  std::string s = buf;
-  if (s.find('.') != std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-  }
-  if (s == "-0") s = "0";
-  return s;
-}
-std::string Hex(uint32_t c) {
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "#%06x", c & 0xFFFFFFu);
-  return buf;
-}
+// ---- Number formatting (util/format.h): coordinates shortest, never "-0";
+// label positions and sizes to 3 decimals.
+std::string Exact(double v) { return Shortest(v == 0 ? 0.0 : v); }
+std::string Fix(double v, int digits = 3) { return TrimmedFixed(v, digits); }
 std::string Escape(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -122,7 +107,7 @@ void AddColours(const PatternDoc& d, const Sheet& s, Body& out) {
   for (size_t pi = 0; pi < d.set->pieces.size(); ++pi)
     for (int c : d.set->pieces[pi].cells) {
       const Polygon poly = d.layout->subdivision.cell(c).polygon();
-      out.Add(BoxOf(poly, s.H, 0), "<path fill=\"" + Hex(d.colors[pi]) + "\" d=\"" + PathD(poly, f, false) + "\"/>\n");
+      out.Add(BoxOf(poly, s.H, 0), "<path fill=\"" + HexColor(d.colors[pi]) + "\" d=\"" + PathD(poly, f, false) + "\"/>\n");
     }
 }
 
@@ -182,7 +167,7 @@ void AddLegend(const PatternDoc& d, const Sheet& s, Body& out) {
     std::snprintf(buf, sizeof buf, "%s: %d pcs, %.4f m2", g.code.c_str(), g.pieces, g.area_mm2 * 1e-6);
     Box bx;
     bx.Grow(x, yy).Grow(x + kLegendCol, yy + kLegendRow);
-    out.Add(bx, "<rect x=\"" + Fix(x) + "\" y=\"" + Fix(yy) + "\" width=\"8\" height=\"5\" fill=\"" + Hex(g.color) +
+    out.Add(bx, "<rect x=\"" + Fix(x) + "\" y=\"" + Fix(yy) + "\" width=\"8\" height=\"5\" fill=\"" + HexColor(g.color) +
                     "\" stroke=\"#000000\" stroke-width=\"0.2\"/><text x=\"" + Fix(x + 10) + "\" y=\"" + Fix(yy + 4) +
                     "\" font-size=\"3.2\">" + Escape(buf) + "</text>\n");
   }
@@ -275,7 +260,7 @@ namespace {
 
 std::string ShapeSvg(const Shape& s) {
   const std::string stroke =
-      s.stroke > 0 ? " stroke=\"" + Hex(s.color) + "\" stroke-width=\"" + Fix(s.stroke) + "\"" : std::string();
+      s.stroke > 0 ? " stroke=\"" + HexColor(s.color) + "\" stroke-width=\"" + Fix(s.stroke) + "\"" : std::string();
   auto points = [&](bool close) {
     std::string d;
     for (size_t k = 0; k < s.pts.size(); ++k) d += (k ? " L" : "M") + Fix(s.pts[k].x) + "," + Fix(s.pts[k].y);
@@ -285,10 +270,10 @@ std::string ShapeSvg(const Shape& s) {
     case Shape::kText:
       return "<text x=\"" + Fix(s.pts[0].x) + "\" y=\"" + Fix(s.pts[0].y) + "\" font-size=\"" + Fix(s.size, 2) + "\"" +
              (s.bold ? " font-weight=\"bold\"" : "") + (s.centred ? " text-anchor=\"middle\"" : "") + " fill=\"" +
-             Hex(s.color) + "\">" + Escape(s.text) + "</text>\n";
+             HexColor(s.color) + "\">" + Escape(s.text) + "</text>\n";
     case Shape::kLine: return "<path fill=\"none\"" + stroke + " d=\"" + points(false) + "\"/>\n";
     case Shape::kPolygon:
-      return "<path fill=\"" + (s.fill >= 0 ? Hex(static_cast<uint32_t>(s.fill)) : std::string("none")) + "\"" + stroke +
+      return "<path fill=\"" + (s.fill >= 0 ? HexColor(static_cast<uint32_t>(s.fill)) : std::string("none")) + "\"" + stroke +
              " d=\"" + points(true) + "\"/>\n";
     case Shape::kCircle:
       return "<circle cx=\"" + Fix(s.pts[0].x) + "\" cy=\"" + Fix(s.pts[0].y) + "\" r=\"" + Fix(s.size) +
@@ -300,7 +285,7 @@ std::string ShapeSvg(const Shape& s) {
       auto rect = [](Vec2 p, Vec2 q) {
         return "M" + Fix(p.x) + "," + Fix(p.y) + " H" + Fix(q.x) + " V" + Fix(q.y) + " H" + Fix(p.x) + " Z";
       };
-      return "<path id=\"" + s.id + "\" fill=\"" + Hex(s.color) + "\" fill-rule=\"evenodd\" d=\"" + rect(a, b) + " " +
+      return "<path id=\"" + s.id + "\" fill=\"" + HexColor(s.color) + "\" fill-rule=\"evenodd\" d=\"" + rect(a, b) + " " +
              rect({a.x + w, a.y + w}, {b.x - w, b.y - w}) + "\"/>\n";
     }
   }

@@ -49,7 +49,10 @@ void WriteLayoutJson(const Layout& layout, const LayoutJsonExtras& extras, JsonW
     }
     w.Raw("]}");
   }
-  for (const auto& [key, value] : extras.top_level) w.Raw(",\n ").Key(key.c_str(), false).Raw(value);
+  for (const JsonSection& section : extras.top_level) {
+    w.Raw(",\n ").Key(section.key.c_str(), false);
+    section.write(w);
+  }
   const Subdivision& sub = layout.subdivision;
   // The shared vertex table; each cell's ring indexes it, and its polygon
   // repeats the same doubles (polygon[k] == vertices[ring[k]]).

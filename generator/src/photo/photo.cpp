@@ -9,6 +9,7 @@
 #include "design/cuttability.h"
 #include "photo/glass.h"
 #include "util/error.h"
+#include "util/format.h"
 
 namespace glassgen {
 namespace {
@@ -30,21 +31,15 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string Shortest(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
 }  // namespace
 
 void CheckPhotoPieces(const Outline& outline, long long pieces, const PhotoCut& cut) {
   if (pieces < 1) throw InputError("--pieces: must be at least 1");
   const double mean = outline.Area() / static_cast<double>(pieces);
   if (mean < MinMeanArea(cut))
-    throw InputError("--pieces: " + std::to_string(pieces) + " pieces would average " + Shortest(mean) +
-                     " mm2; cuttable pieces (--min-piece " + Shortest(cut.cut.min_piece) + ", --min-width " +
-                     Shortest(cut.cut.min_width) + ") need " + Shortest(MinMeanArea(cut)) +
+    throw InputError("--pieces: " + std::to_string(pieces) + " pieces would average " + Significant(mean, 4) +
+                     " mm2; cuttable pieces (--min-piece " + Significant(cut.cut.min_piece, 4) + ", --min-width " +
+                     Significant(cut.cut.min_width, 4) + ") need " + Significant(MinMeanArea(cut), 4) +
                      " mm2 on average: lower --pieces or enlarge --size");
 }
 

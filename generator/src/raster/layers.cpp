@@ -421,14 +421,10 @@ void WriteImageLayers(const Layers& l, const std::string& name, OutputSet& out, 
                      out.Stage(name + "_id.png")}, threads);
 }
 
-std::string ImagesJson(const std::string& name, const LayerSize& size) {
-  const char* n = name.c_str();
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "{\"color\": \"%s_color.png\", \"filter\": \"%s_filter.png\", \"lead\": \"%s_lead.png\", "
-                "\"id\": \"%s_id.png\", \"px_per_mm\": %.17g, \"width\": %d, \"height\": %d}",
-                n, n, n, n, size.px_per_mm, size.width, size.height);
-  return buf;
+void WriteImagesJson(const std::string& n, const LayerSize& size, JsonWriter& w) {
+  w.Raw("{").Key("color", false).String(n + "_color.png").Key("filter").String(n + "_filter.png");
+  w.Key("lead").String(n + "_lead.png").Key("id").String(n + "_id.png");
+  w.Key("px_per_mm").Number(size.px_per_mm).Key("width").Int(size.width).Key("height").Int(size.height).Raw("}");
 }
 
 }  // namespace glassgen

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "cells/cells.h"
+#include "util/json_writer.h"
 
 namespace glassgen {
 
@@ -101,8 +102,8 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
 // The four PNG layers as NAME_color.png, NAME_filter.png, NAME_lead.png and
 // NAME_id.png, staged in `out`, encoded in parallel on up to `threads`.
 void WriteImageLayers(const Layers& l, const std::string& name, OutputSet& out, int threads);
-// NAME.json's "images" section (file names, resolution, size).
-std::string ImagesJson(const std::string& name, const LayerSize& size);
+// NAME.json's "images" value (file names, resolution, size).
+void WriteImagesJson(const std::string& name, const LayerSize& size, JsonWriter& w);
 
 // The NAME.inc section declaring NAME_Pigment, NAME_Finish, NAME_Texture.
 // foil (--joining foil): the painted lines default to solder's colour and finish.
