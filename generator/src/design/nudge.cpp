@@ -151,24 +151,27 @@ bool PullBack(const Frame& f, std::vector<Vec2>& sites, const std::vector<Vec2>&
   return any;
 }
 
-// The flagged sites of one round in waves: a site's wave follows the waves
-// of every earlier site whose moves it reads (its candidates) or whose reads
-// it would change (its cells). The sites of one wave touch disjoint sites,
-// so running a wave in parallel gives what running the list in order gives.
-std::vector<std::vector<size_t>> Waves(const std::vector<std::vector<int>>& reads,
-                                       const std::vector<std::vector<int>>& writes, size_t sites) {
-  std::vector<int> last_write(sites, -1), last_read(sites, -1);
-  std::vector<std::vector<size_t>> waves;
+// Which earlier flagged sites each one must follow: those whose moves it
+// reads (its candidates hold their cells) and those whose reads its moves
+// would change (their candidates hold its cells). Sites this leaves
+// unordered touch disjoint sites: any schedule that keeps these orders
+// gives what running the list in turn gives.
+std::vector<std::vector<int64_t>> After(const std::vector<std::vector<int>>& reads,
+                                        const std::vector<std::vector<int>>& writes, size_t sites) {
+  std::vector<int64_t> last_write(sites, -1);
+  std::vector<std::vector<int64_t>> readers(sites);  // since the last write (earlier ones precede that)
+  std::vector<std::vector<int64_t>> after(reads.size());
   for (size_t i = 0; i < reads.size(); ++i) {
-    int wave = 0;
-    for (int s : reads[i]) wave = std::max(wave, last_write[size_t(s)] + 1);
-    for (int s : writes[i]) wave = std::max(wave, last_read[size_t(s)] + 1);
-    if (size_t(wave) >= waves.size()) waves.resize(size_t(wave) + 1);
-    waves[size_t(wave)].push_back(i);
-    for (int s : reads[i]) last_read[size_t(s)] = std::max(last_read[size_t(s)], wave);
-    for (int s : writes[i]) last_write[size_t(s)] = std::max(last_write[size_t(s)], wave);
+    std::vector<int64_t>& a = after[i];
+    for (int s : reads[i])
+      if (last_write[size_t(s)] >= 0) a.push_back(last_write[size_t(s)]);
+    for (int s : writes[i]) a.insert(a.end(), readers[size_t(s)].begin(), readers[size_t(s)].end());
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    for (int s : reads[i]) readers[size_t(s)].push_back(int64_t(i));
+    for (int s : writes[i]) last_write[size_t(s)] = int64_t(i), readers[size_t(s)].assign(1, int64_t(i));
   }
-  return waves;
+  return after;
 }
 
 // Steps, then escapes, for flagged site k's neighbourhood; returns the steps taken.
@@ -227,11 +230,9 @@ NudgeResult NudgeSites(const Outline& outline, std::vector<Vec2>& sites, const N
     std::vector<std::vector<int>> cells(bad.size()), cand(bad.size());
     for (size_t i = 0; i < bad.size(); ++i) cells[i] = Ring(dt, bad[i]), cand[i] = TwoRing(dt, cells[i]);
     std::vector<int> steps(bad.size());
-    for (const std::vector<size_t>& wave : Waves(cand, cells, sites.size()))
-      ParallelFor(static_cast<int64_t>(wave.size()), o.threads, [&](int64_t w) {
-        const size_t i = wave[size_t(w)];
-        steps[i] = FixSite(f, dt, keep_in, sites, bad[i], cells[i], cand[i], scale);
-      });
+    ParallelAfter(static_cast<int64_t>(bad.size()), o.threads, After(cand, cells, sites.size()), [&](int64_t i) {
+      steps[size_t(i)] = FixSite(f, dt, keep_in, sites, bad[size_t(i)], cells[size_t(i)], cand[size_t(i)], scale);
+    });
     for (int n : steps) r.moves += n;
   }
   // Undone when the exact check disagrees with the local one.

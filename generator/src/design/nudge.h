@@ -19,8 +19,9 @@
 // Cost (design/nudge_local.h): a cell takes its candidates nearest first
 // and stops where no farther bisector can reach it; a trial move of one
 // site recomputes only the cells whose bisectors it can change. The
-// flagged sites of a round run in waves of disjoint neighbourhoods, each
-// wave in parallel: the result is the in-order one for any thread count.
+// flagged sites of a round run in parallel, each after the earlier ones
+// whose neighbourhoods overlap its own: the result is the in-order one for
+// any thread count.
 // Lattice sites may vanish under the border came and are pulled back
 // afterwards (NudgeOptions::pull_back), so the moves are the ones needed.
 #pragma once

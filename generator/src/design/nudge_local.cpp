@@ -21,22 +21,20 @@ Vec2 MetricWeights(const NudgeOptions& o) {
 
 double Metric2(Vec2 d, Vec2 w) { return w.x * d.x * d.x + w.y * d.y * d.y; }
 
-// Candidates are taken nearest first: once a bisector lies beyond the cell's farthest vertex (in
-// the metric), it and every farther one leave the cell as it is. `raw`: the
-// cell before short edges are merged; `active`: the sites whose bisectors
-// cut it while it was built (a cell changes with another site's move only
-// through these, or when the moved bisector reaches one of its vertices).
 }  // namespace
 
+// Candidates are taken nearest first: once a bisector lies beyond the
+// cell's farthest vertex (in the metric), it and every farther one leave
+// the cell as it is. With `first` (the sites that bounded the cell last
+// time), those come first and every other candidate is tested against the
+// reach alone (no sort). `raw`: the cell before short edges are merged;
+// `active`: the sites whose bisectors cut it while it was built (a cell
+// changes with another site's move only through these, or when the moved
+// bisector reaches one of its vertices).
 LabeledPolygon NearCell(const Frame& f, const std::vector<Vec2>& sites, int c, const std::vector<int>& cand,
-                        Polygon* raw, std::vector<int>* active) {
+                        Polygon* raw, std::vector<int>* active, const std::vector<int>* first) {
   const Outline& outline = f.outline;
   const Vec2 p = sites[size_t(c)], w = MetricWeights(f.o);
-  thread_local std::vector<std::pair<double, int>> order;
-  order.clear();
-  for (int j : cand)
-    if (j != c) order.push_back({Metric2(sites[size_t(j)] - p, w), j});
-  std::sort(order.begin(), order.end());
   LabeledPolygon poly;
   poly.vertices.reserve(outline.polygon.size() + 8);
   poly.labels.reserve(outline.polygon.size() + 8);
@@ -49,16 +47,33 @@ LabeledPolygon NearCell(const Frame& f, const std::vector<Vec2>& sites, int c, c
   };
   double r2 = reach2();
   if (active) active->clear();
-  for (const auto& [d2, j] : order) {
-    if (poly.vertices.empty() || d2 > 4 * r2 * (1 + 1e-9)) break;
-    const Vec2 d = sites[size_t(j)] - p, n{w.x * d.x, w.y * d.y};
+  // Clips by site j's bisector; false when it and every farther one miss the cell.
+  auto clip = [&](int j) {
+    const Vec2 d = sites[size_t(j)] - p;
+    if (poly.vertices.empty() || Metric2(d, w) > 4 * r2 * (1 + 1e-9)) return false;
+    const Vec2 n{w.x * d.x, w.y * d.y};
     const double cst = 0.5 * Dot(n, d);
     bool cuts = false;
     for (Vec2 v : poly.vertices) cuts |= Dot(n, v) - cst > 0;
-    if (!cuts) continue;  // ClipHalfPlane would leave it as it is
+    if (!cuts) return true;  // ClipHalfPlane would leave it as it is
     ClipHalfPlane(poly, n, cst, j, 0);
     if (active) active->push_back(j);
     r2 = reach2();
+    return true;
+  };
+  if (first) {
+    for (int j : *first)
+      if (j != c) clip(j);
+    for (int j : cand)
+      if (j != c && std::find(first->begin(), first->end(), j) == first->end()) clip(j);
+  } else {
+    thread_local std::vector<std::pair<double, int>> order;
+    order.clear();
+    for (int j : cand)
+      if (j != c) order.push_back({Metric2(sites[size_t(j)] - p, w), j});
+    std::sort(order.begin(), order.end());
+    for (const auto& dj : order)
+      if (!clip(dj.second)) break;
   }
   for (Vec2& v : poly.vertices) v = v + p;
   if (raw) *raw = poly.vertices;
@@ -138,13 +153,21 @@ Polygon InnerOutline(const Outline& outline, const NudgeOptions& o) {
 Hood::Hood(const Frame& f, std::vector<int> cells, std::vector<int> cand)
     : f_(f), cells_(std::move(cells)), cand_(std::move(cand)), kept_(cells_.size()) {}
 
-double Hood::Compute(const std::vector<Vec2>& sites, int c, Cell* keep) const {
-  return CellViolation(f_, NearCell(f_, sites, c, cand_, keep ? &keep->raw : nullptr, keep ? &keep->active : nullptr));
+LabeledPolygon Hood::Build(const std::vector<Vec2>& sites, size_t i, Polygon* raw, std::vector<int>* active) const {
+  const Cell& k = kept_[i];
+  return NearCell(f_, sites, cells_[i], cand_, raw, active, k.done ? &k.active : nullptr);
 }
 
 double Hood::Refresh(const std::vector<Vec2>& sites) {
+  thread_local std::vector<int> active;
   total_ = 0;
-  for (size_t i = 0; i < cells_.size(); ++i) total_ += kept_[i].value = Compute(sites, cells_[i], &kept_[i]);
+  for (size_t i = 0; i < cells_.size(); ++i) {
+    Cell& k = kept_[i];
+    const LabeledPolygon cell = Build(sites, i, &k.raw, &active);
+    k.active.swap(active);
+    k.done = true;
+    total_ += k.value = CellViolation(f_, cell);
+  }
   return total_;
 }
 
@@ -174,7 +197,7 @@ double Hood::With(std::vector<Vec2>& sites, int m, Vec2 to) const {
       continue;
     }
     sites[size_t(m)] = to;
-    v += Compute(sites, cells_[i], nullptr);
+    v += CellViolation(f_, Build(sites, i, nullptr, nullptr));
     sites[size_t(m)] = keep;
   }
   return v;

@@ -26,8 +26,10 @@ Polygon InnerOutline(const Outline& outline, const NudgeOptions& o);
 // metric of NudgeOptions::axis_scale; labels: the site across each edge, or
 // -1 - e for outline edge e. `raw`: the cell before short edges are merged;
 // `active`: the candidates whose bisectors cut it.
+// `first`: candidates to take first (the result is the same cell).
 LabeledPolygon NearCell(const Frame& f, const std::vector<Vec2>& sites, int c, const std::vector<int>& cand,
-                        Polygon* raw = nullptr, std::vector<int>* active = nullptr);
+                        Polygon* raw = nullptr, std::vector<int>* active = nullptr,
+                        const std::vector<int>* first = nullptr);
 
 // The violation of one cell: its glass template and its lead edges (nudge.h).
 double CellViolation(const Frame& f, const LabeledPolygon& cell);
@@ -52,10 +54,12 @@ class Hood {
     Polygon raw;
     std::vector<int> active;
     double value = 0;
+    bool done = false;  // computed once: `active` says where to start
   };
   // Whether site m at `to` can change kept cell i.
   bool Touches(const std::vector<Vec2>& sites, size_t i, int m, Vec2 to) const;
-  double Compute(const std::vector<Vec2>& sites, int c, Cell* keep) const;
+  // Cell i for `sites`, the bisectors that bounded it last time first.
+  LabeledPolygon Build(const std::vector<Vec2>& sites, size_t i, Polygon* raw, std::vector<int>* active) const;
 
   const Frame& f_;
   std::vector<int> cells_, cand_;

@@ -9,9 +9,19 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace glassgen {
 
 void ParallelFor(int64_t n, int threads, const std::function<void(int64_t)>& fn);
+
+// ParallelAfter(n, threads, after, fn) calls fn(k) once for every k in
+// [0, n), each only after every item in after[k] (all below k) returned;
+// free items start lowest first. Items that `after` leaves unordered must
+// touch disjoint data: then the outcome is that of calling fn(0), fn(1), ...
+// in turn, whatever the thread count. If items throw, nothing more starts
+// and the lowest failing item's exception is rethrown.
+void ParallelAfter(int64_t n, int threads, const std::vector<std::vector<int64_t>>& after,
+                   const std::function<void(int64_t)>& fn);
 
 }  // namespace glassgen
