@@ -74,6 +74,36 @@ def _nudge_windows(ctx, work, quick):
     return rows
 
 
+def _photo_windows(ctx, work, quick):
+    """Photo windows (--sites photo, --formats json,svg) from a 1000 x 1000 px PNG (a window's colour
+    layer, made here): medians of wall and process CPU, 1 and 2 threads, in turn."""
+    src = os.path.join(work, "photo_src")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(src, exist_ok=True)
+    exe = os.path.join(ctx["build"], "bin", "glassgen")
+    ctx["timed"]([exe, "window", "--name", "P", "--size", "1000x1000", "--cell", "40", "--formats", "png",
+                  "--px-per-mm", "1", "--out", src], timeout=900)
+    photo = os.path.join(src, "P_color.png")
+    rows = []
+    for pieces, aim_ms in ([(300, 150)] if quick else [(300, 150), (600, 300)]):
+        for threads in (1, 2):
+            walls, cpus = [], []
+            for _ in range(1 if quick else 5):
+                out_dir = os.path.join(work, "out")
+                shutil.rmtree(out_dir, ignore_errors=True)
+                os.makedirs(out_dir, exist_ok=True)
+                _, _, wall, _ = ctx["timed"]([exe, "window", "--sites", "photo", "--photo", photo, "--pieces",
+                                              str(pieces), "--size", "600x600", "--formats", "json,svg",
+                                              "--threads", str(threads), "--out", out_dir], timeout=900)
+                walls.append(wall)
+                cpus.append(ctx["last_cpu"][0])
+            w = _median(walls)
+            rows.append(["%d pieces from 1000 x 1000 px, %d thread%s" % (pieces, threads, "s" if threads > 1 else ""),
+                         "%.0f ms wall, %.0f ms CPU" % (w * 1e3, _median(cpus) * 1e3), "<= %d ms" % aim_ms,
+                         "yes" if w * 1e3 <= aim_ms else "no"])
+    return rows
+
+
 def _kernel(ctx, args, n, cgal_rate):
     """The row kernel alone (fast_cells_bench), per SIMD target: what the rest of ComputeCells adds on top."""
     exe = os.path.join(ctx["build"], "bin", "fast_cells_bench")
@@ -154,6 +184,10 @@ def section(args, H, ctx):
     H["anchor"] += ("\nA cuttable window (`--formats svg --fix-small nudge`, 50 mm cells) where a designer waits: "
                     "medians of %s paired runs, the same window with `--fix-small none` in turn:\n\n"
                     % ("1" if quick else "5") + table(["window", "measured", "aim", "reached"], nudge_rows))
+    photo_rows = _photo_windows(ctx, work, quick)
+    shutil.rmtree(work, ignore_errors=True)
+    H["anchor"] += ("\nA photo window (`--sites photo --size 600x600 --formats json,svg`), medians of %s runs:\n\n"
+                    % ("1" if quick else "5") + table(["window", "measured", "aim", "reached"], photo_rows))
     s = "## 0. Against minimal CGAL (issue 13)\n\n"
     s += __doc__.split("\n\n", 1)[1].strip() + "\n\n"
     s += ("Load average %.1f / %.1f / %.1f at the start of this section (2 cores shared: the 2-thread wall figure "

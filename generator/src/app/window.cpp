@@ -106,7 +106,9 @@ Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
   if (!w.photo.path.empty()) r.photo = ReadPhoto("--photo", w.photo.path);
   if (w.photo.sites) {
     const Outline outline = MakeOutline(o.outline, o.width, o.height, o.tolerance);
-    r.photo_run = MakePhotoLayout(*r.photo, outline, w.photo, CutLimits(w), o.seed);
+    PhotoOptions po = w.photo;
+    po.threads = ThreadCount(o);
+    r.photo_run = MakePhotoLayout(*r.photo, outline, po, CutLimits(w), o.seed);
     return std::move(r.photo_run->layout);
   }
   Outline outline = MakeOutline(o.outline, o.width, o.height, o.tolerance);

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
 
 #include "color/palette.h"
 #include "image/image_io.h"
@@ -31,6 +34,28 @@ bool IsLinear(const std::string& cs) {
   return cs == "Linear" || cs == "linear" || cs == "scene_linear" || cs == "lin_rec709" || cs == "lin_srgb";
 }
 
+// SrgbToLinear over one file's samples: a file holds few distinct values
+// (256 at 8 bits), so a direct-mapped cache keyed by the value's bits
+// computes each about once; the values are SrgbToLinear's own.
+class SrgbDecoder {
+ public:
+  double operator()(double v) {
+    uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    Slot& s = slots_[(bits * 0x9E3779B97F4A7C15ull) >> (64 - kBits)];
+    if (s.bits != bits) s.bits = bits, s.value = SrgbToLinear(v);
+    return s.value;
+  }
+
+ private:
+  static constexpr int kBits = 12;
+  struct Slot {
+    uint64_t bits = ~0ull;  // a NaN: no clamped sample has these bits
+    double value = 0;
+  };
+  std::vector<Slot> slots_ = std::vector<Slot>(size_t(1) << kBits);
+};
+
 }  // namespace
 
 void CheckPhotoFile(const std::string& flag, const std::string& path) { (void)CheckedInfo(flag, path); }
@@ -50,13 +75,14 @@ Photo ReadPhoto(const std::string& flag, const std::string& path) {
   Photo p;
   p.width = w, p.height = h;
   p.rgb.resize(static_cast<size_t>(w) * h * 3);
+  SrgbDecoder decode;
   for (size_t k = 0; k < static_cast<size_t>(w) * h; ++k) {
     const float* s = &px[k * nch];
     const double a = alpha >= 0 ? std::clamp<double>(s[alpha], 0, 1) : 1.0;
     for (int c = 0; c < 3; ++c) {
       double v = s[colour_channels >= 3 ? c : 0];
       if (alpha >= 0 && associated) v = a > 0 ? v / a : 0;
-      v = linear ? std::max(0.0, v) : SrgbToLinear(std::clamp(v, 0.0, 1.0));
+      v = linear ? std::max(0.0, v) : decode(std::clamp(v, 0.0, 1.0));
       p.rgb[k * 3 + c] = static_cast<float>(v * a + (1 - a));
     }
   }

@@ -70,6 +70,7 @@ PhotoLayout MakePhotoLayout(const Photo& photo, const Outline& outline, const Ph
   po.pieces = static_cast<int>(o.pieces);
   po.seed = seed;
   po.iterations = o.iterations;
+  po.threads = o.threads;
   po.min_spacing = std::min(MinSpacing(cut), 0.75 * spacing);
   po.border_margin = std::min((cut.pieces.border_came + cut.pieces.heart) / 2 + 0.5 * po.min_spacing, 0.5 * spacing);
   po.min_edge = 1.15 * cut.cut.min_edge;
@@ -81,6 +82,7 @@ PhotoLayout MakePhotoLayout(const Photo& photo, const Outline& outline, const Ph
   NudgeOptions no;
   no.cut = cut.cut;
   no.pieces = cut.pieces;
+  no.threads = o.threads;
   out.nudge = NudgeSites(outline, sites, no, [&](const std::vector<Vec2>& s) { return FlaggedSites(outline, s, cut); });
   out.nudge_seconds = Seconds(t1);
   out.layout = ComputeSiteCells(outline, sites);

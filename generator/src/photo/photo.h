@@ -24,6 +24,7 @@ struct PhotoOptions {
   long long pieces = 0;      // --pieces (0: window area / cell area)
   Framing framing;           // --fit, --focus
   int iterations = 160;      // optimiser steps over all pyramid levels
+  int threads = 1;           // --threads (same sites for any count)
 };
 
 // What the cuttability limits ask of the sites.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cells/delaunay.h"
+#include "util/parallel.h"
 #include "util/error.h"
 #include "util/hash.h"
 
@@ -108,31 +109,65 @@ Vec2 ProjectInto(const Polygon& poly, Vec2 p) {
 }
 
 // Labels every raster pixel inside the outline with its nearest site and
-// accumulates per-site sums of colour and squared colour.
+// accumulates per-site sums of colour and squared colour. The labelling
+// runs in blocks of kBlockRows rows on `threads` threads, each block's
+// walk over the Delaunay graph starting from site 0 and then from its
+// previous row's first pixel; the sums run in pixel order afterwards.
+// Blocks do not depend on the thread count, so neither do the labels or
+// the sums.
+constexpr int kBlockRows = 16;
+
+// Where, going right along row y from a point of site s's cell, the first
+// Delaunay neighbour's bisector is crossed, less a margin: before it every
+// neighbour is farther by over 1e-6 mm^2, so the walk from s stays at s
+// (what it would return, without its distance tests).
+double RunEnd(const SiteDelaunay& dt, int s, double y) {
+  const Vec2 ps = dt.sites()[static_cast<size_t>(s)];
+  double end = INFINITY;
+  for (const int* q = dt.NeighborsBegin(s); q != dt.NeighborsEnd(s); ++q) {
+    const Vec2 pj = dt.sites()[static_cast<size_t>(*q)];
+    const double dx = pj.x - ps.x;
+    if (!(dx > 0)) continue;  // never nearer further right
+    const double at = (Dot(pj, pj) - Dot(ps, ps) - 2 * y * (pj.y - ps.y)) / (2 * dx);
+    end = std::min(end, at - 5e-7 / dx - 1e-12 * (1 + std::fabs(at)));
+  }
+  return end;
+}
+
 void Accumulate(const LabImage& img, const RowSpans& spans, const SiteDelaunay& dt, FlatFit& fit,
-                std::vector<double>& sumsq, std::vector<int>* labels = nullptr) {
-  if (labels) labels->assign(static_cast<size_t>(img.w) * img.h, -1);
+                std::vector<double>& sumsq, std::vector<int>& labels, int threads) {
+  labels.assign(static_cast<size_t>(img.w) * img.h, -1);
+  ParallelFor((img.h + kBlockRows - 1) / kBlockRows, threads, [&](int64_t b) {
+    int row_hint = 0;
+    for (int r = static_cast<int>(b) * kBlockRows, r1 = std::min(img.h, r + kBlockRows); r < r1; ++r) {
+      const int c0 = spans.c0[static_cast<size_t>(r)], c1 = spans.c1[static_cast<size_t>(r)];
+      const double y = img.Y(r);
+      int hint = row_hint;
+      double run_end = -INFINITY;  // pixels left of it are hint's
+      for (int c = c0; c < c1; ++c) {
+        const double x = img.X(c);
+        if (!(x < run_end)) {
+          hint = dt.Nearest({x, y}, hint);
+          run_end = RunEnd(dt, hint, y);
+        }
+        if (c == c0) row_hint = hint;
+        labels[static_cast<size_t>(r) * img.w + c] = hint;
+      }
+    }
+  });
   const size_t n = dt.size();
   fit.mean.assign(n, {0, 0, 0});
   fit.count.assign(n, 0);
   sumsq.assign(n, 0);
-  int hint = 0, row_hint = 0;
-  for (int r = 0; r < img.h; ++r) {
-    const int c0 = spans.c0[static_cast<size_t>(r)], c1 = spans.c1[static_cast<size_t>(r)];
-    if (c0 >= c1) continue;
-    const double y = img.Y(r);
-    hint = row_hint;
-    for (int c = c0; c < c1; ++c) {
-      hint = dt.Nearest({img.X(c), y}, hint);
-      if (c == c0) row_hint = hint;
-      if (labels) (*labels)[static_cast<size_t>(r) * img.w + c] = hint;
+  for (int r = 0; r < img.h; ++r)
+    for (int c = spans.c0[static_cast<size_t>(r)]; c < spans.c1[static_cast<size_t>(r)]; ++c) {
+      const size_t i = static_cast<size_t>(labels[static_cast<size_t>(r) * img.w + c]);
       const float* p = img.At(c, r);
-      auto& m = fit.mean[static_cast<size_t>(hint)];
+      auto& m = fit.mean[i];
       m[0] += p[0], m[1] += p[1], m[2] += p[2];
-      sumsq[static_cast<size_t>(hint)] += double(p[0]) * p[0] + double(p[1]) * p[1] + double(p[2]) * p[2];
-      fit.count[static_cast<size_t>(hint)] += 1;
+      sumsq[i] += double(p[0]) * p[0] + double(p[1]) * p[1] + double(p[2]) * p[2];
+      fit.count[i] += 1;
     }
-  }
   fit.error = 0;
   fit.cell_error.assign(n, 0);
   for (size_t i = 0; i < n; ++i) {
@@ -355,12 +390,13 @@ std::vector<Vec2> InitialSites(const Polygon& outline, int n, double margin, uin
   return out;
 }
 
-FlatFit FitFlatColors(const LabImage& img, const Polygon& outline, const std::vector<Vec2>& sites) {
+FlatFit FitFlatColors(const LabImage& img, const Polygon& outline, const std::vector<Vec2>& sites, int threads) {
   SiteDelaunay dt(sites, outline);
   RowSpans spans(img, outline);
   FlatFit fit;
   std::vector<double> sumsq;
-  Accumulate(img, spans, dt, fit, sumsq);
+  std::vector<int> labels;
+  Accumulate(img, spans, dt, fit, sumsq, labels, threads);
   return fit;
 }
 
@@ -395,7 +431,7 @@ std::vector<Vec2> PlaceSites(const LabImage& full, const Polygon& outline, const
       SiteDelaunay dt(sites, outline);
       // Every 5th step over the first 70%: up to 5% of the sites move.
       const bool split = t % 5 == 2 && t < total * 7 / 10;
-      Accumulate(img, spans, dt, fit, sumsq, split ? &labels : nullptr);
+      Accumulate(img, spans, dt, fit, sumsq, labels, o.threads);
       if (split && SplitMerge(img, dt, fit, labels, std::max(1, o.pieces / 20), o.min_spacing, sites, m1, m2) > 0) {
         Project(dt, o.min_spacing, inside, sites);
         continue;
@@ -427,7 +463,7 @@ std::vector<Vec2> PlaceSites(const LabImage& full, const Polygon& outline, const
   }
   Separate(sites, 1e-9 * spacing);
   if (stats) {
-    FlatFit end = FitFlatColors(full, outline, sites);
+    FlatFit end = FitFlatColors(full, outline, sites, o.threads);
     stats->error_start = first_error;
     stats->error_end = end.error / (static_cast<double>(full.w) * full.h);
     stats->iterations = t;

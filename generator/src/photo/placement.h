@@ -20,7 +20,8 @@
 // (summed over edges; settle_rounds more rounds of these alone at the end): pieces stay cuttable (the exact checks and repairs follow in
 // design/nudge.h).
 //
-// Deterministic: single-threaded, the seed only moves the start sequence.
+// Deterministic: the seed only moves the start sequence; the labelling runs
+// on PlacementOptions::threads in blocks that do not depend on their count.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -41,6 +42,7 @@ struct PlacementOptions {
   double min_edge = 0;       // mm: Voronoi edges inside `inner` are kept at least this long
   int settle_rounds = 60;    // constraint-only rounds after the last step
   Polygon inner;             // where short edges count (inside the border came); empty: the outline
+  int threads = 1;           // for labelling the raster (same sites for any count)
 };
 
 struct PlacementStats {
@@ -59,7 +61,7 @@ struct FlatFit {
   std::vector<double> cell_error;  // per site, sum of |I - mean|^2 over its pixels
   double error = 0;                // sum over all pixels
 };
-FlatFit FitFlatColors(const LabImage& img, const Polygon& outline, const std::vector<Vec2>& sites);
+FlatFit FitFlatColors(const LabImage& img, const Polygon& outline, const std::vector<Vec2>& sites, int threads = 1);
 
 std::vector<Vec2> PlaceSites(const LabImage& img, const Polygon& outline, const PlacementOptions& options,
                              PlacementStats* stats = nullptr);
