@@ -9,10 +9,10 @@ include(GoogleTest)
 # Slurm). A binary is labelled by the list it is in; suites named in
 # GLASSGEN_CLI_SUITES inside a unit binary run the command and are labelled cli.
 set(GLASSGEN_UNIT_TESTS cells_test colors_test layers_test came_test pattern_test fuzz_regression_test
-  fast_cells_test subdivision_test photo_test image_support_test print_plan_test)
+  fast_cells_test subdivision_test photo_test image_support_test print_plan_test glass_test)
 set(GLASSGEN_CLI_TESTS bad_input_test determinism_test signal_test verify_cli_test bench_quick_test dxf_test
-  reentrant_test image_io_test shared_vertices_test photo_cli_test pdf_test nudge_cli_test)
-set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test pov_library_test)
+  reentrant_test image_io_test shared_vertices_test photo_cli_test pdf_test nudge_cli_test glass_cli_test)
+set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test pov_library_test glass_types_test)
 set(GLASSGEN_CLUSTER_TESTS tiles_test)
 set(GLASSGEN_CLI_SUITES CameCommand PatternCli LayersCli)
 # Slow labels first, so that -j2 does not end on one long test (ctest keeps
@@ -64,12 +64,15 @@ set(layers_test_LIBS glassgen_raster nlohmann_json::nlohmann_json)
 set(pattern_test_LIBS glassgen_pattern nlohmann_json::nlohmann_json)
 set(print_plan_test_LIBS glassgen_pattern)
 set(photo_test_LIBS glassgen_photo)
+set(glass_test_LIBS glassgen_glass)
+set(glass_cli_test_LIBS glassgen_glass nlohmann_json::nlohmann_json)
 set(pane_render_test_LIBS glassgen_came glassgen_layout nlohmann_json::nlohmann_json)
 set(texture_render_test_LIBS glassgen_color nlohmann_json::nlohmann_json)
 set(fuzz_regression_test_LIBS glassgen_app)
 set(reentrant_test_LIBS glassgen_app)
 set(tiles_test_LIBS glassgen_image)  # its PNG writer for the scene's map
 set(image_support_test_LIBS "")  # tests/support alone
+set(glass_types_test_LIBS "")  # POV-Ray only
 
 # Suites that run as ONE ctest test each (named after the suite): tables
 # whose rows take milliseconds in-process, where a process per row (~0.25 s

@@ -120,9 +120,12 @@ std::map<std::string, Extra> RenderWith(const std::string& scene, const std::map
   return out;
 }
 
+// POV-Ray's warnings but its note that two-sided diffuse (the opal glasses
+// of pov/glass_types.inc) is an experimental feature of 3.7.
 int CountWarnings(const std::string& log) {
   int n = 0;
-  for (size_t p = log.find("Warning:"); p != std::string::npos; p = log.find("Warning:", p + 1)) ++n;
+  for (size_t p = log.find("Warning:"); p != std::string::npos; p = log.find("Warning:", p + 1))
+    n += log.find("experimental feature(s):\n backside illumination.", p) > p + 80;
   return n;
 }
 

@@ -1,7 +1,7 @@
 # One static library per folder, dependencies one way (a folder uses only
 # the folders left of it):
 #
-#   util <- geom <- cells <- layout, image, color, raster, came, pattern, pov, photo <- app
+#   util <- geom <- cells <- layout, image, color, raster, came, pattern, pov, photo <- glass <- app
 #
 # photo (--sites photo, --colors photo) reads the picture through image/ and
 # uses color's palettes and pattern's cuttability checks and site nudging.
@@ -107,7 +107,9 @@ set_target_properties(glassgen_pdf_cairo PROPERTIES OUTPUT_NAME glassgen_pdf
 add_dependencies(glassgen_pattern glassgen_pdf_cairo)
 glassgen_module(pov PUBLIC glassgen_raster glassgen_came)
 glassgen_module(photo PUBLIC glassgen_color glassgen_pattern PRIVATE glassgen_image)
-glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo PRIVATE CLI11::CLI11
+# glass: the catalogue and each piece's glass (colours snap to it; NAME.inc's pieces).
+glassgen_module(glass PUBLIC glassgen_color glassgen_photo glassgen_pattern PRIVATE nlohmann_json::nlohmann_json)
+glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo glassgen_glass PRIVATE CLI11::CLI11
                 EXCLUDE app/options.cpp)
 target_sources(glassgen_app PRIVATE $<TARGET_OBJECTS:glassgen_app_options>)
 # Build time (`make scene` compiles only bin/glassgen): CPU seconds per file

@@ -119,6 +119,16 @@ void AddCameOptions(CLI::App& cmd, RawCame& r) {
       ->group("");  // hidden: for re-running the representation comparison
 }
 
+void AddGlassOptions(CLI::App& cmd, RawGlass& r) {
+  const std::string group = "Glass (catalogue, grain)";
+  Opt(cmd, group, "--catalog", r.catalog,
+      "glass catalogue: builtin or a CSV/JSON file (docs/glass.md); every piece snaps to its nearest glass in CIELAB, "
+      "--palette catalog picks from it",
+      "builtin|FILE");
+  Opt(cmd, group, "--grain", r.grain, "grain of every piece, degrees from +x; auto: each piece's longest direction",
+      "auto|ANGLE");
+}
+
 void AddPatternOptions(CLI::App& cmd, RawPattern& r) {
   const std::string group = "Cutting patterns (svg, dxf, pdf, bom)";
   Opt(cmd, group, "--min-piece", r.min_piece, "flag cut pieces smaller than this, mm^2 (about a 14 mm square)", "MM2");
@@ -258,6 +268,7 @@ void AddWindowOptions(CLI::App& cmd, RawWindowOptions& raw) {
   AddImageOptions(cmd, raw.images);
   AddCameOptions(cmd, raw.came);
   AddPatternOptions(cmd, raw.pattern);
+  AddGlassOptions(cmd, raw.glass);
   AddPhotoOptions(cmd, raw.photo);
 }
 
@@ -403,11 +414,27 @@ WindowOptions ParseWindowOptions(const RawWindowOptions& raw, const std::string&
   o.came = ParseCameOptions(raw.came, o.core);
   o.pattern = ParsePatternOptions(raw.pattern, o.core);
   o.photo = ParsePhotoOptions(raw.photo, o.core);
+  o.glass = ParseGlassOptions(raw.glass);
+  if (o.color.palette == "catalog") {
+    if (!o.glass.catalog) throw InputError("--palette: catalog needs --catalog builtin|FILE");
+    o.color.palette_data = CatalogPalette(*o.glass.catalog);
+  }
   // The glass look mixes clear glass in: a photo's colours would wash out.
   if (raw.images.amount == "auto" && (o.color.source == ColorSource::Photo || o.color.source == ColorSource::Image))
     o.images.layer.look.amount = 0;
   if (o.color.source == ColorSource::Photo && o.photo.path.empty())
     throw InputError("--colors: photo needs --photo PATH");
+  return o;
+}
+
+GlassOptions ParseGlassOptions(const RawGlass& r) {
+  GlassOptions o;
+  if (!r.catalog.empty()) o.catalog = LoadCatalog("--catalog", r.catalog);
+  if (r.grain != "auto") {
+    const double g = ParseDouble("--grain", r.grain);
+    CheckRange("--grain", g, -360, 360);
+    o.grain_deg = std::fmod(g + 360, 180.0);
+  }
   return o;
 }
 

@@ -16,6 +16,7 @@
 #include "came/came.h"
 #include "color/colors.h"
 #include "geom/outline.h"
+#include "glass/glass.h"
 #include "pattern/stage.h"
 #include "photo/photo.h"
 #include "raster/layers.h"
@@ -60,6 +61,7 @@ struct WindowOptions {
   CameOptions came;
   PatternOptions pattern;
   PhotoOptions photo;
+  GlassOptions glass;
   bool Wants(const std::string& format) const { return core.formats.count(format) > 0; }
 };
 
@@ -95,8 +97,12 @@ struct RawPattern {
 struct RawPhoto {
   std::string photo, sites = "grid", pieces, fit = "cover", focus = "0.5,0.5";
 };
+struct RawGlass {
+  std::string catalog, grain = "auto";
+};
 struct RawWindowOptions {
   RawCore core;
+  RawGlass glass;
   RawColor color;
   RawImages images;
   RawCame came;
@@ -134,6 +140,8 @@ ImageOptions ParseImageOptions(const RawImages& raw, const CoreOptions& core);
 CameOptions ParseCameOptions(const RawCame& raw, const CoreOptions& core);
 PatternOptions ParsePatternOptions(const RawPattern& raw, const CoreOptions& core);
 PhotoOptions ParsePhotoOptions(const RawPhoto& raw, const CoreOptions& core);
+// --catalog (read here: its errors name the file and line) and --grain.
+GlassOptions ParseGlassOptions(const RawGlass& raw);
 
 // Worker threads for --threads N (0: every core).
 int ThreadCount(const CoreOptions& core);

@@ -222,6 +222,8 @@ void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::
   r.colors = o.color.source == ColorSource::Photo ? PhotoColors(r.layout, *r.photo, o.photo.framing, o.color)
                                                   : ComputeColors(r.layout, o.color);
   clock.Done("colours");
+  r.glass = AssignGlass(r.layout, r.colors, o.glass);
+  clock.Done("glass");
   if (o.Wants("png") || o.Wants("inc"))
     r.image_size = ImageSize(o, r.layout.outline.width, r.layout.outline.height);
   if (o.Wants("png")) {

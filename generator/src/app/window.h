@@ -1,7 +1,7 @@
 // `glassgen window`: the pipeline over one WindowOptions, in the order the
 // data needs:
 //
-//   cells -> colours -> image layers, came geometry, pieces -> files
+//   cells -> colours -> glass -> image layers, came geometry, pieces -> files
 //
 // Each stage is a plain call with typed inputs and outputs (WindowResults);
 // each file is written by a function of those results (window_writers.cpp).
@@ -17,6 +17,7 @@
 #include "came/came.h"
 #include "cells/cells.h"
 #include "color/colors.h"
+#include "glass/glass.h"
 #include "pattern/nudge_lattice.h"
 #include "pattern/stage.h"
 #include "photo/photo.h"
@@ -34,6 +35,7 @@ struct WindowResults {
   std::optional<LatticeNudge> nudge;    // --fix-small nudge on a lattice: what moved
   std::vector<int> under_came;          // interior pieces the came face covers entirely
   CellColors colors;
+  WindowGlass glass;                    // each cell's glass and grain
   std::optional<LayerSize> image_size;  // with png or inc (NAME.inc's texture needs it)
   std::optional<CameGeometry> came;     // with inc and --came-style geometry
   std::optional<Pattern> pattern;       // with svg, dxf, bom or --print

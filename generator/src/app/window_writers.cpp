@@ -1,6 +1,7 @@
 // The window's files and summary as functions of the stages' results
 // (window.h): NAME.json, NAME.inc, the cutting-pattern files.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "app/window.h"
@@ -18,6 +19,7 @@ void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter&
     extras.top_level.push_back({"covered_by_came", "[" + IdList(r.under_came, r.under_came.size()) + "]"});
   if (o.Wants("png")) extras.top_level.push_back({"images", ImagesJson(n, *r.image_size)});
   extras.top_level.push_back({"came", CameJson(o.came, r.came ? &*r.came : nullptr)});
+  extras.top_level.push_back({"glasses", GlassesJson(r.glass)});
   if (r.pattern) {
     extras.top_level.push_back({"bom", BomToJson(r.pattern->bom)});
     extras.top_level.push_back({"cuttability", CuttabilityJson(*r.pattern, o.pattern)});
@@ -25,10 +27,12 @@ void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter&
   // Per cell after the layout's own fields: colours, then the piece.
   const CellColors& c = r.colors;
   const Pattern* pattern = r.pattern ? &*r.pattern : nullptr;
-  extras.per_cell = [&c, pattern](int id, JsonWriter& w) {
+  const WindowGlass& glass = r.glass;
+  extras.per_cell = [&c, &glass, pattern](int id, JsonWriter& w) {
     const size_t k = static_cast<size_t>(id);
     w.Key("value").Number(c.values[k]).Key("color").String(HexColor(c.colors[k]));
     w.Key("code").String(c.codes[k]).Key("density").Number(c.densities[k]);
+    w.Key("grain").Number(std::round(glass.grain[k] * 100) / 100);
     if (pattern) WritePieceFields(*pattern, id, w);
   };
   WriteLayoutJson(r.layout, extras, w);
@@ -52,6 +56,7 @@ std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowRe
       {n + "_Came_Depth, " + n + "_Has_Came, " + n + "_Came_Texture, " + n + "_Came" + data_ids, CameInc(n, o.came, object)},
       {n + "_Outline, " + n + "_Outline_Points, " + n + "_Glass, " + n + ", " + n + "_On_Surface(Surf)",
        WindowInc(r.layout, n, data, pieces)},
+      {GlassIncIds(n), GlassInc(n, r.layout, r.colors, r.glass, o.core.heart)},
   };
 }
 

@@ -132,7 +132,7 @@ CellColors ComputeColors(const Layout& layout, const ColorOptions& o) {
   out.colors.resize(n);
   out.densities.resize(n);
   out.codes.resize(n);
-  const Palette pal = LoadPalette("--palette", o.palette);
+  const Palette pal = ResolvePalette(o);
   const Lattice& l = layout.lattice;
   const uint64_t key = ColorKey(o.seed, o.color_seed, 1);
   if (o.source == ColorSource::Image) {
@@ -195,8 +195,12 @@ CellColors ComputeColors(const Layout& layout, const ColorOptions& o) {
 }
 
 // ---- Checks made before computing.
+Palette ResolvePalette(const ColorOptions& o) {
+  return o.palette_data ? *o.palette_data : LoadPalette("--palette", o.palette);
+}
+
 void CheckColorInputs(const ColorOptions& o) {
-  (void)LoadPalette("--palette", o.palette);
+  (void)ResolvePalette(o);
   if (o.source != ColorSource::Image) return;
   ImageInfo spec;
   std::string error;

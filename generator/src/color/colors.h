@@ -19,6 +19,7 @@
 // either gives unrelated colours.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,7 @@ struct ColorOptions {
   std::string image_path;
   std::string palette = "medieval";
   bool palette_given = false;  // --palette on the command line (photo colours snap to it)
+  std::optional<Palette> palette_data;  // given as data (--palette catalog), not loaded by name
   int glasses = 0;             // --glasses K: photo colours quantised to K glasses (0: none)
   bool distinct_neighbors = false;
   uint64_t color_seed = 0;
@@ -47,6 +49,9 @@ struct CellColors {
   std::vector<double> densities;   // 1 full pigment, 0 clear
   std::vector<std::string> codes;  // palette entry codes
 };
+
+// The palette: palette_data, else LoadPalette("--palette", palette).
+Palette ResolvePalette(const ColorOptions& options);
 
 // Throws InputError naming --colors / --palette / --distinct-neighbors.
 CellColors ComputeColors(const Layout& layout, const ColorOptions& options);

@@ -104,7 +104,7 @@ CellColors PhotoColors(const Layout& layout, const Photo& photo, const Framing& 
     w = layout.subdivision.areas;
     g = QuantizeKMeans(means, w, o.glasses, ColorKey(o.seed, o.color_seed, 7));
   } else if (o.palette_given) {
-    g = SnapToPalette(means, LoadPalette("--palette", o.palette));
+    g = SnapToPalette(means, ResolvePalette(o));
   } else {
     g = OwnGlasses(means);
   }

@@ -1,0 +1,219 @@
+// The glass stage (glass.h): assignment, grain, and its NAME.json and
+// NAME.inc sections.
+#include "glass/glass.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "geom/geometry.h"
+#include "pattern/bom.h"
+#include "util/format.h"
+
+namespace glassgen {
+
+namespace {
+
+// The major axis of the polygon of n vertices at(0..n-1).
+template <class At>
+double MajorAxis(int n, const At& at) {
+  // Area moments about the first vertex (well conditioned far from the origin).
+  const Vec2 o = n > 0 ? at(0) : Vec2{0, 0};
+  double a = 0, cx = 0, cy = 0, sxx = 0, syy = 0, sxy = 0;
+  for (int k = 0; k < n; ++k) {
+    const Vec2 p = at(k) - o, q = at((k + 1) % n) - o;
+    const double cr = p.x * q.y - q.x * p.y;
+    a += cr, cx += (p.x + q.x) * cr, cy += (p.y + q.y) * cr;
+    sxx += (p.x * p.x + p.x * q.x + q.x * q.x) * cr;
+    syy += (p.y * p.y + p.y * q.y + q.y * q.y) * cr;
+    sxy += (p.x * q.y + 2 * p.x * p.y + 2 * q.x * q.y + q.x * p.y) * cr;
+  }
+  if (!(std::fabs(a) > 0)) return 0;
+  a /= 2, cx /= 6 * a, cy /= 6 * a;
+  const double mxx = sxx / 12 / a - cx * cx, myy = syy / 12 / a - cy * cy, mxy = sxy / 24 / a - cx * cy;
+  // A (near) isotropic piece has no longest direction: call it 0.
+  if (std::hypot(mxx - myy, 2 * mxy) <= 1e-9 * (mxx + myy)) return 0;
+  double deg = 0.5 * std::atan2(2 * mxy, mxx - myy) * 180 / M_PI;
+  if (deg < 0) deg += 180;
+  return deg >= 180 ? 0 : deg;
+}
+
+}  // namespace
+
+double LongestDirection(const Polygon& poly) {
+  return MajorAxis(static_cast<int>(poly.size()), [&poly](int k) { return poly[static_cast<size_t>(k)]; });
+}
+
+Palette CatalogPalette(const Catalog& catalog) {
+  Palette p;
+  p.name = "catalog";
+  p.mode = PaletteMode::Discrete;
+  for (const Glass& g : catalog.glasses) p.entries.push_back({g.code, g.srgb, 1.0, g.name});
+  return p;
+}
+
+namespace {
+
+// Without a catalogue: a smooth cathedral glass per palette code, coloured
+// by the first cell of that code.
+Catalog PaletteGlasses(const CellColors& colors, std::vector<int>& glass) {
+  Catalog c;
+  c.source = "palette";
+  std::map<std::string, int> index;
+  glass.resize(colors.codes.size());
+  for (size_t k = 0; k < colors.codes.size(); ++k) {
+    auto [it, fresh] = index.emplace(colors.codes[k], static_cast<int>(c.glasses.size()));
+    if (fresh) {
+      Glass g;
+      g.code = g.name = colors.codes[k];
+      g.srgb = colors.colors[k];
+      c.glasses.push_back(g);
+    }
+    glass[k] = it->second;
+  }
+  return c;
+}
+
+}  // namespace
+
+WindowGlass AssignGlass(const Layout& layout, CellColors& colors, const GlassOptions& o) {
+  WindowGlass w;
+  const size_t n = colors.colors.size();
+  if (o.catalog) {
+    w.glasses = *o.catalog;
+    w.glass.resize(n);
+    for (size_t k = 0; k < n; ++k) {
+      int g = FindGlass(w.glasses, colors.codes[k]);
+      if (g < 0) g = NearestGlass(w.glasses, colors.colors[k]);
+      w.glass[k] = g;
+      colors.colors[k] = w.glasses.glasses[static_cast<size_t>(g)].srgb;
+      colors.codes[k] = w.glasses.glasses[static_cast<size_t>(g)].code;
+    }
+  } else {
+    w.glasses = PaletteGlasses(colors, w.glass);
+  }
+  w.grain.resize(n);
+  for (CellView c : layout.subdivision.cells())
+    w.grain[static_cast<size_t>(c.id())] = o.grain_deg ? *o.grain_deg : MajorAxis(c.size(), [&c](int k) { return c.vertex(k); });
+  return w;
+}
+
+std::string GlassesJson(const WindowGlass& w) {
+  std::vector<int> used(w.glasses.glasses.size(), 0);
+  for (int g : w.glass) used[static_cast<size_t>(g)] = 1;
+  std::vector<size_t> order;
+  for (size_t k = 0; k < used.size(); ++k)
+    if (used[k]) order.push_back(k);
+  std::sort(order.begin(), order.end(),
+            [&w](size_t a, size_t b) { return CodeLess(w.glasses.glasses[a].code, w.glasses.glasses[b].code); });
+  JsonWriter j;
+  j.Raw("[");
+  for (size_t i = 0; i < order.size(); ++i) {
+    const Glass& g = w.glasses.glasses[order[i]];
+    j.Raw(i ? ", {" : "{").Key("code", false).String(g.code).Key("name").String(g.name).Key("maker").String(g.maker);
+    j.Key("type").String(ToString(g.type)).Key("surface").String(ToString(g.surface));
+    j.Key("color").String(HexColor(g.srgb)).Key("color2").String(HexColor(g.srgb2));
+    j.Key("grain").Raw(HasGrain(g.type, g.surface) ? "true" : "false");
+    if (g.price_m2 > 0) j.Key("price_m2").Number(g.price_m2);
+    j.Key("sheet_mm").Raw("[").Number(g.sheet_w).Raw(", ").Number(g.sheet_h).Raw("]}");
+  }
+  j.Raw("]");
+  return j.str();
+}
+
+std::string GlassIncIds(const std::string& n) {
+  return n + "_Glass_Count, " + n + "_Glass_Codes, " + n + "_Glass_Types, " + n + "_Glass_Surfaces, " + n + "_Glass_Colors, " + n +
+         "_Glass_Color2, " + n + "_Piece_Count, " + n + "_Piece_Cell, " + n + "_Piece_Glass, " + n + "_Piece_Color, " +
+         n + "_Piece_Grain, " + n + "_Piece_Start, " + n + "_Piece_Points, " + n + "_Glass_Pieces, " + n + "_Real";
+}
+
+namespace {
+
+std::string LinearRgb(uint32_t srgb) {
+  double c[3];
+  UnpackLinear(srgb, c);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "<%.5g,%.5g,%.5g>", c[0], c[1], c[2]);
+  return buf;
+}
+
+}  // namespace
+
+std::string GlassInc(const std::string& n, const Layout& layout, const CellColors& colors, const WindowGlass& w,
+                     double heart) {
+  const auto& gl = w.glasses.glasses;
+  std::string s;
+  s += "// The glass of each piece (pov/glass_types.inc renders it): the catalogue\n"
+       "// glasses by index, then per piece its cell, glass, colour (linear rgb),\n"
+       "// grain (degrees from +x) and outline: the cell inset by half the heart,\n"
+       "// points " + n + "_Piece_Points[" + n + "_Piece_Start[I]] up to the next start.\n";
+  s += "#include \"glass_types.inc\"\n";
+  s += "#declare " + n + "_Glass_Count = " + std::to_string(gl.size()) + ";\n";
+  auto table = [&](const std::string& id, const std::function<std::string(const Glass&)>& f) {
+    s += "#declare " + n + id + " = array[" + std::to_string(gl.size()) + "] {";
+    for (size_t k = 0; k < gl.size(); ++k) s += (k ? ", " : " ") + f(gl[k]);
+    s += " }\n";
+  };
+  table("_Glass_Codes", [](const Glass& g) { return "\"" + g.code + "\""; });
+  table("_Glass_Types", [](const Glass& g) { return std::string("\"") + ToString(g.type) + "\""; });
+  table("_Glass_Surfaces", [](const Glass& g) { return std::string("\"") + ToString(g.surface) + "\""; });
+  table("_Glass_Colors", [](const Glass& g) { return LinearRgb(g.srgb); });
+  table("_Glass_Color2", [](const Glass& g) { return LinearRgb(g.srgb2); });
+  std::vector<int> cells;
+  std::vector<Polygon> outlines;
+  for (CellView c : layout.subdivision.cells()) {
+    Polygon p = InsetConvex(c.polygon(), heart / 2);
+    if (p.size() < 3 || !(SignedArea(p) > 0)) continue;
+    cells.push_back(c.id());
+    outlines.push_back(std::move(p));
+  }
+  const std::string count = std::to_string(cells.size());
+  s += "#declare " + n + "_Piece_Count = " + count + ";\n";
+  auto per_piece = [&](const std::string& id, const std::function<std::string(size_t)>& f) {
+    s += "#declare " + n + id + " = array[" + count + "] {\n";
+    for (size_t k = 0; k < cells.size(); ++k) s += f(k) + (k + 1 < cells.size() ? ((k + 1) % 16 ? ", " : ",\n") : "\n");
+    s += "}\n";
+  };
+  per_piece("_Piece_Cell", [&](size_t k) { return std::to_string(cells[k]); });
+  per_piece("_Piece_Glass", [&](size_t k) { return std::to_string(w.glass[static_cast<size_t>(cells[k])]); });
+  per_piece("_Piece_Color", [&](size_t k) { return LinearRgb(colors.colors[static_cast<size_t>(cells[k])]); });
+  per_piece("_Piece_Grain", [&](size_t k) { return Shortest(std::round(w.grain[static_cast<size_t>(cells[k])] * 100) / 100); });
+  size_t total = 0;
+  std::string starts = "#declare " + n + "_Piece_Start = array[" + std::to_string(cells.size() + 1) + "] { 0";
+  for (const auto& p : outlines) total += p.size(), starts += ", " + std::to_string(total);
+  s += starts + " }\n";
+  s += "#declare " + n + "_Piece_Points = array[" + std::to_string(total) + "] {\n";
+  size_t written = 0;
+  for (const auto& p : outlines)
+    for (Vec2 v : p) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "<%.6g,%.6g>", v.x, v.y);
+      s += buf;
+      ++written;
+      s += written < total ? (written % 8 ? ", " : ",\n") : "\n";
+    }
+  s += "}\n";
+  s += "// " + n + "_Glass_Pieces: every piece in its own glass (needs glass_types.inc);\n"
+       "// " + n + "_Real: the same with the came, the window made of real glass.\n"
+       "#macro " + n + "_Glass_Pieces()\n"
+       "  union {\n"
+       "    #for (I, 0, " + n + "_Piece_Count - 1)\n"
+       "      #local S = " + n + "_Piece_Start[I];\n"
+       "      #local P = array[" + n + "_Piece_Start[I + 1] - S];\n"
+       "      #for (K, 0, dimension_size(P, 1) - 1) #local P[K] = " + n + "_Piece_Points[S + K]; #end\n"
+       "      #local G = " + n + "_Piece_Glass[I];\n"
+       "      object { SG_Glass_Piece(P, " + n + "_Glass_Types[G], " + n + "_Glass_Surfaces[G], " + n + "_Piece_Color[I],\n"
+       "        " + n + "_Glass_Color2[G], " + n + "_Piece_Grain[I]) }\n"
+       "    #end\n"
+       "  }\n"
+       "#end\n"
+       "#macro " + n + "_Real()\n"
+       "  union { " + n + "_Glass_Pieces() #if (" + n + "_Has_Came) object { " + n + "_Came } #end }\n"
+       "#end\n";
+  return s;
+}
+
+}  // namespace glassgen
