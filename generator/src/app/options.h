@@ -16,8 +16,8 @@
 #include "came/came.h"
 #include "color/colors.h"
 #include "geom/outline.h"
+#include "export/stage.h"
 #include "glass/glass.h"
-#include "pattern/stage.h"
 #include "photo/photo.h"
 #include "raster/layers.h"
 

@@ -18,7 +18,6 @@
 #include "cells/cells.h"
 #include "color/colors.h"
 #include "glass/catalog.h"
-#include "util/json_writer.h"
 
 namespace glassgen {
 
@@ -44,12 +43,5 @@ double LongestDirection(const Polygon& poly);
 // A palette of the catalogue's glasses (--palette catalog): discrete, one
 // entry per glass, its code and colour.
 Palette CatalogPalette(const Catalog& catalog);
-
-// NAME.json's "glasses": the glasses the cells use, in code order.
-std::string GlassesJson(const WindowGlass& g);
-// NAME.inc's glass-per-piece section (identifiers in GlassIncIds).
-std::string GlassInc(const std::string& name, const Layout& layout, const CellColors& colors, const WindowGlass& g,
-                     double heart);
-std::string GlassIncIds(const std::string& name);
 
 }  // namespace glassgen
