@@ -73,7 +73,7 @@ add_dependencies(stitch stitch_oiio)
 # Library_Path line that lets POV-Ray find it).
 install(TARGETS glassgen RUNTIME DESTINATION bin)
 install(TARGETS glassgen_image_oiio glassgen_pdf_cairo LIBRARY DESTINATION lib/glassgen)
-install(FILES ${CMAKE_SOURCE_DIR}/pov/stainedglass.inc ${CMAKE_SOURCE_DIR}/pov/glass_surfaces.inc
+install(FILES ${CMAKE_SOURCE_DIR}/pov/stainedglass.inc ${CMAKE_SOURCE_DIR}/pov/glass_surfaces.inc ${CMAKE_SOURCE_DIR}/pov/glass_types.inc
         DESTINATION share/glassgen/pov)
 
 # Tests (GoogleTest, ctest labels unit/cli/render/cluster): tests/CMakeLists.txt.

@@ -42,7 +42,8 @@ TEST(Install, RendersAGeneratedWindowFromAnotherFolder) {
   auto inst = Shell("cmake --install " + Quote(BuildDir()) + " --prefix " + Quote(prefix));
   ASSERT_EQ(inst.code, 0) << inst.out;
   for (const char* f : {"bin/glassgen", "lib/glassgen/libglassgen_image.so", "lib/glassgen/libglassgen_pdf.so",
-                        "share/glassgen/pov/stainedglass.inc", "share/glassgen/pov/glass_surfaces.inc"})
+                        "share/glassgen/pov/stainedglass.inc", "share/glassgen/pov/glass_surfaces.inc",
+                        "share/glassgen/pov/glass_types.inc"})
     EXPECT_TRUE(Exists(prefix + "/" + f)) << f << " not installed";
 
   // A user's povray.ini: the system one, and the one line the README gives.
