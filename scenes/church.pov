@@ -263,6 +263,9 @@ box { <-0.5, 0.55, Z_Apse - 1.66>, <0.5, 1.32, Z_Apse - 1.64>
 #declare Globe_Y = Table_Top + 0.06;
 #declare Globe_ThetaMax = radians(148);
 #declare Hole_R = Globe_R.x * sqrt(1 - pow((Table_Top - Globe_Y) / Globe_R.y, 2)) + 0.012;
+// The ellipsoid as a surface of revolution about its centre (apex at +y).
+#declare Globe_Surface = SG_Revolution(SG_Profile_Ellipsoid(Globe_R.y, Globe_ThetaMax, (Quality > 1 ? 72 : 48)),
+                                       Globe_R.x, Globe_R.z);
 
 union {
   // Glass top: the window as one polygon (rect outline) with its texture,
@@ -320,11 +323,10 @@ union {
     texture { CP_Brass }
   }
   // The stained-glass ellipsoid: one rose window wrapped seamlessly, its
-  // centre at the top pole and its rim hidden in the brass cup.
+  // centre at the top pole and its rim hidden in the brass cup; its glass
+  // pieces and lead came follow the surface (Globe_On_Surface).
   object {
-    SG_Ellipsoid_Mesh(Globe_R.x, Globe_R.y, Globe_R.z, Globe_ThetaMax,
-                      (Quality > 1 ? 72 : 48), (Quality > 1 ? 192 : 128))
-    uv_mapping SG_Uv_Texture(Globe_Texture, Globe_Width, Globe_Height)
+    Globe_On_Surface(Globe_Surface)
     rotate y * 35
     translate y * Globe_Y
   }

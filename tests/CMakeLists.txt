@@ -9,9 +9,10 @@ include(GoogleTest)
 # Slurm). A binary is labelled by the list it is in; suites named in
 # GLASSGEN_CLI_SUITES inside a unit binary run the command and are labelled cli.
 set(GLASSGEN_UNIT_TESTS cells_test colors_test layers_test came_test pattern_test fuzz_regression_test
-  fast_cells_test subdivision_test photo_test image_support_test print_plan_test glass_test)
+  fast_cells_test subdivision_test photo_test image_support_test print_plan_test glass_test nest_test)
 set(GLASSGEN_CLI_TESTS bad_input_test determinism_test signal_test verify_cli_test bench_quick_test dxf_test
-  reentrant_test image_io_test shared_vertices_test photo_cli_test pdf_test nudge_cli_test glass_cli_test)
+  reentrant_test image_io_test shared_vertices_test photo_cli_test pdf_test nudge_cli_test glass_cli_test
+  glass_pattern_test)
 set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test pov_library_test install_test
   glass_types_test)
 set(GLASSGEN_CLUSTER_TESTS tiles_test)
@@ -66,6 +67,7 @@ set(pattern_test_LIBS glassgen_export nlohmann_json::nlohmann_json)
 set(print_plan_test_LIBS glassgen_export)
 set(photo_test_LIBS glassgen_photo)
 set(glass_test_LIBS glassgen_glass)
+set(nest_test_LIBS glassgen_nest)
 set(glass_cli_test_LIBS glassgen_glass nlohmann_json::nlohmann_json)
 set(pane_render_test_LIBS glassgen_came glassgen_layout_json nlohmann_json::nlohmann_json)
 set(texture_render_test_LIBS glassgen_color nlohmann_json::nlohmann_json)

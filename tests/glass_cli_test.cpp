@@ -63,9 +63,11 @@ TEST(GlassCli, PiecesSnapToTheNearestCatalogueGlass) {
     used.insert(now.at("code"));
   }
   EXPECT_EQ(used.size(), listed.size()) << "the glasses listed are the glasses used";
-  // NAME.inc: one glass index per piece into the catalogue's tables.
+  // NAME_glass.inc: one glass index per piece into the catalogue's tables; NAME.inc its macros.
+  const std::string data = glassgen_test::Slurp(s.path() + "/cat/Gw_glass.inc");
+  EXPECT_NE(data.find("#declare Gw_Glass_Count = " + std::to_string(builtin.glasses.size()) + ";"), std::string::npos);
   const std::string inc = glassgen_test::Slurp(s.path() + "/cat/Gw.inc");
-  EXPECT_NE(inc.find("#declare Gw_Glass_Count = " + std::to_string(builtin.glasses.size()) + ";"), std::string::npos);
+  EXPECT_NE(inc.find("#include \"Gw_glass.inc\""), std::string::npos);
   EXPECT_NE(inc.find("#macro Gw_Real()"), std::string::npos);
 }
 

@@ -502,6 +502,21 @@ def section_nudge(H):
     return nudge_bench.section(ARGS, H, ctx)
 
 
+def section_nest(H):
+    """Nesting cut templates on glass sheets against a bounding-box shelf packing (nest_bench)."""
+    nb = os.path.join(ARGS.build, "bin", "nest_bench")
+    s = "## Glass sheets: nesting against shelf packing (nest_bench)\n\n"
+    if not os.access(nb, os.X_OK):
+        return s + "not measured: nest_bench is not built here.\n\n"
+    say("bench: nest_bench")
+    rc, out, err, dt = run([nb], timeout=900, check=False)
+    s += ("Each bench window's cut templates on 305 x 305 mm sheets, 3 mm apart; utilisation = template area "
+          "over the sheets' area (the last sheet up to its highest template).\n\n")
+    s += out.strip() + "\n\n(%.1f s)\n\n" % dt
+    H["nest"] = out.strip().splitlines()[-1] if out.strip() else "nest_bench printed nothing"
+    return s
+
+
 def section_render(H):
     try:
         import render_bench  # generator/bench/render_bench.py
@@ -527,7 +542,7 @@ def main():
     sections = []
     skip = set(os.environ.get("BENCH_SKIP", "").replace(",", " ").split())
     for fn in (section_anchor, section_cells, section_scaling, section_render, section_others, section_crackle,
-               section_photo, section_nudge):
+               section_photo, section_nudge, section_nest):
         only = os.environ.get("BENCH_ONLY", "").replace(",", " ").split()
         if fn.__name__.replace("section_", "") in skip or (only and fn.__name__.replace("section_", "") not in only):
             sections.append("## %s\n\nnot measured: skipped (BENCH_SKIP / BENCH_ONLY)\n\n"
@@ -580,6 +595,8 @@ def main():
         rmse, cls, cell, trace = H["render_default"]
         extra.append("Pane scene, --max-screen-px default (2 texels per screen pixel): RMSE %.4f to a 16-texel, "
                      "16-sample reference; %.2f%% of window pixels change lead/glass class or cell." % (rmse, 100 * cell))
+    if "nest" in H:
+        extra.append("Glass sheets (section nest_bench): " + H["nest"])
     headline += "\n" + "\n".join("- " + e for e in extra) + "\n"
     if "nudge" in H:
         headline += "\n--fix-small nudge (section Cuttable by construction), flags per 1000 pieces:\n\n" + H["nudge"]

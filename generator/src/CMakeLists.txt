@@ -1,7 +1,7 @@
 # One static library per folder, dependencies one way (a folder uses only
 # the folders left of it):
 #
-#   util <- geom <- cells <- layout_json, image, color, design, raster, came <- photo <- glass <- export <- app
+#   util <- geom <- cells <- layout_json, image, color, design, raster, came, nest <- photo <- glass <- export <- app
 #
 # design (pieces, cuttability, site nudging) runs before colours; glass
 # (the catalogue, each piece's glass and grain) after them; photo
@@ -111,7 +111,9 @@ set_target_properties(glassgen_pdf_cairo PROPERTIES OUTPUT_NAME glassgen_pdf
 glassgen_module(photo PUBLIC glassgen_color glassgen_design PRIVATE glassgen_image)
 # glass: the catalogue and each piece's glass (colours snap to it in CIELAB, photo's Lab).
 glassgen_module(glass PUBLIC glassgen_color glassgen_photo PRIVATE nlohmann_json::nlohmann_json)
-glassgen_module(export PUBLIC glassgen_design glassgen_raster glassgen_came glassgen_glass)
+# nest: cut templates laid out on glass sheets (export writes the sheets).
+glassgen_module(nest PUBLIC glassgen_geom)
+glassgen_module(export PUBLIC glassgen_design glassgen_raster glassgen_came glassgen_glass glassgen_nest)
 add_dependencies(glassgen_export glassgen_pdf_cairo)
 glassgen_module(app PUBLIC glassgen_layout_json glassgen_export glassgen_photo glassgen_glass PRIVATE CLI11::CLI11
                 EXCLUDE app/options.cpp)

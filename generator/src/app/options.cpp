@@ -149,6 +149,8 @@ void AddPatternOptions(CLI::App& cmd, RawPattern& r) {
   Opt(cmd, group, "--dxf-layers", r.dxf_layers,
       "cut: every template on layer CUT; glass: one layer CUT_<code> per glass code", "cut|glass");
   Opt(cmd, group, "--glass-waste", r.waste, "waste factor added to glass areas in the bill of materials", "F");
+  Opt(cmd, group, "--price-per-piece", r.price_per_piece, "labour per piece in the cost (with catalogue prices)", "PRICE");
+  Opt(cmd, group, "--cut-spacing", r.cut_spacing, "space between templates nested on a glass sheet, mm", "MM");
 }
 
 // ---- Core options.
@@ -395,6 +397,10 @@ PatternOptions ParsePatternOptions(const RawPattern& r, const CoreOptions& core)
   o.dxf.layers = *layers;
   o.waste_factor = ParseDouble("--glass-waste", r.waste);
   CheckRange("--glass-waste", o.waste_factor, 0, 10);
+  o.price_per_piece = ParseDouble("--price-per-piece", r.price_per_piece);
+  CheckRange("--price-per-piece", o.price_per_piece, 0, 1e9);
+  o.cut_spacing = ParseDouble("--cut-spacing", r.cut_spacing);
+  CheckRange("--cut-spacing", o.cut_spacing, 0, 100);
   o.came = core.came;
   o.foil = core.joining == "foil";
   o.pieces.heart = core.heart;

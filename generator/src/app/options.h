@@ -91,7 +91,7 @@ struct RawCame {
 };
 struct RawPattern {
   std::string min_piece = "200", min_width = "12", min_angle = "30", min_edge = "auto";
-  std::string fix_small = "auto", print, waste = "0.25";
+  std::string fix_small = "auto", print, waste = "0.25", price_per_piece = "0", cut_spacing = "3";
   std::string dxf_version = "2000", dxf_layers = "cut";
 };
 struct RawPhoto {

@@ -236,7 +236,7 @@ void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::
     clock.Done("came geometry");
   }
   if (WantsPattern(o)) {
-    r.pattern = BuildPattern(r.layout, r.colors.codes, r.colors.colors, o.pattern);
+    r.pattern = BuildPattern(r.layout, r.colors.codes, r.colors.colors, o.pattern, &r.glass);
     clock.Done("pieces");
     if (!o.core.quiet)
       for (const auto& c : r.pattern->set.changes) out << "glassgen: " << o.core.name << ": --fix-small: " << c << "\n";

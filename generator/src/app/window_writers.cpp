@@ -57,7 +57,7 @@ std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowRe
       {n + "_Came_Depth, " + n + "_Has_Came, " + n + "_Came_Texture, " + n + "_Came" + data_ids, CameInc(n, o.came, object)},
       {n + "_Outline, " + n + "_Outline_Points, " + n + "_Glass, " + n + ", " + n + "_On_Surface(Surf)",
        WindowInc(r.layout, n, data, pieces)},
-      {GlassIncIds(n), GlassInc(n, r.layout, r.colors, r.glass, o.core.heart)},
+      {GlassIncIds(n), GlassInc(n)},
   };
 }
 
@@ -70,6 +70,7 @@ void WriteWindowFiles(const WindowOptions& o, WindowResults& r, OutputSet& files
     files.WriteFile(n + ".inc", IncludeFile(n, o.core.command_line, r.layout, WindowIncSections(o, r)));
     if (r.came && r.came->facet_count > 0)
       files.WriteFile(n + "_came.inc", CameDataInc(r.layout, *r.came, o.came.params, n));
+    files.WriteFile(n + "_glass.inc", GlassDataInc(n, r.layout, r.colors, r.glass, o.core.heart));
   }
   if (o.Wants("json"))
     files.WriteFileWith(n + ".json", [&](std::ostream& out) {

@@ -89,11 +89,33 @@ Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std:
   return b;
 }
 
+void SetGlassCosts(Bom& b, const std::function<GlassCostInfo(const std::string&)>& info, double price_per_piece) {
+  b.glass_cost = 0;
+  b.priced = price_per_piece > 0;
+  for (BomGlass& g : b.glass) {
+    const GlassCostInfo i = info(g.code);
+    g.name = i.name, g.price_m2 = i.price_m2, g.sheet_w = i.sheet_w, g.sheet_h = i.sheet_h, g.sheets = i.sheets;
+    g.cost = g.sheets * g.sheet_w * g.sheet_h * 1e-6 * g.price_m2;
+    b.glass_cost += g.cost;
+    b.priced = b.priced || g.price_m2 > 0;
+  }
+  b.price_per_piece = price_per_piece;
+  b.labour_cost = b.pieces * price_per_piece;
+  b.total_cost = b.glass_cost + b.labour_cost;
+}
+
 namespace {
 std::string Hex(uint32_t c) {
   char buf[8];
   std::snprintf(buf, sizeof buf, "#%06x", c & 0xFFFFFFu);
   return buf;
+}
+// A CSV field: names may hold commas or quotes.
+std::string Csv(const std::string& v) {
+  if (v.find_first_of(",\"\n") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
 }
 std::string F(const char* fmt, double v) {
   char buf[64];
@@ -103,11 +125,16 @@ std::string F(const char* fmt, double v) {
 }  // namespace
 
 std::string BomToCsv(const Bom& b) {
-  std::string s = "section,item,color,pieces,area_m2,waste_factor,order_area_m2,length_m,lengths_6ft,count\n";
-  for (const BomGlass& g : b.glass)
+  std::string s =
+      "section,item,color,pieces,area_m2,waste_factor,order_area_m2,length_m,lengths_6ft,count,name,sheets,price_m2,"
+      "cost\n";
+  for (const BomGlass& g : b.glass) {
     s += "glass," + g.code + "," + Hex(g.color) + "," + std::to_string(g.pieces) + "," +
          F("%.6f", g.area_mm2 * 1e-6) + "," + F("%.2f", b.waste) + "," +
-         F("%.6f", g.area_mm2 * 1e-6 * (1 + b.waste)) + ",,,\n";
+         F("%.6f", g.area_mm2 * 1e-6 * (1 + b.waste)) + ",,,," + Csv(g.name) + "," +
+         (g.sheets > 0 ? std::to_string(g.sheets) : "") + "," + (g.price_m2 > 0 ? F("%.2f", g.price_m2) : "") + "," +
+         (g.price_m2 > 0 ? F("%.2f", g.cost) : "") + "\n";
+  }
   s += "glass,total,," + std::to_string(b.pieces) + "," + F("%.6f", b.glass_area_mm2 * 1e-6) + "," +
        F("%.2f", b.waste) + "," + F("%.6f", b.glass_area_mm2 * 1e-6 * (1 + b.waste)) + ",,,\n";
   if (b.foil) {
@@ -123,6 +150,12 @@ std::string BomToCsv(const Bom& b) {
        std::to_string(b.border_lengths) + ",\n";
   s += "solder,joints,,,,,,,," + std::to_string(b.joints) + "\n";
   s += "pieces,total,,,,,,,," + std::to_string(b.pieces) + "\n";
+  if (b.priced) {
+    s += "cost,glass,,,,,,,,,,,," + F("%.2f", b.glass_cost) + "\n";
+    s += "cost,labour," + std::string(",") + std::to_string(b.pieces) + ",,,,,,,,," + F("%.2f", b.price_per_piece) + "," +
+         F("%.2f", b.labour_cost) + "\n";
+    s += "cost,total,,,,,,,,,,,," + F("%.2f", b.total_cost) + "\n";
+  }
   return s;
 }
 
@@ -133,7 +166,11 @@ std::string BomToJson(const Bom& b) {
     const BomGlass& g = b.glass[k];
     w.Raw(k ? ", {" : "{").Key("code", false).String(g.code).Key("color").String(Hex(g.color));
     w.Key("pieces").Int(g.pieces).Key("area_m2").Number(g.area_mm2 * 1e-6);
-    w.Key("order_area_m2").Number(g.area_mm2 * 1e-6 * (1 + b.waste)).Raw("}");
+    w.Key("order_area_m2").Number(g.area_mm2 * 1e-6 * (1 + b.waste));
+    if (!g.name.empty()) w.Key("name").String(g.name);
+    if (g.sheets > 0) w.Key("sheets").Int(g.sheets).Key("sheet_mm").Raw("[").Number(g.sheet_w).Raw(", ").Number(g.sheet_h).Raw("]");
+    if (g.price_m2 > 0) w.Key("price_m2").Number(g.price_m2).Key("cost").Number(g.cost);
+    w.Raw("}");
   }
   w.Raw("]").Key("waste_factor").Number(b.waste).Key("glass_area_m2").Number(b.glass_area_mm2 * 1e-6);
   if (b.foil) {
@@ -148,7 +185,12 @@ std::string BomToJson(const Bom& b) {
   }
   w.Raw("{").Key("face_mm", false).Number(b.border_came_face);
   w.Key("length_m").Number(b.border_came_m).Key("lengths_6ft").Int(b.border_lengths).Raw("}}");
-  w.Key("solder_joints").Int(b.joints).Key("pieces").Int(b.pieces).Raw("}");
+  w.Key("solder_joints").Int(b.joints).Key("pieces").Int(b.pieces);
+  if (b.priced) {
+    w.Key("cost").Raw("{").Key("glass", false).Number(b.glass_cost).Key("price_per_piece").Number(b.price_per_piece);
+    w.Key("labour").Number(b.labour_cost).Key("total").Number(b.total_cost).Raw("}");
+  }
+  w.Raw("}");
   return std::move(w.str());
 }
 

@@ -18,6 +18,7 @@
 //     wrap's ends lap) and kFoilWaste. The border came is still came.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,12 @@ struct BomGlass {
   uint32_t color = 0x808080;  // sRGB
   int pieces = 0;
   double area_mm2 = 0;
+  // From the glass catalogue (SetGlassCosts): name, price, sheet.
+  std::string name;
+  double price_m2 = 0;      // 0: no price
+  double sheet_w = 0, sheet_h = 0;  // mm; 0: no sheet size
+  int sheets = 0;           // sheets to buy (nested, SetGlassCosts)
+  double cost = 0;          // sheets * sheet area * price_m2
 };
 
 struct Bom {
@@ -44,6 +51,9 @@ struct Bom {
   bool foil = false;  // copper foil between pieces: no inner came
   double foil_m = 0, foil_order_m = 0;
   int foil_rolls = 0;
+  // Cost: glass (the sheets bought at catalogue prices) plus labour per piece.
+  bool priced = false;  // any glass has a price, or --price-per-piece is given
+  double price_per_piece = 0, glass_cost = 0, labour_cost = 0, total_cost = 0;
 };
 
 constexpr double kSixFeetM = 1.8288;
@@ -59,6 +69,16 @@ constexpr double kFoilWaste = 0.10;
 Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std::string>& codes,
                const std::vector<uint32_t>& colors, double inner_came_face, double border_came_face, double waste,
                bool foil = false);
+
+// Fills each glass's name, price and sheets (per code, `sheets_of` the
+// sheets its pieces need), then the costs: glass = sum of sheets x sheet
+// area x price, labour = pieces x price_per_piece, total = both.
+struct GlassCostInfo {
+  std::string name;
+  double price_m2 = 0, sheet_w = 0, sheet_h = 0;
+  int sheets = 0;
+};
+void SetGlassCosts(Bom& bom, const std::function<GlassCostInfo(const std::string& code)>& info, double price_per_piece);
 
 std::string BomToCsv(const Bom& bom);
 std::string BomToJson(const Bom& bom);  // raw JSON object for NAME.json "bom"

@@ -37,9 +37,10 @@ std::string GlassesJson(const WindowGlass& w) {
 }
 
 std::string GlassIncIds(const std::string& n) {
-  return n + "_Glass_Count, " + n + "_Glass_Codes, " + n + "_Glass_Types, " + n + "_Glass_Surfaces, " + n + "_Glass_Colors, " + n +
-         "_Glass_Color2, " + n + "_Piece_Count, " + n + "_Piece_Cell, " + n + "_Piece_Glass, " + n + "_Piece_Color, " +
-         n + "_Piece_Grain, " + n + "_Piece_Start, " + n + "_Piece_Points, " + n + "_Glass_Pieces, " + n + "_Real";
+  return n + "_Glass_Pieces, " + n + "_Real, from " + n + "_glass.inc: " + n + "_Glass_Count, " + n + "_Glass_Codes, " + n +
+         "_Glass_Types, " + n + "_Glass_Surfaces, " + n + "_Glass_Colors, " + n + "_Glass_Color2, " + n + "_Piece_Count, " +
+         n + "_Piece_Cell, " + n + "_Piece_Glass, " + n + "_Piece_Color, " + n + "_Piece_Grain, " + n + "_Piece_Start, " + n +
+         "_Piece_Points";
 }
 
 namespace {
@@ -54,15 +55,15 @@ std::string LinearRgb(uint32_t srgb) {
 
 }  // namespace
 
-std::string GlassInc(const std::string& n, const Layout& layout, const CellColors& colors, const WindowGlass& w,
-                     double heart) {
+std::string GlassDataInc(const std::string& n, const Layout& layout, const CellColors& colors, const WindowGlass& w,
+                         double heart) {
   const auto& gl = w.glasses.glasses;
   std::string s;
-  s += "// The glass of each piece (pov/glass_types.inc renders it): the catalogue\n"
-       "// glasses by index, then per piece its cell, glass, colour (linear rgb),\n"
-       "// grain (degrees from +x) and outline: the cell inset by half the heart,\n"
-       "// points " + n + "_Piece_Points[" + n + "_Piece_Start[I]] up to the next start.\n";
-  s += "#include \"glass_types.inc\"\n";
+  s += "// " + n + "_glass.inc: the glass of each piece of window " + n + " as data, included by\n"
+       "// " + n + ".inc (pov/glass_types.inc renders it): the glasses by index, then per\n"
+       "// piece its cell, glass, colour (linear rgb), grain (degrees from +x) and\n"
+       "// outline (mm): the cell inset by half the heart, points\n"
+       "// " + n + "_Piece_Points[" + n + "_Piece_Start[I]] up to the next start.\n";
   s += "#declare " + n + "_Glass_Count = " + std::to_string(gl.size()) + ";\n";
   auto table = [&](const std::string& id, const std::function<std::string(const Glass&)>& f) {
     s += "#declare " + n + id + " = array[" + std::to_string(gl.size()) + "] {";
@@ -108,7 +109,12 @@ std::string GlassInc(const std::string& n, const Layout& layout, const CellColor
       s += written < total ? (written % 8 ? ", " : ",\n") : "\n";
     }
   s += "}\n";
-  s += "// " + n + "_Glass_Pieces: every piece in its own glass (needs glass_types.inc);\n"
+  return s;
+}
+
+std::string GlassInc(const std::string& n) {
+  std::string s = "#include \"glass_types.inc\"\n#include \"" + n + "_glass.inc\"  // the pieces' glass as data\n";
+  s += "// " + n + "_Glass_Pieces: every piece in its own glass (glass_types.inc);\n"
        "// " + n + "_Real: the same with the came, the window made of real glass.\n"
        "#macro " + n + "_Glass_Pieces()\n"
        "  union {\n"

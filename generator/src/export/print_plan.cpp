@@ -13,7 +13,7 @@ namespace {
 constexpr uint32_t kBlack = 0x000000, kSquareBlue = 0x0000ff, kMarkGreen = 0x008000, kGrey = 0x808080;
 constexpr double kBleed = 1;           // mm of pattern shown beyond its box, so the outer edge's stroke is whole
 constexpr double kMinWholeWidth = 150; // mm, the 1:1 page's content is at least this wide (instructions, legend)
-constexpr double kLineStep = 5, kGlassStep = 7, kGlassCol = 62, kTextSize = 3.2;
+constexpr double kLineStep = 5, kGlassStep = 7, kGlassCol = 95, kTextSize = 3.2;
 
 Polygon RectPoly(Vec2 a, Vec2 b) { return {a, {b.x, a.y}, b, {a.x, b.y}}; }
 
@@ -104,10 +104,7 @@ LegendText MakeLegendText(const PatternDoc& d, double width) {
   parts.push_back(buf);
   for (const std::string& p : parts)
     for (auto& l : Wrap(p, width, kTextSize)) t.lines.push_back({l, false});
-  for (const BomGlass& g : d.bom->glass) {
-    std::snprintf(buf, sizeof buf, "%s: %d pcs, %.4f m2", g.code.c_str(), g.pieces, g.area_mm2 * 1e-6);
-    t.glass.push_back({buf, g.color});
-  }
+  for (const BomGlass& g : d.bom->glass) t.glass.push_back({GlassLegendLine(g), g.color});
   return t;
 }
 
@@ -248,6 +245,15 @@ const Paper* FindPaper(const std::string& name) {
 Vec2 LabelPoint(const Piece& p) { return Centroid(p.cut.size() >= 3 ? p.cut : p.polygon); }
 double LabelSize(const PieceCut& c) { return std::clamp(c.width * 0.28, 1.2, 7.0); }
 
+std::string GlassLegendLine(const BomGlass& g) {
+  char buf[300];
+  std::snprintf(buf, sizeof buf, "%s%s%s: %d pcs, %.4f m2", g.code.c_str(), g.name.empty() || g.name == g.code ? "" : " ",
+                g.name == g.code ? "" : g.name.c_str(), g.pieces, g.area_mm2 * 1e-6);
+  std::string s = buf;
+  if (g.sheets > 0) s += ", " + std::to_string(g.sheets) + (g.sheets == 1 ? " sheet" : " sheets");
+  return s;
+}
+
 std::string BomSentence(const PatternDoc& d) {
   const Bom& bom = *d.bom;
   char buf[400];
@@ -264,7 +270,13 @@ std::string BomSentence(const PatternDoc& d) {
                   d.name.c_str(), bom.pieces, bom.glass_area_mm2 * 1e-6, bom.glass_area_mm2 * 1e-6 * (1 + bom.waste),
                   bom.waste * 100, bom.inner_came_m, bom.inner_lengths, bom.border_came_m, bom.border_lengths,
                   bom.joints);
-  return buf;
+  std::string s = buf;
+  if (bom.priced) {
+    std::snprintf(buf, sizeof buf, "; cost %.2f (glass %.2f, labour %d x %.2f)", bom.total_cost, bom.glass_cost,
+                  bom.pieces, bom.price_per_piece);
+    s += buf;
+  }
+  return s;
 }
 
 namespace {

@@ -38,6 +38,7 @@ struct PatternDoc {
   const Bom* bom = nullptr;
   std::vector<std::string> codes;  // per piece
   std::vector<uint32_t> colors;    // per piece, sRGB
+  const std::vector<std::vector<Vec2>>* arrows = nullptr;  // per piece, its grain arrow polyline (may be empty)
   std::string name = "Window";
   double heart = 1.6, border_came = 12.7;  // heart: the cartoon's line width (foil: the foil gap)
   bool foil = false;                       // copper foil between pieces (bom.foil)
@@ -95,5 +96,7 @@ PrintPlan WholePlan(const PatternDoc& doc);
 
 // The bill-of-materials sentence of the legend (NAME.svg and the pages).
 std::string BomSentence(const PatternDoc& doc);
+// A glass's legend line: code, catalogue name, pieces, area, sheets.
+std::string GlassLegendLine(const BomGlass& g);
 
 }  // namespace glassgen

@@ -2,9 +2,11 @@
 #include "export/stage.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "export/dxf.h"
+#include "export/grain_arrow.h"
 #include "export/pdf.h"
 #include "export/svg.h"
 #include "util/json_writer.h"
@@ -12,8 +14,39 @@
 
 namespace glassgen {
 
+namespace {
+
+// Grain arrows of the pieces whose glass has a grain, at their label point.
+void AddGrainArrows(const WindowGlass& g, Pattern& p) {
+  p.arrows.assign(p.set.pieces.size(), {});
+  for (size_t pi = 0; pi < p.set.pieces.size(); ++pi) {
+    const Piece& piece = p.set.pieces[pi];
+    if (piece.covered || piece.cut.size() < 3) continue;
+    const size_t c = static_cast<size_t>(piece.cells[0]);
+    const Glass& glass = g.glasses.glasses[static_cast<size_t>(g.glass[c])];
+    if (HasGrain(glass.type, glass.surface)) p.arrows[pi] = GrainArrow(piece.cut, LabelPoint(piece), g.grain[c]);
+  }
+}
+
+// Each glass's catalogue name, price and sheet, and the sheets its nested
+// templates take.
+void AddGlassCosts(const WindowGlass& g, const PatternOptions& o, Pattern& p) {
+  SetGlassCosts(p.bom, [&](const std::string& code) {
+    GlassCostInfo info;
+    const int k = FindGlass(g.glasses, code);
+    if (k < 0) return info;
+    const Glass& glass = g.glasses.glasses[static_cast<size_t>(k)];
+    info.name = glass.name, info.price_m2 = glass.price_m2, info.sheet_w = glass.sheet_w, info.sheet_h = glass.sheet_h;
+    for (const GlassSheets& s : p.sheets)
+      if (s.code == code) info.sheets = s.nest.sheets;
+    return info;
+  }, o.price_per_piece);
+}
+
+}  // namespace
+
 Pattern BuildPattern(const Layout& layout, const std::vector<std::string>& cell_codes,
-                     const std::vector<uint32_t>& cell_colors, const PatternOptions& o) {
+                     const std::vector<uint32_t>& cell_colors, const PatternOptions& o, const WindowGlass* glass) {
   Pattern p;
   p.set = BuildPieces(layout, o.pieces);
   p.report = CheckCuttability(p.set, o.cut);
@@ -26,6 +59,15 @@ Pattern BuildPattern(const Layout& layout, const std::vector<std::string>& cell_
     if (c < cell_colors.size()) p.colors[pi] = cell_colors[c];
   }
   p.bom = ComputeBom(layout, p.set, p.codes, p.colors, o.came, o.pieces.border_came, o.waste_factor, o.foil);
+  if (glass) {
+    AddGrainArrows(*glass, p);
+    std::vector<std::string> order;
+    for (const BomGlass& b : p.bom.glass) order.push_back(b.code);
+    p.sheets = NestGlasses(p.set, p.codes, *glass, order, o.cut_spacing);
+    AddGlassCosts(*glass, o, p);
+  } else {
+    p.arrows.assign(p.set.pieces.size(), {});
+  }
   return p;
 }
 
@@ -38,6 +80,7 @@ int WritePatternFiles(const Layout& layout, const Pattern& p, const PatternOptio
   doc.bom = &p.bom;
   doc.codes = p.codes;
   doc.colors = p.colors;
+  doc.arrows = &p.arrows;
   doc.name = n;
   // The cartoon draws the gap the shears leave: the heart, or with foil twice its allowance.
   doc.heart = o.foil ? 2 * o.pieces.joint_allowance : o.pieces.heart;
@@ -51,11 +94,21 @@ int WritePatternFiles(const Layout& layout, const Pattern& p, const PatternOptio
     // Not the command line: it names --out, and the bytes must not depend on where they go.
     dxf.title = "glassgen " GLASSGEN_VERSION ": " + n + " cutting templates, millimetres";
     out.WriteFile(n + ".dxf", PatternDxf(p.set, dxf));
+    for (const GlassSheets& g : p.sheets)
+      for (int s = 0; s < g.nest.sheets; ++s) {
+        dxf.title = "glassgen " GLASSGEN_VERSION ": " + n + " glass " + g.code + " sheet " + std::to_string(s + 1) +
+                    ", millimetres";
+        out.WriteFile(SheetStem(n, g, s) + ".dxf", SheetDxf(g, s, p.set, dxf));
+      }
   }
+  if (files.svg)
+    for (const GlassSheets& g : p.sheets)
+      for (int s = 0; s < g.nest.sheets; ++s) out.WriteFile(SheetStem(n, g, s) + ".svg", SheetSvg(g, s, p.set, p.arrows, n));
   const Paper* paper = o.print.empty() ? nullptr : FindPaper(o.print);
   int pages = 0;
   if (files.pdf) {
-    const PrintPlan plan = paper ? TiledPlan(doc, *paper) : WholePlan(doc);
+    PrintPlan plan = paper ? TiledPlan(doc, *paper) : WholePlan(doc);
+    if (!p.sheets.empty()) plan.pages.push_back(SheetOverviewPage(p.sheets, plan.width, plan.height, n));
     out.WriteFile(n + "_pattern.pdf", PatternPdf(doc, plan, out.FinalPath(n + "_pattern.pdf")));
     pages = paper ? static_cast<int>(plan.pages.size()) : 0;
   }

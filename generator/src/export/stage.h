@@ -14,6 +14,8 @@
 #include "design/cuttability.h"
 #include "export/dxf.h"
 #include "design/pieces.h"
+#include "export/sheets.h"
+#include "glass/glass.h"
 
 namespace glassgen {
 
@@ -29,6 +31,8 @@ struct PatternOptions {
   std::string print;         // --print paper ("" : no pages)
   DxfOptions dxf;            // --dxf-version, --dxf-layers (codes and title are the run's)
   bool nudge = false;        // --fix-small nudge (or auto with svg, dxf, pdf): sites moved before the cells are final
+  double price_per_piece = 0;  // --price-per-piece: labour in the cost
+  double cut_spacing = 3;      // --cut-spacing: mm between templates nested on a sheet
 };
 
 struct Pattern {
@@ -37,11 +41,17 @@ struct Pattern {
   Bom bom;
   std::vector<std::string> codes;  // per piece, from its first cell ("G" without colours)
   std::vector<uint32_t> colors;    // per piece, sRGB
+  std::vector<std::vector<Vec2>> arrows;  // per piece: its grain arrow (GrainArrow), empty when its glass has none
+  std::vector<GlassSheets> sheets;        // per glass: its templates nested on its sheets (with a glass stage)
 };
 
 // cell_codes / cell_colors are per cell (CellColors); empty gives grey "G".
+// With `glass` (the glass stage's result) the pieces whose glass has a
+// grain get an arrow, and the bill of materials names, prices and counts
+// the sheets of each glass.
 Pattern BuildPattern(const Layout& layout, const std::vector<std::string>& cell_codes,
-                     const std::vector<uint32_t>& cell_colors, const PatternOptions& options);
+                     const std::vector<uint32_t>& cell_colors, const PatternOptions& options,
+                     const WindowGlass* glass = nullptr);
 
 struct PatternFiles { bool svg = false, dxf = false, bom = false, pdf = false; };
 

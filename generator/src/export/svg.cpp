@@ -48,7 +48,7 @@ struct Sheet {
   double width, height; // canvas (window + legend)
   int legend_cols = 1, legend_rows = 0;
 };
-constexpr double kLegendRow = 7, kLegendCol = 62, kLegendHead = 26;
+constexpr double kLegendRow = 7, kLegendCol = 95, kLegendHead = 26;  // a column holds "CODE name: N pcs, A m2, S sheets"
 
 Sheet MakeSheet(const PatternDoc& d) {
   Sheet s;
@@ -100,7 +100,7 @@ struct Body {
   }
 };
 struct Bodies {
-  Body colours, cartoon, cut, labels, legend, warnings;
+  Body colours, cartoon, cut, labels, grain, legend, warnings;
 };
 
 // Boxes in SVG coordinates (y down from the window's top at s.H).
@@ -162,6 +162,19 @@ void AddLabels(const PatternDoc& d, const Sheet& s, Body& out) {
   }
 }
 
+// One arrow per piece whose glass has a grain (tail, tip, wings).
+void AddGrain(const PatternDoc& d, const Sheet& s, Body& out) {
+  if (!d.arrows) return;
+  const Flip f{s.H};
+  for (size_t pi = 0; pi < d.arrows->size(); ++pi) {
+    const auto& a = (*d.arrows)[pi];
+    if (a.size() != 5) continue;
+    out.Add(BoxOf(a, s.H, 0.3), "<path id=\"grain-" + std::to_string(d.set->pieces[pi].number) + "\" d=\"M" + f.P(a[0], true) +
+                                    " L" + f.P(a[1], true) + " M" + f.P(a[2], true) + " L" + f.P(a[3], true) + " L" +
+                                    f.P(a[4], true) + "\"/>\n");
+  }
+}
+
 // Title, the BOM sentence, the cuttability summary, then one swatch per glass.
 void AddLegend(const PatternDoc& d, const Sheet& s, Body& out) {
   const double y = s.H + 8;
@@ -179,7 +192,7 @@ void AddLegend(const PatternDoc& d, const Sheet& s, Body& out) {
   for (size_t k = 0; k < d.bom->glass.size(); ++k) {
     const BomGlass& g = d.bom->glass[k];
     const double x = 5 + static_cast<int>(k) / rows * kLegendCol, yy = y0 + static_cast<int>(k) % rows * kLegendRow;
-    std::snprintf(buf, sizeof buf, "%s: %d pcs, %.4f m2", g.code.c_str(), g.pieces, g.area_mm2 * 1e-6);
+    std::snprintf(buf, sizeof buf, "%s", GlassLegendLine(g).c_str());
     Box bx;
     bx.Grow(x, yy).Grow(x + kLegendCol, yy + kLegendRow);
     out.Add(bx, "<rect x=\"" + Fix(x) + "\" y=\"" + Fix(yy) + "\" width=\"8\" height=\"5\" fill=\"" + Hex(g.color) +
@@ -226,6 +239,7 @@ Bodies MakeBodies(const PatternDoc& d, const Sheet& s) {
   AddCartoon(d, s, b.cartoon);
   AddCuts(d, s, b.cut);
   AddLabels(d, s, b.labels);
+  AddGrain(d, s, b.grain);
   AddLegend(d, s, b.legend);
   AddWarnings(d, s, b.warnings);
   return b;
@@ -250,6 +264,7 @@ std::string kCartoonStyle(const PatternDoc& d) {
 const char* kCutStyle = " fill=\"none\" stroke=\"#ff0000\" stroke-width=\"0.025\"";
 const char* kTextStyle = " font-family=\"sans-serif\" text-anchor=\"middle\" fill=\"#000000\"";
 const char* kLegendStyle = " font-family=\"sans-serif\" fill=\"#000000\"";
+const char* kGrainStyle = " fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"0.35\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
 
 }  // namespace
 
@@ -265,6 +280,7 @@ std::string PatternSvg(const PatternDoc& d) {
   o += Layer("cartoon", "cartoon", kCartoonStyle(d), b.cartoon.All());
   o += Layer("cut", "cut", kCutStyle, b.cut.All());
   o += Layer("labels", "labels", kTextStyle, b.labels.All());
+  o += Layer("grain", "grain", kGrainStyle, b.grain.All());
   o += Layer("legend", "legend", kLegendStyle, b.legend.All());
   o += Layer("warnings", "warnings", kTextStyle, b.warnings.All());
   o += "</svg>\n";
@@ -338,6 +354,7 @@ std::vector<std::string> PrintPages(const PatternDoc& d, const Paper& paper) {
       o += Layer("cartoon", "cartoon", clip + kCartoonStyle(d), clipped(b.cartoon.In(view)));
       o += Layer("cut", "cut", clip + kCutStyle, clipped(b.cut.In(view)));
       o += Layer("labels", "labels", clip + kTextStyle, clipped(b.labels.In(view)));
+      o += Layer("grain", "grain", clip + kGrainStyle, clipped(b.grain.In(view)));
       o += Layer("warnings", "warnings", clip + kTextStyle, clipped(b.warnings.In(view)));
       o += Layer("registration", "registration", clip, clipped(ShapesSvg(p.marks)));
     }

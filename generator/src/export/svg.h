@@ -10,8 +10,9 @@
 //   cartoon   lead lines at heart width (foil: the foil gap), each shared edge once, ending at the
 //             border came's heart line; that line and the outer edge
 //   cut       one closed path per piece, pure red rgb(255,0,0) 0.025 mm hairline
-//   labels    piece number and colour code
-//   legend    swatch, code, piece count and glass area per code; came totals
+//   labels    piece number and glass code
+//   grain     an arrow along the grain on every piece whose glass has one (blue)
+//   legend    swatch, code, glass name, piece count, glass area and sheets per code; came totals, cost
 //   warnings  marks on pieces and lead the cuttability report flags
 // Cut coordinates are written in shortest round-trip form (exact doubles).
 #pragma once

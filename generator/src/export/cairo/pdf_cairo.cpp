@@ -139,6 +139,17 @@ void DrawLabels(cairo_t* cr, const detail::PdfInput& in, const View& v) {
   }
 }
 
+void DrawGrain(cairo_t* cr, const PatternDoc& d, const View& v) {
+  if (!d.arrows) return;
+  for (const auto& a : *d.arrows) {
+    if (a.size() != 5 || !v.Meets(a, 1)) continue;
+    PathOf(cr, {v.P(a[0]), v.P(a[1])}, false);
+    Stroke(cr, 0.35, 0x1f5fbf);
+    PathOf(cr, {v.P(a[2]), v.P(a[3]), v.P(a[4])}, false);
+    Stroke(cr, 0.35, 0x1f5fbf);
+  }
+}
+
 void DrawWarnings(cairo_t* cr, const detail::PdfInput& in, const View& v) {
   const PatternDoc& d = *in.doc;
   const PieceSet& set = *d.set;
@@ -181,6 +192,7 @@ void DrawPage(cairo_t* cr, const detail::PdfInput& in, const PlanPage& p) {
     DrawCartoon(cr, d, v);
     DrawCuts(cr, d, v);
     DrawLabels(cr, in, v);
+    DrawGrain(cr, d, v);
     DrawWarnings(cr, in, v);
     for (const Shape& s : p.marks) DrawShape(cr, s);
     cairo_restore(cr);
