@@ -33,7 +33,8 @@ struct Part {
   bool headline_table = false;           // the cells' table on top of the report
 };
 
-const std::vector<const char*> kSections = {"anchor", "cells", "scaling", "render", "others", "crackle", "photo", "nudge"};
+const std::vector<const char*> kSections = {"anchor", "cells", "scaling", "render", "others", "crackle", "photo", "nudge",
+                                            "nest"};
 
 class BenchQuick : public ::testing::TestWithParam<Part> {};
 

@@ -542,13 +542,13 @@ TEST(PatternCli, SvgIsValidWithLayersAndPrintsAtOneToOne) {
   EXPECT_EQ(m[1].str(), m[3].str());
   EXPECT_EQ(m[2].str(), m[4].str());
   EXPECT_EQ(m[1].str(), "300");
-  for (const char* layer : {"cartoon", "cut", "labels", "legend", "colours", "warnings"})
+  for (const char* layer : {"cartoon", "cut", "labels", "grain", "legend", "colours", "warnings"})
     EXPECT_NE(svg.find("inkscape:groupmode=\"layer\" id=\"" + std::string(layer) + "\" inkscape:label=\"" + layer + "\""),
               std::string::npos) << layer;
   EXPECT_NE(svg.find("stroke=\"#ff0000\" stroke-width=\"0.025\""), std::string::npos);
   // Layers counted by XPath too (namespace-aware).
   EXPECT_EQ(Sh("test \"$(xmllint --xpath 'count(//*[local-name()=\"g\"][@*[local-name()=\"groupmode\"]=\"layer\"])' '" +
-               svg_path + "')\" = 6"), 0);
+               svg_path + "')\" = 7"), 0);
   // The cut paths equal the JSON cells inset, by the independent reference.
   auto j = nlohmann::json::parse(Slurp(dir + "/Pane.json"));
   const double H = j["window"]["height"].get<double>();

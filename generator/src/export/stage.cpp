@@ -61,9 +61,12 @@ Pattern BuildPattern(const Layout& layout, const std::vector<std::string>& cell_
   p.bom = ComputeBom(layout, p.set, p.codes, p.colors, o.came, o.pieces.border_came, o.waste_factor, o.foil);
   if (glass) {
     AddGrainArrows(*glass, p);
-    std::vector<std::string> order;
-    for (const BomGlass& b : p.bom.glass) order.push_back(b.code);
-    p.sheets = NestGlasses(p.set, p.codes, *glass, order, o.cut_spacing);
+    // Sheets only from a catalogue (--catalog): it gives their sizes.
+    if (glass->glasses.source != "palette") {
+      std::vector<std::string> order;
+      for (const BomGlass& b : p.bom.glass) order.push_back(b.code);
+      p.sheets = NestGlasses(p.set, p.codes, *glass, order, o.cut_spacing);
+    }
     AddGlassCosts(*glass, o, p);
   } else {
     p.arrows.assign(p.set.pieces.size(), {});

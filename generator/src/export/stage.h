@@ -42,7 +42,7 @@ struct Pattern {
   std::vector<std::string> codes;  // per piece, from its first cell ("G" without colours)
   std::vector<uint32_t> colors;    // per piece, sRGB
   std::vector<std::vector<Vec2>> arrows;  // per piece: its grain arrow (GrainArrow), empty when its glass has none
-  std::vector<GlassSheets> sheets;        // per glass: its templates nested on its sheets (with a glass stage)
+  std::vector<GlassSheets> sheets;        // per glass: its templates nested on its sheets (with a catalogue)
 };
 
 // cell_codes / cell_colors are per cell (CellColors); empty gives grey "G".
