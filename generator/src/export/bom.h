@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "design/pieces.h"
+#include "util/json_writer.h"
 
 namespace glassgen {
 
@@ -81,7 +82,7 @@ struct GlassCostInfo {
 void SetGlassCosts(Bom& bom, const std::function<GlassCostInfo(const std::string& code)>& info, double price_per_piece);
 
 std::string BomToCsv(const Bom& bom);
-std::string BomToJson(const Bom& bom);  // raw JSON object for NAME.json "bom"
+void WriteBomJson(const Bom& bom, JsonWriter& w);  // NAME.json's "bom" value
 
 // Natural order of colour codes: letters, then the number ("G2" < "G10").
 bool CodeLess(const std::string& a, const std::string& b);

@@ -13,7 +13,7 @@
 
 namespace glassgen {
 
-std::string GlassesJson(const WindowGlass& w) {
+void WriteGlassesJson(const WindowGlass& w, JsonWriter& j) {
   std::vector<int> used(w.glasses.glasses.size(), 0);
   for (int g : w.glass) used[static_cast<size_t>(g)] = 1;
   std::vector<size_t> order;
@@ -21,7 +21,6 @@ std::string GlassesJson(const WindowGlass& w) {
     if (used[k]) order.push_back(k);
   std::sort(order.begin(), order.end(),
             [&w](size_t a, size_t b) { return CodeLess(w.glasses.glasses[a].code, w.glasses.glasses[b].code); });
-  JsonWriter j;
   j.Raw("[");
   for (size_t i = 0; i < order.size(); ++i) {
     const Glass& g = w.glasses.glasses[order[i]];
@@ -33,15 +32,8 @@ std::string GlassesJson(const WindowGlass& w) {
     j.Key("sheet_mm").Raw("[").Number(g.sheet_w).Raw(", ").Number(g.sheet_h).Raw("]}");
   }
   j.Raw("]");
-  return j.str();
 }
 
-std::string GlassIncIds(const std::string& n) {
-  return n + "_Glass_Pieces, " + n + "_Real, from " + n + "_glass.inc: " + n + "_Glass_Count, " + n + "_Glass_Codes, " + n +
-         "_Glass_Types, " + n + "_Glass_Surfaces, " + n + "_Glass_Colors, " + n + "_Glass_Color2, " + n + "_Piece_Count, " +
-         n + "_Piece_Cell, " + n + "_Piece_Glass, " + n + "_Piece_Color, " + n + "_Piece_Grain, " + n + "_Piece_Start, " + n +
-         "_Piece_Points";
-}
 
 namespace {
 
