@@ -50,26 +50,29 @@ TEST(IncWriter, DeclaredIdsSkipLocalsAndRepeats) {
             (std::vector<std::string>{"A"}));
 }
 
-// Every identifier a generated NAME.inc and NAME_came.inc declare (but the
-// guard's own) is in the Contents list, and nothing else is.
+// Every identifier a generated NAME.inc and its data files (NAME_came.inc,
+// NAME_glass.inc) declare (but the guard's own) is in the Contents list, and
+// nothing else is.
 TEST(IncContents, AGeneratedWindowListsExactlyWhatItDeclares) {
   glassgen_test::Scratch s("inc_contents");
   auto r = glassgen_test::Glassgen(
       {"window", "--name", "W", "--outline", "arch", "--size", "300x450", "--cell", "60", "--formats", "inc,png",
        "--max-screen-px", "100", "--out", s.path(), "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string inc = glassgen_test::Slurp(s / "W.inc"), data = glassgen_test::Slurp(s / "W_came.inc");
+  const std::string inc = glassgen_test::Slurp(s / "W.inc"), data = glassgen_test::Slurp(s / "W_came.inc"),
+                    glass = glassgen_test::Slurp(s / "W_glass.inc");
   ASSERT_FALSE(data.empty());
+  ASSERT_FALSE(glass.empty());
   std::set<std::string> declared, listed;
   const std::regex decl(R"(#(?:declare|macro) (W[A-Za-z_0-9]*))");
-  for (const std::string* text : {&inc, &data})
+  for (const std::string* text : {&inc, &data, &glass})
     for (std::sregex_iterator it(text->begin(), text->end(), decl), end; it != end; ++it) declared.insert((*it)[1]);
   declared.erase("W_Inc_Temp");
   const std::string contents = inc.substr(0, inc.find("// A scene may declare"));
   const std::regex id(R"(\b(W(?:_[A-Za-z0-9_]*)?)\b)");
   const std::string ids = contents.substr(contents.find("// Contents:"));
   for (std::sregex_iterator it(ids.begin(), ids.end(), id), end; it != end; ++it)
-    if ((*it)[1] != "W_came") listed.insert((*it)[1]);
+    if ((*it)[1] != "W_came" && (*it)[1] != "W_glass") listed.insert((*it)[1]);
   EXPECT_EQ(declared, listed);
 }
 

@@ -117,9 +117,11 @@ std::string Csv(const std::string& v) {
 }  // namespace
 
 std::string BomToCsv(const Bom& b) {
+  // The last four columns (glass rows and the cost rows; the others end at
+  // count): the glass's name, its sheets, its price per m^2 (labour: per
+  // piece) and the cost.
   std::string s =
-      "section,item,color,pieces,area_m2,waste_factor,order_area_m2,length_m,lengths_6ft,count,name,sheets,price_m2,"
-      "cost\n";
+      "section,item,color,pieces,area_m2,waste_factor,order_area_m2,length_m,lengths_6ft,count,name,sheets,price,cost\n";
   for (const BomGlass& g : b.glass) {
     s += "glass," + g.code + "," + HexColor(g.color) + "," + std::to_string(g.pieces) + "," +
          Fixed(g.area_mm2 * 1e-6, 6) + "," + Fixed(b.waste, 2) + "," + Fixed(g.area_mm2 * 1e-6 * (1 + b.waste), 6) +
