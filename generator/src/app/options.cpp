@@ -114,6 +114,16 @@ void AddCameOptions(CLI::App& cmd, RawCame& r) {
       ->group("");  // hidden: for re-running the representation comparison
 }
 
+void AddGlassOptions(CLI::App& cmd, RawGlass& r) {
+  const std::string group = "Glass (catalogue, grain)";
+  Opt(cmd, group, "--catalog", r.catalog,
+      "glass catalogue: builtin or a CSV/JSON file (docs/glass.md); every piece snaps to its nearest glass in CIELAB, "
+      "--palette catalog picks from it",
+      "builtin|FILE");
+  Opt(cmd, group, "--grain", r.grain, "grain of every piece, degrees from +x; auto: each piece's longest direction",
+      "auto|ANGLE");
+}
+
 void AddPatternOptions(CLI::App& cmd, RawPattern& r) {
   const std::string group = "Cutting patterns (svg, dxf, pdf, bom)";
   Opt(cmd, group, "--min-piece", r.min_piece, "flag cut pieces smaller than this, mm^2 (about a 14 mm square)", "MM2");
@@ -134,6 +144,8 @@ void AddPatternOptions(CLI::App& cmd, RawPattern& r) {
   Opt(cmd, group, "--dxf-layers", r.dxf_layers,
       "cut: every template on layer CUT; glass: one layer CUT_<code> per glass code", "cut|glass");
   Opt(cmd, group, "--glass-waste", r.waste, "waste factor added to glass areas in the bill of materials", "F");
+  Opt(cmd, group, "--price-per-piece", r.price_per_piece, "labour per piece in the cost (with catalogue prices)", "PRICE");
+  Opt(cmd, group, "--cut-spacing", r.cut_spacing, "space between templates nested on a glass sheet, mm", "MM");
 }
 
 // ---- Core options.
@@ -253,6 +265,7 @@ void AddWindowOptions(CLI::App& cmd, RawWindowOptions& raw) {
   AddImageOptions(cmd, raw.images);
   AddCameOptions(cmd, raw.came);
   AddPatternOptions(cmd, raw.pattern);
+  AddGlassOptions(cmd, raw.glass);
   AddPhotoOptions(cmd, raw.photo);
 }
 
@@ -379,6 +392,10 @@ PatternOptions ParsePatternOptions(const RawPattern& r, const CoreOptions& core)
   o.dxf.layers = *layers;
   o.waste_factor = ParseDouble("--glass-waste", r.waste);
   CheckRange("--glass-waste", o.waste_factor, 0, 10);
+  o.price_per_piece = ParseDouble("--price-per-piece", r.price_per_piece);
+  CheckRange("--price-per-piece", o.price_per_piece, 0, 1e9);
+  o.cut_spacing = ParseDouble("--cut-spacing", r.cut_spacing);
+  CheckRange("--cut-spacing", o.cut_spacing, 0, 100);
   o.came = core.came;
   o.foil = core.joining == "foil";
   o.pieces.heart = core.heart;
@@ -398,11 +415,27 @@ WindowOptions ParseWindowOptions(const RawWindowOptions& raw, const std::string&
   o.came = ParseCameOptions(raw.came, o.core);
   o.pattern = ParsePatternOptions(raw.pattern, o.core);
   o.photo = ParsePhotoOptions(raw.photo, o.core);
+  o.glass = ParseGlassOptions(raw.glass);
+  if (o.color.palette == "catalog") {
+    if (!o.glass.catalog) throw InputError("--palette: catalog needs --catalog builtin|FILE");
+    o.color.palette_data = CatalogPalette(*o.glass.catalog);
+  }
   // The glass look mixes clear glass in: a photo's colours would wash out.
   if (raw.images.amount == "auto" && (o.color.source == ColorSource::Photo || o.color.source == ColorSource::Image))
     o.images.layer.look.amount = 0;
   if (o.color.source == ColorSource::Photo && o.photo.path.empty())
     throw InputError("--colors: photo needs --photo PATH");
+  return o;
+}
+
+GlassOptions ParseGlassOptions(const RawGlass& r) {
+  GlassOptions o;
+  if (!r.catalog.empty()) o.catalog = LoadCatalog("--catalog", r.catalog);
+  if (r.grain != "auto") {
+    const double g = ParseDouble("--grain", r.grain);
+    CheckRange("--grain", g, -360, 360);
+    o.grain_deg = std::fmod(g + 360, 180.0);
+  }
   return o;
 }
 
