@@ -31,12 +31,12 @@ struct Made {
   std::string svg, csv;
 };
 
-Made Make(const glassgen_test::Scratch& s, const std::string& extra) {
+Made Make(const glassgen_test::Scratch& s, const std::string& extra, const std::string& formats = "json,svg,bom,pdf") {
   Made r;
   r.dir = s.path();
   EXPECT_TRUE(glassgen_test::WriteFile(r.dir + "/cat.csv", kCatalog));
   const auto g = glassgen_test::Shell(kBin + " window -q --name Gp --size 400x300 --cell 60 --seed 4 --catalog '" + r.dir +
-                                      "/cat.csv' --palette catalog --formats json,svg,bom,pdf --out '" + r.dir + "/out' " +
+                                      "/cat.csv' --palette catalog --formats " + formats + " --out '" + r.dir + "/out' " +
                                       extra);
   EXPECT_EQ(g.code, 0) << g.out;
   r.json = nlohmann::json::parse(glassgen_test::Slurp(r.dir + "/out/Gp.json"));
@@ -152,6 +152,57 @@ TEST(GlassPattern, BillOfMaterialsAddsUpToThePiecesAndPrices) {
   std::snprintf(want, sizeof want, "cost %.2f", glass_cost + 2.5 * total_pieces);
   EXPECT_NE(text.out.find(want), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("S1 sunset"), std::string::npos);
+}
+
+// One SVG and one DXF per nested sheet, read back by rsvg-convert and by
+// ezdxf (Debian's): each holds the templates of its sheet, nothing else.
+TEST(GlassPattern, EverySheetIsAnSvgAndADxfThatReadersOpen) {
+  glassgen_test::Scratch s("glass_pattern_sheets");
+  const Made r = Make(s, "", "json,svg,dxf");
+  std::vector<std::string> stems;
+  for (const auto& g : r.json.at("bom").at("glass")) {
+    const std::string code = g.at("code");
+    const int sheets = g.at("sheets");
+    ASSERT_GE(sheets, 1) << code;
+    for (int k = 1; k <= sheets; ++k) stems.push_back(r.dir + "/out/Gp_sheet_" + code + "_" + std::to_string(k));
+    EXPECT_NE(glassgen_test::Shell("test -e '" + r.dir + "/out/Gp_sheet_" + code + "_" + std::to_string(sheets + 1) +
+                                   ".svg'").code, 0) << "no sheet beyond " << sheets;
+  }
+  ASSERT_GE(stems.size(), 3u);
+  // One python for every DXF: templates and audit errors per file.
+  std::string args;
+  for (const auto& st : stems) args += " '" + st + ".dxf'";
+  const auto dxf = glassgen_test::Shell(
+      "/usr/bin/python3 -c \"import ezdxf, sys\nfor f in sys.argv[1:]:\n d = ezdxf.readfile(f); a = d.audit(); "
+      "print(len(d.modelspace().query('LWPOLYLINE')), len(a.errors))\"" + args);
+  ASSERT_EQ(dxf.code, 0) << dxf.out;
+  std::istringstream lines(dxf.out);
+  for (const auto& st : stems) {
+    const auto svg = glassgen_test::Shell("rsvg-convert -w 200 '" + st + ".svg' -o '" + st + ".png'");
+    EXPECT_EQ(svg.code, 0) << st << ".svg: " << svg.out;
+    int polylines = -1, errors = -1;
+    ASSERT_TRUE(lines >> polylines >> errors) << dxf.out;
+    EXPECT_EQ(errors, 0) << st;
+    const std::string text = glassgen_test::Slurp(st + ".svg");
+    int paths = 0;
+    for (size_t p = text.find("<path id=\"cut-"); p != std::string::npos; p = text.find("<path id=\"cut-", p + 1)) ++paths;
+    EXPECT_EQ(polylines, paths) << st << ": the DXF and the SVG hold the same templates";
+    EXPECT_GT(paths, 0) << st;
+  }
+}
+
+// With copper foil the foil length is the sum of the templates' perimeters.
+TEST(GlassPattern, FoilIsThePiecesPerimeters) {
+  glassgen_test::Scratch s("glass_pattern_foil");
+  const Made r = Make(s, "--joining foil");
+  double perimeter = 0;
+  for (const auto& c : r.json.at("cells")) {
+    const auto& p = c.at("cut");
+    for (size_t k = 0; k < p.size(); ++k)
+      perimeter += std::hypot(p[(k + 1) % p.size()][0].get<double>() - p[k][0].get<double>(),
+                              p[(k + 1) % p.size()][1].get<double>() - p[k][1].get<double>());
+  }
+  EXPECT_NEAR(r.json.at("bom").at("foil").at("length_m").get<double>(), perimeter * 1e-3, 1e-9);
 }
 
 }  // namespace
