@@ -50,6 +50,8 @@ TEST_PACKAGES   := libgtest-dev googletest libpng-dev librsvg2-bin libxml2-utils
 # is measured with pdfinfo/pdftoppm.
 TEST_PACKAGES   += python3-ezdxf python3-venv poppler-utils
 EZDXF_PYPI := ezdxf==1.4.*
+# svgelements for tests/curves_cli_test.cpp (SVG arcs read back by a reader of its own).
+SVGELEMENTS_PYPI := svgelements==1.9.*
 FUZZ_PACKAGES   := clang libclang-rt-14-dev
 DEBIAN_PACKAGES  = $(BUILD_PACKAGES) $(RENDER_PACKAGES) $(TEST_PACKAGES) $(FUZZ_PACKAGES)
 
@@ -105,10 +107,11 @@ build-tiles: deps-tiles
 	$(call configure,OFF)
 	cmake --build $(BUILD) -j $(JOBS) --target glassgen stitch
 
-# ezdxf 1.4 for tests/dxf_test.cpp (pip is a no-op when it is already there).
+# ezdxf 1.4 for tests/dxf_test.cpp, svgelements for tests/curves_cli_test.cpp
+# (pip is a no-op when they are already there).
 $(BUILD)/venv/.ezdxf: Makefile | deps-test
 	/usr/bin/python3 -m venv $(BUILD)/venv
-	$(BUILD)/venv/bin/pip install -q --disable-pip-version-check '$(EZDXF_PYPI)'
+	$(BUILD)/venv/bin/pip install -q --disable-pip-version-check '$(EZDXF_PYPI)' '$(SVGELEMENTS_PYPI)'
 	touch $@
 
 test: build $(BUILD)/venv/.ezdxf

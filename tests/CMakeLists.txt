@@ -9,9 +9,9 @@ include(GoogleTest)
 # Slurm). A binary is labelled by the list it is in; suites named in
 # GLASSGEN_CLI_SUITES inside a unit binary run the command and are labelled cli.
 set(GLASSGEN_UNIT_TESTS cells_test colors_test layers_test came_test pattern_test fuzz_regression_test
-  fast_cells_test subdivision_test photo_test image_support_test print_plan_test)
+  fast_cells_test subdivision_test curves_test photo_test image_support_test print_plan_test)
 set(GLASSGEN_CLI_TESTS bad_input_test determinism_test signal_test verify_cli_test bench_quick_test dxf_test
-  reentrant_test image_io_test shared_vertices_test photo_cli_test pdf_test nudge_cli_test)
+  reentrant_test image_io_test shared_vertices_test photo_cli_test pdf_test nudge_cli_test curves_cli_test)
 set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test pov_library_test)
 set(GLASSGEN_CLUSTER_TESTS tiles_test)
 set(GLASSGEN_CLI_SUITES CameCommand PatternCli LayersCli)
@@ -58,6 +58,7 @@ endif()
 # whole pipeline.
 set(cells_test_LIBS glassgen_cells)
 set(subdivision_test_LIBS glassgen_geom)
+set(curves_test_LIBS glassgen_curves glassgen_pattern)
 set(came_test_LIBS glassgen_came)
 set(colors_test_LIBS glassgen_color nlohmann_json::nlohmann_json)
 set(layers_test_LIBS glassgen_raster nlohmann_json::nlohmann_json)

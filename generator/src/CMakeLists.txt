@@ -1,7 +1,7 @@
 # One static library per folder, dependencies one way (a folder uses only
 # the folders left of it):
 #
-#   util <- geom <- cells <- layout, image, color, raster, came, pattern, pov, photo <- app
+#   util <- geom <- cells <- curves, layout, image, color, raster, came, pattern, pov, photo <- app
 #
 # photo (--sites photo, --colors photo) reads the picture through image/ and
 # uses color's palettes and pattern's cuttability checks and site nudging.
@@ -71,6 +71,7 @@ glassgen_module(geom PUBLIC glassgen_util PRIVATE CGAL::CGAL)       # exact pred
 glassgen_module(cells PUBLIC glassgen_geom glassgen_hwy_headers PRIVATE CGAL::CGAL  # verify: CGAL's Delaunay; SIMD kernel
                 EXCLUDE cells/verify.cpp cells/delaunay.cpp)
 target_sources(glassgen_cells PRIVATE $<TARGET_OBJECTS:glassgen_cgal_delaunay>)
+glassgen_module(curves PUBLIC glassgen_cells)  # --lines curved
 glassgen_module(layout PUBLIC glassgen_cells PRIVATE nlohmann_json::nlohmann_json)
 find_package(PNG REQUIRED)  # PNGs are read on libpng (image/png_read.h)
 glassgen_module(image PUBLIC glassgen_util PRIVATE PkgConfig::LIBDEFLATE PNG::PNG ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
@@ -107,7 +108,7 @@ set_target_properties(glassgen_pdf_cairo PROPERTIES OUTPUT_NAME glassgen_pdf
 add_dependencies(glassgen_pattern glassgen_pdf_cairo)
 glassgen_module(pov PUBLIC glassgen_raster glassgen_came)
 glassgen_module(photo PUBLIC glassgen_color glassgen_pattern PRIVATE glassgen_image)
-glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo PRIVATE CLI11::CLI11
+glassgen_module(app PUBLIC glassgen_layout glassgen_curves glassgen_pov glassgen_pattern glassgen_photo PRIVATE CLI11::CLI11
                 EXCLUDE app/options.cpp)
 target_sources(glassgen_app PRIVATE $<TARGET_OBJECTS:glassgen_app_options>)
 # Build time (`make scene` compiles only bin/glassgen): CPU seconds per file
@@ -142,7 +143,7 @@ option(GLASSGEN_PCH "precompile the common standard headers (GCC)" ON)
 if(GLASSGEN_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_precompile_headers(glassgen_util PRIVATE <algorithm> <array> <cmath> <cstdint> <cstdio> <cstring>
                             <functional> <memory> <numeric> <optional> <string> <utility> <vector>)
-  foreach(t geom cells cgal_delaunay layout image color raster came pattern pov photo app)
+  foreach(t geom cells curves cgal_delaunay layout image color raster came pattern pov photo app)
     target_precompile_headers(glassgen_${t} REUSE_FROM glassgen_util)
   endforeach()
   set_source_files_properties(${udn_table} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)  # -O0

@@ -86,7 +86,21 @@ int RunVerify(const RawVerify& v, std::ostream& out, std::ostream& err) {
                 "max cell area error %.3g, area sum relative error %.3g (%.2f s)",
                 r.cells_compared, r.missing_cells, r.neighbor_mismatches, r.vertex_count_mismatches, r.max_vertex_dev,
                 sites ? "site spacings" : "lattice units", tol, r.max_area_error, r.area_sum_rel_error, secs);
-  out << "verify " << v.layout << ": " << buf << "\n" << std::flush;
+  std::string curved;
+  if (layout.subdivision.curved()) {
+    char cbuf[400];
+    std::snprintf(cbuf, sizeof cbuf,
+                  "; %zu curves: %zu crossings, %zu rings not simple, %zu out of band (largest %.3g of the chord, "
+                  "band %.3g), curved area sum relative error %.3g",
+                  r.curves, r.crossings, r.rings_not_simple, r.out_of_band, r.max_band, kCurveBand,
+                  r.curved_area_rel_error);
+    curved = cbuf;
+  }
+  out << "verify " << v.layout << ": " << buf << curved << "\n" << std::flush;
+  if (!r.CurvesOk()) {
+    PrintMessage(err, "verify: " + v.layout + ": not a valid curved subdivision: " + r.first_problem);
+    return static_cast<int>(ExitCode::VerifyMismatch);
+  }
   if (!r.Ok(tol)) {
     PrintMessage(err, "verify: " + v.layout + ": disagrees with " + (sites ? "half-plane clipping: " : "CGAL: ") +
                           r.first_problem);

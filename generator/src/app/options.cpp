@@ -47,6 +47,9 @@ void AddCoreOptions(CLI::App& cmd, RawCore& r) {
   Opt(cmd, window, "--size", r.size, "window size in mm (rose: diameter W)", "WxH");
   Opt(cmd, window, "--cell", r.cell, "lattice cell size in mm, S or SxT", "S[xT]");
   Opt(cmd, window, "--jitter", r.jitter, "site jitter, 0 (square grid) to 1", "J");
+  Opt(cmd, window, "--lines", r.lines, "lead lines: straight (Voronoi edges) or curved (each edge a flowing biarc)",
+      "straight|curved");
+  Opt(cmd, window, "--curve", r.curve, "with --lines curved: how far the lines bow, 0 (straight) to 1", "C");
   Opt(cmd, window, "--seed", r.seed, "pattern seed (sites and colours)", "N");
   Opt(cmd, window, "--origin", r.origin, "lattice index of the window's lower-left corner", "I,J");
   Opt(cmd, window, "--tolerance", r.tolerance, "largest chord error of curved outlines, mm", "MM");
@@ -124,6 +127,8 @@ void AddPatternOptions(CLI::App& cmd, RawPattern& r) {
   Opt(cmd, group, "--min-piece", r.min_piece, "flag cut pieces smaller than this, mm^2 (about a 14 mm square)", "MM2");
   Opt(cmd, group, "--min-width", r.min_width, "flag pieces narrower than this, mm (slivers under 1/2\" are nibbled)", "MM");
   Opt(cmd, group, "--min-angle", r.min_angle, "flag pieces with an interior angle under this, degrees (tips snap)", "DEG");
+  Opt(cmd, group, "--min-inside-radius", r.min_inside_radius,
+      "flag inside (concave) curves of a cut template tighter than this radius, mm (they snap or need a saw)", "MM");
   Opt(cmd, group, "--min-edge", r.min_edge, "flag lead edges shorter than this, mm (near-crossings); auto = --came, 3 if 0", "MM");
   Opt(cmd, group, "--fix-small", r.fix_small,
       "nudge: move the sites of flagged pieces the least needed until no piece is flagged (the cells stay exact "
@@ -189,6 +194,11 @@ void ParseWindowShape(const RawCore& raw, CoreOptions& o) {
 void ParseLattice(const RawCore& raw, CoreOptions& o) {
   o.jitter = ParseDouble("--jitter", raw.jitter);
   CheckRange("--jitter", o.jitter, 0, 1);
+  if (raw.lines != "straight" && raw.lines != "curved")
+    throw InputError("--lines: unknown lines '" + raw.lines + "' (straight, curved)");
+  o.curved = raw.lines == "curved";
+  o.curve = ParseDouble("--curve", raw.curve);
+  CheckRange("--curve", o.curve, 0, 1);
   o.seed = NonNegativeInt("--seed", raw.seed);
   auto comma = raw.origin.find(',');
   if (comma == std::string::npos || raw.origin.find(',', comma + 1) != std::string::npos)
@@ -362,6 +372,8 @@ PatternOptions ParsePatternOptions(const RawPattern& r, const CoreOptions& core)
   CheckRange("--min-width", o.cut.min_width, 0, 1e7);
   o.cut.min_angle = ParseDouble("--min-angle", r.min_angle);
   CheckRange("--min-angle", o.cut.min_angle, 0, 180);
+  o.cut.min_inside_radius = ParseDouble("--min-inside-radius", r.min_inside_radius);
+  CheckRange("--min-inside-radius", o.cut.min_inside_radius, 0, 1e7);
   if (r.min_edge == "auto") {
     o.cut.min_edge = core.came > 0 ? core.came : 3;
   } else {

@@ -33,6 +33,8 @@ struct CoreOptions {
   double tolerance = 0.1;            // mm chord error of curves
   double cell_w = 50, cell_h = 50;   // mm
   double jitter = 1;
+  bool curved = false;               // --lines curved: lead lines bent into biarcs (curves/lead_curves.h)
+  double curve = 0.8;                // --curve, 0..1
   uint64_t seed = 1;
   int64_t origin_i = 0, origin_j = 0;
   std::set<std::string> formats = {"json"};
@@ -71,7 +73,7 @@ struct RawCore {
   std::string name = "Window", out = ".", came_style = "geometry", joining = "lead";
   // came and came_depth "auto": the lead came's or the solder bead's (--joining).
   std::string outline = "rect", size = "600x900", cell = "50", jitter = "1", seed = "1", origin = "0,0",
-              tolerance = "0.1", formats = "json", came = "auto", heart = "1.6", came_depth = "auto",
+              tolerance = "0.1", formats = "json", lines = "straight", curve = "0.8", came = "auto", heart = "1.6", came_depth = "auto",
               border_came = "12.7", max_cells = "20000000", max_memory = "8192";
   int threads = 0;
   bool quiet = false, verbose = false;
@@ -88,7 +90,7 @@ struct RawCame {
   std::string repr = "mesh2";
 };
 struct RawPattern {
-  std::string min_piece = "200", min_width = "12", min_angle = "30", min_edge = "auto";
+  std::string min_piece = "200", min_width = "12", min_angle = "30", min_edge = "auto", min_inside_radius = "15";
   std::string fix_small = "auto", print, waste = "0.25";
   std::string dxf_version = "2000", dxf_layers = "cut";
 };

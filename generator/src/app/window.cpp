@@ -95,6 +95,17 @@ void CheckNudgeFits(const WindowOptions& o) {
                      " (--cell gives " + Shortest(have) + " mm2): raise --cell, lower the limits or use --fix-small none");
 }
 
+// --lines curved: the stages that draw it.
+void CheckCurvedLines(const WindowOptions& o) {
+  if (!o.core.curved) return;
+  for (const char* f : {"png", "inc"})
+    if (o.Wants(f))
+      throw InputError(std::string("--lines curved: --formats ") + f +
+                       " does not follow curves yet (json, svg, dxf, pdf and bom do)");
+  if (o.pattern.pieces.merge_small)
+    throw InputError("--fix-small merge: not with --lines curved (merging needs convex pieces; use nudge)");
+}
+
 void CheckCameDepth(const CoreOptions& o) {
   // A came of no depth would lie in the glass plane (coincident surfaces).
   if (o.came_style == "geometry" && o.came > 0 && !(o.came_depth > 0))
@@ -111,6 +122,37 @@ NudgeOptions LatticeNudgeOptions(const WindowOptions& w) {
   no.cut = w.pattern.cut;
   no.pieces = w.pattern.pieces;
   return no;
+}
+
+// --lines curved with --fix-small nudge: the nudge left the straight pieces
+// unflagged, so what the cuttability report flags now the bend made. Each
+// flagged piece's vertices bow half as much, round after round, the last
+// round not at all (its straight, nudged lines): a designer easing a curve.
+CurveStats CurveAndFix(Layout& layout, const WindowOptions& w) {
+  const CurveOptions co{w.core.curve, w.pattern.cut.min_angle, w.pattern.cut.min_inside_radius};
+  CurveStats stats = CurveLayout(layout, co);
+  if (!w.pattern.nudge || !layout.subdivision.curved()) return stats;
+  std::vector<double> keep(layout.subdivision.vertices.size(), 1.0);
+  constexpr int kFixRounds = 5;
+  for (int round = 0; round < kFixRounds; ++round) {
+    const PieceSet set = BuildPieces(layout, w.pattern.pieces);
+    const CutReport report = CheckCuttability(set, w.pattern.cut);
+    bool any = false;
+    for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
+      if (!report.pieces[pi].flags) continue;
+      any = true;
+      for (int c : set.pieces[pi].cells)
+        for (int k = 0; k < layout.subdivision.cell(c).size(); ++k) {
+          double& share = keep[static_cast<size_t>(layout.subdivision.cell(c).vertex_id(k))];
+          share = round + 1 < kFixRounds ? 0.5 * share : 0.0;
+        }
+    }
+    if (!any) break;
+    stats = CurveLayout(layout, co, keep);
+    stats.fix_rounds = round + 1;
+    stats.eased = static_cast<int>(std::count_if(keep.begin(), keep.end(), [](double k) { return k < 1; }));
+  }
+  return stats;
 }
 
 Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
@@ -130,6 +172,7 @@ Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
   Layout layout = ComputeCells(outline, lattice, co);
   if (layout.subdivision.empty()) throw InputError("--size/--cell: the window has no cells");
   if (w.pattern.nudge) r.nudge = NudgeLattice(layout, w.pattern.pieces, LatticeNudgeOptions(w), co);
+  if (o.curved) r.curves = CurveAndFix(layout, w);
   return layout;
 }
 
@@ -257,6 +300,7 @@ void CheckWindow(const WindowOptions& o) {
   CheckColorInputs(o.color);
   if (o.Wants("png")) (void)ImageSize(o, o.core.width, o.core.height);
   CheckCameDepth(o.core);
+  CheckCurvedLines(o);
   CheckNudgeFits(o);
   (void)MakeOutline(o.core.outline, o.core.width, o.core.height, o.core.tolerance);
 }

@@ -17,6 +17,7 @@
 #include "came/came.h"
 #include "cells/cells.h"
 #include "color/colors.h"
+#include "curves/lead_curves.h"
 #include "pattern/nudge_lattice.h"
 #include "pattern/stage.h"
 #include "photo/photo.h"
@@ -32,6 +33,7 @@ class OutputSet;
 struct WindowResults {
   Layout layout;
   std::optional<LatticeNudge> nudge;    // --fix-small nudge on a lattice: what moved
+  std::optional<CurveStats> curves;     // --lines curved
   std::vector<int> under_came;          // interior pieces the came face covers entirely
   CellColors colors;
   std::optional<LayerSize> image_size;  // with png or inc (NAME.inc's texture needs it)

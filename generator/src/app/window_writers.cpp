@@ -16,6 +16,13 @@ void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter&
   // Top-level sections in data order.
   if (!r.under_came.empty())
     extras.top_level.push_back({"covered_by_came", "[" + IdList(r.under_came, r.under_came.size()) + "]"});
+  if (r.curves) {
+    JsonWriter lw;
+    lw.Raw("{").Key("kind", false).String("curved").Key("curve").Number(o.core.curve);
+    lw.Key("curves").Int(r.curves->curves).Key("eased_vertices").Int(r.curves->eased);
+    lw.Key("fix_rounds").Int(r.curves->fix_rounds).Raw("}");
+    extras.top_level.push_back({"lines", lw.str()});
+  }
   if (o.Wants("png")) extras.top_level.push_back({"images", ImagesJson(n, *r.image_size)});
   extras.top_level.push_back({"came", CameJson(o.came, r.came ? &*r.came : nullptr)});
   if (r.pattern) {
@@ -86,6 +93,9 @@ std::vector<std::string> WindowSummary(const WindowOptions& o, const WindowResul
                   r.nudge->moved, r.nudge->max_mm, r.nudge->mean_mm, r.nudge->nudge.flagged_left);
     s.push_back(buf);
   }
+  if (r.curves)
+    s.push_back("curved lines: " + std::to_string(r.curves->curves) + " curves (" + std::to_string(r.curves->eased) +
+                " vertices eased)");
   if (o.Wants("png")) s.push_back("png " + std::to_string(r.image_size->width) + "x" + std::to_string(r.image_size->height));
   if (r.came) s.push_back("came " + ToString(o.came.repr) + " " + std::to_string(r.came->facet_count) + " facets");
   if (r.pattern)

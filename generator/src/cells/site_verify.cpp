@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cells/site_cells.h"
+#include "cells/verify.h"
 #include "geom/predicates.h"
 
 namespace glassgen {
@@ -149,6 +150,7 @@ VerifyReport VerifySiteCells(const Layout& layout, double tol) {
     if (!seen[k] && !ref[k].polygon.empty())
       ++r.missing_cells, note("site " + std::to_string(k) + " has a cell by clipping but none in the layout");
   r.area_sum_rel_error = std::fabs(area_sum - outline.Area()) / outline.Area();
+  VerifyCurves(layout, r);
   return r;
 }
 

@@ -190,6 +190,7 @@ VerifyReport VerifyLayout(const Layout& layout, double tol) {
   }
   const double outline_area = layout.outline.Area() * sx * sy;
   r.area_sum_rel_error = std::fabs(area_sum - outline_area) / outline_area;
+  VerifyCurves(layout, r);
   return r;
 }
 

@@ -1,6 +1,7 @@
 #include "geom/subdivision.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <unordered_map>
 
@@ -14,6 +15,44 @@ Polygon CellView::polygon() const {
   Polygon p(static_cast<size_t>(n_));
   for (int k = 0; k < n_; ++k) p[static_cast<size_t>(k)] = vertex(k);
   return p;
+}
+
+void CellView::EdgeArcs(int k, std::vector<Arc>& out) const {
+  const Vec2 a = vertex(k), b = vertex((k + 1) % n_);
+  const int h = begin_ + k;
+  const int id = s_->edge_curve.empty() ? -1 : s_->edge_curve[static_cast<size_t>(h)];
+  if (id < 0) {
+    out.push_back({a, b, 0});
+    return;
+  }
+  const size_t q0 = static_cast<size_t>(s_->curve_begin[static_cast<size_t>(id)]);
+  const size_t q1 = static_cast<size_t>(s_->curve_begin[static_cast<size_t>(id) + 1]);
+  const size_t j0 = q0 - static_cast<size_t>(id);
+  const bool forward = s_->curve_owner[static_cast<size_t>(id)] == h;
+  Vec2 from = a;
+  for (size_t i = 0; i < q1 - q0; ++i) {
+    // Backwards: arc i is the stored arc (count - 1 - i), reversed.
+    const size_t q = forward ? q0 + i : q1 - 1 - i;
+    const size_t last = q1 - q0 - 1;
+    const Vec2 to = i == last ? b : s_->curve_joint[j0 + (forward ? i : last - 1 - i)];
+    out.push_back({from, to, forward ? s_->curve_bulge[q] : -s_->curve_bulge[q]});
+    from = to;
+  }
+}
+
+ArcRing CellView::Ring() const {
+  ArcRing ring;
+  std::vector<Arc> arcs;
+  for (int k = 0; k < n_; ++k) {
+    arcs.clear();
+    EdgeArcs(k, arcs);
+    for (size_t i = 0; i < arcs.size(); ++i) {
+      ring.points.push_back(arcs[i].a);
+      ring.bulges.push_back(arcs[i].bulge);
+      ring.smooth.push_back(i > 0);
+    }
+  }
+  return ring;
 }
 
 std::vector<int> CellView::Across() const {
@@ -30,6 +69,110 @@ std::vector<int> CellView::Neighbors() const {
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
+
+// ---- Curves -----------------------------------------------------------------
+
+int AddEdgeCurve(Subdivision& s, int h, const std::vector<Vec2>& joints, const std::vector<double>& bulges) {
+  GLASSGEN_CHECK(bulges.size() == joints.size() + 1);
+  if (s.edge_curve.empty()) s.edge_curve.assign(s.ring.size(), -1);
+  const int id = s.curve_count();
+  s.curve_owner.push_back(h);
+  s.curve_bulge.insert(s.curve_bulge.end(), bulges.begin(), bulges.end());
+  s.curve_joint.insert(s.curve_joint.end(), joints.begin(), joints.end());
+  s.curve_begin.push_back(static_cast<int32_t>(s.curve_bulge.size()));
+  s.edge_curve[static_cast<size_t>(h)] = id;
+  const int t = s.twin[static_cast<size_t>(h)];
+  if (t >= 0) s.edge_curve[static_cast<size_t>(t)] = id;
+  return id;
+}
+
+void ClearCurves(Subdivision& s) {
+  Release(s.edge_curve), Release(s.curve_owner), Release(s.curve_bulge), Release(s.curve_joint);
+  s.curve_begin.assign(1, 0);
+}
+
+std::vector<double> CurvedAreas(const Subdivision& s) {
+  std::vector<double> out(s.areas);
+  if (!s.curved()) return out;
+  std::vector<Arc> arcs;
+  for (CellView c : s.cells()) {
+    double extra = 0;
+    for (int k = 0; k < c.size(); ++k) {
+      if (s.edge_curve[static_cast<size_t>(c.half_edge(k))] < 0) continue;
+      arcs.clear();
+      c.EdgeArcs(k, arcs);
+      // The curve's area against the chord: its polygon through the joints plus each arc's segment.
+      for (const Arc& a : arcs) extra += 0.5 * Cross(a.a - arcs.front().a, a.b - arcs.front().a) + ArcSegmentArea(a);
+    }
+    out[static_cast<size_t>(c.id())] += extra;
+  }
+  return out;
+}
+
+double CurveBandRatio(const Subdivision& s, int k) {
+  const int h = s.curve_owner[static_cast<size_t>(k)];
+  int cell = static_cast<int>(std::upper_bound(s.ring_begin.begin(), s.ring_begin.end(), h) - s.ring_begin.begin()) - 1;
+  const CellView c = s.cell(cell);
+  std::vector<Arc> arcs;
+  c.EdgeArcs(h - s.ring_begin[static_cast<size_t>(cell)], arcs);
+  const Vec2 a = arcs.front().a, b = arcs.back().b, e = b - a;
+  const double len = Length(e);
+  if (!(len > 0)) return INFINITY;
+  // An arc's farthest point from a line is an end, or where its tangent runs
+  // parallel to the line (the circle's extreme along the line's normal).
+  const Vec2 n{-e.y / len, e.x / len};
+  double far = 0;
+  for (const Arc& arc : arcs) {
+    far = std::max({far, std::fabs(Dot(n, arc.a - a)), std::fabs(Dot(n, arc.b - a))});
+    if (arc.bulge == 0) continue;
+    const Vec2 centre = ArcCenter(arc);
+    const double r = ArcRadius(arc);
+    for (Vec2 d : {n, -1.0 * n}) {
+      const Vec2 q = centre + r * d;
+      if (ArcDistance(arc, q) <= 1e-9 * r) far = std::max(far, std::fabs(Dot(n, q - a)));
+    }
+  }
+  return far / len;
+}
+
+bool CellRingSimple(const Subdivision& s, int c) { return RingIsSimple(s.cell(c).Ring()); }
+
+namespace {
+
+// The curve arrays' own invariants: sizes, ids, each curve on exactly its
+// owner and the owner's twin, finite joints, bulges within a half circle.
+std::string CheckCurves(const Subdivision& s) {
+  if (!s.curved()) return s.edge_curve.empty() && s.curve_begin.size() == 1 ? "" : "curve arrays without curves";
+  const size_t nc = s.curve_owner.size();
+  if (s.edge_curve.size() != s.ring.size()) return "edge_curve differs in length from the half-edges";
+  if (s.curve_begin.size() != nc + 1 || s.curve_begin.front() != 0 ||
+      static_cast<size_t>(s.curve_begin.back()) != s.curve_bulge.size() || s.curve_joint.size() + nc != s.curve_bulge.size())
+    return "curve offsets do not span the arcs";
+  std::vector<int> uses(nc, 0);
+  for (size_t h = 0; h < s.edge_curve.size(); ++h) {
+    const int id = s.edge_curve[h];
+    if (id < -1 || id >= static_cast<int>(nc)) return "half-edge " + std::to_string(h) + ": curve id out of range";
+    if (id >= 0) ++uses[static_cast<size_t>(id)];
+  }
+  for (size_t k = 0; k < nc; ++k) {
+    const std::string at = "curve " + std::to_string(k) + ": ";
+    if (s.curve_begin[k + 1] <= s.curve_begin[k]) return at + "no arcs";
+    const int h = s.curve_owner[k];
+    if (h < 0 || static_cast<size_t>(h) >= s.ring.size() || s.edge_curve[static_cast<size_t>(h)] != static_cast<int>(k))
+      return at + "its owner half-edge does not use it";
+    const int t = s.twin[static_cast<size_t>(h)];
+    if (t < 0) return at + "on a border edge (the border follows the outline)";
+    if (s.edge_curve[static_cast<size_t>(t)] != static_cast<int>(k) || uses[k] != 2)
+      return at + "not used by exactly its edge's two half-edges";
+    for (int32_t q = s.curve_begin[k]; q < s.curve_begin[k + 1]; ++q)
+      if (!(std::fabs(s.curve_bulge[static_cast<size_t>(q)]) <= 1)) return at + "bulge beyond a half circle";
+  }
+  for (Vec2 j : s.curve_joint)
+    if (!(std::isfinite(j.x) && std::isfinite(j.y))) return "a curve joint is not finite";
+  return "";
+}
+
+}  // namespace
 
 // ---- Invariants -------------------------------------------------------------
 
@@ -63,7 +206,7 @@ std::string CheckSubdivision(const Subdivision& s) {
         return at + "twin runs between other vertices";
     }
   }
-  return "";
+  return CheckCurves(s);
 }
 
 // ---- Builder ----------------------------------------------------------------

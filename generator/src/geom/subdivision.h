@@ -10,6 +10,18 @@
 //   twin[h]                the half-edge of across[h] running the other way,
 //                          or -1 (border, or a neighbour dropped for no area)
 //   sites[c], index[c], areas[c]   per cell: site (mm), lattice index, area (mm^2)
+//                          of the straight cell (the Voronoi cell verify checks)
+//
+// Curved edges (geom/arc.h), stored once per shared edge and read by both
+// cells beside it; every array empty when all edges are straight:
+//   edge_curve[h]          curve id of half-edge h, or -1 (a segment)
+//   curve_owner[k]         the half-edge curve k runs along (its twin runs it
+//                          backwards: joints reversed, bulges negated)
+//   curve_begin[k]..[k+1]  curve k's arcs, bulges in curve_bulge; the joints
+//                          between them are curve_joint[curve_begin[k] - k ..
+//                          curve_begin[k + 1] - k - 1) (one fewer than arcs)
+// The vertices stay where the straight cells put them; a curve replaces
+// only the path between its two ends.
 //
 // Two cells that share a vertex share its id, so equality is exact and
 // "each edge once" is a loop over half-edges with across > cell or border;
@@ -24,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "geom/arc.h"
 #include "geom/geometry.h"
 
 namespace glassgen {
@@ -63,6 +76,10 @@ class CellView {
   inline CellIndex index() const;
   inline double area() const;
   Polygon polygon() const;          // a copy of the vertex positions, CCW
+  // Edge k (vertex k -> k+1) as arcs in ring order: one segment when straight.
+  void EdgeArcs(int k, std::vector<Arc>& out) const;
+  // The cell's boundary as a ring of arcs (a biarc's joint is smooth).
+  ArcRing Ring() const;
   std::vector<int> Neighbors() const;  // sorted distinct cells across an edge
   std::vector<int> Across() const;     // across(k) for every edge, a copy
 
@@ -79,7 +96,12 @@ class Subdivision {
   std::vector<Vec2> sites;
   std::vector<CellIndex> index;
   std::vector<double> areas;
+  std::vector<int32_t> edge_curve, curve_owner, curve_begin{0};
+  std::vector<double> curve_bulge;
+  std::vector<Vec2> curve_joint;
 
+  bool curved() const { return !curve_owner.empty(); }
+  int curve_count() const { return static_cast<int>(curve_owner.size()); }
   int cell_count() const { return static_cast<int>(sites.size()); }
   int vertex_count() const { return static_cast<int>(vertices.size()); }
   int half_edge_count() const { return static_cast<int>(ring.size()); }
@@ -121,6 +143,25 @@ inline double CellView::area() const { return s_->areas[static_cast<size_t>(id_)
 // Sets twin[] from across[] (readers that get rings and neighbours from a
 // file use it; FinishRings does it itself). Cells in parallel.
 void LinkTwins(Subdivision& s, int threads = 1);
+
+// Stores a curve along half-edge h (and its twin, backwards): the arcs from
+// ring[h] through `joints` to the next vertex, bulges.size() == joints.size()
+// + 1, each |bulge| <= 1 (at most a half circle). Returns the curve id. The
+// curve API serves any builder: the lattice's biarcs, or a fit of any chain.
+int AddEdgeCurve(Subdivision& s, int h, const std::vector<Vec2>& joints, const std::vector<double>& bulges);
+// Drops every curve (all edges straight again).
+void ClearCurves(Subdivision& s);
+// The curved area of every cell (areas[] keeps the straight cells').
+std::vector<double> CurvedAreas(const Subdivision& s);
+
+// A curve's band: its farthest point from the chord between its ends, over
+// the chord's length, is at most this.
+constexpr double kCurveBand = 0.25;
+// Farthest point of curve k from its chord, over the chord's length.
+double CurveBandRatio(const Subdivision& s, int k);
+// Cell c's ring of arcs is simple: no two of its arcs meet but neighbours at
+// their common point.
+bool CellRingSimple(const Subdivision& s, int c);
 
 // Checks the structure's own invariants (offsets, ids in range, twins
 // pointing back, no vertex repeated in a ring). Returns "" or the first

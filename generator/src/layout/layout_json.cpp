@@ -1,7 +1,44 @@
 // Writing NAME.json (layout_json.h), streamed; the reader is layout_json_read.cpp.
 #include "layout/layout_json.h"
 
+#include <algorithm>
+
 namespace glassgen {
+
+namespace {
+
+// --lines curved: each curved edge once. Curve k runs along cells[0]'s ring
+// from vertex "from" to "to" (cells[1]'s ring runs it backwards), through
+// "joints", one arc per bulge (tan of a quarter of its signed sweep,
+// counter-clockwise positive; DXF's convention).
+void WriteCurves(const Subdivision& sub, JsonWriter& w) {
+  w.Raw(",\n ").Key("curves", false).Raw("[");
+  for (int k = 0; k < sub.curve_count(); ++k) {
+    const int h = sub.curve_owner[static_cast<size_t>(k)];
+    const int cell = static_cast<int>(std::upper_bound(sub.ring_begin.begin(), sub.ring_begin.end(), h) -
+                                      sub.ring_begin.begin()) - 1;
+    w.Raw(k ? ",\n  {" : "\n  {").Key("cells", false).Raw("[").Int(cell).Raw(", ");
+    w.Int(sub.across[static_cast<size_t>(h)]).Raw("]");
+    w.Key("from").Int(sub.ring[static_cast<size_t>(h)]).Key("to").Int(sub.ring[static_cast<size_t>(sub.Next(cell, h))]);
+    const int32_t q0 = sub.curve_begin[static_cast<size_t>(k)], q1 = sub.curve_begin[static_cast<size_t>(k) + 1];
+    w.Key("joints").Raw("[");
+    for (int32_t q = q0; q + 1 < q1; ++q) {
+      const Vec2 j = sub.curve_joint[static_cast<size_t>(q - k)];
+      if (q > q0) w.Raw(", ");
+      w.Point(j.x, j.y);
+    }
+    w.Raw("]").Key("bulges").Raw("[");
+    for (int32_t q = q0; q < q1; ++q) {
+      if (q > q0) w.Raw(", ");
+      w.Number(sub.curve_bulge[static_cast<size_t>(q)]);
+    }
+    w.Raw("]}");
+    w.Spill();
+  }
+  w.Raw("]");
+}
+
+}  // namespace
 
 std::string LayoutToJson(const Layout& layout, const LayoutJsonExtras& extras) {
   JsonWriter w;
@@ -60,6 +97,8 @@ void WriteLayoutJson(const Layout& layout, const LayoutJsonExtras& extras, JsonW
     w.Spill();
   }
   w.Raw("]");
+  if (sub.curved()) WriteCurves(sub, w);
+  const std::vector<double> curved_areas = CurvedAreas(sub);
   w.Raw(",\n ").Key("cells", false).Raw("[");
   for (CellView c : sub.cells()) {
     const int id = c.id();
@@ -88,6 +127,14 @@ void WriteLayoutJson(const Layout& layout, const LayoutJsonExtras& extras, JsonW
       w.Int(c.across(k));
     }
     w.Raw("]");
+    if (sub.curved()) {
+      w.Key("edge_curves").Raw("[");
+      for (int k = 0; k < c.size(); ++k) {
+        if (k) w.Raw(", ");
+        w.Int(sub.edge_curve[static_cast<size_t>(c.half_edge(k))]);
+      }
+      w.Raw("]").Key("curved_area").Number(curved_areas[static_cast<size_t>(id)]);
+    }
     if (extras.per_cell) extras.per_cell(id, w);
     w.Raw("}");
     w.Spill();

@@ -88,6 +88,66 @@ void ReadRing(const nlohmann::json& jc, const std::vector<Vec2>& table, size_t i
   s.ring_begin.push_back(static_cast<int32_t>(s.ring.size()));
 }
 
+// --lines curved: "curves" and each cell's "edge_curves". Every curve must
+// lie on an edge of the two cells it names, run from "from" to "to" along
+// the first one's ring and backwards along the second's (its twin), and be
+// named by exactly those two half-edges; joints finite, one fewer than the
+// bulges, each bulge within a half circle (|b| <= 1).
+void ReadCurves(const nlohmann::json& j, const std::string& path, Subdivision& s) {
+  const auto& jcurves = j.at("curves");
+  const auto& jcells = j.at("cells");
+  s.edge_curve.assign(s.ring.size(), -1);
+  for (int c = 0; c < s.cell_count(); ++c) {
+    const auto& jc = jcells.at(static_cast<size_t>(c));
+    if (!jc.contains("edge_curves")) throw InputError(CellError(path, static_cast<size_t>(c), "no \"edge_curves\" in a curved layout"));
+    const auto ec = jc.at("edge_curves").get<std::vector<int64_t>>();
+    if (ec.size() != static_cast<size_t>(s.cell(c).size()))
+      throw InputError(CellError(path, static_cast<size_t>(c), "edge_curves and polygon differ in length"));
+    for (size_t k = 0; k < ec.size(); ++k) {
+      if (ec[k] < -1 || ec[k] >= static_cast<int64_t>(jcurves.size()))
+        throw InputError(CellError(path, static_cast<size_t>(c), "edge curve id " + std::to_string(ec[k]) + " out of range"));
+      s.edge_curve[static_cast<size_t>(s.ring_begin[static_cast<size_t>(c)]) + k] = static_cast<int32_t>(ec[k]);
+    }
+  }
+  for (size_t k = 0; k < jcurves.size(); ++k) {
+    const auto& jk = jcurves[k];
+    auto bad = [&](const std::string& why) { return InputError(path + ": curve " + std::to_string(k) + ": " + why); };
+    const auto cells = jk.at("cells").get<std::vector<int64_t>>();
+    if (cells.size() != 2 || cells[0] < 0 || cells[0] >= s.cell_count()) throw bad("\"cells\" must name its two cells");
+    const int64_t from = jk.at("from").get<int64_t>(), to = jk.at("to").get<int64_t>();
+    const CellView c = s.cell(static_cast<int>(cells[0]));
+    int owner = -1;
+    for (int e = 0; e < c.size(); ++e)
+      if (s.edge_curve[static_cast<size_t>(c.half_edge(e))] == static_cast<int32_t>(k) && c.vertex_id(e) == from &&
+          c.vertex_id((e + 1) % c.size()) == to)
+        owner = c.half_edge(e);
+    if (owner < 0) throw bad("no edge of cell " + std::to_string(cells[0]) + " runs from vertex " + std::to_string(from) +
+                             " to " + std::to_string(to) + " with this curve");
+    const int twin = s.twin[static_cast<size_t>(owner)];
+    if (twin < 0 || s.across[static_cast<size_t>(owner)] != cells[1] || s.edge_curve[static_cast<size_t>(twin)] != static_cast<int32_t>(k))
+      throw bad("cell " + std::to_string(cells[1]) + " does not run it backwards on the same edge");
+    const Polygon joints = ReadPolygon(jk.at("joints"));
+    const auto bulges = jk.at("bulges").get<std::vector<double>>();
+    if (bulges.size() != joints.size() + 1) throw bad("needs one more bulge than joints");
+    for (Vec2 p : joints)
+      if (!Finite(p)) throw bad("a joint is not finite");
+    for (double b : bulges)
+      if (!(std::fabs(b) <= 1)) throw bad("a bulge is not finite or beyond a half circle (|b| > 1)");
+    s.curve_owner.push_back(owner);
+    s.curve_bulge.insert(s.curve_bulge.end(), bulges.begin(), bulges.end());
+    s.curve_joint.insert(s.curve_joint.end(), joints.begin(), joints.end());
+    s.curve_begin.push_back(static_cast<int32_t>(s.curve_bulge.size()));
+  }
+  // Each curve on exactly its two half-edges.
+  std::vector<int> uses(jcurves.size(), 0);
+  for (int32_t id : s.edge_curve)
+    if (id >= 0) ++uses[static_cast<size_t>(id)];
+  for (size_t k = 0; k < uses.size(); ++k)
+    if (uses[k] != 2) throw InputError(path + ": curve " + std::to_string(k) + ": named by " + std::to_string(uses[k]) +
+                                       " ring edges, not its edge's two");
+  if (jcurves.empty()) ClearCurves(s);
+}
+
 Subdivision ReadCells(const nlohmann::json& j, const Lattice& lattice, const std::string& path) {
   Subdivision s;
   std::vector<Vec2> table;
@@ -127,6 +187,7 @@ Subdivision ReadCells(const nlohmann::json& j, const Lattice& lattice, const std
         throw InputError(CellError(path, static_cast<size_t>(c), "edge neighbour id " + std::to_string(nb) + " out of range"));
     }
   LinkTwins(s);
+  if (j.contains("curves")) ReadCurves(j, path, s);
   return s;
 }
 

@@ -35,7 +35,7 @@ void FoilBom(const PieceSet& set, Bom& b) {
   double mm = 0;
   int wrapped = 0;
   for (const Piece& p : set.pieces)
-    if (!p.covered) mm += Perimeter(p.cut), ++wrapped;
+    if (!p.covered) mm += p.cut_bulges.empty() ? Perimeter(p.cut) : RingLength(CutRing(p)), ++wrapped;
   b.foil = true;
   b.inner_came_face = 0, b.inner_came_m = 0, b.inner_lengths = 0;
   b.foil_m = mm * 1e-3;
@@ -63,7 +63,7 @@ Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std:
   for (auto& [code, g] : by_code) b.glass.push_back(g);
   b.pieces = static_cast<int>(set.order.size());
   double inner = 0;
-  for (const LeadEdge& l : set.lead) inner += Length(l.b - l.a);
+  for (const LeadEdge& l : set.lead) inner += LeadLength(l);  // along the curves
   const Polygon& out = layout.outline.polygon;
   b.inner_came_m = inner * 1e-3;
   b.border_came_m = border_face > 0 ? Perimeter(out) * 1e-3 : 0;

@@ -131,7 +131,11 @@ std::string WriteR12(const PieceSet& set, const DxfOptions& o) {
     if (p.cut.size() < 3) continue;
     const std::string layer = DxfCutLayer(o, static_cast<size_t>(pi));
     g.G(0, "POLYLINE"), g.G(8, layer), g.I(66, 1), g.P(10, 0, 0), g.I(70, 1);
-    for (Vec2 v : p.cut) g.G(0, "VERTEX"), g.G(8, layer), g.P(10, v.x, v.y), g.I(70, 0);
+    for (size_t k = 0; k < p.cut.size(); ++k) {
+      g.G(0, "VERTEX"), g.G(8, layer), g.P(10, p.cut[k].x, p.cut[k].y);
+      if (!p.cut_bulges.empty() && p.cut_bulges[k] != 0) g.R(42, p.cut_bulges[k]);  // the arc to the next vertex
+      g.I(70, 0);
+    }
     g.G(0, "SEQEND"), g.G(8, layer);
   }
   for (int pi : set.order) {
@@ -258,7 +262,10 @@ void WriteEntities(Groups& g, Handles& h, const PieceSet& set, const DxfOptions&
     g.G(0, "LWPOLYLINE"), g.G(5, h.New()), g.G(330, model), g.G(100, "AcDbEntity");
     g.G(8, DxfCutLayer(o, static_cast<size_t>(pi))), g.G(100, "AcDbPolyline");
     g.I(90, static_cast<long long>(p.cut.size())), g.I(70, 1), g.R(43, 0);
-    for (Vec2 v : p.cut) g.R(10, v.x), g.R(20, v.y);
+    for (size_t k = 0; k < p.cut.size(); ++k) {
+      g.R(10, p.cut[k].x), g.R(20, p.cut[k].y);
+      if (!p.cut_bulges.empty() && p.cut_bulges[k] != 0) g.R(42, p.cut_bulges[k]);  // the arc to the next vertex
+    }
   }
   for (int pi : set.order) {
     const Piece& p = set.pieces[static_cast<size_t>(pi)];

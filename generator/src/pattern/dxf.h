@@ -1,7 +1,8 @@
 // NAME.dxf: the cut templates for waterjets, plotters, CAD and CAM.
 //
 // Contract: millimetres, y up as in the layout (no flip). One closed
-// polyline per piece with glass, vertices counter-clockwise in shortest
+// polyline per piece with glass (--lines curved: its arcs as vertex bulges,
+// group 42: the template's own arcs, exact), vertices counter-clockwise in shortest
 // round-trip form (they read back to the same doubles), in numbering order,
 // on layer CUT (colour 1, red) or, with layers = Glass, on CUT_<code> per
 // glass code; each piece's number as TEXT at its label point on layer

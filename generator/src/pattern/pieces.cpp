@@ -58,6 +58,31 @@ Polygon InsetPiece(const Polygon& poly, const std::vector<double>& dist, const P
   return p;
 }
 
+ArcRing CutRing(const Piece& p) {
+  ArcRing r;
+  r.points = p.cut;
+  r.bulges = p.cut_bulges.empty() ? std::vector<double>(p.cut.size(), 0.0) : p.cut_bulges;
+  return r;
+}
+
+std::vector<Arc> LeadArcs(const LeadEdge& l) {
+  if (l.bulges.empty()) return {{l.a, l.b, 0}};
+  std::vector<Arc> out;
+  Vec2 from = l.a;
+  for (size_t i = 0; i < l.bulges.size(); ++i) {
+    const Vec2 to = i < l.joints.size() ? l.joints[i] : l.b;
+    out.push_back({from, to, l.bulges[i]});
+    from = to;
+  }
+  return out;
+}
+
+double LeadLength(const LeadEdge& l) {
+  double len = 0;
+  for (const Arc& a : LeadArcs(l)) len += ArcLength(a);
+  return len;
+}
+
 namespace detail {
 
 std::vector<int> NumberingPath(const std::vector<std::vector<int>>& adjacency, const std::vector<Vec2>& pos,
@@ -123,6 +148,25 @@ void Recut(Piece& p, double half_heart, double allowance, const Polygon& outline
   p.cut_area = p.cut.size() >= 3 ? SignedArea(p.cut) : 0;
 }
 
+// A curved cell's template: its ring of arcs inset exactly (geom/arc.h),
+// dropped when thinner than a score line (as InsetPiece does).
+void RecutCurved(Piece& p, const CellView& cell, double half_heart, double allowance, const Polygon& outline) {
+  const ArcRing ring = cell.Ring();
+  std::vector<double> dist;
+  std::vector<Arc> arcs;
+  for (int k = 0; k < cell.size(); ++k) {
+    arcs.clear();
+    cell.EdgeArcs(k, arcs);
+    dist.insert(dist.end(), arcs.size(), cell.across(k) == kBorder ? allowance : half_heart);
+  }
+  ArcRing cut = InsetRing(ring, dist, outline, allowance);
+  const double area = cut.size() >= 3 ? RingArea(cut) : 0;
+  if (!(area > 0) || 2 * area < kScoreWidth * RingLength(cut)) cut = {};
+  p.cut = std::move(cut.points);
+  p.cut_bulges = std::move(cut.bulges);
+  p.cut_area = p.cut.size() >= 3 ? area : 0;
+}
+
 // Union of single-cell piece p and piece q across their one shared edge, or
 // false when they share not exactly one edge or the union is not convex.
 bool ConvexUnion(const Piece& p, const Piece& q, const std::vector<int>& piece_of_cell, int qi, Polygon& poly,
@@ -165,7 +209,10 @@ void MakeCellPieces(const Layout& layout, const PieceOptions& o, PieceSet& set, 
     p.polygon = cell.polygon();
     p.edge_neighbors.resize(static_cast<size_t>(cell.size()));
     for (int k = 0; k < cell.size(); ++k) p.edge_neighbors[static_cast<size_t>(k)] = cell.across(k);
-    Recut(p, half, set.border_allowance, layout.outline.polygon);
+    bool curved = false;
+    for (int k = 0; k < cell.size() && sub.curved() && !curved; ++k) curved = sub.edge_curve[static_cast<size_t>(cell.half_edge(k))] >= 0;
+    if (curved) RecutCurved(p, cell, half, set.border_allowance, layout.outline.polygon);
+    else Recut(p, half, set.border_allowance, layout.outline.polygon);
   }
 }
 
@@ -241,9 +288,24 @@ void BuildLeadNetwork(const Layout& layout, bool heart_is_outline, PieceSet& set
       if (nb < c.id()) continue;
       const int k1 = (k + 1) % c.size();
       Vec2 a = c.vertex(k), b = c.vertex(k1);
-      if (!ClipSegmentConvex(a, b, set.inner_outline) || Length(b - a) <= min_lead) continue;
-      set.lead.push_back({a, b, end_id(a, c.vertex_id(k)), end_id(b, c.vertex_id(k1)), std::min(pi, qi),
-                          std::max(pi, qi)});
+      LeadEdge lead;
+      if (sub.curved() && sub.edge_curve[static_cast<size_t>(c.half_edge(k))] >= 0) {
+        std::vector<Arc> arcs;
+        c.EdgeArcs(k, arcs);
+        if (!ClipArcsConvex(arcs, set.inner_outline)) continue;
+        a = arcs.front().a, b = arcs.back().b;
+        for (size_t i = 0; i < arcs.size(); ++i) {
+          if (i) lead.joints.push_back(arcs[i].a);
+          lead.bulges.push_back(arcs[i].bulge);
+        }
+      } else if (!ClipSegmentConvex(a, b, set.inner_outline)) {
+        continue;
+      }
+      if (Length(b - a) <= min_lead) continue;
+      lead.a = a, lead.b = b;
+      lead.va = end_id(a, c.vertex_id(k)), lead.vb = end_id(b, c.vertex_id(k1));
+      lead.piece_a = std::min(pi, qi), lead.piece_b = std::max(pi, qi);
+      set.lead.push_back(std::move(lead));
     }
   }
 }
@@ -291,7 +353,7 @@ PieceSet BuildPieces(const Layout& layout, const PieceOptions& o) {
   std::vector<int> piece_of_cell(nc);
   std::iota(piece_of_cell.begin(), piece_of_cell.end(), 0);
   std::vector<char> alive(nc, 1);
-  if (o.merge_small) MergeSmallPieces(layout, o, set, pieces, piece_of_cell, alive);
+  if (o.merge_small && !layout.subdivision.curved()) MergeSmallPieces(layout, o, set, pieces, piece_of_cell, alive);
   // Compact the surviving pieces.
   std::vector<int> new_index(nc, -1);
   for (size_t c = 0; c < nc; ++c)

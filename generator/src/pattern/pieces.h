@@ -52,6 +52,9 @@ struct Piece {
   Polygon polygon;                   // the cell (or convex union), mm, CCW
   std::vector<int> edge_neighbors;   // per edge: neighbouring CELL id or kBorder
   Polygon cut;                       // the glass template, may be empty
+  // --lines curved: bulge of the template's edge k (cut[k] -> cut[k+1],
+  // geom/arc.h), the inset of the cell's arcs; empty when every edge is straight.
+  std::vector<double> cut_bulges;
   double cut_area = 0;               // mm^2
   std::vector<int> neighbors;        // piece indices sharing lead, sorted (covered ones left out)
   int number = 0;                    // 1..N along the numbering path; 0 when covered
@@ -62,6 +65,9 @@ struct Piece {
 // to the border came's heart line, where it ends under the border came.
 struct LeadEdge {
   Vec2 a, b;        // the clipped cell edge, mm
+  // --lines curved: the path a -> joints -> b, one bulge per arc; empty: the segment a -> b.
+  std::vector<Vec2> joints;
+  std::vector<double> bulges;
   int va = 0, vb = 0;  // PieceSet::vertices ids: the subdivision's, or an end on the border heart line
   int piece_a = 0, piece_b = 0;
 };
@@ -80,6 +86,12 @@ struct PieceSet {
 };
 
 PieceSet BuildPieces(const Layout& layout, const PieceOptions& options);
+
+// The template as a ring of arcs (straight edges have bulge 0).
+ArcRing CutRing(const Piece& p);
+// The lead edge as arcs from a to b (one segment when straight).
+std::vector<Arc> LeadArcs(const LeadEdge& l);
+double LeadLength(const LeadEdge& l);
 
 // Convex polygon clipped by inward-shifted half-planes: edge k of `poly`
 // moved in by dist[k], then every edge of `outline` moved in by outline_dist.

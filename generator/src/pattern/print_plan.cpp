@@ -54,11 +54,14 @@ bool SegmentMeetsRect(Vec2 a, Vec2 b, Vec2 r0, Vec2 r1) {
 // one template shows no line, and is rightly empty).
 bool TileMeetsCut(const PatternDoc& d, Vec2 v0, Vec2 v1) {
   const double H = d.layout->outline.height;
-  for (const Piece& p : d.set->pieces)
-    for (size_t k = 0; k < p.cut.size(); ++k) {
-      const Vec2 a = p.cut[k], b = p.cut[(k + 1) % p.cut.size()];
+  for (const Piece& p : d.set->pieces) {
+    // Curved templates by their chords within 0.05 mm of the arcs.
+    const Polygon cut = p.cut_bulges.empty() ? p.cut : SampleRing(CutRing(p), 0.05);
+    for (size_t k = 0; k < cut.size(); ++k) {
+      const Vec2 a = cut[k], b = cut[(k + 1) % cut.size()];
       if (SegmentMeetsRect({a.x, H - a.y}, {b.x, H - b.y}, v0, v1)) return true;
     }
+  }
   return false;
 }
 

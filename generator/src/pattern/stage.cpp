@@ -79,6 +79,10 @@ std::string CuttabilityJson(const Pattern& p, const PatternOptions& o) {
   w.Key("small").Int(report.small).Key("narrow").Int(report.narrow).Key("acute").Int(report.acute);
   w.Key("short_edges").Int(static_cast<int64_t>(report.short_edges.size()));
   w.Key("hinges").Int(static_cast<int64_t>(report.hinges.size()));
+  if (report.curved) {
+    w.Key("min_inside_radius_mm").Number(o.cut.min_inside_radius).Key("max_curve_depth").Number(o.cut.max_curve_depth);
+    w.Key("tight_curves").Int(report.tight).Key("deep_curves").Int(report.deep).Key("necks").Int(report.necks);
+  }
   w.Key("neighbor_steps").Int(set.neighbor_steps).Key("steps").Int(static_cast<int64_t>(set.order.size()) - 1);
   w.Key("changes").Raw("[");
   for (size_t k = 0; k < set.changes.size(); ++k) {
@@ -100,6 +104,15 @@ void WritePieceFields(const Pattern& pattern, int id, JsonWriter& w) {
       w.Point(p.cut[k].x, p.cut[k].y);
     }
     w.Raw("]");
+    // Curved: the bulge of each template edge (cut[k] -> cut[k + 1]).
+    if (!p.cut_bulges.empty()) {
+      w.Key("cut_bulges").Raw("[");
+      for (size_t k = 0; k < p.cut_bulges.size(); ++k) {
+        if (k) w.Raw(", ");
+        w.Number(p.cut_bulges[k]);
+      }
+      w.Raw("]");
+    }
   }
   w.Key("cut_flags").String(CutFlagNames(pattern.report.pieces[static_cast<size_t>(pi)].flags));
 }

@@ -74,6 +74,25 @@ std::string PathD(const Polygon& poly, const Flip& f, bool exact) {
   return d + " Z";
 }
 
+// SVG's arc command for one arc. SVG's y points down, so a counter-clockwise
+// arc (positive bulge) runs through decreasing SVG angles: sweep-flag 0.
+// Bulges stay within a half circle (large-arc 0).
+std::string ArcTo(const Arc& a, const Flip& f, bool exact) {
+  if (a.bulge == 0) return " L" + f.P(a.b, exact);
+  const double r = ArcRadius(a);
+  const std::string rs = exact ? Exact(r) : Fix(r, 4);
+  return " A" + rs + "," + rs + " 0 0 " + (a.bulge > 0 ? "0 " : "1 ") + f.P(a.b, exact);
+}
+
+std::string PathD(const ArcRing& ring, const Flip& f, bool exact) {
+  std::string d = "M" + f.P(ring.points[0], exact);
+  for (size_t k = 0; k < ring.size(); ++k) {
+    if (k + 1 == ring.size() && ring.bulges[k] == 0) break;  // Z draws the last segment
+    d += ArcTo(ring.arc(k), f, exact);
+  }
+  return d + " Z";
+}
+
 // Elements of one layer with their boxes (SVG coordinates), so print pages
 // carry only what they show.
 struct Box {
@@ -110,6 +129,8 @@ Box BoxOf(const Polygon& poly, double H, double r) {
   return bx;
 }
 
+Box BoxOf(const ArcRing& ring, double H, double r) { return BoxOf(SampleRing(ring, 0.05), H, r); }
+
 Box TextBox(double x, double y, double fs, size_t chars) {
   const double half = 0.4 * fs * static_cast<double>(chars);
   Box bx;
@@ -121,6 +142,11 @@ void AddColours(const PatternDoc& d, const Sheet& s, Body& out) {
   const Flip f{s.H};
   for (size_t pi = 0; pi < d.set->pieces.size(); ++pi)
     for (int c : d.set->pieces[pi].cells) {
+      if (d.layout->subdivision.curved()) {
+        const ArcRing ring = d.layout->subdivision.cell(c).Ring();
+        out.Add(BoxOf(ring, s.H, 0), "<path fill=\"" + Hex(d.colors[pi]) + "\" d=\"" + PathD(ring, f, false) + "\"/>\n");
+        continue;
+      }
       const Polygon poly = d.layout->subdivision.cell(c).polygon();
       out.Add(BoxOf(poly, s.H, 0), "<path fill=\"" + Hex(d.colors[pi]) + "\" d=\"" + PathD(poly, f, false) + "\"/>\n");
     }
@@ -129,8 +155,16 @@ void AddColours(const PatternDoc& d, const Sheet& s, Body& out) {
 // One element per lead edge (style on the layer), the border heart line and the outer edge.
 void AddCartoon(const PatternDoc& d, const Sheet& s, Body& out) {
   const Flip f{s.H};
-  for (const LeadEdge& l : d.set->lead)
-    out.Add(BoxOf({l.a, l.b}, s.H, d.heart), "<path d=\"M" + f.P(l.a) + " L" + f.P(l.b) + "\"/>\n");
+  for (const LeadEdge& l : d.set->lead) {
+    if (l.bulges.empty()) {
+      out.Add(BoxOf({l.a, l.b}, s.H, d.heart), "<path d=\"M" + f.P(l.a) + " L" + f.P(l.b) + "\"/>\n");
+      continue;
+    }
+    std::string path = "M" + f.P(l.a);
+    Polygon pts{l.a};
+    for (const Arc& a : LeadArcs(l)) path += ArcTo(a, f, false), SampleArc(a, 0.05, pts);
+    out.Add(BoxOf(pts, s.H, d.heart), "<path d=\"" + path + "\"/>\n");
+  }
   Box everything;
   everything.Grow(0, 0).Grow(s.width, s.height);
   out.Add(everything, "<path stroke-linejoin=\"round\" d=\"" + PathD(d.set->inner_outline, f, false) + "\"/>\n");
@@ -142,6 +176,11 @@ void AddCuts(const PatternDoc& d, const Sheet& s, Body& out) {
   for (int pi : d.set->order) {
     const Piece& p = d.set->pieces[static_cast<size_t>(pi)];
     if (p.cut.size() < 3) continue;
+    if (!p.cut_bulges.empty()) {
+      const ArcRing ring = CutRing(p);
+      out.Add(BoxOf(ring, s.H, 0.1), "<path id=\"cut-" + std::to_string(p.number) + "\" d=\"" + PathD(ring, f, true) + "\"/>\n");
+      continue;
+    }
     out.Add(BoxOf(p.cut, s.H, 0.1), "<path id=\"cut-" + std::to_string(p.number) + "\" d=\"" + PathD(p.cut, f, true) + "\"/>\n");
   }
 }
@@ -211,7 +250,7 @@ void AddWarnings(const PatternDoc& d, const Sheet& s, Body& out) {
     bx.Grow(m.x, s.H - m.y, 4);
     out.Add(bx, "<circle cx=\"" + Fix(m.x) + "\" cy=\"" + Fix(s.H - m.y) +
                     "\" r=\"3\" fill=\"none\" stroke=\"#c000c0\" stroke-width=\"0.6\"><title>short lead edge " +
-                    Fix(Length(l.b - l.a), 2) + " mm (near-crossing)</title></circle>\n");
+                    Fix(LeadLength(l), 2) + " mm (near-crossing)</title></circle>\n");
   }
   const Flip f{s.H};
   for (const Hinge& h : d.report->hinges)

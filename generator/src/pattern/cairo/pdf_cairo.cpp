@@ -3,6 +3,7 @@
 // freetype, pixman, X11: 18 libraries whose loading cost every run ~1.8 ms
 // of CPU). Exports glassgen_pdf_api.
 #include <algorithm>
+#include <cmath>
 #include <cairo-pdf.h>
 #include <cairo.h>
 #include <memory>
@@ -102,12 +103,58 @@ struct View {
   }
 };
 
+// --lines curved: an arc from the current point a to b as cairo's own arc
+// (a vector curve). The frame is flipped (y down), which turns the bulge's
+// sign; the centre and radius follow from the bulge as in geom/arc.h
+// (computed here: this library links nothing of glassgen's).
+void ArcTo(cairo_t* cr, Vec2 a, Vec2 b, double bulge) {
+  if (bulge == 0) return cairo_line_to(cr, b.x, b.y);
+  const double q = -bulge, dx = b.x - a.x, dy = b.y - a.y, k = (1 - q * q) / (4 * q);
+  const double cx = 0.5 * (a.x + b.x) - k * dy, cy = 0.5 * (a.y + b.y) + k * dx;
+  const double r = std::hypot(dx, dy) * (1 + q * q) / (4 * std::fabs(q));
+  const double t0 = std::atan2(a.y - cy, a.x - cx), t1 = std::atan2(b.y - cy, b.x - cx);
+  q > 0 ? cairo_arc(cr, cx, cy, r, t0, t1) : cairo_arc_negative(cr, cx, cy, r, t0, t1);
+}
+
+// How far a template's arcs reach beyond its vertices' box: a bulge b bows
+// |b| / 2 of its chord off it.
+double BulgeReach(const Piece& p) {
+  double reach = 0;
+  for (size_t k = 0; k < p.cut_bulges.size(); ++k) {
+    const Vec2 a = p.cut[k], b = p.cut[(k + 1) % p.cut.size()];
+    reach = std::max(reach, 0.5 * std::fabs(p.cut_bulges[k]) * std::hypot(b.x - a.x, b.y - a.y));
+  }
+  return reach;
+}
+
+// A ring of arcs (points and bulges, layout frame) as a closed path.
+void RingPath(cairo_t* cr, const View& v, const Polygon& pts, const std::vector<double>& bulges) {
+  cairo_new_path(cr);
+  const Vec2 start = v.P(pts[0]);
+  cairo_move_to(cr, start.x, start.y);
+  for (size_t k = 0; k < pts.size(); ++k) ArcTo(cr, v.P(pts[k]), v.P(pts[(k + 1) % pts.size()]), bulges[k]);
+  cairo_close_path(cr);
+}
+
 void DrawCartoon(cairo_t* cr, const PatternDoc& d, const View& v) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (const LeadEdge& l : d.set->lead) {
-    if (!v.Meets({l.a, l.b}, d.heart)) continue;
-    PathOf(cr, {v.P(l.a), v.P(l.b)}, false);
+    // A curve stays within its band: a quarter of its chord each side.
+    const double reach = l.bulges.empty() ? 0 : 0.25 * std::hypot(l.b.x - l.a.x, l.b.y - l.a.y);
+    if (!v.Meets({l.a, l.b}, d.heart + reach)) continue;
+    if (l.bulges.empty()) {
+      PathOf(cr, {v.P(l.a), v.P(l.b)}, false);
+    } else {
+      cairo_new_path(cr);
+      Vec2 from = v.P(l.a);
+      cairo_move_to(cr, from.x, from.y);
+      for (size_t i = 0; i < l.bulges.size(); ++i) {
+        const Vec2 to = v.P(i < l.joints.size() ? l.joints[i] : l.b);
+        ArcTo(cr, from, to, l.bulges[i]);
+        from = to;
+      }
+    }
     Stroke(cr, d.heart, 0x000000);
   }
   PathOf(cr, v.Flip(d.set->inner_outline), true);
@@ -120,8 +167,9 @@ void DrawCartoon(cairo_t* cr, const PatternDoc& d, const View& v) {
 void DrawCuts(cairo_t* cr, const PatternDoc& d, const View& v) {
   for (int pi : d.set->order) {
     const Piece& p = d.set->pieces[static_cast<size_t>(pi)];
-    if (p.cut.size() < 3 || !v.Meets(p.cut, 0.1)) continue;
-    PathOf(cr, v.Flip(p.cut), true);
+    if (p.cut.size() < 3 || !v.Meets(p.cut, 0.1 + BulgeReach(p))) continue;
+    if (p.cut_bulges.empty()) PathOf(cr, v.Flip(p.cut), true);
+    else RingPath(cr, v, p.cut, p.cut_bulges);
     Stroke(cr, 0.025, 0xff0000);
   }
 }
