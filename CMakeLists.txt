@@ -43,7 +43,7 @@ find_package(CLI11 REQUIRED)
 find_package(hwy REQUIRED)
 # PNG layers are written on zlib alone (image/png_file.cpp).
 find_package(ZLIB REQUIRED)
-# The print PDF is drawn on cairo's PDF surface by libglassgen_pdf.so (pattern/cairo/).
+# The print PDF is drawn on cairo's PDF surface by libglassgen_pdf.so (export/cairo/).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(benchmark QUIET)
 
@@ -66,6 +66,15 @@ target_link_libraries(stitch PRIVATE stitch_common glassgen_image PNG::PNG)  # i
 add_executable(stitch_oiio ${CMAKE_SOURCE_DIR}/generator/tools/stitch_oiio.cpp)
 target_link_libraries(stitch_oiio PRIVATE stitch_common PkgConfig::OIIO)
 add_dependencies(stitch stitch_oiio)
+
+# make install PREFIX=...: glassgen in bin/, the plugins it opens on first
+# use in lib/glassgen/ (util/plugin.cpp looks there, beside ../lib/glassgen
+# of the binary), the POV-Ray library in share/glassgen/pov/ (README: the
+# Library_Path line that lets POV-Ray find it).
+install(TARGETS glassgen RUNTIME DESTINATION bin)
+install(TARGETS glassgen_image_oiio glassgen_pdf_cairo LIBRARY DESTINATION lib/glassgen)
+install(FILES ${CMAKE_SOURCE_DIR}/pov/stainedglass.inc ${CMAKE_SOURCE_DIR}/pov/glass_surfaces.inc
+        DESTINATION share/glassgen/pov)
 
 # Tests (GoogleTest, ctest labels unit/cli/render/cluster): tests/CMakeLists.txt.
 if(GLASSGEN_BUILD_TESTS)

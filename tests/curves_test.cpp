@@ -8,7 +8,7 @@
 #include "curves/lead_curves.h"
 #include "geom/arc.h"
 #include "geom/outline.h"
-#include "pattern/pieces.h"
+#include "design/pieces.h"
 
 namespace glassgen {
 namespace {
@@ -104,7 +104,9 @@ TEST_P(CurvesOnLattice, EveryPieceKeepsItsGlassAndTheInsetIsExact) {
   const PieceSet straight = BuildPieces(Window(400, 600, 50, GetParam()), po);
   for (size_t p = 0; p < set.pieces.size(); ++p) {
     // Slivers may come and go with the bend; real glass stays glass.
-    if (straight.pieces[p].cut_area > 20) EXPECT_FALSE(set.pieces[p].covered) << "piece " << p;
+    if (straight.pieces[p].cut_area > 20) {
+      EXPECT_FALSE(set.pieces[p].covered) << "piece " << p;
+    }
     if (set.pieces[p].covered) continue;
     // Every point of the template lies exactly the inset away from the lead
     // (or farther): sampled, against the cell's arcs.

@@ -18,10 +18,10 @@
 #include "cells/cells.h"
 #include "color/colors.h"
 #include "curves/lead_curves.h"
-#include "pattern/nudge_lattice.h"
-#include "pattern/stage.h"
+#include "design/nudge_lattice.h"
+#include "export/stage.h"
 #include "photo/photo.h"
-#include "pov/inc_writer.h"
+#include "export/inc_writer.h"
 #include "raster/layers.h"
 #include "util/json_writer.h"
 
@@ -38,6 +38,7 @@ struct WindowResults {
   CellColors colors;
   std::optional<LayerSize> image_size;  // with png or inc (NAME.inc's texture needs it)
   std::optional<CameGeometry> came;     // with inc and --came-style geometry
+  std::optional<Layout> came_layout;    // --lines curved: the curves sampled for the came (its cells and vertices)
   std::optional<Pattern> pattern;       // with svg, dxf, bom or --print
   int pages = 0;                        // --print pages written
   std::optional<Photo> photo;           // --photo, read once for sites and colours

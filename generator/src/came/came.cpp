@@ -63,7 +63,8 @@ double Scale(const Layout& layout) { return std::max(layout.outline.width, layou
 
 namespace {
 
-// Triangulates the ring between convex CCW polygons P and I (I inside P) by
+// Triangulates the ring between CCW polygons P and I (I inside P; convex,
+// or with curved lines star-shaped about I's centroid) by
 // merging their vertices in angular order around a point inside I. Each
 // bridge segment joins an outer vertex to an inner one without entering I:
 // the angular choice is checked and the other chain advanced when the new
@@ -169,7 +170,7 @@ void TriangulateRing(const Polygon& P, const Polygon& I, double min_area, std::v
 
 }  // namespace
 
-CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
+CameGeometry BuildCame(const Layout& layout, const CameParams& params, const std::vector<Polygon>* insets) {
   CameGeometry geo;
   const Subdivision& sub = layout.subdivision;
   geo.cells.resize(static_cast<size_t>(sub.cell_count()));
@@ -198,12 +199,17 @@ CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
     const size_t n = P.size();
     std::vector<double> dist(n);
     for (size_t k = 0; k < n; ++k) dist[k] = c.across(static_cast<int>(k)) == kBorder ? border : face / 2;
-    LabeledPolygon in = detail::InsetPerEdge(P, dist);
-    for (const auto& [nrm, off] : band) {
-      if (in.vertices.empty()) break;
-      ClipHalfPlane(in, nrm, off, -1, 0.0);
+    LabeledPolygon in;
+    if (insets) {
+      in.vertices = (*insets)[id];
+    } else {
+      in = detail::InsetPerEdge(P, dist);
+      for (const auto& [nrm, off] : band) {
+        if (in.vertices.empty()) break;
+        ClipHalfPlane(in, nrm, off, -1, 0.0);
+      }
+      MergeShortEdges(in, eps);
     }
-    MergeShortEdges(in, eps);
     if (in.vertices.size() < 3 || SignedArea(in.vertices) <= min_area) {
       // All lead: a flat fan at ridge height from the centroid.
       Vec2 ctr = Centroid(P);
@@ -336,23 +342,18 @@ std::string Fmt(double v) {
 
 }  // namespace
 
-std::string CameJson(const CameOptions& o, const CameGeometry* geo) {
+void WriteCameJson(const CameOptions& o, const CameGeometry* geo, JsonWriter& w) {
   // The dimensions whatever --formats asks; the model's figures (facets,
   // areas) only when NAME.inc has the model.
   const CameParams& p = o.params;
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "{\"style\": \"%s\", \"repr\": \"%s\", \"face\": %.17g, \"heart\": %.17g, \"border\": %.17g, "
-                "\"depth\": %.17g",
-                o.style.c_str(), ToString(o.repr).c_str(), p.face, o.heart, p.border, p.depth);
-  std::string json = buf;
-  if (o.foil) json += ", \"joining\": \"foil\"";  // only then: lead runs keep their bytes
+  w.Raw("{").Key("style", false).String(o.style).Key("repr").String(ToString(o.repr));
+  w.Key("face").Number(p.face).Key("heart").Number(o.heart).Key("border").Number(p.border).Key("depth").Number(p.depth);
+  if (o.foil) w.Key("joining").String("foil");
   if (geo) {
-    std::snprintf(buf, sizeof buf, ", \"facets\": %zu, \"lead_area\": %.17g, \"glass_area\": %.17g", geo->facet_count,
-                  geo->lead_area, geo->glass_area);
-    json += buf;
+    w.Key("facets").Int(static_cast<int64_t>(geo->facet_count));
+    w.Key("lead_area").Number(geo->lead_area).Key("glass_area").Number(geo->glass_area);
   }
-  return json + "}";
+  w.Raw("}");
 }
 
 std::string CameInc(const std::string& n, const CameOptions& o, const std::string& object) {

@@ -169,3 +169,82 @@ CurveStats CurveLayout(Layout& layout, const CurveOptions& o, const std::vector<
 }
 
 }  // namespace glassgen
+
+namespace glassgen {
+
+namespace {
+
+// Points of one arc chain strictly between its ends, chord error <= tol.
+Polygon InteriorSamples(const std::vector<Arc>& arcs, double tol) {
+  Polygon pts;
+  for (size_t i = 0; i < arcs.size(); ++i) SampleArc(arcs[i], tol, pts);
+  pts.pop_back();  // the chain's end vertex
+  return pts;
+}
+
+}  // namespace
+
+Layout SampleCurves(const Layout& layout, double tol, double face, double border, std::vector<Polygon>* insets) {
+  const Subdivision& s = layout.subdivision;
+  Layout out;
+  out.outline = layout.outline, out.lattice = layout.lattice, out.sites = layout.sites;
+  Subdivision& t = out.subdivision;
+  t.vertices = s.vertices, t.sites = s.sites, t.index = s.index;
+  // Each curve's samples once, as new vertices in curve order.
+  std::vector<int32_t> first(static_cast<size_t>(s.curve_count()) + 1, 0);
+  std::vector<Arc> arcs;
+  for (int k = 0; k < s.curve_count(); ++k) {
+    const int h = s.curve_owner[static_cast<size_t>(k)];
+    const int cell = static_cast<int>(std::upper_bound(s.ring_begin.begin(), s.ring_begin.end(), h) - s.ring_begin.begin()) - 1;
+    arcs.clear();
+    s.cell(cell).EdgeArcs(h - s.ring_begin[static_cast<size_t>(cell)], arcs);
+    first[static_cast<size_t>(k)] = static_cast<int32_t>(t.vertices.size());
+    for (Vec2 p : InteriorSamples(arcs, tol)) t.vertices.push_back(p);
+  }
+  first.back() = static_cast<int32_t>(t.vertices.size());
+  // Rings with the samples in; the pieces of one edge keep its neighbour, and
+  // piece i of a half-edge is the twin of piece (count - 1 - i) of its twin.
+  std::vector<int32_t> piece_start(s.ring.size());  // first new half-edge of each old one
+  for (CellView c : s.cells()) {
+    for (int k = 0; k < c.size(); ++k) {
+      const int h = c.half_edge(k);
+      piece_start[static_cast<size_t>(h)] = static_cast<int32_t>(t.ring.size());
+      t.ring.push_back(c.vertex_id(k));
+      t.across.push_back(c.across(k));
+      const int id = s.curved() ? s.edge_curve[static_cast<size_t>(h)] : -1;
+      if (id < 0) continue;
+      const int32_t a = first[static_cast<size_t>(id)], b = first[static_cast<size_t>(id) + 1];
+      const bool forward = s.curve_owner[static_cast<size_t>(id)] == h;
+      for (int32_t q = 0; q < b - a; ++q) {
+        t.ring.push_back(forward ? a + q : b - 1 - q);
+        t.across.push_back(c.across(k));
+      }
+    }
+    t.ring_begin.push_back(static_cast<int32_t>(t.ring.size()));
+  }
+  t.twin.assign(t.ring.size(), -1);
+  for (CellView c : s.cells())
+    for (int k = 0; k < c.size(); ++k) {
+      const int h = c.half_edge(k), tw = c.twin(k);
+      if (tw < 0) continue;
+      const int id = s.curved() ? s.edge_curve[static_cast<size_t>(h)] : -1;
+      const int32_t count = id < 0 ? 1 : 1 + first[static_cast<size_t>(id) + 1] - first[static_cast<size_t>(id)];
+      for (int32_t i = 0; i < count; ++i)
+        t.twin[static_cast<size_t>(piece_start[static_cast<size_t>(h)] + i)] = piece_start[static_cast<size_t>(tw)] + count - 1 - i;
+    }
+  t.areas = CurvedAreas(s);
+  insets->assign(static_cast<size_t>(s.cell_count()), {});
+  for (CellView c : s.cells()) {
+    std::vector<double> dist;
+    for (int k = 0; k < c.size(); ++k) {
+      arcs.clear();
+      c.EdgeArcs(k, arcs);
+      dist.insert(dist.end(), arcs.size(), c.across(k) == kBorder ? border : face / 2);
+    }
+    const ArcRing glass = InsetRing(c.Ring(), dist, border > 0 ? layout.outline.polygon : Polygon{}, border);
+    if (glass.size() >= 3) (*insets)[static_cast<size_t>(c.id())] = SampleRing(glass, tol);
+  }
+  return out;
+}
+
+}  // namespace glassgen

@@ -50,3 +50,17 @@ struct CurveStats {
 CurveStats CurveLayout(Layout& layout, const CurveOptions& options, const std::vector<double>& keep = {});
 
 }  // namespace glassgen
+
+namespace glassgen {
+
+// The curved layout as straight lines for the came geometry: every curve
+// sampled into a polyline whose chords stray at most `tol` mm from it
+// (NAME.inc models only what the scene shows: tol from --max-screen-px),
+// each sample point a vertex shared by both cells beside it (so the came of
+// neighbours meets at the same points, watertight). Cells keep their ids;
+// the result has no curves. `insets` gets each cell's glass: its ring of
+// arcs inset exactly by face / 2 at shared edges and `border` along the
+// outline, sampled alike (empty: all lead).
+Layout SampleCurves(const Layout& layout, double tol, double face, double border, std::vector<Polygon>* insets);
+
+}  // namespace glassgen

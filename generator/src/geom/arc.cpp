@@ -310,24 +310,39 @@ ArcRing InsetRing(const ArcRing& ring, const std::vector<double>& dist, const Po
 
 namespace {
 
-// Fractions in (0, 1) where arc crosses the line Dot(n, x) = c, increasing.
-std::vector<double> LineCrossings(const Arc& arc, Vec2 n, double c) {
-  std::vector<double> ts;
+// Fractions in (0, 1) where arc crosses the line Dot(n, x) = c, increasing
+// (at most two: no allocation, this runs per texel row).
+struct Crossed {
+  int n = 0;
+  double t[2];
+};
+Crossed LineCrossings(const Arc& arc, Vec2 n, double c) {
+  Crossed out;
   if (arc.bulge == 0) {
     const double fa = Dot(n, arc.a) - c, fb = Dot(n, arc.b) - c;
-    if ((fa < 0 && fb > 0) || (fa > 0 && fb < 0)) ts.push_back(fa / (fa - fb));
-    return ts;
+    if ((fa < 0 && fb > 0) || (fa > 0 && fb < 0)) out.t[out.n++] = fa / (fa - fb);
+    return out;
   }
   const Vec2 centre = ArcCenter(arc);
   const double r = ArcRadius(arc), kappa = (c - Dot(n, centre)) / r;
-  if (!(std::fabs(kappa) < 1)) return ts;
+  if (!(std::fabs(kappa) < 1)) return out;
   const double psi = std::atan2(n.y, n.x), off = std::acos(kappa);
   for (double phi : {psi + off, psi - off}) {
     const double t = FractionAt(arc, centre, {std::cos(phi), std::sin(phi)});
-    if (t > 0 && t < 1) ts.push_back(t);
+    if (t > 0 && t < 1) out.t[out.n++] = t;
   }
-  std::sort(ts.begin(), ts.end());
-  return ts;
+  if (out.n == 2 && out.t[1] < out.t[0]) std::swap(out.t[0], out.t[1]);
+  return out;
+}
+
+// Cheap bounds on Dot(n, x) over the arc: its ends, widened by its sagitta
+// (the arc lies within that of its chord).
+struct Span {
+  double lo, hi;
+};
+Span CheapSpan(const Arc& arc, Vec2 n) {
+  const double pa = Dot(n, arc.a), pb = Dot(n, arc.b), pad = ArcSagitta(arc);
+  return {std::min(pa, pb) - pad, std::max(pa, pb) + pad};
 }
 
 // Largest Dot(n, x) over the arc.
@@ -345,12 +360,22 @@ double Reach(const Arc& arc, Vec2 n) {
 // order (first: the stretch starts at arc.a).
 template <typename Emit>
 void InsideParts(const Arc& arc, Vec2 n, double c, Emit&& emit) {
-  std::vector<double> ts = LineCrossings(arc, n, c);
-  ts.insert(ts.begin(), 0.0);
-  ts.push_back(1.0);
+  const Span span = CheapSpan(arc, n);
+  if (span.hi <= c) return emit(arc, true);
+  if (span.lo > c) return;
+  const Crossed x = LineCrossings(arc, n, c);
+  if (x.n == 0) {  // wholly on one side: the arc itself, bit for bit
+    if (Dot(n, ArcPoint(arc, 0.5)) <= c) emit(arc, true);
+    return;
+  }
+  double ts[4] = {0, 0, 0, 0};
+  int m = 0;
+  ts[m++] = 0;
+  for (int i = 0; i < x.n; ++i) ts[m++] = x.t[i];
+  ts[m++] = 1;
   const double sweep = ArcSweep(arc.bulge);
   Vec2 start = arc.a;
-  for (size_t i = 0; i + 1 < ts.size(); ++i) {
+  for (int i = 0; i + 1 < m; ++i) {
     const Vec2 end = ts[i + 1] >= 1 ? arc.b : ArcPoint(arc, ts[i + 1]);
     if (Dot(n, ArcPoint(arc, 0.5 * (ts[i] + ts[i + 1]))) <= c)
       emit(Arc{start, end, arc.bulge == 0 ? 0 : std::tan(sweep * (ts[i + 1] - ts[i]) / 4)}, i == 0);
@@ -369,7 +394,10 @@ ArcRing ClipRingHalfPlane(const ArcRing& ring, Vec2 n, double c) {
   for (Vec2 p : ring.points) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y)});
   c += 1e-9 * scale;
   bool inside = true;
-  for (size_t k = 0; k < m && inside; ++k) inside = Reach(ring.arc(k), n) <= c;
+  for (size_t k = 0; k < m && inside; ++k) {
+    const Arc arc = ring.arc(k);
+    inside = CheapSpan(arc, n).hi <= c || Reach(arc, n) <= c;
+  }
   if (inside) return ring;
   // The arcs' inside stretches in order; a gap between two of them is closed
   // by a chord along the line.
@@ -398,6 +426,28 @@ ArcRing ClipRingHalfPlane(const ArcRing& ring, Vec2 n, double c) {
   return out;
 }
 
+double RingAreaInHalfPlane(const ArcRing& ring, Vec2 n, double c) {
+  // The clipped ring is its inside parts joined by chords along the line;
+  // a chord p -> q on the line adds Cross(p, q) / 2 = c (t.q - t.p) / 2 with
+  // t = Left(n) (Cross(n, t) = 1).
+  double scale = 1;
+  for (Vec2 p : ring.points) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y)});
+  c += 1e-9 * scale;  // as ClipRingHalfPlane
+  const Vec2 t = Left(n);
+  double area = 0;
+  bool any = false;
+  Vec2 first{}, last{};
+  for (size_t k = 0; k < ring.size(); ++k)
+    InsideParts(ring.arc(k), n, c, [&](const Arc& part, bool) {
+      if (!any) first = part.a, any = true;
+      else if (!(part.a == last)) area += 0.5 * c * (Dot(t, part.a) - Dot(t, last));
+      area += 0.5 * Cross(part.a, part.b) + ArcSegmentArea(part);
+      last = part.b;
+    });
+  if (any && !(first == last)) area += 0.5 * c * (Dot(t, first) - Dot(t, last));
+  return area;
+}
+
 bool ClipArcsConvex(std::vector<Arc>& path, const Polygon& convex) {
   const size_t m = convex.size();
   for (size_t k = 0; k < m && !path.empty(); ++k) {
@@ -416,6 +466,51 @@ bool ClipArcsConvex(std::vector<Arc>& path, const Polygon& convex) {
     path = std::move(kept);
   }
   return !path.empty();
+}
+
+namespace {
+
+// Fractions of the arc where its tangent runs along direction `axis`'s
+// normal (its extremes along `axis`), in (0, 1), increasing.
+std::vector<double> Extremes(const Arc& arc, Vec2 axis) {
+  std::vector<double> ts;
+  if (arc.bulge == 0) return ts;
+  const Vec2 c = ArcCenter(arc);
+  for (Vec2 d : {axis, -1.0 * axis}) {
+    const double t = FractionAt(arc, c, d);
+    if (t > 0 && t < 1) ts.push_back(t);
+  }
+  std::sort(ts.begin(), ts.end());
+  return ts;
+}
+
+}  // namespace
+
+void ArcCrossingsAtY(const Arc& arc, double y, std::vector<double>& xs) {
+  std::vector<double> ts = Extremes(arc, {0, 1});
+  ts.insert(ts.begin(), 0.0);
+  ts.push_back(1.0);
+  const Vec2 c = arc.bulge == 0 ? Vec2{} : ArcCenter(arc);
+  const double r = arc.bulge == 0 ? 0 : ArcRadius(arc);
+  for (size_t i = 0; i + 1 < ts.size(); ++i) {
+    const Vec2 p = ArcPoint(arc, ts[i]), q = ArcPoint(arc, ts[i + 1]);
+    if (!((p.y <= y && y < q.y) || (q.y <= y && y < p.y))) continue;
+    if (arc.bulge == 0) {
+      xs.push_back(p.x + (y - p.y) / (q.y - p.y) * (q.x - p.x));
+      continue;
+    }
+    // The monotone stretch lies on one side of the centre: its middle's.
+    const double h = std::sqrt(std::max(0.0, r * r - (y - c.y) * (y - c.y)));
+    xs.push_back(ArcPoint(arc, 0.5 * (ts[i] + ts[i + 1])).x < c.x ? c.x - h : c.x + h);
+  }
+}
+
+void ArcXRange(const Arc& arc, double* x0, double* x1) {
+  *x0 = std::min(arc.a.x, arc.b.x), *x1 = std::max(arc.a.x, arc.b.x);
+  for (double t : Extremes(arc, {1, 0})) {
+    const double x = ArcPoint(arc, t).x;
+    *x0 = std::min(*x0, x), *x1 = std::max(*x1, x);
+  }
 }
 
 bool RingIsSimple(const ArcRing& ring) {

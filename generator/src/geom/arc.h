@@ -96,6 +96,17 @@ ArcRing ClipRingHalfPlane(const ArcRing& ring, Vec2 n, double c);
 // (the path is taken to cross its boundary at most twice); false when none is.
 bool ClipArcsConvex(std::vector<Arc>& path, const Polygon& convex);
 
+// The x of every crossing of the line y = Y by the arc, the half-open rule
+// of scanline fill (a y-monotone stretch counts where min y <= Y < max y),
+// so a ring's crossings pair up into its inside spans.
+void ArcCrossingsAtY(const Arc& arc, double y, std::vector<double>& xs);
+// The arc's x extent.
+void ArcXRange(const Arc& arc, double* x0, double* x1);
+
+// Area of the ring's part in the half-plane Dot(n, x) <= c (n a unit
+// vector): ClipRingHalfPlane's area without building the ring.
+double RingAreaInHalfPlane(const ArcRing& ring, Vec2 n, double c);
+
 // Whether the ring is simple: no two of its arcs meet but neighbours at
 // their common point.
 bool RingIsSimple(const ArcRing& ring);
