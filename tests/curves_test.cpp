@@ -9,6 +9,7 @@
 #include "geom/arc.h"
 #include "geom/outline.h"
 #include "design/pieces.h"
+#include "raster/layers.h"
 
 namespace glassgen {
 namespace {
@@ -120,6 +121,63 @@ TEST_P(CurvesOnLattice, EveryPieceKeepsItsGlassAndTheInsetIsExact) {
       EXPECT_GE(d, 0.8 - 1e-6) << "piece " << p;
     }
   }
+}
+
+// The lead layer along curves: the same width everywhere (measured across
+// each arc's middle, where no other line is near), cv <= 0.01 as the
+// straight lead's.
+TEST(CurvedLayers, LeadWidthEvenAlongCurves) {
+  Layout layout = Window(400, 300, 50, 0.8, 3);
+  CurveLayout(layout, {1.0, 30, 15});
+  LayerOptions o;
+  o.came = 6.35;
+  const LayerSize size = ChooseLayerSize(400, 300, 4, 0, 1e4);
+  const Layers L = RasterizeLayers(layout, {}, {}, size, o, LayerMask{false});
+  const double sx = 400.0 / L.width, sy = 300.0 / L.height;
+  auto lead_at = [&](Vec2 p) {  // bilinear
+    const double fc = p.x / sx - 0.5, fr = (300 - p.y) / sy - 0.5;
+    const int c = static_cast<int>(std::floor(fc)), r = static_cast<int>(std::floor(fr));
+    const double tx = fc - c, ty = fr - r;
+    auto at = [&](int cc, int rr) {
+      cc = std::clamp(cc, 0, L.width - 1), rr = std::clamp(rr, 0, L.height - 1);
+      return static_cast<double>(L.lead[static_cast<size_t>(rr) * L.width + cc]);
+    };
+    return (1 - ty) * ((1 - tx) * at(c, r) + tx * at(c + 1, r)) + ty * ((1 - tx) * at(c, r + 1) + tx * at(c + 1, r + 1));
+  };
+  auto half = [&](Vec2 q, Vec2 n) {
+    for (double s = 0; s < 3 * o.came; s += 0.002)
+      if (lead_at(q + s * n) < 0.5) return s;
+    return 1e9;
+  };
+  const Subdivision& sub = layout.subdivision;
+  std::vector<Arc> all, arcs;
+  for (CellView c : sub.cells())
+    for (int k = 0; k < c.size(); ++k) c.EdgeArcs(k, all);
+  std::vector<double> widths;
+  for (int k = 0; k < sub.curve_count(); ++k) {
+    const int h = sub.curve_owner[static_cast<size_t>(k)];
+    const int cell = static_cast<int>(std::upper_bound(sub.ring_begin.begin(), sub.ring_begin.end(), h) - sub.ring_begin.begin()) - 1;
+    arcs.clear();
+    sub.cell(cell).EdgeArcs(h - sub.ring_begin[static_cast<size_t>(cell)], arcs);
+    for (const Arc& a : arcs) {
+      const Vec2 q = ArcPoint(a, 0.5), t = ArcTangent(a, 0.5), n{-t.y, t.x};
+      if (q.x < 25 || q.y < 25 || q.x > 375 || q.y > 275) continue;  // clear of the border came
+      bool alone = true;  // no other line within reach of the measurement
+      for (const Arc& b : all)
+        if (!(b.a == a.a && b.b == a.b) && !(b.a == a.b && b.b == a.a) &&
+            std::min(ArcDistance(b, q + (0.5 * o.came) * n), ArcDistance(b, q - (0.5 * o.came) * n)) < o.came / 2 + 3 * sx)
+          alone = false;
+      if (alone) widths.push_back(half(q, n) + half(q, -1.0 * n));
+    }
+  }
+  ASSERT_GT(widths.size(), 40u);
+  double mean = 0, var = 0;
+  for (double w : widths) mean += w / widths.size();
+  for (double w : widths) var += (w - mean) * (w - mean) / widths.size();
+  const double cv = std::sqrt(var) / mean;
+  std::printf("curved lead width: %zu samples, mean %.4f mm (came %.2f), cv %.5f\n", widths.size(), mean, o.came, cv);
+  EXPECT_NEAR(mean, o.came, 0.02);
+  EXPECT_LE(cv, 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Jitter, CurvesOnLattice, ::testing::Values(0.0, 0.5, 1.0),

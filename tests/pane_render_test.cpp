@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "came/came.h"
+#include "curves/lead_curves.h"
 #include "layout_json/layout_json.h"
 
 namespace glassgen {
@@ -71,13 +72,24 @@ class Classifier {
   Kind At(Vec2 p, int* cell = nullptr) const {
     if (p.x < 0 || p.y < 0 || p.x > layout_.outline.width || p.y > layout_.outline.height) return Outside;
     for (int id : bins_[static_cast<size_t>(Bin(p.y, layout_.outline.height) * kBins + Bin(p.x, layout_.outline.width))]) {
-      if (!ContainsConvex(layout_.subdivision.cell(static_cast<int>(static_cast<size_t>(id))).polygon(), p, 0)) continue;
+      if (!Contains(layout_.subdivision.cell(static_cast<int>(static_cast<size_t>(id))).polygon(), p)) continue;
       if (cell) *cell = id;
       const Polygon& inset = geo_.cells[static_cast<size_t>(id)].inset;
-      return !inset.empty() && ContainsConvex(inset, p, 0) ? Glass : Lead;
+      return !inset.empty() && Contains(inset, p) ? Glass : Lead;
     }
     return Outside;
   }
+  // Convex cells as before; sampled curved cells (not convex) by crossings.
+  bool Contains(const Polygon& poly, Vec2 p) const {
+    if (!curved_) return ContainsConvex(poly, p, 0);
+    bool in = false;
+    for (size_t k = 0, j = poly.size() - 1; k < poly.size(); j = k++)
+      if ((poly[k].y > p.y) != (poly[j].y > p.y) &&
+          p.x < (poly[j].x - poly[k].x) * (p.y - poly[k].y) / (poly[j].y - poly[k].y) + poly[k].x)
+        in = !in;
+    return in;
+  }
+  bool curved_ = false;
   // Kind of p if every point within r of it (9 probes) has that kind, else Outside.
   Kind Solid(Vec2 p, double r) const {
     Kind k = At(p);
@@ -174,8 +186,16 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   EXPECT_LT(mean, 0.95);
   EXPECT_GT(sd, 0.1);
 
-  CameGeometry geo = BuildCame(r.layout, r.came);
-  Classifier cls(r.layout, geo);
+  // --lines curved: the came is built on the curves sampled as NAME.inc's
+  // are (a quarter pixel at 2 texels a pixel), its glass the arcs' inset.
+  const bool curved = r.layout.subdivision.curved();
+  std::vector<Polygon> insets;
+  const Layout sampled = curved ? SampleCurves(r.layout, 0.25, r.came.face, std::max(r.came.border, r.came.face / 2), &insets)
+                                : Layout{};
+  const Layout& lay = curved ? sampled : r.layout;
+  CameGeometry geo = curved ? BuildCame(sampled, r.came, &insets) : BuildCame(r.layout, r.came);
+  Classifier cls(lay, geo);
+  cls.curved_ = curved;
   auto pixel_of = [&](Vec2 p, int& x, int& y) {
     x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(kH - p.y));
     return x >= 0 && y >= 0 && x < r.img.w && y < r.img.h;
@@ -241,7 +261,7 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   EXPECT_EQ(dark_glass, 0) << "glass pixels not showing the glass (came over them?):" << first_leak;
   // Along edges: every edge midpoint is lead-dark.
   long edges = 0;
-  for (CellView c : r.layout.subdivision.cells())
+  for (CellView c : lay.subdivision.cells())
     for (size_t k = 0; k < c.polygon().size(); ++k) {
       Vec2 m = 0.5 * (c.polygon()[k] + c.polygon()[(k + 1) % c.polygon().size()]);
       int x, y;
@@ -259,7 +279,7 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   // (the glass look's clear patches): residual of the best mix < 0.1.
   // Without image layers: the known filter colour of the test texture.
   int checked = 0;
-  for (size_t id = 0; id < r.layout.subdivision.sites.size(); ++id) {
+  for (size_t id = 0; id < lay.subdivision.sites.size(); ++id) {
     const Polygon& inset = geo.cells[id].inset;
     if (inset.empty()) continue;
     Vec2 c = Centroid(inset);
@@ -298,6 +318,14 @@ TEST(PaneRender, BacklitOrthographicFoilSolderBead) {
   Rendered r = RenderWindow("foil", "--joining foil --came-repr mesh2", {kSolderBeadWidth, kBorder, kSolderBeadDepth});
   ASSERT_TRUE(r.json.contains("came"));
   EXPECT_EQ(r.json["came"]["joining"], "foil");
+  CheckPicture(r, true);
+}
+
+// Curved lead lines: the came swept along every curve seals the window as
+// the straight came does (no light where the lead is), the glass shows up to it.
+TEST(PaneRender, BacklitOrthographicCurvedLines) {
+  Rendered r = RenderWindow("curved", "--lines curved --curve 1 --came-repr mesh2");
+  ASSERT_TRUE(r.layout.subdivision.curved());
   CheckPicture(r, true);
 }
 

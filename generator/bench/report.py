@@ -502,6 +502,13 @@ def section_nudge(H):
     return nudge_bench.section(ARGS, H, ctx)
 
 
+def section_curves(H):
+    import curves_bench  # generator/bench/curves_bench.py
+    ctx = {"timed": timed, "run": run, "last_cpu": LAST_CPU, "build": ARGS.build, "root": ARGS.root, "say": say,
+           "table": table}
+    return curves_bench.section(ARGS, H, ctx)
+
+
 def section_render(H):
     try:
         import render_bench  # generator/bench/render_bench.py
@@ -527,7 +534,7 @@ def main():
     sections = []
     skip = set(os.environ.get("BENCH_SKIP", "").replace(",", " ").split())
     for fn in (section_anchor, section_cells, section_scaling, section_render, section_others, section_crackle,
-               section_photo, section_nudge):
+               section_photo, section_nudge, section_curves):
         only = os.environ.get("BENCH_ONLY", "").replace(",", " ").split()
         if fn.__name__.replace("section_", "") in skip or (only and fn.__name__.replace("section_", "") not in only):
             sections.append("## %s\n\nnot measured: skipped (BENCH_SKIP / BENCH_ONLY)\n\n"

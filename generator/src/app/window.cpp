@@ -261,8 +261,9 @@ void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::
   // Model only what is written: the came geometry goes into NAME.inc alone.
   if (o.came.geometry && o.Wants("inc")) {
     if (r.layout.subdivision.curved()) {
-      // Sampled as finely as the screen needs: a quarter pixel at --max-screen-px.
-      const double px_mm = std::max(r.layout.outline.width, r.layout.outline.height) / o.images.max_screen_px;
+      // Sampled as finely as the screen needs: a quarter of a screen pixel,
+      // which the image layers give 2 texels (--max-screen-px, --px-per-mm).
+      const double px_mm = 2 / r.image_size->px_per_mm;
       std::vector<Polygon> insets;
       r.came_layout = SampleCurves(r.layout, 0.25 * px_mm, o.came.params.face,
                                    std::max(o.came.params.border, 0.5 * o.came.params.face), &insets);
