@@ -329,6 +329,62 @@ TEST(PaneRender, BacklitOrthographicCurvedLines) {
   CheckPicture(r, true);
 }
 
+// ... and the render can see a hole: with the came faces at one curve's
+// joint replaced by copies of face 0 (the mesh keeps its size), light
+// comes through where the lead was.
+TEST(PaneRender, CurvedCameWithFacesRemovedLeaks) {
+  Rendered r = RenderWindow("curved_hole", "--lines curved --curve 1 --came-repr mesh2");
+  ASSERT_EQ(r.code, 0) << r.log;
+  // A point on an interior curve's middle, inside the window away from the border came.
+  const Subdivision& sub = r.layout.subdivision;
+  Vec2 hole{-1, -1};
+  for (int k = 0; k < sub.curve_count() && hole.x < 0; ++k) {
+    const int h = sub.curve_owner[static_cast<size_t>(k)];
+    const int cell = static_cast<int>(std::upper_bound(sub.ring_begin.begin(), sub.ring_begin.end(), h) - sub.ring_begin.begin()) - 1;
+    std::vector<Arc> arcs;
+    sub.cell(cell).EdgeArcs(h - sub.ring_begin[static_cast<size_t>(cell)], arcs);
+    const Vec2 p = arcs.front().b;  // the biarc's joint
+    if (p.x > 60 && p.x < kW - 60 && p.y > 60 && p.y < kH - 60 && Length(arcs.front().a - arcs.back().b) > 30) hole = p;
+  }
+  ASSERT_GT(hole.x, 0);
+  // Rewrite Tp_came.inc: the faces at the joint's ridge vertex (front and back) become face 0.
+  const std::string path = r.dir + "/Tp_came.inc";
+  std::stringstream in(Slurp(path));
+  std::string line, out, section;
+  std::vector<Vec2> verts;
+  std::string face0;
+  int replaced = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("#declare ", 0) == 0) section = line.substr(9, line.find(' ', 9) - 9), face0.clear();
+    if (section == "Tp_Came_Vertices" && line[0] == '<') {
+      double x, y, z;
+      if (std::sscanf(line.c_str(), "<%lf,%lf,%lf>", &x, &y, &z) == 3) verts.push_back({x, y});
+    } else if ((section == "Tp_Came_Faces" || section == "Tp_Came_Face_Normals") && line[0] == '<') {
+      long a, b, c;
+      if (section == "Tp_Came_Faces" && std::sscanf(line.c_str(), "<%ld,%ld,%ld>", &a, &b, &c) == 3) {
+        if (face0.empty()) face0 = line;
+        bool near = false;
+        for (long v : {a, b, c}) near = near || Length(verts[static_cast<size_t>(v)] - hole) < 0.01;
+        if (near) line = face0, ++replaced;
+      }
+    }
+    out += line + "\n";
+  }
+  ASSERT_GT(replaced, 0);
+  glassgen_test::WriteFile(path, out);
+  auto p = Shell("cd " + r.dir + " && povray +Itest.pov +Ohole.png -A -D +WT2 +FN +W" + std::to_string(static_cast<int>(kW)) +
+                 " +H" + std::to_string(static_cast<int>(kH)) + " +L" GLASSGEN_SOURCE_DIR "/pov +L/usr/share/povray-3.7/include");
+  ASSERT_EQ(p.code, 0) << p.out;
+  const Image img = Linearized(ReadImage(r.dir + "/hole.png"));
+  float brightest = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      const int x = static_cast<int>(hole.x) + dx, y = static_cast<int>(kH - hole.y) + dy;
+      brightest = std::max({brightest, img.At(x, y, 0), img.At(x, y, 1), img.At(x, y, 2)});
+    }
+  EXPECT_GT(brightest, 0.3) << "no light through the removed came at (" << hole.x << ", " << hole.y << ")";
+}
+
 TEST(PaneRender, BacklitOrthographicPrism) {
   Rendered r = RenderWindow("prism", "--came-repr prism");
   CheckPicture(r, false);
