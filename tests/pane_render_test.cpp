@@ -371,18 +371,28 @@ TEST(PaneRender, CurvedCameWithFacesRemovedLeaks) {
     out += line + "\n";
   }
   ASSERT_GT(replaced, 0);
+  // The came alone against the backlight (Tp's glass paints the lead layer
+  // too): dark at the joint while whole, light through it once holed.
+  std::string pov = Slurp(r.dir + "/test.pov");
+  pov.replace(pov.find("object { Tp }"), 13, "object { Tp_Came }");
+  glassgen_test::WriteFile(r.dir + "/came.pov", pov);
+  auto brightest_at_hole = [&](const std::string& png) {
+    auto p = Shell("cd " + r.dir + " && povray +Icame.pov +O" + png + " -A -D +WT2 +FN +W" +
+                   std::to_string(static_cast<int>(kW)) + " +H" + std::to_string(static_cast<int>(kH)) +
+                   " +L" GLASSGEN_SOURCE_DIR "/pov +L/usr/share/povray-3.7/include");
+    EXPECT_EQ(p.code, 0) << p.out;
+    const Image img = Linearized(ReadImage(r.dir + "/" + png));
+    float brightest = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = static_cast<int>(hole.x) + dx, y = static_cast<int>(kH - hole.y) + dy;
+        brightest = std::max({brightest, img.At(x, y, 0), img.At(x, y, 1), img.At(x, y, 2)});
+      }
+    return brightest;
+  };
+  EXPECT_LT(brightest_at_hole("whole.png"), 0.06) << "light through the whole came at the joint";
   glassgen_test::WriteFile(path, out);
-  auto p = Shell("cd " + r.dir + " && povray +Itest.pov +Ohole.png -A -D +WT2 +FN +W" + std::to_string(static_cast<int>(kW)) +
-                 " +H" + std::to_string(static_cast<int>(kH)) + " +L" GLASSGEN_SOURCE_DIR "/pov +L/usr/share/povray-3.7/include");
-  ASSERT_EQ(p.code, 0) << p.out;
-  const Image img = Linearized(ReadImage(r.dir + "/hole.png"));
-  float brightest = 0;
-  for (int dy = -2; dy <= 2; ++dy)
-    for (int dx = -2; dx <= 2; ++dx) {
-      const int x = static_cast<int>(hole.x) + dx, y = static_cast<int>(kH - hole.y) + dy;
-      brightest = std::max({brightest, img.At(x, y, 0), img.At(x, y, 1), img.At(x, y, 2)});
-    }
-  EXPECT_GT(brightest, 0.3) << "no light through the removed came at (" << hole.x << ", " << hole.y << ")";
+  EXPECT_GT(brightest_at_hole("hole.png"), 0.3) << "no light through the removed came at (" << hole.x << ", " << hole.y << ")";
 }
 
 TEST(PaneRender, BacklitOrthographicPrism) {
