@@ -17,6 +17,7 @@
 #include "color/colors.h"
 #include "geom/outline.h"
 #include "export/stage.h"
+#include "glass/glass.h"
 #include "photo/photo.h"
 #include "raster/layers.h"
 
@@ -62,6 +63,7 @@ struct WindowOptions {
   CameOptions came;
   PatternOptions pattern;
   PhotoOptions photo;
+  GlassOptions glass;
   bool Wants(const std::string& format) const { return core.formats.count(format) > 0; }
 };
 
@@ -91,14 +93,18 @@ struct RawCame {
 };
 struct RawPattern {
   std::string min_piece = "200", min_width = "12", min_angle = "30", min_edge = "auto", min_inside_radius = "15";
-  std::string fix_small = "auto", print, waste = "0.25";
+  std::string fix_small = "auto", print, waste = "0.25", price_per_piece = "0", cut_spacing = "3";
   std::string dxf_version = "2000", dxf_layers = "cut";
 };
 struct RawPhoto {
   std::string photo, sites = "grid", pieces, fit = "cover", focus = "0.5,0.5";
 };
+struct RawGlass {
+  std::string catalog, grain = "auto";
+};
 struct RawWindowOptions {
   RawCore core;
+  RawGlass glass;
   RawColor color;
   RawImages images;
   RawCame came;
@@ -136,6 +142,8 @@ ImageOptions ParseImageOptions(const RawImages& raw, const CoreOptions& core);
 CameOptions ParseCameOptions(const RawCame& raw, const CoreOptions& core);
 PatternOptions ParsePatternOptions(const RawPattern& raw, const CoreOptions& core);
 PhotoOptions ParsePhotoOptions(const RawPhoto& raw, const CoreOptions& core);
+// --catalog (read here: its errors name the file and line) and --grain.
+GlassOptions ParseGlassOptions(const RawGlass& raw);
 
 // Worker threads for --threads N (0: every core).
 int ThreadCount(const CoreOptions& core);

@@ -1,7 +1,7 @@
 // `glassgen window`: the pipeline over one WindowOptions, in the order the
 // data needs:
 //
-//   cells -> colours -> image layers, came geometry, pieces -> files
+//   cells -> colours -> glass -> image layers, came geometry, pieces -> files
 //
 // Each stage is a plain call with typed inputs and outputs (WindowResults);
 // each file is written by a function of those results (window_writers.cpp).
@@ -20,6 +20,7 @@
 #include "curves/lead_curves.h"
 #include "design/nudge_lattice.h"
 #include "export/stage.h"
+#include "glass/glass.h"
 #include "photo/photo.h"
 #include "export/inc_writer.h"
 #include "raster/layers.h"
@@ -36,6 +37,7 @@ struct WindowResults {
   std::optional<CurveStats> curves;     // --lines curved
   std::vector<int> under_came;          // interior pieces the came face covers entirely
   CellColors colors;
+  WindowGlass glass;                    // each cell's glass and grain
   std::optional<LayerSize> image_size;  // with png or inc (NAME.inc's texture needs it)
   std::optional<CameGeometry> came;     // with inc and --came-style geometry
   std::optional<Layout> came_layout;    // --lines curved: the curves sampled for the came (its cells and vertices)

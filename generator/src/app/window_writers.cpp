@@ -1,9 +1,11 @@
 // The window's files and summary as functions of the stages' results
 // (window.h): NAME.json, NAME.inc, the cutting-pattern files.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "app/window.h"
+#include "export/glass_sections.h"
 #include "layout_json/layout_json.h"
 #include "util/json_writer.h"
 #include "util/output_set.h"
@@ -32,6 +34,7 @@ void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter&
   if (o.Wants("png"))
     extras.top_level.push_back({"images", [&](JsonWriter& w) { WriteImagesJson(n, *r.image_size, w); }});
   extras.top_level.push_back({"came", [&](JsonWriter& w) { WriteCameJson(o.came, r.came ? &*r.came : nullptr, w); }});
+  extras.top_level.push_back({"glasses", [&r](JsonWriter& w) { WriteGlassesJson(r.glass, w); }});
   if (r.pattern) {
     extras.top_level.push_back({"bom", [&r](JsonWriter& w) { WriteBomJson(r.pattern->bom, w); }});
     extras.top_level.push_back({"cuttability", [&](JsonWriter& w) { WriteCuttabilityJson(*r.pattern, o.pattern, w); }});
@@ -39,10 +42,12 @@ void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter&
   // Per cell after the layout's own fields: colours, then the piece.
   const CellColors& c = r.colors;
   const Pattern* pattern = r.pattern ? &*r.pattern : nullptr;
-  extras.per_cell = [&c, pattern](int id, JsonWriter& w) {
+  const WindowGlass& glass = r.glass;
+  extras.per_cell = [&c, &glass, pattern](int id, JsonWriter& w) {
     const size_t k = static_cast<size_t>(id);
     w.Key("value").Number(c.values[k]).Key("color").String(HexColor(c.colors[k]));
     w.Key("code").String(c.codes[k]).Key("density").Number(c.densities[k]);
+    w.Key("grain").Number(std::round(glass.grain[k] * 100) / 100);
     if (pattern) WritePieceFields(*pattern, id, w);
   };
   WriteLayoutJson(r.layout, extras, w);
@@ -61,6 +66,7 @@ std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowRe
       {TextureInc(n, *r.image_size, o.Wants("png"), o.core.joining == "foil"), "", ""},
       std::move(came),
       {WindowInc(r.layout, n, data, pieces), "", ""},
+      {GlassInc(n), n + "_glass.inc", GlassDataInc(n, r.layout, r.colors, r.glass, o.core.heart)},
   };
 }
 
