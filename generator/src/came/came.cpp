@@ -63,7 +63,8 @@ double Scale(const Layout& layout) { return std::max(layout.outline.width, layou
 
 namespace {
 
-// Triangulates the ring between convex CCW polygons P and I (I inside P) by
+// Triangulates the ring between CCW polygons P and I (I inside P; convex,
+// or with curved lines star-shaped about I's centroid) by
 // merging their vertices in angular order around a point inside I. Each
 // bridge segment joins an outer vertex to an inner one without entering I:
 // the angular choice is checked and the other chain advanced when the new
@@ -169,7 +170,7 @@ void TriangulateRing(const Polygon& P, const Polygon& I, double min_area, std::v
 
 }  // namespace
 
-CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
+CameGeometry BuildCame(const Layout& layout, const CameParams& params, const std::vector<Polygon>* insets) {
   CameGeometry geo;
   const Subdivision& sub = layout.subdivision;
   geo.cells.resize(static_cast<size_t>(sub.cell_count()));
@@ -198,12 +199,17 @@ CameGeometry BuildCame(const Layout& layout, const CameParams& params) {
     const size_t n = P.size();
     std::vector<double> dist(n);
     for (size_t k = 0; k < n; ++k) dist[k] = c.across(static_cast<int>(k)) == kBorder ? border : face / 2;
-    LabeledPolygon in = detail::InsetPerEdge(P, dist);
-    for (const auto& [nrm, off] : band) {
-      if (in.vertices.empty()) break;
-      ClipHalfPlane(in, nrm, off, -1, 0.0);
+    LabeledPolygon in;
+    if (insets) {
+      in.vertices = (*insets)[id];
+    } else {
+      in = detail::InsetPerEdge(P, dist);
+      for (const auto& [nrm, off] : band) {
+        if (in.vertices.empty()) break;
+        ClipHalfPlane(in, nrm, off, -1, 0.0);
+      }
+      MergeShortEdges(in, eps);
     }
-    MergeShortEdges(in, eps);
     if (in.vertices.size() < 3 || SignedArea(in.vertices) <= min_area) {
       // All lead: a flat fan at ridge height from the centroid.
       Vec2 ctr = Centroid(P);

@@ -102,7 +102,9 @@ struct CameGeometry {
 };
 
 // The came face of every cell. Deterministic, single-threaded.
-CameGeometry BuildCame(const Layout& layout, const CameParams& params);
+// `insets` (--lines curved, curves/lead_curves.h SampleCurves): each cell's
+// glass given, the exact inset of its arcs, instead of the polygon's inset.
+CameGeometry BuildCame(const Layout& layout, const CameParams& params, const std::vector<Polygon>* insets = nullptr);
 
 // The NAME_Came object (POV-Ray SDL, no trailing newline issues), for tests
 // and for the stage. `name` prefixes identifiers.

@@ -9,6 +9,8 @@
 #include <utility>
 
 #include "came/came.h"
+
+#include <array>
 #include "util/format.h"
 
 namespace glassgen {
@@ -74,19 +76,51 @@ std::string ArrayHead(const std::string& id, size_t count) {
   return "#declare " + id + " = array[" + std::to_string(count) + "] {\n";
 }
 
+// Ear clipping of a simple CCW polygon: n - 2 triangles of vertex indices.
+std::vector<std::array<size_t, 3>> EarClip(const Polygon& p) {
+  std::vector<size_t> idx(p.size());
+  for (size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+  std::vector<std::array<size_t, 3>> out;
+  auto inside = [](Vec2 a, Vec2 b, Vec2 c, Vec2 q) {
+    return Cross(b - a, q - a) > 0 && Cross(c - b, q - b) > 0 && Cross(a - c, q - c) > 0;
+  };
+  while (idx.size() > 3) {
+    const size_t m = idx.size();
+    size_t ear = m;
+    for (size_t i = 0; i < m && ear == m; ++i) {
+      const Vec2 a = p[idx[(i + m - 1) % m]], b = p[idx[i]], c = p[idx[(i + 1) % m]];
+      if (!(Cross(b - a, c - b) > 0)) continue;  // reflex or flat: no ear
+      bool empty = true;
+      for (size_t j = 0; j < m && empty; ++j)
+        if (j != i && j != (i + 1) % m && j != (i + m - 1) % m) empty = !inside(a, b, c, p[idx[j]]);
+      if (empty) ear = i;
+    }
+    if (ear == m) ear = 0;  // degenerate (collinear runs): cut anyway
+    out.push_back({idx[(ear + m - 1) % m], idx[ear], idx[(ear + 1) % m]});
+    idx.erase(idx.begin() + static_cast<std::ptrdiff_t>(ear));
+  }
+  if (idx.size() == 3) out.push_back({idx[0], idx[1], idx[2]});
+  return out;
+}
+
 }  // namespace
 
 std::string CameDataInc(const Layout& layout, const CameGeometry& geo, const CameParams& params,
                         const std::string& n) {
   const detail::SdlNum num(layout);
   const CameMesh m = BuildCameMesh(layout, geo, params, 0, geo.cells.size());
-  // The glass pieces: each cell's inset (convex) as a fan from its first vertex.
+  // The glass pieces: each cell's inset as a fan from its first vertex when
+  // convex, else (curved lines) cut into ears.
   std::vector<Vec2> gv;
   std::vector<size_t> gf;
   for (const CameCell& cc : geo.cells) {
     const size_t base = gv.size(), k = cc.inset.size();
     gv.insert(gv.end(), cc.inset.begin(), cc.inset.end());
-    for (size_t q = 1; q + 1 < k; ++q) gf.insert(gf.end(), {base, base + q, base + q + 1});
+    if (IsConvexCcw(cc.inset, 1e-12)) {
+      for (size_t q = 1; q + 1 < k; ++q) gf.insert(gf.end(), {base, base + q, base + q + 1});
+      continue;
+    }
+    for (const auto& t : EarClip(cc.inset)) gf.insert(gf.end(), {base + t[0], base + t[1], base + t[2]});
   }
   std::string s;
   s += "// " + n + "_came.inc: the came and glass pieces of window " + n + " as data, included\n";

@@ -11,6 +11,7 @@
 #include "color/palette.h"
 #include "util/format.h"
 #include "util/error.h"
+#include "raster/curved_cells.h"
 #include "raster/glass_look.h"
 #include "raster/layer_png.h"
 #include "util/output_set.h"
@@ -251,6 +252,8 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
 
   // Per-cell geometry.
   std::vector<CellGeom> geom(nc);
+  std::vector<CurvedCellGeom> curved_geom(sub.curved() ? nc : 0);
+  const TexelFrame frame{W, sx, sy, Hmm};
   auto to_tex = [&](Vec2 p) { return Vec2{p.x / sx, (Hmm - p.y) / sy}; };
   ParallelFor(static_cast<int>(nc), o.threads, [&](int id) {
     const CellView c = sub.cell(id);
@@ -299,6 +302,11 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
     }
     g.y0 = 1e300, g.y1 = -1e300;
     for (Vec2 p : g.tex) g.y0 = std::min(g.y0, p.y), g.y1 = std::max(g.y1, p.y);
+    if (!curved_geom.empty()) {  // --lines curved: rings of arcs (raster/curved_cells.h)
+      CurvedCellGeom& cg = curved_geom[static_cast<size_t>(id)];
+      cg = MakeCurvedCell(c, ri, rb, layout.outline.polygon, frame);
+      g.y0 = cg.y0, g.y1 = cg.y1;
+    }
   });
 
   // Cells by band of rows, in id order.
@@ -322,6 +330,11 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
   ParallelFor(nbands, o.threads, [&](int band) {
     const int r0 = band * kBand, r1 = std::min(H, r0 + kBand);
     for (int id : bands[static_cast<size_t>(band)]) {
+      if (!curved_geom.empty()) {
+        RasterizeIdCurved(curved_geom[static_cast<size_t>(id)], id, r0, r1, frame, L.id.data());
+        AddGlassAreaCurved(curved_geom[static_cast<size_t>(id)], r0, r1, frame, glass);
+        continue;
+      }
       RasterizeId(geom[static_cast<size_t>(id)], id, r0, r1, W, L.id.data());
       AddGlassArea(geom[static_cast<size_t>(id)], r0, r1, W, glass);
     }
@@ -334,8 +347,14 @@ Layers RasterizeLayers(const Layout& layout, const std::vector<uint32_t>& colors
       float* lead_row = L.lead.data() + row0;  // holds the glass area until here
       const double y = Hmm - (r + 0.5) * sy;
       if (o.border_falloff > 0) {
-        for (int c = 0; c < W; ++c)
-          lead_row[c] = ids[c] < 0 ? 1.0f : FalloffLead(geom[static_cast<size_t>(ids[c])], (c + 0.5) * sx, y, o.border_falloff);
+        for (int c = 0; c < W; ++c) {
+          if (ids[c] < 0 || curved_geom.empty()) {
+            lead_row[c] = ids[c] < 0 ? 1.0f : FalloffLead(geom[static_cast<size_t>(ids[c])], (c + 0.5) * sx, y, o.border_falloff);
+            continue;
+          }
+          const double d = CurvedGlassDistance(sub.cell(ids[c]), ri, rb, layout.outline.polygon, (c + 0.5) * sx, y);
+          lead_row[c] = static_cast<float>(std::clamp(0.5 - d / o.border_falloff, 0.0, 1.0));
+        }
       } else {
         for (int c = 0; c < W; ++c) lead_row[c] = std::clamp(1.0f - lead_row[c], 0.0f, 1.0f);
       }
