@@ -82,7 +82,7 @@ if(GLASSGEN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# The bench anchor (issue 13): plain CGAL on glassgen's sites; links CGAL
+# The bench anchor: plain CGAL on glassgen's sites; links CGAL
 # and the header-only lattice, nothing of glassgen's libraries.
 add_executable(cgal_minimal ${CMAKE_SOURCE_DIR}/generator/bench/cgal_minimal.cpp)
 target_include_directories(cgal_minimal PRIVATE ${CMAKE_SOURCE_DIR}/generator/src)

@@ -1,4 +1,4 @@
-// Bad input gets a clear error and loses nothing (issue 8). Each row runs
+// Bad input gets a clear error and loses nothing. Each row runs
 // the command in a fresh temp directory whose output folder already holds
 // files; it must exit with the row's code, print exactly ONE line on stderr
 // ("glassgen: ...") naming the flag or file with the row's words, create no
@@ -11,8 +11,8 @@
 // exit status and files a process leaves.
 //
 // Rows for options of other stages (colours, layers, came, patterns) say
-// which option they need; they are skipped, saying so, when the binary does
-// not have it.
+// which option they need; a row whose option the binary lacks fails, naming
+// it, so renaming an option cannot silently retire its rows.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "support/in_process.h"
 #include "support/support.h"
 
 namespace {
@@ -332,34 +333,21 @@ std::string Substitute(std::string s, const std::string& d, const std::string& r
   return s;
 }
 
-// `glassgen ARGS` in this process, in `cwd` (relative paths and the
-// command line in file headers are then a subprocess's).
-glassgen_test::RunResult RunInProcess(const std::vector<std::string>& args, const std::string& cwd) {
-  char old[4096];
-  EXPECT_NE(getcwd(old, sizeof old), nullptr);
-  EXPECT_EQ(chdir(cwd.c_str()), 0);
-  std::ostringstream out, err;
-  glassgen_test::RunResult r;
-  r.code = glassgen::RunCommand(args, out, err);
-  r.out = out.str(), r.err = err.str();
-  EXPECT_EQ(chdir(old), 0);
-  return r;
-}
-
 // Whether `glassgen window` has an option (hidden ones included): CLI11
 // answers an unknown one with "... not expected".
 bool HasOption(const std::string& option) {
   static std::map<std::string, bool> cache;
   auto it = cache.find(option);
   if (it != cache.end()) return it->second;
-  auto r = RunInProcess({"window", option}, "/");
+  auto r = glassgen_test::RunInProcess({"window", option}, "/");
   return cache[option] = r.err.find("not expected") == std::string::npos;
 }
 
 // One row, in-process or as a process; every assertion either way.
 void CheckRow(const Row& row, bool process) {
-  if (row.needs && !HasOption(row.needs))
-    GTEST_SKIP() << "glassgen has no " << row.needs << " option (yet)";
+  if (row.needs) {
+    ASSERT_TRUE(HasOption(row.needs)) << "glassgen has no " << row.needs << " option: rename the row's";
+  }
   const std::string d = glassgen_test::ScratchDir("bad");
   ASSERT_FALSE(d.empty());
   Populate(d);
@@ -377,7 +365,7 @@ void CheckRow(const Row& row, bool process) {
     args.push_back(d + "/out");
   }
   const auto before = glassgen_test::TakeSnapshot(d);
-  auto r = process ? glassgen_test::Glassgen(args, {d, 120}) : RunInProcess(args, d);
+  auto r = process ? glassgen_test::Glassgen(args, {d, 120}) : glassgen_test::RunInProcess(args, d);
   const auto after = glassgen_test::TakeSnapshot(d);
   const std::string cmd = glassgen_test::Join(args);
 
@@ -441,7 +429,7 @@ INSTANTIATE_TEST_SUITE_P(Process, BadInputProcess, ::testing::ValuesIn(ProcessRo
 
 TEST(BadInputTable, ProcessRowsAreInTheTable) { EXPECT_EQ(ProcessRows().size(), std::size(kProcessRows)); }
 
-// The table is the issue's: at least 40 cases of the core options alone.
+// The table covers the core options well: at least 40 cases of them alone.
 TEST(BadInputTable, HasAtLeastFortyCoreCases) {
   int core = 0;
   for (const Row& r : Rows()) core += r.needs == nullptr;
@@ -454,7 +442,7 @@ TEST(BadInputTable, BaselineSucceeds) {
   for (bool process : {false, true}) {
     const std::string d = glassgen_test::ScratchDir("good");
     const std::vector<std::string> args = {"window", "--out", d + "/out", "-q"};
-    auto r = process ? glassgen_test::Glassgen(args, {d}) : RunInProcess(args, d);
+    auto r = process ? glassgen_test::Glassgen(args, {d}) : glassgen_test::RunInProcess(args, d);
     EXPECT_EQ(r.code, 0) << (process ? "process: " : "in-process: ") << r.err;
     EXPECT_EQ(r.err, "");
     EXPECT_FALSE(Slurp(d + "/out/Window.json").empty());

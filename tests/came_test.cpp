@@ -395,3 +395,27 @@ TEST(CameCommand, SameBytesWhateverThreads) {
 
 }  // namespace
 }  // namespace glassgen
+
+namespace glassgen {
+namespace {
+
+// The came's names parse to their enums and back; anything else is refused.
+TEST(CameSpec, NamesRoundTrip) {
+  for (const char* s : {"lead", "foil"}) EXPECT_EQ(ToString(*ParseJoining(s)), s);
+  for (const char* s : {"geometry", "painted", "none"}) EXPECT_EQ(ToString(*ParseCameStyle(s)), s);
+  EXPECT_FALSE(ParseJoining("Foil"));
+  EXPECT_FALSE(ParseCameStyle(""));
+  CameSpec none;
+  none.style = CameStyle::None;
+  EXPECT_FALSE(none.Shown());
+  EXPECT_FALSE(none.Geometry());
+  CameSpec painted;
+  painted.style = CameStyle::Painted;
+  EXPECT_TRUE(painted.Shown());
+  EXPECT_FALSE(painted.Geometry());
+  painted.face = 0;
+  EXPECT_FALSE(painted.Shown());
+}
+
+}  // namespace
+}  // namespace glassgen

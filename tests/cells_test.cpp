@@ -6,26 +6,21 @@
 #include <set>
 
 #include "cells/cells.h"
+#include "cells/local_cell.h"
 #include "geom/predicates.h"
 #include "cells/verify.h"
+#include "geom/outline.h"
+#include "support/hard_cases.h"
 
 namespace glassgen {
 namespace {
 
-struct Fixture {
-  const char* name;
-  OutlineKind kind;
-  double w, h, s, t, jitter;
-  uint64_t seed;
-  int64_t oi, oj;
-};
-// gtest prints a parameter with PrintTo in failure messages (not its bytes).
-void PrintTo(const Fixture& f, std::ostream* os) { *os << f.name; }
+using Fixture = glassgen_test::HardCase;
 
 Layout Make(const Fixture& f, int threads = 1) {
   Lattice l;
   l.cell_w = f.s, l.cell_h = f.t, l.jitter = f.jitter, l.seed = f.seed, l.origin_i = f.oi, l.origin_j = f.oj;
-  Outline o = MakeOutline(f.kind, f.w, f.h, std::min(f.w, f.h) * 1e-3);
+  Outline o = MakeOutline(*ParseOutlineKind(f.outline), f.w, f.h, f.Tolerance());
   return ComputeCells(o, l, CellOptions{threads});
 }
 
@@ -59,27 +54,6 @@ void CheckInvariants(const Fixture& f, const Layout& layout) {
   EXPECT_NEAR(sum / layout.outline.Area(), 1.0, 1e-10);
 }
 
-const Fixture kFixtures[] = {
-    {"rect", OutlineKind::Rect, 600, 900, 50, 50, 1, 1, 0, 0},
-    {"arch", OutlineKind::Arch, 500, 1200, 40, 40, 1, 2, 0, 0},
-    {"lancet", OutlineKind::Lancet, 400, 1300, 35, 35, 0.8, 3, 0, 0},
-    {"rose", OutlineKind::Rose, 900, 900, 45, 45, 1, 4, 0, 0},
-    {"jitter0", OutlineKind::Rect, 500, 400, 50, 50, 0, 5, 0, 0},
-    {"jitter0_offgrid", OutlineKind::Rect, 510, 415, 50, 50, 0, 5, 0, 0},
-    {"jitter1_small", OutlineKind::Rect, 300, 300, 10, 10, 1, 6, 0, 0},
-    {"origin_1e6", OutlineKind::Rect, 300, 300, 10, 10, 1, 7, 1000000, 1000000},
-    {"origin_1e9", OutlineKind::Arch, 300, 400, 10, 10, 1, 8, 1000000000, -1000000000},
-    {"origin_1e12", OutlineKind::Lancet, 300, 600, 10, 10, 1, 9, 1000000000000, 1000000000000},
-    {"cell_1e-3", OutlineKind::Rect, 0.05, 0.04, 1e-3, 1e-3, 1, 10, 0, 0},
-    {"cell_1e4", OutlineKind::Rect, 4e5, 3e5, 1e4, 1e4, 1, 11, 0, 0},
-    {"aspect_100", OutlineKind::Rect, 3000, 30, 100, 1, 1, 12, 0, 0},
-    {"aspect_0.01", OutlineKind::Rect, 30, 3000, 1, 100, 1, 13, 0, 0},
-    {"smaller_than_cell", OutlineKind::Rect, 20, 15, 50, 50, 1, 14, 0, 0},
-    {"rose_smaller_than_cell", OutlineKind::Rose, 20, 20, 50, 50, 0.5, 15, 0, 0},
-    {"on_lattice_lines", OutlineKind::Rect, 200, 300, 50, 50, 0, 16, 0, 0},
-    {"arch_jitter0", OutlineKind::Arch, 400, 600, 50, 50, 0, 17, 0, 0},
-};
-
 class HardCases : public ::testing::TestWithParam<Fixture> {};
 
 TEST_P(HardCases, InvariantsHold) {
@@ -95,16 +69,11 @@ TEST_P(HardCases, AgreesWithCgal) {
   EXPECT_EQ(r.cells_compared, layout.subdivision.sites.size());
 }
 
-INSTANTIATE_TEST_SUITE_P(Cells, HardCases, ::testing::ValuesIn(kFixtures),
-                         [](const auto& info) {
-                           std::string n = info.param.name;
-                           for (char& c : n)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Cells, HardCases, ::testing::ValuesIn(glassgen_test::kHardCases),
+                         [](const auto& info) { return glassgen_test::HardCaseTestName(info.param); });
 
 TEST(Cells, JitterZeroIsTheRegularGrid) {
-  Fixture f{"grid", OutlineKind::Rect, 500, 400, 50, 50, 0, 3, 0, 0};
+  Fixture f{"grid", "rect", 500, 400, 50, 50, 0, 3, 0, 0};
   Layout layout = Make(f);
   ASSERT_EQ(layout.subdivision.sites.size(), 80u);
   for (CellView c : layout.subdivision.cells()) {
@@ -116,7 +85,7 @@ TEST(Cells, JitterZeroIsTheRegularGrid) {
 }
 
 TEST(Cells, SeedIsAHashInputNotAnOffset) {
-  Fixture a{"s1", OutlineKind::Rect, 500, 500, 50, 50, 1, 1, 0, 0};
+  Fixture a{"s1", "rect", 500, 500, 50, 50, 1, 1, 0, 0};
   Fixture b = a;
   b.seed = 2;
   Layout la = Make(a), lb = Make(b);
@@ -126,7 +95,7 @@ TEST(Cells, SeedIsAHashInputNotAnOffset) {
 }
 
 TEST(Cells, SameResultForAnyThreadCount) {
-  Fixture f{"threads", OutlineKind::Rose, 900, 900, 20, 20, 1, 21, 0, 0};
+  Fixture f{"threads", "rose", 900, 900, 20, 20, 1, 21, 0, 0};
   Layout a = Make(f, 1), b = Make(f, 2), c = Make(f, 3);
   ASSERT_EQ(a.subdivision.sites.size(), b.subdivision.sites.size());
   ASSERT_EQ(a.subdivision.sites.size(), c.subdivision.sites.size());
@@ -141,7 +110,7 @@ TEST(Cells, SweepOverSeedsAndJittersAgreesWithCgal) {
   const double jitters[] = {0, 1e-12, 0.25, 2.0 / 3, 0.9, 1};
   for (double j : jitters)
     for (uint64_t seed = 100; seed < 106; ++seed) {
-      Fixture f{"sweep", OutlineKind::Arch, 300, 420, 20, 20, j, seed, static_cast<int64_t>(seed) * 7919, -3};
+      Fixture f{"sweep", "arch", 300, 420, 20, 20, j, seed, static_cast<int64_t>(seed) * 7919, -3};
       Layout layout = Make(f);
       VerifyReport r = VerifyLayout(layout, 1e-9);
       EXPECT_TRUE(r.Ok(1e-9)) << "sweep jitter " << j << " seed " << seed << ": " << r.first_problem;

@@ -1,4 +1,4 @@
-// Same options give byte-identical files (issue 8): every format the binary
+// Same options give byte-identical files: every format the binary
 // knows (taken from its own --formats error message, so formats that later
 // stages add are covered without editing this test), run twice with
 // --threads 2 and once with --threads 1, in the same output folder (the
@@ -18,23 +18,6 @@
 namespace {
 
 using glassgen_test::Snapshot;
-
-// "glassgen: --formats: unknown format '?' (dxf, inc, json, none, png)" -> formats.
-std::vector<std::string> KnownFormats() {
-  glassgen_test::Scratch scratch("fmt");
-  const std::string cap = scratch.path();
-  auto r = glassgen_test::Glassgen({"window", "--formats", "no-such-format", "--out", cap + "/out"}, {cap});
-  std::vector<std::string> formats;
-  auto open = r.err.rfind('('), close = r.err.rfind(')');
-  if (open == std::string::npos || close == std::string::npos || close < open) return formats;
-  std::stringstream ss(r.err.substr(open + 1, close - open - 1));
-  std::string f;
-  while (std::getline(ss, f, ',')) {
-    while (!f.empty() && f.front() == ' ') f.erase(f.begin());
-    if (!f.empty() && f != "none") formats.push_back(f);
-  }
-  return formats;
-}
 
 std::string HelpText() {
   auto r = glassgen_test::Glassgen({"window", "--help"});
@@ -62,7 +45,7 @@ class Determinism : public ::testing::TestWithParam<Config> {};
 
 TEST_P(Determinism, ByteIdenticalAcrossRunsAndThreads) {
   const Config& c = GetParam();
-  const auto formats = KnownFormats();
+  const auto formats = glassgen_test::GlassgenFormats();
   ASSERT_FALSE(formats.empty()) << "could not read the format list";
   std::string list;
   for (const auto& f : formats) list += (list.empty() ? "" : ",") + f;

@@ -1,4 +1,4 @@
-// NAME.dxf through real readers (issue 15): ezdxf's readfile + audit() with
+// NAME.dxf through real readers: ezdxf's readfile + audit() with
 // 0 errors, 0 fixes and no reader warnings, for R2000 and R12, with the cut
 // layer and with one layer per glass code; the polylines read back bitwise
 // equal to the templates in NAME.json, closed, in numbering order, and the

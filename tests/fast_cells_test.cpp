@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cells/cells.h"
+#include "cells/local_cell.h"
 #include "cells/fast_cells.h"
 #include "hwy/targets.h"
 

@@ -84,20 +84,69 @@ TEST(FuzzRegression, Cells) { EXPECT_GE(RunAll("cells", glassgen::fuzz::CheckCel
 
 // The checks are not vacuous: inputs that must be refused are, and a
 // window that must compute does.
-TEST(FuzzChecks, CatchBrokenInvariants) {
+// Each invariant check fails on an input broken in its way: a check that
+// cannot fail would pass every fuzz run.
+TEST(FuzzChecks, AcceptedOptionsThatBreakAnInvariantAreCaught) {
+  using glassgen::fuzz::CheckParsedOptions;
   std::string messages;
   glassgen::WindowOptions o;
-  EXPECT_EQ(glassgen::detail::DryRun({"window", "--size", "-1x5"}, &messages, &o), 2);
-  EXPECT_EQ(messages, "glassgen: --size: must be positive (got -1)\n");
-  messages.clear();
-  EXPECT_EQ(glassgen::detail::DryRun({"window", "--size", "300x200", "--jitter", "0.5"}, &messages, &o), 0) << messages;
-  EXPECT_EQ(o.core.width, 300);
-  EXPECT_EQ(o.core.jitter, 0.5);
-  // A rect window of 4 x 3 cells at jitter 0 has 12 cells.
+  ASSERT_EQ(glassgen::detail::DryRun({"window", "--size", "300x200", "--cell", "40"}, &messages, &o), 0) << messages;
+  EXPECT_EQ(CheckParsedOptions(o.core), "");
+  auto broken = [&](auto edit) {
+    glassgen::CoreOptions c = o.core;
+    edit(c);
+    return CheckParsedOptions(c);
+  };
+  EXPECT_EQ(broken([](auto& c) { c.width = -1; }), "accepted a bad --size");
+  EXPECT_EQ(broken([](auto& c) { c.cell_h = 0; }), "accepted a bad --cell");
+  EXPECT_EQ(broken([](auto& c) { c.jitter = 1.5; }), "accepted a bad --jitter");
+  EXPECT_EQ(broken([](auto& c) { c.came.heart = -1; }), "accepted a bad came size");
+  EXPECT_EQ(broken([](auto& c) { c.came.face = 40; }), "accepted a came wider than the cells");
+  EXPECT_EQ(broken([](auto& c) { c.max_cells = 10; }), "accepted a window over the cell budget");
+  EXPECT_EQ(broken([](auto& c) { c.name = "nave"; }), "accepted a bad --name");
+  EXPECT_EQ(broken([](auto& c) { c.name = "Na-ve"; }), "accepted --name with '-'");
+}
+
+TEST(FuzzChecks, PalettesThatBreakAnInvariantAreCaught) {
+  using glassgen::fuzz::CheckPaletteInvariants;
+  glassgen::Palette p;
+  p.entries = {{"A1", 0xff0000, 1, "red"}, {"B1", 0x0000ff, 0.5, "blue"}};
+  EXPECT_EQ(CheckPaletteInvariants(p), "");
+  glassgen::Palette q = p;
+  q.entries[1].density = 2;
+  EXPECT_EQ(CheckPaletteInvariants(q), "density out of range");
+  q = p, q.entries[0].code = "";
+  EXPECT_EQ(CheckPaletteInvariants(q), "bad code length");
+  q = p, q.vary = -0.1;
+  EXPECT_EQ(CheckPaletteInvariants(q), "vary out of range");
+  q = p, q.entries.clear();
+  EXPECT_EQ(CheckPaletteInvariants(q), "entry count out of range");
+}
+
+TEST(FuzzChecks, CellsThatBreakAnInvariantAreCaught) {
+  using glassgen::fuzz::CheckCellInvariants;
   glassgen::Lattice l;
   l.cell_w = l.cell_h = 50, l.jitter = 0;
-  auto layout = glassgen::ComputeCells(glassgen::MakeOutline(glassgen::OutlineKind::Rect, 200, 150, 0.1), l);
-  EXPECT_EQ(layout.subdivision.sites.size(), 12u);
+  const glassgen::Layout good =
+      glassgen::ComputeCells(glassgen::MakeOutline(glassgen::OutlineKind::Rect, 200, 150, 0.1), l);
+  ASSERT_EQ(good.subdivision.sites.size(), 12u);  // 4 x 3 lattice cells
+  EXPECT_EQ(CheckCellInvariants(good, ""), "");
+  auto broken = [&](auto edit) {
+    glassgen::Layout b = good;
+    edit(b.subdivision);
+    return CheckCellInvariants(b, "");
+  };
+  // A vertex of cell 0 moved far out of the window.
+  EXPECT_NE(broken([](auto& s) { s.vertices[static_cast<size_t>(s.ring[0])] = {1e6, 1e6}; }), "");
+  // Cell 0's first edge claims a neighbour that does not claim it back.
+  EXPECT_NE(broken([](auto& s) { s.across[0] = 11; }).find("neighbour"), std::string::npos);
+  // An area that no longer sums with the others to the window's.
+  EXPECT_NE(broken([](auto& s) { s.areas[3] *= 2; }).find("cell areas sum"), std::string::npos);
+  // Cell 0 turned clockwise.
+  EXPECT_NE(broken([](auto& s) {
+              std::reverse(s.ring.begin() + s.ring_begin[0], s.ring.begin() + s.ring_begin[1]);
+            }).find("counter-clockwise"),
+            std::string::npos);
 }
 
 }  // namespace

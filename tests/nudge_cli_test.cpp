@@ -1,4 +1,4 @@
-// --fix-small nudge end to end (issue 15, item 3): a jittered window comes
+// --fix-small nudge end to end: a jittered window comes
 // out with no flagged piece, the summary says what moved, NAME.json records
 // the moves (lattice.moved) so that `glassgen verify` recomputes the same
 // exact cells from the file alone, and the bytes do not depend on --threads.

@@ -146,8 +146,7 @@ Rendered RenderWindow(const std::string& tag, const std::string& extra,
   pov.close();
   char dims[64];
   std::snprintf(dims, sizeof dims, " +W%d +H%d", static_cast<int>(kW), static_cast<int>(kH));
-  auto p = Shell("cd " + r.dir + " && povray +Itest.pov +Otest.png -A -D +WT2 +FN" + dims +
-                        " +L" GLASSGEN_SOURCE_DIR "/pov +L/usr/share/povray-3.7/include");
+  auto p = Shell(glassgen_test::PovrayCommand({r.dir, "test.pov", "test.png", std::string("-A +WT2 +FN") + dims, {}}));
   r.code = p.code;
   r.log = p.out;
   r.img = Linearized(ReadImage(r.dir + "/test.png"));
@@ -349,9 +348,8 @@ TEST(PaneRender, StainedglassIncParsesEverything) {
   bad2 << "#version 3.7;\n#include \"stainedglass.inc\"\n#declare S = sphere { 0, 1 }\nobject { SG_Place(S, 0, 1, 1, 0, 0) }\n";
   bad2.close();
   const auto runs = glassgen_test::ShellAll(
-      {"cd " + w.dir + " && povray +Ilib.pov +Olib.png -A -D +W64 +H48 +FN +L" GLASSGEN_SOURCE_DIR
-       "/pov +L/usr/share/povray-3.7/include",
-       "cd " + w.dir + " && povray +Ibad2.pov -D +W8 +H8 -F +L" GLASSGEN_SOURCE_DIR "/pov"});
+      {glassgen_test::PovrayCommand({w.dir, "lib.pov", "lib.png", "-A +W64 +H48 +FN", {}}),
+       glassgen_test::PovrayCommand({w.dir, "bad2.pov", "", "+W8 +H8", {}})});
   const auto& p = runs[0];
   ASSERT_EQ(p.code, 0) << p.out;
   EXPECT_EQ(Warnings(p.out), "");

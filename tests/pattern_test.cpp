@@ -1,4 +1,4 @@
-// Cutting patterns (issue 6): inset geometry against an independent
+// Cutting patterns: inset geometry against an independent
 // half-plane intersection, disjoint pieces and a pointwise glass/lead
 // partition, numbering path, BOM totals, cuttability (hinges of jitter 0,
 // --fix-small), DXF read back, SVG validity (xmllint) and layers, the colours

@@ -1,4 +1,4 @@
-// NAME_pattern.pdf (issue 15, "one PDF to print") through real readers:
+// NAME_pattern.pdf, one PDF to print, through real readers:
 // pdfinfo for page sizes and counts, pdftotext for what a page says, and
 // pdftoppm rasters to measure the 50 mm test square (its outer edge, with
 // sub-pixel coverage) on every page, to find cut-line ink on every pattern
@@ -233,7 +233,7 @@ TEST(PdfPrint, PaneOnA4) {
 
 class PdfLancet : public ::testing::TestWithParam<PaperCase> {};
 
-// The issue's case: a 400 x 1200 lancet left empty tiles and legend fragments.
+// A 400 x 1200 lancet: no empty tiles and no legend fragments.
 TEST_P(PdfLancet, EveryPageHasCutLinesAndASquare) {
   const PaperCase paper = GetParam();
   Scratch dir("pdf");

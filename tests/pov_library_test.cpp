@@ -24,7 +24,7 @@ using glassgen_test::Slurp;
 
 const std::string kSource = GLASSGEN_SOURCE_DIR;
 
-bool HavePovray() { return Shell("command -v povray").code == 0; }
+using glassgen_test::HavePovray;
 
 // glassgen window ARGS --out DIR; the run must succeed.
 void Generate(const std::string& dir, const std::string& args) {
@@ -50,8 +50,7 @@ std::vector<Render> RenderPovs(const std::string& dir, const std::vector<std::pa
   std::vector<std::string> cmds;
   for (const auto& [name, pov] : scenes) {
     EXPECT_TRUE(glassgen_test::WriteFile(dir + "/" + name + ".pov", pov)) << name;
-    cmds.push_back("cd '" + dir + "' && povray +I" + name + ".pov +O" + name + ".png -D +FN " + opts + " +L" + kSource +
-                   "/pov +L/usr/share/povray-3.7/include");
+    cmds.push_back(glassgen_test::PovrayCommand({dir, name + ".pov", name + ".png", "+FN " + opts, {}}));
   }
   const auto runs = glassgen_test::ShellAll(cmds);
   std::vector<Render> out(scenes.size());

@@ -11,28 +11,10 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "support/in_process.h"
 #include "support/support.h"
 
 namespace {
-
-struct InProcess {
-  int code = -1;
-  std::string out, err;
-};
-
-// RunCommand with `cwd` as the working directory (relative --out, and the
-// command line in the file headers, are then the same as a subprocess's).
-InProcess RunHere(const std::vector<std::string>& args, const std::string& cwd) {
-  char old[4096];
-  EXPECT_NE(getcwd(old, sizeof old), nullptr);
-  EXPECT_EQ(chdir(cwd.c_str()), 0);
-  std::ostringstream out, err;
-  InProcess r;
-  r.code = glassgen::RunCommand(args, out, err);
-  r.out = out.str(), r.err = err.str();
-  EXPECT_EQ(chdir(old), 0);
-  return r;
-}
 
 // The summary line's timings differ from run to run.
 std::string WithoutTimes(const std::string& s) { return std::regex_replace(s, std::regex("[0-9]+\\.[0-9]+ s"), "T s"); }
@@ -60,12 +42,12 @@ TEST_F(Reentrant, BadThenGoodGivesWhatAFreshProcessGives) {
   const std::string bad_dir = Fresh("bad"), here = Fresh("here"), sub = Fresh("sub");
   std::vector<std::string> bad = kGood;
   bad.insert(bad.end(), {"--palette", "/nonexistent.pal"});
-  InProcess b = RunHere(bad, bad_dir);
+  glassgen_test::RunResult b = glassgen_test::RunInProcess(bad, bad_dir);
   EXPECT_EQ(b.code, 2);
   EXPECT_NE(b.err.find("glassgen: --palette: '/nonexistent.pal'"), std::string::npos) << b.err;
   EXPECT_EQ(glassgen_test::TakeSnapshot(bad_dir).size(), 0u) << "a refused run wrote files";
 
-  InProcess g = RunHere(kGood, here);
+  glassgen_test::RunResult g = glassgen_test::RunInProcess(kGood, here);
   ASSERT_EQ(g.code, 0) << g.err;
   auto fresh = glassgen_test::Glassgen(kGood, {sub});
   ASSERT_EQ(fresh.code, 0) << fresh.err;
@@ -80,12 +62,12 @@ TEST_F(Reentrant, BadThenGoodGivesWhatAFreshProcessGives) {
 // layers, came and pattern options changes nothing for the next one.
 TEST_F(Reentrant, OptionsDoNotCarryOver) {
   const std::string first = Fresh("first"), other = Fresh("other"), again = Fresh("again");
-  ASSERT_EQ(RunHere(kGood, first).code, 0);
+  ASSERT_EQ(glassgen_test::RunInProcess(kGood, first).code, 0);
   std::vector<std::string> changed = kGood;
   changed.insert(changed.end(), {"--colors", "hash", "--palette", "pastel", "--glass-amount", "0", "--came-repr",
                                  "prism", "--fix-small", "merge", "--min-angle", "10", "--came-style", "painted"});
-  ASSERT_EQ(RunHere(changed, other).code, 0);
-  ASSERT_EQ(RunHere(kGood, again).code, 0);
+  ASSERT_EQ(glassgen_test::RunInProcess(changed, other).code, 0);
+  ASSERT_EQ(glassgen_test::RunInProcess(kGood, again).code, 0);
   EXPECT_NE(glassgen_test::DiffSnapshots(glassgen_test::TakeSnapshot(first), glassgen_test::TakeSnapshot(other)), "");
   EXPECT_EQ(glassgen_test::DiffSnapshots(glassgen_test::TakeSnapshot(first), glassgen_test::TakeSnapshot(again)), "");
 }

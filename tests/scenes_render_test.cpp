@@ -106,9 +106,11 @@ std::map<std::string, Extra> RenderWith(const std::string& scene, const std::map
   const fs::path wd = TestBuild() / "scenes" / scene;
   std::vector<std::string> cmds;
   for (const auto& [tag, o] : opts)
-    cmds.push_back("cd '" + wd.string() + "' && povray '" + kSource + "/scenes/quality/draft.ini' '+I" + kSource +
-                   "/scenes/" + scene + ".pov' +O" + tag + ".png +W160 +H120 '+L" + kSource + "/pov' '+L" + kSource +
-                   "/scenes' +L/usr/share/povray-3.7/include -D " + o + " >'" + (wd / (tag + ".log")).string() + "' 2>&1");
+    cmds.push_back(glassgen_test::PovrayCommand({wd.string(), kSource + "/scenes/" + scene + ".pov", tag + ".png",
+                                                 glassgen_test::Quote(kSource + "/scenes/quality/draft.ini") +
+                                                     " +W160 +H120 " + o,
+                                                 {kSource + "/scenes"}}) +
+                   " >" + glassgen_test::Quote((wd / (tag + ".log")).string()) + " 2>&1");
   const auto runs = glassgen_test::ShellAll(cmds);
   std::map<std::string, Extra> out;
   size_t k = 0;
@@ -136,7 +138,7 @@ std::vector<std::string> Scenes() {
   return v;
 }
 
-bool HavePovray() { return glassgen_test::Shell("command -v povray").code == 0; }
+using glassgen_test::HavePovray;
 
 // View 2 looks straight down at the sun patch of the near lancet: the lit
 // floor must show several distinct hues (the floor's own marble is beige

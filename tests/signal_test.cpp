@@ -1,4 +1,4 @@
-// Interrupted runs leave no partial outputs (issue 8): SIGINT or SIGTERM in
+// Interrupted runs leave no partial outputs: SIGINT or SIGTERM in
 // the middle of a large job removes the temp files in the output folder and
 // the folders the run created; files that were there stay byte-identical;
 // finished outputs appear only by rename, all together at the end.
@@ -38,18 +38,10 @@ bool Running(pid_t pid) {
 // The formats to write: every one the binary has, so every stage's temp
 // files are in play.
 std::string AllFormats() {
-  glassgen_test::Scratch scratch("formats");
-  const std::string cap = scratch.path();
-  auto r = glassgen_test::Glassgen({"window", "--formats", "?", "--out", cap + "/x"});
-  auto open = r.err.rfind('('), close = r.err.rfind(')');
-  std::string list, f;
-  std::stringstream ss(r.err.substr(open + 1, close - open - 1));
-  while (std::getline(ss, f, ',')) {
-    while (!f.empty() && f.front() == ' ') f.erase(f.begin());
-    if (f == "none" || f.empty()) continue;
+  std::string list;
+  for (const std::string& f : glassgen_test::GlassgenFormats())
     if (f == "png" || f == "inc" || f == "json" || f == "svg" || f == "dxf" || f == "bom")
       list += (list.empty() ? "" : ",") + f;
-  }
   return list.empty() ? "json" : list;
 }
 

@@ -50,9 +50,10 @@ TEST(TextureRender, BacklitPaneShowsCellColoursAndLead) {
          "plane { -z, -50 pigment { rgb 1 } finish { ambient 0 diffuse 0 emission 1 } }\n"
          "background { rgb 0 }\n";
   pov.close();
-  const std::string render = "cd " + dir + " && povray +Ipane.pov +Opane.png +W" + std::to_string(W) + " +H" +
-                             std::to_string(H) + " -A -D +FN File_Gamma=sRGB +WT2 +L" GLASSGEN_SOURCE_DIR "/pov +L/usr/share/povray-3.7/include "
-                             "> povray.log 2>&1";
+  const std::string render =
+      glassgen_test::PovrayCommand({dir, "pane.pov", "pane.png",
+                                    "+W" + std::to_string(W) + " +H" + std::to_string(H) + " -A +FN File_Gamma=sRGB +WT2", {}}) +
+      " > povray.log 2>&1";
   ASSERT_EQ(glassgen_test::Shell(render).code, 0) << Slurp(dir + "/povray.log");
   const glassgen_test::Image img = glassgen_test::ReadImage(dir + "/pane.png");
   ASSERT_EQ(img.w, W);

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/hard_cases.h"
 #include "support/support.h"
 
 namespace {
@@ -22,27 +23,7 @@ int RunCmd(const std::string& cmd, std::string* out = nullptr) {
   return r.code;
 }
 
-struct Case {
-  const char* name;
-  const char* args;
-};
-// gtest prints a parameter with PrintTo in failure messages (not its bytes).
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name << ": " << c.args; }
-
-const Case kCases[] = {
-    {"jitter0", "--outline rect --size 500x400 --cell 50 --jitter 0"},
-    {"jitter1", "--outline rect --size 500x400 --cell 20 --jitter 1"},
-    {"origin_1e6", "--outline arch --size 300x500 --cell 10 --origin 1000000,1000000"},
-    {"origin_1e9", "--outline lancet --size 300x700 --cell 10 --origin 1000000000,-1000000000"},
-    {"origin_1e12", "--outline rose --size 300 --cell 10 --origin 1000000000000,1000000000000"},
-    {"cell_1e-3", "--outline rect --size 0.05x0.04 --cell 0.001 --tolerance 0.00001"},
-    {"cell_1e4", "--outline arch --size 400000x600000 --cell 10000 --tolerance 10"},
-    {"aspect_100", "--outline rect --size 3000x30 --cell 100x1"},
-    {"aspect_0.01", "--outline rect --size 30x3000 --cell 1x100"},
-    {"smaller_than_cell", "--outline lancet --size 20x40 --cell 50"},
-    {"on_lattice_lines", "--outline rect --size 200x300 --cell 50 --jitter 0"},
-    {"lancet_jitter0", "--outline lancet --size 400x900 --cell 50 --jitter 0"},
-};
+using Case = glassgen_test::HardCase;
 
 class VerifyCli : public ::testing::TestWithParam<Case> {};
 
@@ -51,17 +32,13 @@ TEST_P(VerifyCli, WindowThenVerifyAgrees) {
   Scratch scratch("verify");
   const std::string dir = scratch.path();
   std::string out;
-  ASSERT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " window -q --came 0 --name T --out " + dir + " " + c.args, &out), 0) << c.name << ": " << out;
+  ASSERT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " window -q --came 0 --name T --out " + dir + " " + c.Args(), &out), 0) << c.name << ": " << out;
   EXPECT_EQ(RunCmd(std::string(GLASSGEN_BIN) + " verify " + dir + "/T.json", &out), 0) << c.name << ": " << out;
   EXPECT_NE(out.find("0 neighbour-set mismatches"), std::string::npos) << out;
 }
 
-INSTANTIATE_TEST_SUITE_P(HardCases, VerifyCli, ::testing::ValuesIn(kCases), [](const auto& info) {
-  std::string n = info.param.name;
-  for (char& ch : n)
-    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(HardCases, VerifyCli, ::testing::ValuesIn(glassgen_test::kHardCases),
+                         [](const auto& info) { return glassgen_test::HardCaseTestName(info.param); });
 
 // Rewrites T.json with `edit` applied, then expects verify to exit 1.
 void ExpectVerifyCatches(const std::function<void(nlohmann::json&)>& edit, const char* what) {

@@ -1,4 +1,4 @@
-"""generator/bench/anchor_bench.py: issue 13's table, measured in the bench run.
+"""generator/bench/anchor_bench.py: glassgen against minimal CGAL, measured in the bench run.
 
 The anchor is bin/cgal_minimal (generator/bench/cgal_minimal.cpp): CGAL 5.5
 Delaunay_triangulation_2 (Epick) of the same jittered sites by range insert,
@@ -109,8 +109,8 @@ def section(args, H, ctx):
     ]
     head = ["cells", "glassgen 1 thread", "glassgen 2 threads (wall)", "minimal CGAL (1 thread)", "ratio 1 thread",
             "ratio 2 threads", "peak RSS MB, glassgen / CGAL"]
-    H["anchor"] = (table(head, rows) + "\n" + table(["figure (issue 13)", "measured", "aim"], aims))
-    s = "## 0. Against minimal CGAL (issue 13)\n\n"
+    H["anchor"] = (table(head, rows) + "\n" + table(["figure", "measured", "aim"], aims))
+    s = "## 0. Against minimal CGAL\n\n"
     s += __doc__.split("\n\n", 1)[1].strip() + "\n\n"
     s += ("Load average %.1f / %.1f / %.1f at the start of this section (2 cores shared: the 2-thread wall figure "
           "understates under load).\n\n" % load)

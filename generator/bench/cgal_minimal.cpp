@@ -1,4 +1,4 @@
-// cgal_minimal: the anchor of `make bench` (issue 13). The least work that
+// cgal_minimal: the anchor of `make bench`. The least work that
 // gives the Voronoi cells of glassgen's sites with CGAL: CGAL 5.5
 // Delaunay_triangulation_2 (Epick) of the same jittered sites (cells/lattice.h:
 // same hash, same 2^-48 quantisation, seed 1, jitter 1, origin 0) by range

@@ -1,8 +1,8 @@
 // layers_bench: ns per texel of the image layers (layers.h), one thread, at
 // 8, 32 and 128 texels per cell, against a per-texel 3x3 Worley search of
 // the same sites (the shader way: nearest site over the 3 x 3 lattice cells
-// around the texel, F2 - F1 threshold for the lead; not exact, see
-// ../shared/notes/voronoi.md).
+// around the texel, F2 - F1 threshold for the lead; not exact: at full
+// jitter a nearer site can lie outside the 3 x 3 block, docs/cells.md).
 //
 //   IdLead        id + exact analytic lead coverage (no colour layers)
 //   AllFlat       id, lead, filter, colour; flat glass (--glass-amount 0)

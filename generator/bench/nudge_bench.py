@@ -1,4 +1,4 @@
-"""generator/bench/nudge_bench.py: issue 15 item 3, --fix-small nudge.
+"""generator/bench/nudge_bench.py: --fix-small nudge, flags before and after.
 
 Flags per 1000 pieces (small + narrow + acute + short edges, as the summary
 line counts them) before (--fix-small none) and after (--fix-small nudge) on
@@ -78,7 +78,7 @@ def section(args, H, ctx):
     tab = table(["jitter", "pieces", "flags / 1000 before", "flags / 1000 after", "piece flags / 1000", "sites moved",
                  "largest move mm", "mean move mm", "nudge CPU s", "verify agrees"], rows)
     H["nudge"] = tab
-    return ("## Cuttable by construction: --fix-small nudge (issue 15)\n\n"
+    return ("## Cuttable by construction: --fix-small nudge\n\n"
             "Windows of 50 mm cells (%s; seeds %s), default limits (--min-piece 200 mm2, --min-width 12 mm, "
             "--min-angle 30 deg, --min-edge = --came 6.35 mm). Flags = small + narrow + acute pieces + short "
             "lead edges, as the summary line counts them, per 1000 pieces; piece flags: the flag bits of every "

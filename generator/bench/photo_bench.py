@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""generator/bench/photo_bench.py: issue 14's table, pieces that follow a photo.
+"""generator/bench/photo_bench.py: pieces that follow a photo, against a grid and SLIC.
 
 Run by report.py (section "photo") with Debian's python3 (python3-skimage).
 On scikit-image's sample photos, at 300, 1000 and 3000 pieces, for
@@ -177,7 +177,7 @@ unset multiplot
 def section(args, rows):
     counts = sorted({r[1] for r in rows})
     photos = sorted({r[0] for r in rows}, key=list(PHOTOS).index)
-    s = "## Photo windows (issue 14): pieces that follow a picture\n\n"
+    s = "## Photo windows: pieces that follow a picture\n\n"
     s += ("scikit-image's %s; window of the photo's aspect with N x 50 mm x 50 mm of area, cover framing; "
           "each region flat in its mean CIELAB colour. Delta E: mean CIE76 against the photo. Recall: Canny "
           "edges (sigma 2) within 2 px of a region boundary. Flags: cuttability flags per 1000 pieces (default "

@@ -417,7 +417,7 @@ def section_crackle(H):
                      "%.2f" % ours_layer["p05"], "%.2f" % ours_layer["p95"], "**%.3f**" % ours_layer["cv"],
                      "%.1f" % ours_layer["maxmin"]])
     s = "## 5. What a POV-Ray user writes instead: `crackle`\n\n"
-    s += ("`generator/bench/crackle/crackle.pov` is the issue's anchor scaled to a %d x %d mm pane: `crackle solid` "
+    s += ("`generator/bench/crackle/crackle.pov` is the crackle anchor scaled to a %d x %d mm pane: `crackle solid` "
           "cells, an F2-F1 border (`form <-1,1,0>`, lead where F2-F1 < %g cells), one nucleus per %d mm cube, z "
           "stretched 1000x. glassgen: the same pane size, %d mm cells, %g mm came. Lead width is measured by "
           "`lead_width` at %g px/mm across the lines between two pieces, away from junctions (a third piece "
@@ -483,14 +483,14 @@ def section_anchor(H):
 
 
 def section_photo(H):
-    """Issue 14's table (generator/bench/photo_bench.py, Debian's python3 with python3-skimage)."""
+    """The photo table (generator/bench/photo_bench.py, Debian's python3 with python3-skimage)."""
     py = "/usr/bin/python3"
     bench = os.path.join(ARGS.root, "generator", "bench", "photo_bench.py")
     cmd = [py, bench, "--build", ARGS.build, "--out", ARGS.out] + (["--quick"] if ARGS.quick else [])
     rc, out, err, dt = run(cmd, timeout=3600, check=False)
     md = os.path.join(ARGS.out, "photo.md")
     if rc != 0 or not os.path.exists(md):
-        return "## Photo windows (issue 14)\n\nnot measured: photo_bench.py failed: %s\n\n" % err.strip()[-600:]
+        return "## Photo windows\n\nnot measured: photo_bench.py failed: %s\n\n" % err.strip()[-600:]
     say(out.strip().splitlines()[-1] if out.strip() else "photo bench done")
     with open(md) as f:
         return f.read()

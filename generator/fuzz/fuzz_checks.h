@@ -59,6 +59,23 @@ inline bool OptionArgs(const uint8_t* data, size_t size, std::vector<std::string
   return true;
 }
 
+// What accepted options must satisfy ("" when they do).
+inline std::string CheckParsedOptions(const CoreOptions& o) {
+  if (!(o.width > 0 && o.width <= 1e7 && o.height > 0 && o.height <= 1e7)) return "accepted a bad --size";
+  if (!(o.cell_w > 0 && o.cell_w <= 1e7 && o.cell_h > 0 && o.cell_h <= 1e7)) return "accepted a bad --cell";
+  if (!(o.jitter >= 0 && o.jitter <= 1)) return "accepted a bad --jitter";
+  if (!(o.tolerance > 0)) return "accepted a bad --tolerance";
+  const CameSpec& came = o.came;
+  if (!(came.face >= 0 && came.heart >= 0 && came.depth >= 0 && came.border >= 0)) return "accepted a bad came size";
+  if (came.Shown() && !(came.face < std::min(o.cell_w, o.cell_h))) return "accepted a came wider than the cells";
+  if ((o.width / o.cell_w + 4) * (o.height / o.cell_h + 4) > static_cast<double>(o.max_cells))
+    return "accepted a window over the cell budget";
+  if (o.name.empty() || !(o.name[0] >= 'A' && o.name[0] <= 'Z')) return "accepted a bad --name";
+  for (char c : o.name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return "accepted --name with '" + std::string(1, c) + "'";
+  return "";
+}
+
 inline std::string CheckOptions(const uint8_t* data, size_t size) {
   std::vector<std::string> args;
   if (!OptionArgs(data, size, args)) return "";
@@ -73,34 +90,12 @@ inline std::string CheckOptions(const uint8_t* data, size_t size) {
   if (code == 2) return detail::OneLine(messages) ? "" : "exit 2 without exactly one 'glassgen: ' line: " + messages;
   if (code != 0) return "exit code " + std::to_string(code) + ": " + messages;
   if (!messages.empty()) return "exit 0 with messages: " + messages;
-  const CoreOptions& o = parsed.core;
-  if (!(o.width > 0 && o.width <= 1e7 && o.height > 0 && o.height <= 1e7)) return "accepted a bad --size";
-  if (!(o.cell_w > 0 && o.cell_w <= 1e7 && o.cell_h > 0 && o.cell_h <= 1e7)) return "accepted a bad --cell";
-  if (!(o.jitter >= 0 && o.jitter <= 1)) return "accepted a bad --jitter";
-  if (!(o.tolerance > 0)) return "accepted a bad --tolerance";
-  if (!(o.came >= 0 && o.heart >= 0 && o.came_depth >= 0 && o.border_came >= 0)) return "accepted a bad came size";
-  if (o.came > 0 && o.came_style != "none" && !(o.came < std::min(o.cell_w, o.cell_h))) return "accepted a came wider than the cells";
-  if ((o.width / o.cell_w + 4) * (o.height / o.cell_h + 4) > static_cast<double>(o.max_cells))
-    return "accepted a window over the cell budget";
-  if (o.name.empty() || !(o.name[0] >= 'A' && o.name[0] <= 'Z')) return "accepted a bad --name";
-  for (char c : o.name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return "accepted --name with '" + std::string(1, c) + "'";
-  return "";
+  return CheckParsedOptions(parsed.core);
 }
 
 // ---- Palette files.
-inline std::string CheckPalette(const uint8_t* data, size_t size) {
-  std::string text(reinterpret_cast<const char*>(data), size);
-  Palette p;
-  try {
-    p = ParsePalette(text, "fuzz.pal");
-  } catch (const InputError& e) {
-    std::string m = std::string("glassgen: ") + e.what() + "\n";
-    if (std::string(e.what()).rfind("fuzz.pal", 0) != 0) return std::string("error does not name the file: ") + e.what();
-    return "";
-  } catch (const std::exception& e) {
-    return std::string("non-InputError exception: ") + e.what();
-  }
+// What a parsed palette must satisfy ("" when it does).
+inline std::string CheckPaletteInvariants(const Palette& p) {
   if (p.entries.empty() || p.entries.size() > 4096) return "entry count out of range";
   if (!(p.vary >= 0 && p.vary <= 1)) return "vary out of range";
   for (const auto& e : p.entries) {
@@ -115,6 +110,21 @@ inline std::string CheckPalette(const uint8_t* data, size_t size) {
     if (c.srgb > 0xffffffu) return "lookup colour out of range";
   }
   return "";
+}
+
+inline std::string CheckPalette(const uint8_t* data, size_t size) {
+  std::string text(reinterpret_cast<const char*>(data), size);
+  Palette p;
+  try {
+    p = ParsePalette(text, "fuzz.pal");
+  } catch (const InputError& e) {
+    std::string m = std::string("glassgen: ") + e.what() + "\n";
+    if (std::string(e.what()).rfind("fuzz.pal", 0) != 0) return std::string("error does not name the file: ") + e.what();
+    return "";
+  } catch (const std::exception& e) {
+    return std::string("non-InputError exception: ") + e.what();
+  }
+  return CheckPaletteInvariants(p);
 }
 
 // ---- Layout JSON as `glassgen verify` reads it.
@@ -151,8 +161,52 @@ inline std::string CheckLayout(const uint8_t* data, size_t size) {
   return "";
 }
 
-// ---- Cells: random outlines, sizes, jitters, origins, seeds; the core
-// issue's invariants.
+// What the cells of any window must satisfy ("" when they do): they tile
+// the outline, each convex and counter-clockwise with its site inside it,
+// neighbours symmetric and sorted. `where` prefixes what broke.
+inline std::string CheckCellInvariants(const Layout& layout, const std::string& where) {
+  if (layout.subdivision.empty()) return where + "no cells";
+  const Lattice& l = layout.lattice;
+  Polygon win;
+  for (Vec2 v : layout.outline.polygon) win.push_back(l.FromMm(v));
+  double sum = 0;
+  const int n = static_cast<int>(layout.subdivision.sites.size());
+  for (int id = 0; id < n; ++id) {
+    const CellView c = layout.subdivision.cell(static_cast<int>(id));
+    const std::string cid = where + "cell " + std::to_string(id) + ": ";
+    sum += c.area();
+    if (c.polygon().size() < 3) return cid + "fewer than 3 vertices";
+    if (c.Across().size() != c.polygon().size()) return cid + "edge_neighbors and polygon differ in size";
+    Polygon lat;
+    for (Vec2 v : c.polygon()) {
+      if (!std::isfinite(v.x) || !std::isfinite(v.y)) return cid + "non-finite vertex";
+      lat.push_back(l.FromMm(v));
+    }
+    if (!IsConvexCcw(lat, 1e-9)) return cid + "not convex and counter-clockwise";
+    for (size_t k = 0; k < lat.size(); ++k)
+      if (lat[k] == lat[(k + 1) % lat.size()]) return cid + "repeated vertex";
+    for (Vec2 v : lat)
+      if (!ContainsConvex(win, v, 1e-7)) return cid + "vertex outside the window";
+    const std::vector<int> nbs = c.Neighbors();
+    if (!std::is_sorted(nbs.begin(), nbs.end())) return cid + "neighbours not sorted";
+    for (int k : nbs) {
+      if (k < 0 || k >= n || k == id) return cid + "bad neighbour id " + std::to_string(k);
+      const auto& nn = layout.subdivision.cell(static_cast<int>(k)).Neighbors();
+      if (!std::binary_search(nn.begin(), nn.end(), id)) return cid + "asymmetric neighbour " + std::to_string(k);
+    }
+    for (int k : c.Across())
+      if (k != kBorder && !std::binary_search(nbs.begin(), nbs.end(), k))
+        return cid + "edge neighbour " + std::to_string(k) + " not in neighbours";
+    Vec2 site = l.FromMm(c.site());
+    if (ContainsConvex(win, site, -1e-9) && !ContainsConvex(lat, site, 1e-9)) return cid + "site outside its cell";
+  }
+  if (!(std::fabs(sum / layout.outline.Area() - 1.0) <= 1e-9))
+    return where + "cell areas sum to " + std::to_string(sum / layout.outline.Area()) + " of the window";
+  return "";
+}
+
+// ---- Cells: random outlines, sizes, jitters, origins, seeds; the cells'
+// invariants (they tile the outline, neighbours are symmetric, ...).
 inline std::string CheckCells(const uint8_t* data, size_t size) {
   detail::Bytes b{data, size};
   const OutlineKind kinds[] = {OutlineKind::Rect, OutlineKind::Arch, OutlineKind::Lancet, OutlineKind::Rose};
@@ -186,42 +240,8 @@ inline std::string CheckCells(const uint8_t* data, size_t size) {
                 ToString(kind).c_str(), w, h, l.cell_w, l.cell_h, l.jitter, static_cast<unsigned long long>(l.seed),
                 static_cast<long long>(l.origin_i), static_cast<long long>(l.origin_j));
   const std::string where = ctx;
-  if (layout.subdivision.empty()) return where + "no cells";
-  Polygon win;
-  for (Vec2 v : outline.polygon) win.push_back(l.FromMm(v));
-  double sum = 0;
+  if (std::string broken = CheckCellInvariants(layout, where); !broken.empty()) return broken;
   const int n = static_cast<int>(layout.subdivision.sites.size());
-  for (int id = 0; id < n; ++id) {
-    const CellView c = layout.subdivision.cell(static_cast<int>(id));
-    const std::string cid = where + "cell " + std::to_string(id) + ": ";
-    sum += c.area();
-    if (c.polygon().size() < 3) return cid + "fewer than 3 vertices";
-    if (c.Across().size() != c.polygon().size()) return cid + "edge_neighbors and polygon differ in size";
-    Polygon lat;
-    for (Vec2 v : c.polygon()) {
-      if (!std::isfinite(v.x) || !std::isfinite(v.y)) return cid + "non-finite vertex";
-      lat.push_back(l.FromMm(v));
-    }
-    if (!IsConvexCcw(lat, 1e-9)) return cid + "not convex and counter-clockwise";
-    for (size_t k = 0; k < lat.size(); ++k)
-      if (lat[k] == lat[(k + 1) % lat.size()]) return cid + "repeated vertex";
-    for (Vec2 v : lat)
-      if (!ContainsConvex(win, v, 1e-7)) return cid + "vertex outside the window";
-    const std::vector<int> nbs = c.Neighbors();
-    if (!std::is_sorted(nbs.begin(), nbs.end())) return cid + "neighbours not sorted";
-    for (int k : nbs) {
-      if (k < 0 || k >= n || k == id) return cid + "bad neighbour id " + std::to_string(k);
-      const auto& nn = layout.subdivision.cell(static_cast<int>(k)).Neighbors();
-      if (!std::binary_search(nn.begin(), nn.end(), id)) return cid + "asymmetric neighbour " + std::to_string(k);
-    }
-    for (int k : c.Across())
-      if (k != kBorder && !std::binary_search(nbs.begin(), nbs.end(), k))
-        return cid + "edge neighbour " + std::to_string(k) + " not in neighbours";
-    Vec2 site = l.FromMm(c.site());
-    if (ContainsConvex(win, site, -1e-9) && !ContainsConvex(lat, site, 1e-9)) return cid + "site outside its cell";
-  }
-  if (!(std::fabs(sum / outline.Area() - 1.0) <= 1e-9))
-    return where + "cell areas sum to " + std::to_string(sum / outline.Area()) + " of the window";
   if (two_threads) {
     Layout again = ComputeCells(outline, l, CellOptions{2});
     if (again.subdivision.sites.size() != layout.subdivision.sites.size()) return where + "threads 2 gives another cell count";

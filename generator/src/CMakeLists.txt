@@ -33,7 +33,7 @@ endfunction()
 # The three costliest files to compile come first: ninja 1.11 starts ready
 # files in the order they are defined, so on 2 cores they overlap the many
 # small ones instead of finishing last while one core idles (options.cpp,
-# 7.8 CPU s, used to start last and hold up the link). They need only
+# 7.8 CPU s, defined late it starts last and holds up the link). They need only
 # headers, so nothing holds them back.
 # verify.cpp and delaunay.cpp instantiate the same CGAL Delaunay types, so
 # they compile as one unity file and pay for CGAL once, at -O2 (12.2 -> 10.7

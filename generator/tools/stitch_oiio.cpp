@@ -2,7 +2,7 @@
 // (EXR, TIFF, palette PNGs, ...), with OpenImageIO. bin/stitch runs it with
 // its own arguments when a tile, the --diff reference or OUT is not such a
 // PNG: linking OpenImageIO costs a process ~0.45 s of CPU before main (262
-// shared libraries), which PNG jobs no longer pay. Same contract, messages
+// shared libraries), which PNG jobs do not pay. Same contract, messages
 // and exit codes (stitch.cpp; shared code in stitch_common.h); it runs on its
 // own too, which is how the tests compare the two paths.
 #include <cerrno>

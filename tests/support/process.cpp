@@ -124,4 +124,17 @@ std::string Join(const std::vector<std::string>& args) {
   return s;
 }
 
+std::vector<std::string> GlassgenFormats() {
+  // "glassgen: --formats: unknown format 'x' (bom, dxf, ..., svg)".
+  const std::string err = Glassgen({"window", "--formats", "no-such-format", "--out", "/nonexistent/x"}).err;
+  std::vector<std::string> formats;
+  const size_t open = err.rfind('('), close = err.rfind(')');
+  if (open == std::string::npos || close == std::string::npos || close < open) return formats;
+  for (const std::string& f : Words(err.substr(open + 1, close - open - 1))) {
+    const std::string name = f.back() == ',' ? f.substr(0, f.size() - 1) : f;
+    if (!name.empty() && name != "none") formats.push_back(name);
+  }
+  return formats;
+}
+
 }  // namespace glassgen_test

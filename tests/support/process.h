@@ -40,6 +40,11 @@ RunResult Run(const std::vector<std::string>& argv, const RunOptions& o = {});
 // bin/glassgen (GLASSGEN_BIN) with these arguments.
 std::vector<std::string> GlassgenArgv(const std::vector<std::string>& args);
 RunResult Glassgen(const std::vector<std::string>& args, const RunOptions& o = {});
+// Every value of `glassgen window --formats` but "none", read from the
+// binary's own message for an unknown one, so formats that later stages add
+// are covered without editing a test.
+std::vector<std::string> GlassgenFormats();
+
 // `bash -c script`, stdout and stderr together in out.
 RunResult Shell(const std::string& script, RunOptions o = {});
 // Shell for every script, all at once; the results in the scripts' order.

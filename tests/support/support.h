@@ -2,4 +2,5 @@
 #pragma once
 #include "support/files.h"
 #include "support/image.h"
+#include "support/povray.h"
 #include "support/process.h"

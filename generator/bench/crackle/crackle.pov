@@ -1,5 +1,5 @@
 // crackle.pov: what a POV-Ray user writes instead of glassgen, for the
-// bench (issue 7, section 5). The issue's crackle anchor scaled to the
+// bench (report section 5): the crackle anchor scaled to the
 // bench pane: crackle solid cells and a crackle F2-F1 border on one box.
 //
 // Input (Declare=NAME=VALUE on the command line; defaults below):

@@ -200,26 +200,27 @@ void ParseLattice(const RawCore& raw, CoreOptions& o) {
                      Significant(std::min(o.width, o.height), 6) + " mm curved window (at most a 20th of its size)");
 }
 
-void ParseCame(const RawCore& raw, CoreOptions& o) {
-  if (raw.joining != "lead" && raw.joining != "foil")
-    throw InputError("--joining: unknown joining '" + raw.joining + "' (lead, foil)");
-  o.joining = raw.joining;
-  const bool foil = o.joining == "foil";
-  o.came = raw.came == "auto" ? (foil ? kSolderBeadWidth : 6.35) : ParseDouble("--came", raw.came);
-  CheckRange("--came", o.came, 0, 1000);
+void ParseCame(const RawCore& raw, CoreOptions& core) {
+  CameSpec& o = core.came;
+  const auto joining = ParseJoining(raw.joining);
+  if (!joining) throw InputError("--joining: unknown joining '" + raw.joining + "' (lead, foil)");
+  o.joining = *joining;
+  const bool foil = o.Foil();
+  o.face = raw.came == "auto" ? (foil ? kSolderBeadWidth : 6.35) : ParseDouble("--came", raw.came);
+  CheckRange("--came", o.face, 0, 1000);
   o.heart = ParseDouble("--heart", raw.heart);
   CheckRange("--heart", o.heart, 0, 100);
   // With foil the heart is the border came's: the bead has none.
-  if (!foil && o.came > 0 && o.heart > o.came)
-    throw InputError("--heart: the heart (" + raw.heart + " mm) is wider than the came face (--came " + Significant(o.came, 6) +
+  if (!foil && o.face > 0 && o.heart > o.face)
+    throw InputError("--heart: the heart (" + raw.heart + " mm) is wider than the came face (--came " + Significant(o.face, 6) +
                      " mm)");
-  o.came_depth = raw.came_depth == "auto" ? (foil ? kSolderBeadDepth : 6.0) : ParseDouble("--came-depth", raw.came_depth);
-  CheckRange("--came-depth", o.came_depth, 0, 1000);
-  o.border_came = ParseDouble("--border-came", raw.border_came);
-  CheckRange("--border-came", o.border_came, 0, 1000);
-  o.came_style = raw.came_style;
-  if (o.came_style != "geometry" && o.came_style != "painted" && o.came_style != "none")
-    throw InputError("--came-style: unknown style '" + o.came_style + "' (geometry, painted, none)");
+  o.depth = raw.came_depth == "auto" ? (foil ? kSolderBeadDepth : 6.0) : ParseDouble("--came-depth", raw.came_depth);
+  CheckRange("--came-depth", o.depth, 0, 1000);
+  o.border = ParseDouble("--border-came", raw.border_came);
+  CheckRange("--border-came", o.border, 0, 1000);
+  const auto style = ParseCameStyle(raw.came_style);
+  if (!style) throw InputError("--came-style: unknown style '" + raw.came_style + "' (geometry, painted, none)");
+  o.style = *style;
 }
 
 void ParseRun(const RawCore& raw, CoreOptions& o) {
@@ -314,8 +315,8 @@ ImageOptions ParseImageOptions(const RawImages& r, const CoreOptions& core) {
   p.max_image_mb = ParseDouble("--max-image-mb", r.max_image_mb);
   CheckPositive("--max-image-mb", p.max_image_mb, 1e7);
   LayerOptions& o = p.layer;
-  o.came = core.came_style == "none" ? 0 : core.came;
-  o.border_came = core.came_style == "none" ? 0 : core.border_came;
+  o.came = core.came.style == CameStyle::None ? 0 : core.came.face;
+  o.border_came = core.came.style == CameStyle::None ? 0 : core.came.border;
   o.border_falloff = ParseDouble("--border-falloff", r.border_falloff);
   CheckRange("--border-falloff", o.border_falloff, 0, 1000);
   o.blend = ParseDouble("--blend", r.blend);
@@ -340,12 +341,9 @@ CameOptions ParseCameOptions(const RawCame& r, const CoreOptions& core) {
   auto repr = ParseCameRepr(r.repr);
   if (!repr) throw InputError("--came-repr: unknown representation '" + r.repr + "' (mesh2, meshes, prism, box)");
   o.repr = *repr;
-  o.params = CameParams{core.came, core.border_came, core.came_depth};
-  o.foil = core.joining == "foil";
-  if (o.foil) o.params.rounding = kSolderBeadRounding;
-  o.heart = core.heart;
-  o.style = core.came_style;
-  o.geometry = core.came_style == "geometry" && core.came > 0;
+  o.spec = core.came;
+  o.params = CameParams{core.came.face, core.came.border, core.came.depth};
+  if (o.spec.Foil()) o.params.rounding = kSolderBeadRounding;
   return o;
 }
 
@@ -358,7 +356,7 @@ PatternOptions ParsePatternOptions(const RawPattern& r, const CoreOptions& core)
   o.cut.min_angle = ParseDouble("--min-angle", r.min_angle);
   CheckRange("--min-angle", o.cut.min_angle, 0, 180);
   if (r.min_edge == "auto") {
-    o.cut.min_edge = core.came > 0 ? core.came : 3;
+    o.cut.min_edge = core.came.face > 0 ? core.came.face : 3;
   } else {
     o.cut.min_edge = ParseDouble("--min-edge", r.min_edge);
     CheckRange("--min-edge", o.cut.min_edge, 0, 1e7);
@@ -367,7 +365,7 @@ PatternOptions ParsePatternOptions(const RawPattern& r, const CoreOptions& core)
     throw InputError("--fix-small: unknown mode '" + r.fix_small + "' (auto, nudge, merge, none)");
   const bool cutting = core.formats.count("svg") || core.formats.count("dxf") || core.formats.count("pdf");
   // auto: only where the cells are large enough for the limits (else nothing could clear every flag).
-  const bool fits = core.cell_w * core.cell_h >= MinNudgeCellArea(o.cut, core.heart);
+  const bool fits = core.cell_w * core.cell_h >= MinNudgeCellArea(o.cut, core.came.heart);
   o.nudge = r.fix_small == "nudge" || (r.fix_small == "auto" && cutting && fits);
   if (!r.print.empty() && !FindPaper(r.print)) throw InputError("--print: unknown paper '" + r.print + "' (a4, letter)");
   o.print = r.print;
@@ -380,10 +378,9 @@ PatternOptions ParsePatternOptions(const RawPattern& r, const CoreOptions& core)
   o.waste_factor = ParseDouble("--glass-waste", r.waste);
   CheckRange("--glass-waste", o.waste_factor, 0, 10);
   o.came = core.came;
-  o.foil = core.joining == "foil";
-  o.pieces.heart = core.heart;
-  if (o.foil) o.pieces.joint_allowance = kFoilAllowance;
-  o.pieces.border_came = core.border_came;
+  o.pieces.heart = core.came.heart;
+  if (o.came.Foil()) o.pieces.joint_allowance = kFoilAllowance;
+  o.pieces.border_came = core.came.border;
   o.pieces.merge_small = r.fix_small == "merge";
   o.pieces.min_piece = o.cut.min_piece;
   return o;

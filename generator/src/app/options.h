@@ -23,8 +23,8 @@
 
 namespace glassgen {
 
-// Options every stage may read (the core issue's CLI contract plus the lead
-// dimensions that image layers, came geometry and cutting patterns share).
+// Options every stage may read: the window, the run, and the came that
+// image layers, came geometry and cutting patterns share.
 struct CoreOptions {
   std::string name = "Window";
   std::string out = ".";
@@ -40,16 +40,8 @@ struct CoreOptions {
   long long max_cells = 20000000;     // budget, --max-cells
   long long max_memory_mb = 8192;     // budget, --max-memory
   bool quiet = false, verbose = false;
-  // Lead came, shared by image layers, came geometry and cutting patterns.
-  // With --joining foil (copper foil, the Tiffany technique) `came` and
-  // `came_depth` are the solder bead's, the pieces are cut for the foil and
-  // `heart` is the border came's alone.
-  std::string joining = "lead";  // lead | foil
-  double came = 6.35;        // face width, mm (0: no lead)
-  double heart = 1.6;        // heart (gap between pieces), mm
-  double came_depth = 6.0;   // overall came depth, mm
-  double border_came = 12.7; // border came face width, mm
-  std::string came_style = "geometry";  // geometry | painted | none
+  // The came, shared by image layers, came geometry and cutting patterns.
+  CameSpec came;
   std::string command_line;  // for file headers
 };
 

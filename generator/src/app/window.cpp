@@ -42,7 +42,7 @@ namespace {
 double EstimateCells(const CoreOptions& o) { return (o.width / o.cell_w + 4) * (o.height / o.cell_h + 4); }
 
 // Peak bytes per cell, measured with /usr/bin/time -v (peak RSS over cells),
-// rounded up. Grid cells (make bench, session 4): 144 B at 4e6 cells with
+// rounded up. Grid cells (make bench, docs/benchmarks.md): 144 B at 4e6 cells with
 // `--formats none`, 202 B at 1e6 with json (NAME.json is streamed to its
 // file, never held whole); 250 leaves room for the other writers' buffers.
 // Photo sites still go through SubdivisionBuilder's keyed corners: the
@@ -67,8 +67,8 @@ void CheckBudgets(const CoreOptions& o, const PhotoOptions& photo) {
 // square grid; after computing, any piece the face covers entirely (its
 // inset by half the face is empty) is refused by name.
 void CheckCameFitsCells(const CoreOptions& o) {
-  if (o.came > 0 && o.came_style != "none" && o.came >= std::min(o.cell_w, o.cell_h))
-    throw InputError("--came: a " + Significant(o.came, 6) + " mm came face is as wide as the cells (--cell " +
+  if (o.came.Shown() && o.came.face >= std::min(o.cell_w, o.cell_h))
+    throw InputError("--came: a " + Significant(o.came.face, 6) + " mm came face is as wide as the cells (--cell " +
                      Significant(o.cell_w, 6) + "x" + Significant(o.cell_h, 6) +
                      "): every piece would vanish under the lead (lower --came or raise --cell)");
 }
@@ -76,7 +76,7 @@ void CheckCameFitsCells(const CoreOptions& o) {
 // --fix-small nudge on cells too small for the limits could never clear them all.
 void CheckNudgeFits(const WindowOptions& o) {
   if (!o.pattern.nudge || o.photo.sites) return;
-  const double need = MinNudgeCellArea(o.pattern.cut, o.core.heart), have = o.core.cell_w * o.core.cell_h;
+  const double need = MinNudgeCellArea(o.pattern.cut, o.core.came.heart), have = o.core.cell_w * o.core.cell_h;
   if (have < need)
     throw InputError("--fix-small: nudge needs lattice cells of at least " + ApproxCount(need) + " mm2 for --min-piece " +
                      Significant(o.pattern.cut.min_piece, 6) + " and --min-width " + Significant(o.pattern.cut.min_width, 6) +
@@ -85,7 +85,7 @@ void CheckNudgeFits(const WindowOptions& o) {
 
 void CheckCameDepth(const CoreOptions& o) {
   // A came of no depth would lie in the glass plane (coincident surfaces).
-  if (o.came_style == "geometry" && o.came > 0 && !(o.came_depth > 0))
+  if (o.came.Geometry() && !(o.came.depth > 0))
     throw InputError("--came-depth: must be positive with --came-style geometry (use --came-style painted for flat lead)");
 }
 
@@ -142,12 +142,12 @@ bool SiteClearOfCame(const CellView& c, double d) {
 // face is empty). Border pieces are left out: the border came covers them.
 std::vector<int> PiecesUnderCame(const CoreOptions& o, const Layout& layout) {
   std::vector<int> gone;
-  if (!(o.came > 0) || o.came_style == "none") return gone;
+  if (!o.came.Shown()) return gone;
   for (CellView c : layout.subdivision.cells()) {
     bool border = false;
     for (int k = 0; k < c.size() && !border; ++k) border = c.across(k) == kBorder;
-    if (border || SiteClearOfCame(c, o.came / 2)) continue;
-    Polygon glass = InsetConvex(c.polygon(), o.came / 2);
+    if (border || SiteClearOfCame(c, o.came.face / 2)) continue;
+    Polygon glass = InsetConvex(c.polygon(), o.came.face / 2);
     if (glass.size() < 3 || !(SignedArea(glass) > 0)) gone.push_back(c.id());
   }
   return gone;
@@ -159,11 +159,11 @@ std::vector<int> CheckPiecesUnderCame(const CoreOptions& o, const Layout& layout
   std::vector<int> gone = PiecesUnderCame(o, layout);
   const size_t cells = layout.subdivision.sites.size();
   if (gone.size() * 20 > cells)
-    throw InputError("--came: the " + Significant(o.came, 6) + " mm came face covers " + std::to_string(gone.size()) +
+    throw InputError("--came: the " + Significant(o.came.face, 6) + " mm came face covers " + std::to_string(gone.size()) +
                      " of " + std::to_string(cells) + " pieces entirely (cells " + IdList(gone, 5) +
                      "): lower --came, raise --cell or lower --jitter");
   if (!gone.empty())
-    PrintMessage(err, "warning: --came: the " + Significant(o.came, 6) + " mm came face covers " +
+    PrintMessage(err, "warning: --came: the " + Significant(o.came.face, 6) + " mm came face covers " +
                           std::to_string(gone.size()) + " piece" + (gone.size() > 1 ? "s" : "") + " entirely (cells " +
                           IdList(gone, 8) +
                           (o.formats.count("json") ? "; listed in " + o.name + ".json as covered_by_came)" : ")"));
@@ -217,7 +217,7 @@ void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::
     clock.Done("image layers");
   }
   // Model only what is written: the came geometry goes into NAME.inc alone.
-  if (o.came.geometry && o.Wants("inc")) {
+  if (o.came.spec.Geometry() && o.Wants("inc")) {
     r.came = BuildCame(r.layout, o.came.params);
     clock.Done("came geometry");
   }

@@ -51,7 +51,7 @@ std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowRe
   IncSection came{CameInc(n, o.came, object), "", ""};
   if (data) came.data_file = n + "_came.inc", came.data_text = CameDataInc(r.layout, *r.came, o.came.params, n);
   return {
-      {TextureInc(n, *r.image_size, o.Wants("png"), o.core.joining == "foil"), "", ""},
+      {TextureInc(n, *r.image_size, o.Wants("png"), o.core.came.Foil()), "", ""},
       std::move(came),
       {WindowInc(r.layout, n, data, pieces), "", ""},
   };

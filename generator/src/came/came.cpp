@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "util/error.h"
+#include "util/format.h"
 
 namespace glassgen {
 
@@ -328,21 +329,15 @@ std::string CameObjectSdl(const Layout& layout, const CameGeometry& geo, const C
 
 namespace {
 
-std::string Fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
 }  // namespace
 
 void WriteCameJson(const CameOptions& o, const CameGeometry* geo, JsonWriter& w) {
   // The dimensions whatever --formats asks; the model's figures (facets,
   // areas) only when NAME.inc has the model.
   const CameParams& p = o.params;
-  w.Raw("{").Key("style", false).String(o.style).Key("repr").String(ToString(o.repr));
-  w.Key("face").Number(p.face).Key("heart").Number(o.heart).Key("border").Number(p.border).Key("depth").Number(p.depth);
-  if (o.foil) w.Key("joining").String("foil");
+  w.Raw("{").Key("style", false).String(ToString(o.spec.style)).Key("repr").String(ToString(o.repr));
+  w.Key("face").Number(p.face).Key("heart").Number(o.spec.heart).Key("border").Number(p.border).Key("depth").Number(p.depth);
+  if (o.spec.Foil()) w.Key("joining").String(ToString(o.spec.joining));
   if (geo) {
     w.Key("facets").Int(static_cast<int64_t>(geo->facet_count));
     w.Key("lead_area").Number(geo->lead_area).Key("glass_area").Number(geo->glass_area);
@@ -354,27 +349,27 @@ std::string CameInc(const std::string& n, const CameOptions& o, const std::strin
   const CameParams& p = o.params;
   const bool has = !object.empty();
   std::string s;
-  if (o.foil) {
-    s += "// Copper foil: a solder bead over every joint (--joining foil, --came-style " + o.style + ",\n";
-    s += "// bead " + Fmt(p.face) + " mm wide, " + Fmt(p.depth) + " mm front to back; border came " + Fmt(p.border) +
+  if (o.spec.Foil()) {
+    s += "// Copper foil: a solder bead over every joint (--joining foil, --came-style " + ToString(o.spec.style) + ",\n";
+    s += "// bead " + Shortest(p.face) + " mm wide, " + Shortest(p.depth) + " mm front to back; border came " + Shortest(p.border) +
          " mm).\n";
     s += "// The bead is the ring between each cell and its inset by half the bead width\n";
     s += "// (by the border width on the outline); its ridge at z = -/+ " + n + "_Came_Depth / 2.\n";
   } else {
-    s += "// Lead came (--came-style " + o.style + ", face " + Fmt(p.face) + " mm, border " + Fmt(p.border) +
-         " mm, depth " + Fmt(p.depth) + " mm).\n";
+    s += "// Lead came (--came-style " + ToString(o.spec.style) + ", face " + Shortest(p.face) + " mm, border " + Shortest(p.border) +
+         " mm, depth " + Shortest(p.depth) + " mm).\n";
     s += "// The face is the ring between each cell and its inset by half the face width\n";
     s += "// (by the border width on the outline); ridge at z = -/+ " + n + "_Came_Depth / 2.\n";
   }
-  s += "#declare " + n + "_Came_Depth = " + Fmt(p.depth) + ";\n";
+  s += "#declare " + n + "_Came_Depth = " + Shortest(p.depth) + ";\n";
   s += "#declare " + n + "_Has_Came = " + (has ? "true" : "false") + ";\n";
   s += "#ifndef(" + n + "_Came_Texture) #declare " + n + "_Came_Texture = texture { " +
-       (o.foil ? "SG_T_Solder" : "SG_T_Lead") + " } #end\n";
+       (o.spec.Foil() ? "SG_T_Solder" : "SG_T_Lead") + " } #end\n";
   if (has) {
     s += "#include \"" + n + "_came.inc\"  // the came mesh and glass pieces as data\n";
     s += "#declare " + n + "_Came =\n" + object;
   } else {
-    s += "// No came geometry: " + std::string(o.style != "geometry" ? "--came-style " + o.style : "--came 0") +
+    s += "// No came geometry: " + std::string(o.spec.style != CameStyle::Geometry ? "--came-style " + ToString(o.spec.style) : "--came 0") +
          " (an invisible, empty-safe placeholder).\n";
     s += "#declare " + n + "_Came = box { <0, 0, 0>, <0, 0, 0> no_image no_shadow no_reflection no_radiosity }\n";
   }

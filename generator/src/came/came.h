@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "came/came_spec.h"
 #include "cells/cells.h"
 #include "geom/geometry.h"
 #include "util/json_writer.h"
@@ -61,15 +62,12 @@ constexpr double kSolderBeadWidth = 3.2;
 constexpr double kSolderBeadDepth = 5.4;
 constexpr double kSolderBeadRounding = 4;
 
-// The stage's options. The geometry is built only for NAME.inc, with
-// --came-style geometry and a face wider than 0.
+// The stage's options. The geometry is built only for NAME.inc, when
+// spec.Geometry() (--came-style geometry and a face wider than 0).
 struct CameOptions {
-  CameParams params;
-  double heart = 1.6;               // mm, for NAME.json
-  bool foil = false;                // --joining foil: params are the solder bead's
-  std::string style = "geometry";  // geometry | painted | none (--came-style)
+  CameSpec spec;                    // the came as given
+  CameParams params;                // its geometry (a solder bead's rounding with foil)
   CameRepr repr = CameRepr::Mesh2;  // --came-repr
-  bool geometry = true;             // style geometry and face > 0
 };
 
 // Fraction of the half depth by which the face drops from ridge to flange edge.

@@ -50,14 +50,4 @@ struct CellOptions {
 
 Layout ComputeCells(const Outline& outline, const Lattice& lattice, const CellOptions& options = {});
 
-// The unclipped Voronoi cell of site (i, j) in coordinates local to its
-// lattice cell (the lattice cell is [0,1)^2), with each edge's generator as
-// a window-relative lattice index. Exposed for tests and for the raster.
-struct LocalCell {
-  Polygon vertices;                                  // CCW, local lattice units
-  std::vector<std::pair<int64_t, int64_t>> generators;  // edge k's neighbour lattice index
-};
-LocalCell ComputeLocalCell(const Lattice& lattice, int64_t i, int64_t j,
-                           NeighborSearch search = NeighborSearch::Exact);
-
 }  // namespace glassgen

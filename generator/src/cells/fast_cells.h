@@ -1,4 +1,4 @@
-// Fast exact Voronoi cells of one lattice row (issue 13).
+// Fast exact Voronoi cells of one lattice row.
 //
 // Method: each cell gift-wraps its Delaunay neighbours around its site over
 // the fixed block of candidates 5x5 lattice cells minus the centre and the

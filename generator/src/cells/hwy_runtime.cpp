@@ -7,8 +7,8 @@
 // fast_cells_bench pin targets with SetSupportedTargetsForTest), so glassgen
 // links Highway's headers alone and answers those calls from CPUID here.
 //
-// The state below is Highway's API (one chosen target per process, set on the
-// first dispatch): the only process-wide mutable values in glassgen, atomics.
+// The state below is process-wide because Highway's API is (one chosen
+// target per process, set on the first dispatch); it is atomic.
 #include <atomic>
 #include <cstdint>
 

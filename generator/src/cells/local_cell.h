@@ -12,6 +12,18 @@
 #include "util/error.h"
 
 namespace glassgen {
+
+// The unclipped Voronoi cell of site (i, j) in coordinates local to its
+// lattice cell (the lattice cell is [0,1)^2), with each edge's generator as
+// a window-relative lattice index: the reference the row kernel
+// (fast_cells.h) is checked against in the tests.
+struct LocalCell {
+  Polygon vertices;                                  // CCW, local lattice units
+  std::vector<std::pair<int64_t, int64_t>> generators;  // edge k's neighbour lattice index
+};
+LocalCell ComputeLocalCell(const Lattice& lattice, int64_t i, int64_t j,
+                           NeighborSearch search = NeighborSearch::Exact);
+
 namespace detail {
 
 // Neighbour offsets sorted by the smallest possible distance between a

@@ -5,7 +5,7 @@
 // network (PieceSet::lead), millimetres and degrees. Defaults and why:
 //   --min-piece 200 mm^2  about a 14 mm square: smaller pieces cannot be held
 //                         safely at the grinder and are avoided for stability.
-//   --min-width 12 mm     slivers under ~1/2" must be nibbled (glasscraft notes);
+//   --min-width 12 mm     slivers under ~1/2" must be nibbled (a craft rule of thumb);
 //                         width = the convex template's least caliper width.
 //   --min-angle 30 deg    no published number; narrower tips snap on the
 //                         score or the grinder. Clipped border cells make them.

@@ -11,10 +11,10 @@
 //                   >= border_allowance for every outline edge }.
 //     border_allowance = (border_came + heart) / 2: the pattern's outer edge
 //     is the outside of the border came, whose heart is centred border_came/2
-//     in, and the glass stops at that heart (glasscraft: 12 mm lead, 2 mm heart
+//     in, and the glass stops at that heart (e.g. 12 mm lead, 2 mm heart
 //     -> 7 mm). The cut may be empty (a piece entirely under lead).
 //     joint = heart/2 for lead came; with copper foil kFoilAllowance: foil
-//     pattern shears take ~0.75 mm between pieces (glasscraft notes), where
+//     pattern shears take ~0.75 mm between pieces (the usual craft figures), where
 //     lead shears take ~1.5 mm. The border came stays lead (or zinc) either way;
 //     without one (border_came 0) border_allowance is the joint's.
 //   - Numbers are 1..N, a permutation; consecutive numbers are neighbours

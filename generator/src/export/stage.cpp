@@ -25,7 +25,7 @@ Pattern BuildPattern(const Layout& layout, const std::vector<std::string>& cell_
     if (c < cell_codes.size() && !cell_codes[c].empty()) p.codes[pi] = cell_codes[c];
     if (c < cell_colors.size()) p.colors[pi] = cell_colors[c];
   }
-  p.bom = ComputeBom(layout, p.set, p.codes, p.colors, o.came, o.pieces.border_came, o.waste_factor, o.foil);
+  p.bom = ComputeBom(layout, p.set, p.codes, p.colors, o.came.face, o.pieces.border_came, o.waste_factor, o.came.Foil());
   return p;
 }
 
@@ -40,8 +40,8 @@ int WritePatternFiles(const Layout& layout, const Pattern& p, const PatternOptio
   doc.colors = p.colors;
   doc.name = n;
   // The cartoon draws the gap the shears leave: the heart, or with foil twice its allowance.
-  doc.heart = o.foil ? 2 * o.pieces.joint_allowance : o.pieces.heart;
-  doc.foil = o.foil;
+  doc.heart = o.came.Foil() ? 2 * o.pieces.joint_allowance : o.pieces.heart;
+  doc.foil = o.came.Foil();
   doc.border_came = o.pieces.border_came;
   if (files.svg) out.WriteFile(n + ".svg", PatternSvg(doc));
   if (files.svg || files.bom) out.WriteFile(n + "_bom.csv", BomToCsv(p.bom));

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "came/came_spec.h"
 #include "cells/cells.h"
 #include "export/bom.h"
 #include "design/cuttability.h"
@@ -23,8 +24,7 @@ class OutputSet;
 struct PatternOptions {
   PieceOptions pieces;       // heart, border came, --fix-small merge, --min-piece
   CutOptions cut;            // --min-piece, --min-width, --min-angle, --min-edge
-  double came = 6.35;        // inner came face for the bill of materials, mm
-  bool foil = false;         // --joining foil: copper foil, not inner came (pieces.joint_allowance)
+  CameSpec came;             // the bill of materials' came, or foil (pieces.joint_allowance)
   double waste_factor = 0.25;  // --glass-waste
   std::string print;         // --print paper ("" : no pages)
   DxfOptions dxf;            // --dxf-version, --dxf-layers (codes and title are the run's)

@@ -1,6 +1,5 @@
 #include "geom/predicates.h"
 
-#include <atomic>
 #include <cfloat>
 
 // The exact stage: CGAL's determinant predicates over Mpzf, the exact
@@ -15,7 +14,6 @@ namespace glassgen {
 namespace {
 
 using Exact = CGAL::Mpzf;
-std::atomic<long long> g_fallbacks{0};
 
 constexpr double kEps = DBL_EPSILON / 2;  // unit roundoff
 constexpr double kIccErrBoundA = (10.0 + 96.0 * kEps) * kEps;
@@ -24,8 +22,6 @@ constexpr double kCcwErrBoundA = (3.0 + 16.0 * kEps) * kEps;
 int Sign(double v) { return (v > 0) - (v < 0); }
 
 }  // namespace
-
-long long ExactFallbackCount() { return g_fallbacks.load(std::memory_order_relaxed); }
 
 int InCircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const double adx = a.x - d.x, ady = a.y - d.y;
@@ -43,7 +39,6 @@ int InCircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
                            (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
   const double bound = kIccErrBoundA * permanent;
   if (det > bound || -det > bound) return Sign(det);
-  g_fallbacks.fetch_add(1, std::memory_order_relaxed);
   auto side = CGAL::side_of_oriented_circleC2(Exact(a.x), Exact(a.y), Exact(b.x), Exact(b.y), Exact(c.x), Exact(c.y),
                                               Exact(d.x), Exact(d.y));
   return side == CGAL::ON_POSITIVE_SIDE ? 1 : side == CGAL::ON_NEGATIVE_SIDE ? -1 : 0;
@@ -55,7 +50,6 @@ int Orient(Vec2 a, Vec2 b, Vec2 c) {
   const double det = detleft - detright;
   const double bound = kCcwErrBoundA * (std::fabs(detleft) + std::fabs(detright));
   if (det > bound || -det > bound) return Sign(det);
-  g_fallbacks.fetch_add(1, std::memory_order_relaxed);
   auto o = CGAL::orientationC2(Exact(a.x), Exact(a.y), Exact(b.x), Exact(b.y), Exact(c.x), Exact(c.y));
   return o == CGAL::LEFT_TURN ? 1 : o == CGAL::RIGHT_TURN ? -1 : 0;
 }

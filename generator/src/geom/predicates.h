@@ -13,7 +13,4 @@ int InCircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d);
 // Sign of the orientation of a, b, c: > 0 counter-clockwise.
 int Orient(Vec2 a, Vec2 b, Vec2 c);
 
-// Number of calls that fell back to exact arithmetic (for tests/benchmarks).
-long long ExactFallbackCount();
-
 }  // namespace glassgen

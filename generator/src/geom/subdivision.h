@@ -82,7 +82,6 @@ class Subdivision {
 
   int cell_count() const { return static_cast<int>(sites.size()); }
   int vertex_count() const { return static_cast<int>(vertices.size()); }
-  int half_edge_count() const { return static_cast<int>(ring.size()); }
   bool empty() const { return sites.empty(); }
   CellView cell(int c) const { return CellView(*this, c); }
   // Next half-edge of the same cell (the one starting where h ends).

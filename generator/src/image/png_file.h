@@ -6,7 +6,7 @@
 // for sRGB; gAMA 1.0 for linear data; oFFs; tEXt oiio:ColorSpace), so readers
 // see the same images; the pixels decode to the same values.
 // Encoding, chosen by measurement on the 8 px/mm layers of the 600x900 mm
-// bench window (../shared/notes/layers-png.md has the table): one filter
+// bench window: one filter
 // for every row, no per-row search (libpng's adaptive search was a quarter
 // of the layers' CPU), run-length matches only. Up gives the smallest files
 // for colour, filter and id, None for the lead; zlib level 1 (default or

@@ -251,8 +251,8 @@ void Project(const SiteDelaunay& dt, double spacing, const Polygon& inside, std:
 // error is largest, keeping the count: the site whose merge into its best
 // Delaunay neighbour costs least (n_i n_j / (n_i + n_j) |c_i - c_j|^2) is
 // taken out and splits the cell of largest error, as a 2-means step of that
-// cell's pixels (those above its mean error against the rest). The probe in
-// notes/photo.md found this worth most of the gain in edge recall.
+// cell's pixels (those above its mean error against the rest); measured, this
+// step gives most of the gain in edge recall.
 int SplitMerge(const LabImage& img, const SiteDelaunay& dt, const FlatFit& fit, const std::vector<int>& labels,
                int max_moves, double min_spacing, std::vector<Vec2>& sites, std::vector<Vec2>& m1,
                std::vector<Vec2>& m2) {

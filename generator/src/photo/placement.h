@@ -1,6 +1,6 @@
 // Sites from a picture: N Voronoi sites whose cells, each filled with its
 // mean colour, reproduce the picture as closely as possible (Dobashi et al.
-// 2002, measured best in ../shared/notes/photo.md).
+// 2002; docs/benchmarks.md measures it against a grid and SLIC).
 //
 // Method: start from N points of a low-discrepancy (R2) sequence inside the
 // outline, then move every site down the gradient of the flat-colour error

@@ -17,9 +17,9 @@ void Write(const std::string& path, const PngImage& img, PngFilter filter) {
   if (!WritePngFile(path, img, PngEncoding{filter}, &error)) throw OutputError(path + ": cannot write PNG (" + error + ")");
 }
 
-// round(clamp(v, 0, 1) * 255) as before (std::lround of the float product):
-// the float is exact in double, so floor(x + 0.5) is the same rounding.
-// Written as min/max (NaN -> 0, as before) so that the row loop vectorises.
+// round(clamp(v, 0, 1) * 255), the same as std::lround of the float
+// product: the float is exact in double, so floor(x + 0.5) rounds alike.
+// Written as min/max (NaN -> 0) so that the row loop vectorises.
 inline uint8_t ToByte(float v) {
   const float s = std::min(1.0f, std::max(0.0f, v)) * 255;
   return static_cast<uint8_t>(static_cast<int>(static_cast<double>(s) + 0.5));

@@ -24,8 +24,8 @@ constexpr int kMaxVerts = 96;  // clipped cell: <= 12-ish edges + 4 clip edges, 
 // Clips convex `in` (n vertices) to a*x + b*y <= c; returns the vertex count.
 // Each vertex's distance is computed once and carried to the next edge, and
 // the wrap to vertex 0 is a compare, not a division: the per-column clips of
-// AddGlassArea are most of the per-cell cost at 32 texels a cell. The same
-// expressions on the same values as before, so the same results.
+// AddGlassArea are most of the per-cell cost at 32 texels a cell. Each
+// result is the plain clip's expression on the same values, so the same bits.
 inline int ClipLe(const Vec2* in, int n, Vec2* out, double a, double b, double c) {
   int m = 0;
   if (n <= 0) return 0;

@@ -92,15 +92,23 @@ void MakeDirs(const std::string& dir) {
       if (stat(partial.c_str(), &st) == 0) {
         if (!S_ISDIR(st.st_mode))
           throw OutputError("--out " + dir + ": " + partial + " exists and is not a directory");
-      } else if (mkdir(partial.c_str(), 0777) == 0) {
+      } else {
+        // Registered before it exists: a signal between mkdir and the
+        // registration would otherwise leave the folder behind (the
+        // handler's rmdir of a folder not made yet fails harmlessly).
         std::lock_guard<std::mutex> lock(g_mutex);
-        int k = g_dir_count.load();
-        if (k < kMaxDirs && partial.size() < kMaxPath) {
+        const int k = g_dir_count.load();
+        const bool tracked = k < kMaxDirs && partial.size() < kMaxPath;
+        if (tracked) {
           std::snprintf(g_dirs[k], sizeof g_dirs[k], "%s", partial.c_str());
           g_dir_count.store(k + 1);
         }
-      } else if (errno != EEXIST) {
-        throw OutputError("--out " + dir + ": cannot create directory " + partial + ": " + std::strerror(errno));
+        if (mkdir(partial.c_str(), 0777) != 0) {
+          const int err = errno;
+          if (tracked) g_dir_count.store(k);  // not ours
+          if (err != EEXIST)
+            throw OutputError("--out " + dir + ": cannot create directory " + partial + ": " + std::strerror(err));
+        }
       }
     }
   }
