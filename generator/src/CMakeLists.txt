@@ -1,9 +1,10 @@
 # One static library per folder, dependencies one way (a folder uses only
 # the folders left of it):
 #
-#   util <- geom <- cells <- layout_json, image, color, design, raster, came <- photo, export <- app
+#   util <- geom <- cells <- layout_json, image, color, design, raster, came, nest <- photo <- glass <- export <- app
 #
-# design (pieces, cuttability, site nudging) runs before colours; photo
+# design (pieces, cuttability, site nudging) runs before colours; glass
+# (the catalogue, each piece's glass and grain) after them; photo
 # (--sites photo, --colors photo) reads the picture through image/ and uses
 # color's palettes and design's cuttability checks and site nudging. raster
 # uses color's noise and palette. export writes the files last: NAME.inc,
@@ -108,9 +109,13 @@ target_compile_options(glassgen_pdf_cairo PRIVATE $<$<CONFIG:Release>:-O1>)
 set_target_properties(glassgen_pdf_cairo PROPERTIES OUTPUT_NAME glassgen_pdf
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin CXX_VISIBILITY_PRESET hidden)
 glassgen_module(photo PUBLIC glassgen_color glassgen_design PRIVATE glassgen_image)
-glassgen_module(export PUBLIC glassgen_design glassgen_raster glassgen_came)
+# glass: the catalogue and each piece's glass (colours snap to it in CIELAB, photo's Lab).
+glassgen_module(glass PUBLIC glassgen_color glassgen_photo PRIVATE nlohmann_json::nlohmann_json)
+# nest: cut templates laid out on glass sheets (export writes the sheets).
+glassgen_module(nest PUBLIC glassgen_geom)
+glassgen_module(export PUBLIC glassgen_design glassgen_raster glassgen_came glassgen_glass glassgen_nest)
 add_dependencies(glassgen_export glassgen_pdf_cairo)
-glassgen_module(app PUBLIC glassgen_layout_json glassgen_export glassgen_photo PRIVATE CLI11::CLI11
+glassgen_module(app PUBLIC glassgen_layout_json glassgen_export glassgen_photo glassgen_glass PRIVATE CLI11::CLI11
                 EXCLUDE app/options.cpp)
 target_sources(glassgen_app PRIVATE $<TARGET_OBJECTS:glassgen_app_options>)
 # Build time (`make scene` compiles only bin/glassgen): CPU seconds per file

@@ -210,6 +210,8 @@ void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::
   r.colors = o.color.source == ColorSource::Photo ? PhotoColors(r.layout, *r.photo, o.photo.framing, o.color)
                                                   : ComputeColors(r.layout, o.color);
   clock.Done("colours");
+  r.glass = AssignGlass(r.layout, r.colors, o.glass);
+  clock.Done("glass");
   if (o.Wants("png") || o.Wants("inc"))
     r.image_size = ImageSize(o, r.layout.outline.width, r.layout.outline.height);
   if (o.Wants("png")) {
@@ -222,7 +224,7 @@ void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::
     clock.Done("came geometry");
   }
   if (WantsPattern(o)) {
-    r.pattern = BuildPattern(r.layout, r.colors.codes, r.colors.colors, o.pattern);
+    r.pattern = BuildPattern(r.layout, r.colors.codes, r.colors.colors, o.pattern, &r.glass);
     clock.Done("pieces");
     if (!o.core.quiet)
       for (const auto& c : r.pattern->set.changes) out << "glassgen: " << o.core.name << ": --fix-small: " << c << "\n";
