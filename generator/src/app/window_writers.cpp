@@ -59,7 +59,7 @@ std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowRe
       {TextureInc(n, *r.image_size, o.Wants("png"), o.core.came.Foil()), "", ""},
       std::move(came),
       {WindowInc(r.layout, n, data, pieces), "", ""},
-      {GlassInc(n), n + "_glass.inc", GlassDataInc(n, r.layout, r.colors, r.glass, o.core.heart)},
+      {GlassInc(n), n + "_glass.inc", GlassDataInc(n, r.layout, r.colors, r.glass, o.core.came.heart)},
   };
 }
 
