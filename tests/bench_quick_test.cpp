@@ -34,7 +34,7 @@ struct Part {
 };
 
 const std::vector<const char*> kSections = {"anchor", "cells", "scaling", "render", "others", "crackle", "photo", "nudge",
-                                            "nest"};
+                                            "nest", "curves"};
 
 class BenchQuick : public ::testing::TestWithParam<Part> {};
 
@@ -111,7 +111,7 @@ INSTANTIATE_TEST_SUITE_P(
              {"## 5. What a POV-Ray user writes instead"},
              {"crackle_flat.png", "crackle_lit.png", "ours_lit.png", "ours_lead_geometry.png"},
              {}},
-        Part{"photo", "photo", {"## Photo windows"}, {"photo.png"}, {}}),
+        Part{"photo", "photo curves", {"## Photo windows", "## Curved lead lines"}, {"photo.png"}, {}}),
     [](const ::testing::TestParamInfo<Part>& i) { return std::string(i.param.name); });
 
 }  // namespace

@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "came/came.h"
+#include "curves/lead_curves.h"
 #include "layout_json/layout_json.h"
 
 namespace glassgen {
@@ -71,13 +72,24 @@ class Classifier {
   Kind At(Vec2 p, int* cell = nullptr) const {
     if (p.x < 0 || p.y < 0 || p.x > layout_.outline.width || p.y > layout_.outline.height) return Outside;
     for (int id : bins_[static_cast<size_t>(Bin(p.y, layout_.outline.height) * kBins + Bin(p.x, layout_.outline.width))]) {
-      if (!ContainsConvex(layout_.subdivision.cell(static_cast<int>(static_cast<size_t>(id))).polygon(), p, 0)) continue;
+      if (!Contains(layout_.subdivision.cell(static_cast<int>(static_cast<size_t>(id))).polygon(), p)) continue;
       if (cell) *cell = id;
       const Polygon& inset = geo_.cells[static_cast<size_t>(id)].inset;
-      return !inset.empty() && ContainsConvex(inset, p, 0) ? Glass : Lead;
+      return !inset.empty() && Contains(inset, p) ? Glass : Lead;
     }
     return Outside;
   }
+  // Convex cells as before; sampled curved cells (not convex) by crossings.
+  bool Contains(const Polygon& poly, Vec2 p) const {
+    if (!curved_) return ContainsConvex(poly, p, 0);
+    bool in = false;
+    for (size_t k = 0, j = poly.size() - 1; k < poly.size(); j = k++)
+      if ((poly[k].y > p.y) != (poly[j].y > p.y) &&
+          p.x < (poly[j].x - poly[k].x) * (p.y - poly[k].y) / (poly[j].y - poly[k].y) + poly[k].x)
+        in = !in;
+    return in;
+  }
+  bool curved_ = false;
   // Kind of p if every point within r of it (9 probes) has that kind, else Outside.
   Kind Solid(Vec2 p, double r) const {
     Kind k = At(p);
@@ -173,8 +185,16 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   EXPECT_LT(mean, 0.95);
   EXPECT_GT(sd, 0.1);
 
-  CameGeometry geo = BuildCame(r.layout, r.came);
-  Classifier cls(r.layout, geo);
+  // --lines curved: the came is built on the curves sampled as NAME.inc's
+  // are (a quarter pixel at 2 texels a pixel), its glass the arcs' inset.
+  const bool curved = r.layout.subdivision.curved();
+  std::vector<Polygon> insets;
+  const Layout sampled = curved ? SampleCurves(r.layout, 0.25, r.came.face, std::max(r.came.border, r.came.face / 2), &insets)
+                                : Layout{};
+  const Layout& lay = curved ? sampled : r.layout;
+  CameGeometry geo = curved ? BuildCame(sampled, r.came, &insets) : BuildCame(r.layout, r.came);
+  Classifier cls(lay, geo);
+  cls.curved_ = curved;
   auto pixel_of = [&](Vec2 p, int& x, int& y) {
     x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(kH - p.y));
     return x >= 0 && y >= 0 && x < r.img.w && y < r.img.h;
@@ -240,7 +260,7 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   EXPECT_EQ(dark_glass, 0) << "glass pixels not showing the glass (came over them?):" << first_leak;
   // Along edges: every edge midpoint is lead-dark.
   long edges = 0;
-  for (CellView c : r.layout.subdivision.cells())
+  for (CellView c : lay.subdivision.cells())
     for (size_t k = 0; k < c.polygon().size(); ++k) {
       Vec2 m = 0.5 * (c.polygon()[k] + c.polygon()[(k + 1) % c.polygon().size()]);
       int x, y;
@@ -258,7 +278,7 @@ void CheckPicture(const Rendered& r, bool check_colours) {
   // (the glass look's clear patches): residual of the best mix < 0.1.
   // Without image layers: the known filter colour of the test texture.
   int checked = 0;
-  for (size_t id = 0; id < r.layout.subdivision.sites.size(); ++id) {
+  for (size_t id = 0; id < lay.subdivision.sites.size(); ++id) {
     const Polygon& inset = geo.cells[id].inset;
     if (inset.empty()) continue;
     Vec2 c = Centroid(inset);
@@ -298,6 +318,80 @@ TEST(PaneRender, BacklitOrthographicFoilSolderBead) {
   ASSERT_TRUE(r.json.contains("came"));
   EXPECT_EQ(r.json["came"]["joining"], "foil");
   CheckPicture(r, true);
+}
+
+// Curved lead lines: the came swept along every curve seals the window as
+// the straight came does (no light where the lead is), the glass shows up to it.
+TEST(PaneRender, BacklitOrthographicCurvedLines) {
+  Rendered r = RenderWindow("curved", "--lines curved --curve 1 --came-repr mesh2");
+  ASSERT_TRUE(r.layout.subdivision.curved());
+  CheckPicture(r, true);
+}
+
+// ... and the render can see a hole: with the came faces at one curve's
+// joint replaced by copies of face 0 (the mesh keeps its size), light
+// comes through where the lead was.
+TEST(PaneRender, CurvedCameWithFacesRemovedLeaks) {
+  Rendered r = RenderWindow("curved_hole", "--lines curved --curve 1 --came-repr mesh2");
+  ASSERT_EQ(r.code, 0) << r.log;
+  // A point on an interior curve's middle, inside the window away from the border came.
+  const Subdivision& sub = r.layout.subdivision;
+  Vec2 hole{-1, -1};
+  for (int k = 0; k < sub.curve_count() && hole.x < 0; ++k) {
+    const int h = sub.curve_owner[static_cast<size_t>(k)];
+    const int cell = static_cast<int>(std::upper_bound(sub.ring_begin.begin(), sub.ring_begin.end(), h) - sub.ring_begin.begin()) - 1;
+    std::vector<Arc> arcs;
+    sub.cell(cell).EdgeArcs(h - sub.ring_begin[static_cast<size_t>(cell)], arcs);
+    const Vec2 p = arcs.front().b;  // the biarc's joint
+    if (p.x > 60 && p.x < kW - 60 && p.y > 60 && p.y < kH - 60 && Length(arcs.front().a - arcs.back().b) > 30) hole = p;
+  }
+  ASSERT_GT(hole.x, 0);
+  // Rewrite Tp_came.inc: the faces at the joint's ridge vertex (front and back) become face 0.
+  const std::string path = r.dir + "/Tp_came.inc";
+  std::stringstream in(Slurp(path));
+  std::string line, out, section;
+  std::vector<Vec2> verts;
+  std::string face0;
+  int replaced = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("#declare ", 0) == 0) section = line.substr(9, line.find(' ', 9) - 9), face0.clear();
+    if (section == "Tp_Came_Vertices" && line[0] == '<') {
+      double x, y, z;
+      if (std::sscanf(line.c_str(), "<%lf,%lf,%lf>", &x, &y, &z) == 3) verts.push_back({x, y});
+    } else if ((section == "Tp_Came_Faces" || section == "Tp_Came_Face_Normals") && line[0] == '<') {
+      long a, b, c;
+      if (section == "Tp_Came_Faces" && std::sscanf(line.c_str(), "<%ld,%ld,%ld>", &a, &b, &c) == 3) {
+        if (face0.empty()) face0 = line;
+        bool near = false;
+        for (long v : {a, b, c}) near = near || Length(verts[static_cast<size_t>(v)] - hole) < 0.01;
+        if (near) line = face0, ++replaced;
+      }
+    }
+    out += line + "\n";
+  }
+  ASSERT_GT(replaced, 0);
+  // The came alone against the backlight (Tp's glass paints the lead layer
+  // too): dark at the joint while whole, light through it once holed.
+  std::string pov = Slurp(r.dir + "/test.pov");
+  pov.replace(pov.find("object { Tp }"), 13, "object { Tp_Came }");
+  glassgen_test::WriteFile(r.dir + "/came.pov", pov);
+  auto brightest_at_hole = [&](const std::string& png) {
+    auto p = Shell("cd " + r.dir + " && povray +Icame.pov +O" + png + " -A -D +WT2 +FN +W" +
+                   std::to_string(static_cast<int>(kW)) + " +H" + std::to_string(static_cast<int>(kH)) +
+                   " +L" GLASSGEN_SOURCE_DIR "/pov +L/usr/share/povray-3.7/include");
+    EXPECT_EQ(p.code, 0) << p.out;
+    const Image img = Linearized(ReadImage(r.dir + "/" + png));
+    float brightest = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = static_cast<int>(hole.x) + dx, y = static_cast<int>(kH - hole.y) + dy;
+        brightest = std::max({brightest, img.At(x, y, 0), img.At(x, y, 1), img.At(x, y, 2)});
+      }
+    return brightest;
+  };
+  EXPECT_LT(brightest_at_hole("whole.png"), 0.06) << "light through the whole came at the joint";
+  glassgen_test::WriteFile(path, out);
+  EXPECT_GT(brightest_at_hole("hole.png"), 0.3) << "no light through the removed came at (" << hole.x << ", " << hole.y << ")";
 }
 
 TEST(PaneRender, BacklitOrthographicPrism) {

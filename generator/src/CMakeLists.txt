@@ -1,7 +1,7 @@
 # One static library per folder, dependencies one way (a folder uses only
 # the folders left of it):
 #
-#   util <- geom <- cells <- layout_json, image, color, design, raster, came, nest <- photo <- glass <- export <- app
+#   util <- geom <- cells <- curves, layout_json, image, color, design, raster, came, nest <- photo <- glass <- export <- app
 #
 # design (pieces, cuttability, site nudging) runs before colours; glass
 # (the catalogue, each piece's glass and grain) after them; photo
@@ -75,6 +75,7 @@ glassgen_module(geom PUBLIC glassgen_util PRIVATE CGAL::CGAL)       # exact pred
 glassgen_module(cells PUBLIC glassgen_geom glassgen_hwy_headers PRIVATE CGAL::CGAL  # verify: CGAL's Delaunay; SIMD kernel
                 EXCLUDE cells/verify.cpp cells/delaunay.cpp)
 target_sources(glassgen_cells PRIVATE $<TARGET_OBJECTS:glassgen_cgal_delaunay>)
+glassgen_module(curves PUBLIC glassgen_cells)  # --lines curved
 glassgen_module(layout_json PUBLIC glassgen_cells PRIVATE nlohmann_json::nlohmann_json)
 find_package(PNG REQUIRED)  # PNGs are read on libpng (image/png_read.h)
 glassgen_module(image PUBLIC glassgen_util PRIVATE PkgConfig::LIBDEFLATE PNG::PNG ${CMAKE_DL_LIBS})  # image reading on demand, PNG writing
@@ -115,7 +116,7 @@ glassgen_module(glass PUBLIC glassgen_color glassgen_photo PRIVATE nlohmann_json
 glassgen_module(nest PUBLIC glassgen_geom)
 glassgen_module(export PUBLIC glassgen_design glassgen_raster glassgen_came glassgen_glass glassgen_nest)
 add_dependencies(glassgen_export glassgen_pdf_cairo)
-glassgen_module(app PUBLIC glassgen_layout_json glassgen_export glassgen_photo glassgen_glass PRIVATE CLI11::CLI11
+glassgen_module(app PUBLIC glassgen_layout_json glassgen_curves glassgen_export glassgen_photo glassgen_glass PRIVATE CLI11::CLI11
                 EXCLUDE app/options.cpp)
 target_sources(glassgen_app PRIVATE $<TARGET_OBJECTS:glassgen_app_options>)
 # Build time (`make scene` compiles only bin/glassgen): CPU seconds per file
@@ -150,7 +151,7 @@ option(GLASSGEN_PCH "precompile the common standard headers (GCC)" ON)
 if(GLASSGEN_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_precompile_headers(glassgen_util PRIVATE <algorithm> <array> <cmath> <cstdint> <cstdio> <cstring>
                             <functional> <memory> <numeric> <optional> <string> <utility> <vector>)
-  foreach(t geom cells cgal_delaunay layout_json image color raster came design export photo app)
+  foreach(t geom cells curves cgal_delaunay layout_json image color raster came design export photo app)
     target_precompile_headers(glassgen_${t} REUSE_FROM glassgen_util)
   endforeach()
   set_source_files_properties(${udn_table} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)  # -O0

@@ -83,6 +83,16 @@ void CheckNudgeFits(const WindowOptions& o) {
                      " (--cell gives " + Significant(have, 6) + " mm2): raise --cell, lower the limits or use --fix-small none");
 }
 
+// --lines curved: the stages that draw it.
+void CheckCurvedLines(const WindowOptions& o) {
+  if (!o.core.curved) return;
+  if ((o.Wants("png") || o.Wants("inc")) && !o.core.came.Shown())
+    throw InputError("--lines curved: without lead (--came 0 or --came-style none) the image layers blend colours "
+                     "across straight edges; curved lines need lead");
+  if (o.pattern.pieces.merge_small)
+    throw InputError("--fix-small merge: not with --lines curved (merging needs convex pieces; use nudge)");
+}
+
 void CheckCameDepth(const CoreOptions& o) {
   // A came of no depth would lie in the glass plane (coincident surfaces).
   if (o.came.Geometry() && !(o.came.depth > 0))
@@ -99,6 +109,37 @@ NudgeOptions LatticeNudgeOptions(const WindowOptions& w) {
   no.cut = w.pattern.cut;
   no.pieces = w.pattern.pieces;
   return no;
+}
+
+// --lines curved with --fix-small nudge: the nudge left the straight pieces
+// unflagged, so what the cuttability report flags now the bend made. Each
+// flagged piece's vertices bow half as much, round after round, the last
+// round not at all (its straight, nudged lines): a designer easing a curve.
+CurveStats CurveAndFix(Layout& layout, const WindowOptions& w) {
+  const CurveOptions co{w.core.curve, w.pattern.cut.min_angle, w.pattern.cut.min_inside_radius};
+  CurveStats stats = CurveLayout(layout, co);
+  if (!w.pattern.nudge || !layout.subdivision.curved()) return stats;
+  std::vector<double> keep(layout.subdivision.vertices.size(), 1.0);
+  constexpr int kFixRounds = 5;
+  for (int round = 0; round < kFixRounds; ++round) {
+    const PieceSet set = BuildPieces(layout, w.pattern.pieces);
+    const CutReport report = CheckCuttability(set, w.pattern.cut);
+    bool any = false;
+    for (size_t pi = 0; pi < set.pieces.size(); ++pi) {
+      if (!report.pieces[pi].flags) continue;
+      any = true;
+      for (int c : set.pieces[pi].cells)
+        for (int k = 0; k < layout.subdivision.cell(c).size(); ++k) {
+          double& share = keep[static_cast<size_t>(layout.subdivision.cell(c).vertex_id(k))];
+          share = round + 1 < kFixRounds ? 0.5 * share : 0.0;
+        }
+    }
+    if (!any) break;
+    stats = CurveLayout(layout, co, keep);
+    stats.fix_rounds = round + 1;
+    stats.eased = static_cast<int>(std::count_if(keep.begin(), keep.end(), [](double k) { return k < 1; }));
+  }
+  return stats;
 }
 
 Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
@@ -118,6 +159,7 @@ Layout ComputeWindowCells(const WindowOptions& w, WindowResults& r) {
   Layout layout = ComputeCells(outline, lattice, co);
   if (layout.subdivision.empty()) throw InputError("--size/--cell: the window has no cells");
   if (w.pattern.nudge) r.nudge = NudgeLattice(layout, w.pattern.pieces, LatticeNudgeOptions(w), co);
+  if (o.curved) r.curves = CurveAndFix(layout, w);
   return layout;
 }
 
@@ -220,7 +262,17 @@ void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::
   }
   // Model only what is written: the came geometry goes into NAME.inc alone.
   if (o.came.spec.Geometry() && o.Wants("inc")) {
-    r.came = BuildCame(r.layout, o.came.params);
+    if (r.layout.subdivision.curved()) {
+      // Sampled as finely as the screen needs: a quarter of a screen pixel,
+      // which the image layers give 2 texels (--max-screen-px, --px-per-mm).
+      const double px_mm = 2 / r.image_size->px_per_mm;
+      std::vector<Polygon> insets;
+      r.came_layout = SampleCurves(r.layout, 0.25 * px_mm, o.came.params.face,
+                                   std::max(o.came.params.border, 0.5 * o.came.params.face), &insets);
+      r.came = BuildCame(*r.came_layout, o.came.params, &insets);
+    } else {
+      r.came = BuildCame(r.layout, o.came.params);
+    }
     clock.Done("came geometry");
   }
   if (WantsPattern(o)) {
@@ -247,6 +299,7 @@ void CheckWindow(const WindowOptions& o) {
   CheckColorInputs(o.color);
   if (o.Wants("png")) (void)ImageSize(o, o.core.width, o.core.height);
   CheckCameDepth(o.core);
+  CheckCurvedLines(o);
   CheckNudgeFits(o);
   (void)MakeOutline(o.core.outline, o.core.width, o.core.height, o.core.tolerance);
 }

@@ -27,6 +27,7 @@
 // across edges over --blend mm (the seed's table top): each texel mixes its
 // cell and the neighbours with weights clamp(0.5 + s / blend) of its signed
 // distance s into each cell, normalised, so colours are continuous.
+// --lines curved: the same on the cells' rings of arcs (raster/curved_cells.h).
 // Output is independent of the thread count: rows are split into bands and
 // each texel is written by one band, visiting cells in id order.
 #pragma once
