@@ -1,4 +1,4 @@
-"""generator/bench/anchor_bench.py: issue 13's table, measured in the bench run.
+"""generator/bench/anchor_bench.py: glassgen against minimal CGAL, measured in the bench run.
 
 The anchor is bin/cgal_minimal (generator/bench/cgal_minimal.cpp): CGAL 5.5
 Delaunay_triangulation_2 (Epick) of the same jittered sites by range insert,
@@ -178,7 +178,7 @@ def section(args, H, ctx):
     ]
     head = ["cells", "glassgen 1 thread", "glassgen 2 threads (wall)", "minimal CGAL (1 thread)", "ratio 1 thread",
             "ratio 2 threads", "peak RSS MB, glassgen / CGAL"]
-    H["anchor"] = (table(head, rows) + "\n" + table(["figure (issue 13)", "measured", "aim"], aims))
+    H["anchor"] = (table(head, rows) + "\n" + table(["figure", "measured", "aim"], aims))
     nudge_rows = _nudge_windows(ctx, work, quick)
     shutil.rmtree(work, ignore_errors=True)
     H["anchor"] += ("\nA cuttable window (`--formats svg --fix-small nudge`, 50 mm cells) where a designer waits: "
@@ -188,7 +188,7 @@ def section(args, H, ctx):
     shutil.rmtree(work, ignore_errors=True)
     H["anchor"] += ("\nA photo window (`--sites photo --size 600x600 --formats json,svg`), medians of %s runs:\n\n"
                     % ("1" if quick else "5") + table(["window", "measured", "aim", "reached"], photo_rows))
-    s = "## 0. Against minimal CGAL (issue 13)\n\n"
+    s = "## 0. Against minimal CGAL\n\n"
     s += __doc__.split("\n\n", 1)[1].strip() + "\n\n"
     s += ("Load average %.1f / %.1f / %.1f at the start of this section (2 cores shared: the 2-thread wall figure "
           "understates under load).\n\n" % load)
