@@ -50,9 +50,10 @@ find_package(benchmark QUIET)
 # The libraries, one per folder of generator/src (generator/src/CMakeLists.txt).
 set(GLASSGEN_VERSION ${PROJECT_VERSION})
 add_subdirectory(generator/src)
+add_subdirectory(generator/studio)
 
 add_executable(glassgen ${CMAKE_SOURCE_DIR}/generator/cmd/glassgen.cpp)
-target_link_libraries(glassgen PRIVATE glassgen_app)
+target_link_libraries(glassgen PRIVATE glassgen_app glassgen_studio)
 # OpenImageIO is loaded on first use from bin/libglassgen_image.so (image/image_io.h).
 add_dependencies(glassgen glassgen_image_oiio)
 

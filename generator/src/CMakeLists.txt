@@ -107,7 +107,8 @@ set_target_properties(glassgen_pdf_cairo PROPERTIES OUTPUT_NAME glassgen_pdf
 add_dependencies(glassgen_pattern glassgen_pdf_cairo)
 glassgen_module(pov PUBLIC glassgen_raster glassgen_came)
 glassgen_module(photo PUBLIC glassgen_color glassgen_pattern PRIVATE glassgen_image)
-glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo PRIVATE CLI11::CLI11
+glassgen_module(app PUBLIC glassgen_layout glassgen_pov glassgen_pattern glassgen_photo
+                PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json
                 EXCLUDE app/options.cpp)
 target_sources(glassgen_app PRIVATE $<TARGET_OBJECTS:glassgen_app_options>)
 # Build time (`make scene` compiles only bin/glassgen): CPU seconds per file

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/overrides.h"
 #include "app/window.h"
 #include "cells/verify.h"
 #include "layout/layout_json.h"
@@ -104,7 +105,7 @@ void CheckVerifyArgs(const RawVerify& v) {
 // After parsing: runs the command, or with `dry_run` makes every check made
 // before computing and stops.
 int Execute(const CommandLine& c, const std::vector<std::string>& args, bool dry_run, WindowOptions* parsed,
-            std::ostream& out, std::ostream& err) {
+            FileBytes* memory, std::ostream& out, std::ostream& err) {
   if (c.kind == CommandLine::Kind::Verify) {
     if (dry_run) {
       CheckVerifyArgs(c.verify);
@@ -113,8 +114,9 @@ int Execute(const CommandLine& c, const std::vector<std::string>& args, bool dry
     return RunVerify(c.verify, out, err);
   }
   WindowOptions o = ParseWindowOptions(c.window, JoinCommandLine(args));
+  o.args = DesignArgs(args);
   if (!dry_run) {
-    RunWindow(o, out, err);
+    RunWindow(o, out, err, memory);
     return 0;
   }
   CheckWindow(o);
@@ -122,16 +124,23 @@ int Execute(const CommandLine& c, const std::vector<std::string>& args, bool dry
   return 0;
 }
 
-int RunCommandImpl(const std::vector<std::string>& args, bool dry_run, WindowOptions* parsed, std::ostream& out,
-                   std::ostream& err) {
-  if (!args.empty() && (args[0].empty() || args[0][0] != '-') && args[0] != "window" && args[0] != "verify") {
-    PrintMessage(err, "unknown command '" + args[0] + "' (window, verify; see glassgen --help)");
+int RunCommandImpl(const std::vector<std::string>& given, bool dry_run, WindowOptions* parsed, FileBytes* memory,
+                   std::ostream& out, std::ostream& err) {
+  if (!given.empty() && (given[0].empty() || given[0][0] != '-') && given[0] != "window" && given[0] != "verify") {
+    PrintMessage(err, "unknown command '" + given[0] + "' (window, verify; see glassgen --help)");
+    return static_cast<int>(ExitCode::BadInput);
+  }
+  std::vector<std::string> args;
+  try {
+    args = !given.empty() && given[0] == "window" ? ExpandDesign(given) : given;
+  } catch (const InputError& e) {
+    PrintMessage(err, e.what());
     return static_cast<int>(ExitCode::BadInput);
   }
   const CommandLine c = ParseCommandLine(args, dry_run, out, err);
   if (c.kind == CommandLine::Kind::Done) return c.exit_code;
   try {
-    return Execute(c, args, dry_run, parsed, out, err);
+    return Execute(c, args, dry_run, parsed, memory, out, err);
   } catch (const InputError& e) {
     PrintMessage(err, e.what());
     return static_cast<int>(ExitCode::BadInput);
@@ -150,8 +159,8 @@ int RunCommandImpl(const std::vector<std::string>& args, bool dry_run, WindowOpt
 
 }  // namespace
 
-int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  return RunCommandImpl(args, false, nullptr, out, err);
+int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, FileBytes* memory) {
+  return RunCommandImpl(args, false, nullptr, memory, out, err);
 }
 
 int Main(int argc, char** argv) {
@@ -162,7 +171,7 @@ int Main(int argc, char** argv) {
 namespace detail {
 int DryRun(const std::vector<std::string>& args, std::string* messages, WindowOptions* parsed) {
   std::ostringstream sink;
-  const int code = RunCommandImpl(args, true, parsed, sink, sink);
+  const int code = RunCommandImpl(args, true, parsed, nullptr, sink, sink);
   if (messages) *messages += sink.str();
   return code;
 }

@@ -9,11 +9,15 @@
 #include <vector>
 
 #include "app/options.h"
+#include "util/output_set.h"
 
 namespace glassgen {
 
 // `args` without the program name; returns the exit code (README: Exit codes).
-int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+// With `memory`, `glassgen window` puts its files there by name instead of
+// into --out (the studio's server; nothing is written to the user's folders).
+int RunCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+               FileBytes* memory = nullptr);
 
 // main(): RunCommand on argv, std::cout and std::cerr.
 int Main(int argc, char** argv);

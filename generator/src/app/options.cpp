@@ -83,6 +83,12 @@ void AddColorOptions(CLI::App& cmd, RawColor& r) {
       "NAME|FILE");
   Opt(cmd, group, "--color-seed", r.color_seed, "changes the colours only (sites stay)", "N");
   cmd.add_flag("--distinct-neighbors", r.distinct, "no two neighbouring cells share a palette entry")->group(group);
+  cmd.add_option("--override", r.overrides,
+                 "piece N (its pattern number) in another glass: a --palette code or #rrggbb; repeatable")
+      ->type_name("N=GLASS")->group(group);
+  cmd.add_option("--design", r.design_unused,
+                 "the arguments and overrides a NAME.json records, then the flags given after it")
+      ->type_name("NAME.json")->group(group);
 }
 
 void AddPhotoOptions(CLI::App& cmd, RawPhoto& r) {
@@ -403,6 +409,7 @@ WindowOptions ParseWindowOptions(const RawWindowOptions& raw, const std::string&
   o.came = ParseCameOptions(raw.came, o.core);
   o.pattern = ParsePatternOptions(raw.pattern, o.core);
   o.photo = ParsePhotoOptions(raw.photo, o.core);
+  o.overrides = ParseOverrides(raw.color.overrides);
   // The glass look mixes clear glass in: a photo's colours would wash out.
   if (raw.images.amount == "auto" && (o.color.source == ColorSource::Photo || o.color.source == ColorSource::Image))
     o.images.layer.look.amount = 0;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/overrides.h"
 #include "came/came.h"
 #include "color/colors.h"
 #include "geom/outline.h"
@@ -60,6 +61,8 @@ struct WindowOptions {
   CameOptions came;
   PatternOptions pattern;
   PhotoOptions photo;
+  std::vector<GlassOverride> overrides;  // --override, sorted by piece
+  std::vector<std::string> args;         // the window's arguments as NAME.json records them (DesignArgs)
   bool Wants(const std::string& format) const { return core.formats.count(format) > 0; }
 };
 
@@ -79,6 +82,8 @@ struct RawCore {
 struct RawColor {
   std::string colors = "udn", palette, color_seed = "0", glasses = "0";  // palette "": medieval
   bool distinct = false;
+  std::vector<std::string> overrides;  // --override N=GLASS
+  std::string design_unused;           // --design: expanded before parsing (ExpandDesign)
 };
 struct RawImages {
   std::string px_per_mm, max_screen_px = "1024", max_image_mb = "1024", border_falloff = "0", blend = "10";

@@ -221,6 +221,7 @@ class StageClock {
 void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::ostream& out, StageClock& clock) {
   r.colors = o.color.source == ColorSource::Photo ? PhotoColors(r.layout, *r.photo, o.photo.framing, o.color)
                                                   : ComputeColors(r.layout, o.color);
+  ApplyOverrides(o, r.layout, r.colors);
   clock.Done("colours");
   if (o.Wants("png") || o.Wants("inc"))
     r.image_size = ImageSize(o, r.layout.outline.width, r.layout.outline.height);
@@ -261,12 +262,12 @@ void CheckWindow(const WindowOptions& o) {
   (void)MakeOutline(o.core.outline, o.core.width, o.core.height, o.core.tolerance);
 }
 
-void RunWindow(const WindowOptions& o, std::ostream& out, std::ostream& err) {
+void RunWindow(const WindowOptions& o, std::ostream& out, std::ostream& err, FileBytes* memory) {
   const auto t0 = std::chrono::steady_clock::now();
   CheckWindow(o);
   // Outputs are staged before any computing so an unwritable --out fails fast.
   std::unique_ptr<OutputSet> files;
-  if (!o.core.formats.empty()) files = std::make_unique<OutputSet>(o.core.out);
+  if (!o.core.formats.empty()) files = memory ? std::make_unique<OutputSet>(memory) : std::make_unique<OutputSet>(o.core.out);
   StageClock clock(o.core, err);
   WindowResults r;
   r.layout = ComputeWindowCells(o, r);

@@ -23,10 +23,9 @@
 #include "pov/inc_writer.h"
 #include "raster/layers.h"
 #include "util/json_writer.h"
+#include "util/output_set.h"
 
 namespace glassgen {
-
-class OutputSet;
 
 // What the stages made, in data order.
 struct WindowResults {
@@ -47,10 +46,11 @@ struct WindowResults {
 // and the outline. Throws InputError naming the flag.
 void CheckWindow(const WindowOptions& o);
 
-// Computes what --formats needs and writes it. Warnings go to `err`, the
-// --fix-small report and the summary line to `out`. Throws InputError
+// Computes what --formats needs and writes it into --out, or with `memory`
+// into that map by file name (--out is not touched). Warnings go to `err`,
+// the --fix-small report and the summary line to `out`. Throws InputError
 // (bad input, nothing written) or OutputError.
-void RunWindow(const WindowOptions& o, std::ostream& out, std::ostream& err);
+void RunWindow(const WindowOptions& o, std::ostream& out, std::ostream& err, FileBytes* memory = nullptr);
 
 // ---- Writers (window_writers.cpp), functions of the results.
 void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter& w);  // NAME.json

@@ -13,7 +13,9 @@ namespace glassgen {
 void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter& w) {
   const std::string& n = o.core.name;
   LayoutJsonExtras extras;
-  // Top-level sections in data order.
+  // Top-level sections in data order: what the window was made from first.
+  extras.top_level.push_back({"args", ArgsJson(o.args)});
+  if (!o.overrides.empty()) extras.top_level.push_back({"overrides", OverridesJson(o.overrides)});
   if (!r.under_came.empty())
     extras.top_level.push_back({"covered_by_came", "[" + IdList(r.under_came, r.under_came.size()) + "]"});
   if (o.Wants("png")) extras.top_level.push_back({"images", ImagesJson(n, *r.image_size)});

@@ -4,9 +4,12 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <mutex>
+#include <sstream>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -133,13 +136,23 @@ OutputSet::OutputSet(const std::string& dir) : dir_(dir.empty() ? "." : dir) {
   }
 }
 
+OutputSet::OutputSet(FileBytes* files) : memory_(files) {
+  InstallHandlers();
+  const char* tmp = std::getenv("TMPDIR");
+  std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/glassgen-run-XXXXXX";
+  if (pattern.size() >= kMaxPath - 256) throw OutputError("TMPDIR: path too long");
+  if (!mkdtemp(pattern.data())) throw OutputError(pattern + ": cannot create a temp folder: " + std::strerror(errno));
+  dir_ = pattern;
+}
+
 OutputSet::~OutputSet() {
-  if (committed_) return;
-  for (auto& e : entries_) {
-    unlink(e.temp.c_str());
-    Unregister(e.temp);
-  }
-  RemoveCreatedDirs();
+  if (!committed_)
+    for (auto& e : entries_) {
+      unlink(e.temp.c_str());
+      Unregister(e.temp);
+    }
+  if (memory_) rmdir(dir_.c_str());
+  else if (!committed_) RemoveCreatedDirs();
 }
 
 std::string OutputSet::FinalPath(const std::string& name) const { return dir_ + "/" + name; }
@@ -158,6 +171,12 @@ void OutputSet::WriteFile(const std::string& name, const std::string& bytes) {
 }
 
 void OutputSet::WriteFileWith(const std::string& name, const std::function<void(std::ostream&)>& write) {
+  if (memory_) {
+    std::ostringstream out;
+    write(out);
+    written_[name] = std::move(out).str();
+    return;
+  }
   std::string temp = Stage(name);
   std::ofstream out(temp, std::ios::binary | std::ios::trunc);
   write(out);
@@ -165,7 +184,23 @@ void OutputSet::WriteFileWith(const std::string& name, const std::function<void(
   if (!out) throw OutputError(FinalPath(name) + ": cannot write: " + std::strerror(errno));
 }
 
+// Staged files are read back and removed; written ones are moved over.
+void OutputSet::CommitToMemory() {
+  for (auto& e : entries_) {
+    std::ifstream in(e.temp, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof()) throw OutputError(e.final_path + ": cannot read back: " + std::strerror(errno));
+    written_[e.final_path.substr(dir_.size() + 1)] = std::move(bytes);
+    unlink(e.temp.c_str());
+    Unregister(e.temp);
+  }
+  for (auto& f : written_) (*memory_)[f.first] = std::move(f.second);
+  written_.clear();
+  committed_ = true;
+}
+
 void OutputSet::Commit() {
+  if (memory_) return CommitToMemory();
   g_committing.store(true);
   for (auto& e : entries_) {
     if (std::rename(e.temp.c_str(), e.final_path.c_str()) != 0) {

@@ -5,16 +5,25 @@
 #pragma once
 #include <functional>
 #include <iosfwd>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace glassgen {
+
+// The files of one run by name, as bytes (OutputSet::InMemory).
+using FileBytes = std::map<std::string, std::string>;
 
 class OutputSet {
  public:
   // `dir` is created if missing; throws OutputError naming it when it is a
   // file or cannot be written.
   explicit OutputSet(const std::string& dir);
+  // Files kept in memory: Commit moves them into `files` instead of renaming
+  // them into a folder. Writers that need a path (Stage) get one in a private
+  // temp folder, removed with the set. For the studio's server, which runs
+  // the same pipeline many times at once and never writes the user's folders.
+  explicit OutputSet(FileBytes* files);
   ~OutputSet();  // removes temp files that were not committed
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
@@ -34,7 +43,10 @@ class OutputSet {
 
  private:
   struct Entry { std::string temp, final_path; };
+  void CommitToMemory();
   std::string dir_;
+  FileBytes* memory_ = nullptr;  // in memory: where Commit puts the files
+  FileBytes written_;            // in memory: WriteFileWith's files until Commit
   std::vector<Entry> entries_;
   bool committed_ = false;
 };
