@@ -31,6 +31,8 @@ BUILD_PACKAGES  := cmake ninja-build g++ make pkg-config libcgal-dev libgmp-dev 
 # on libdeflate (image/png_file.cpp); the print PDF (NAME_pattern.pdf) on cairo;
 # PNG photos read on libpng (image/png_read.cpp).
 BUILD_PACKAGES  += libhwy-dev zlib1g-dev libdeflate-dev libcairo2-dev libpng-dev
+# glassgen studio (generator/studio): its HTTP server and the shop zip.
+BUILD_PACKAGES  += libcpp-httplib-dev libzip-dev
 RENDER_PACKAGES := povray povray-includes
 # Tiled and animated renders (scripts/render_tiles.sh, scripts/animate.sh):
 # GNU parallel, rsync for its --basefile/--return, oiiotool for the contact
@@ -49,6 +51,9 @@ TEST_PACKAGES   := libgtest-dev googletest libpng-dev librsvg2-bin libxml2-utils
 # 1.4 from PyPI in $(BUILD)/venv (the venv needs python3-venv); the print PDF
 # is measured with pdfinfo/pdftoppm.
 TEST_PACKAGES   += python3-ezdxf python3-venv poppler-utils
+# The studio's page in a real browser: headless Chromium driven by Selenium
+# (tests/studio/), test photos and pixel checks with Pillow.
+TEST_PACKAGES   += chromium chromium-driver python3-selenium python3-pil
 EZDXF_PYPI := ezdxf==1.4.*
 FUZZ_PACKAGES   := clang libclang-rt-14-dev
 DEBIAN_PACKAGES  = $(BUILD_PACKAGES) $(RENDER_PACKAGES) $(TEST_PACKAGES) $(FUZZ_PACKAGES)
@@ -81,7 +86,7 @@ define configure
 	  cmake -S . -B $(BUILD) -G Ninja $$flags && echo "$$flags" > $(BUILD)/.make-flags; fi
 endef
 
-.PHONY: all deps deps-build deps-render deps-tiles deps-test deps-bench build build-glassgen build-tiles \
+.PHONY: all deps deps-build deps-render deps-tiles deps-test deps-bench build build-glassgen build-tiles studio \
   test scene scenes bench fuzz clean
 all: build
 
@@ -113,6 +118,12 @@ $(BUILD)/venv/.ezdxf: Makefile | deps-test
 
 test: build $(BUILD)/venv/.ezdxf
 	cd $(BUILD) && ctest --output-on-failure -j $(TEST_JOBS)
+
+# glassgen studio: the design page on http://127.0.0.1:8640/ (STUDIO_ARGS,
+# e.g. '--port 0 --open'); renders need POV-Ray, so deps-render.
+STUDIO_ARGS ?=
+studio: build-glassgen
+	$(BIN) studio $(STUDIO_ARGS)
 
 # One render per scene and quality: BUILD/renders/SCENE_QUALITY.png.
 scene: build-glassgen

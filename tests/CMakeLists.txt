@@ -11,7 +11,7 @@ include(GoogleTest)
 set(GLASSGEN_UNIT_TESTS cells_test colors_test layers_test came_test pattern_test fuzz_regression_test
   fast_cells_test subdivision_test photo_test image_support_test print_plan_test)
 set(GLASSGEN_CLI_TESTS bad_input_test determinism_test signal_test verify_cli_test bench_quick_test dxf_test
-  reentrant_test image_io_test shared_vertices_test photo_cli_test pdf_test nudge_cli_test)
+  reentrant_test image_io_test shared_vertices_test photo_cli_test pdf_test nudge_cli_test overrides_test)
 set(GLASSGEN_RENDER_TESTS pane_render_test scenes_render_test texture_render_test pov_library_test)
 set(GLASSGEN_CLUSTER_TESTS tiles_test)
 set(GLASSGEN_CLI_SUITES CameCommand PatternCli LayersCli)
@@ -146,3 +146,29 @@ endforeach()
 if(TARGET tiles_test)
   add_dependencies(tiles_test stitch)
 endif()
+
+# The studio (generator/studio): its server's own tests, and its page in
+# Debian's headless Chromium (Selenium), one ctest test per browser case so
+# they run side by side; Debian's python3 (Selenium, Pillow, ezdxf). A
+# failing browser case leaves a screenshot in BUILD/studio-shots.
+set(studio_env "GLASSGEN_BIN=$<TARGET_FILE:glassgen>;GLASSGEN_SOURCE_DIR=${CMAKE_SOURCE_DIR};STUDIO_SHOTS=${CMAKE_BINARY_DIR}/studio-shots")
+if(GLASSGEN_SANITIZE)
+  string(APPEND studio_env ";LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+endif()
+set(studio_tests "studio_server_test:"
+    "studio_browser_test:StudioPage.test_lattice_window_and_slider"
+    "studio_browser_test:StudioPage.test_photo_gives_a_photo_pattern"
+    "studio_browser_test:StudioPage.test_piece_glass_change_reaches_svg_bom_and_zip"
+    "studio_browser_test:StudioPage.test_render_shows_a_picture"
+    "studio_browser_test:StudioPage.test_save_and_reopen_a_design")
+foreach(t ${studio_tests})
+  string(REPLACE ":" ";" parts "${t}")
+  list(GET parts 0 script)
+  list(GET parts 1 case)
+  set(name ${script})
+  if(case)
+    string(REGEX REPLACE "^StudioPage\\.test_" "StudioPage." name "${case}")
+  endif()
+  add_test(NAME ${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studio/${script}.py ${case})
+  set_tests_properties(${name} PROPERTIES LABELS studio TIMEOUT 600 COST 8 ENVIRONMENT "${studio_env}")
+endforeach()

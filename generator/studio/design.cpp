@@ -109,6 +109,8 @@ std::string DesignFromLayoutJson(const std::string& layout_json) {
       ++k;
     } else if (SwitchFlags().count(flag)) {
       d[flag] = true;
+    } else if (flag == "max-cells" || flag == "max-memory") {
+      ++k;  // the studio's own budget, set again on every run
     } else if (ValueFlags().count(flag) && k + 1 < a.size() && a[k + 1].is_string()) {
       d[flag] = a[++k].get<std::string>();
     } else {

@@ -127,7 +127,7 @@ int Execute(const CommandLine& c, const std::vector<std::string>& args, bool dry
 int RunCommandImpl(const std::vector<std::string>& given, bool dry_run, WindowOptions* parsed, FileBytes* memory,
                    std::ostream& out, std::ostream& err) {
   if (!given.empty() && (given[0].empty() || given[0][0] != '-') && given[0] != "window" && given[0] != "verify") {
-    PrintMessage(err, "unknown command '" + given[0] + "' (window, verify; see glassgen --help)");
+    PrintMessage(err, "unknown command '" + given[0] + "' (window, verify, studio; see glassgen --help)");
     return static_cast<int>(ExitCode::BadInput);
   }
   std::vector<std::string> args;

@@ -11,7 +11,7 @@
 
 namespace glassgen {
 
-// The files of one run by name, as bytes (OutputSet::InMemory).
+// The files of one run by name, as bytes (OutputSet(FileBytes*)).
 using FileBytes = std::map<std::string, std::string>;
 
 class OutputSet {

@@ -47,7 +47,9 @@ function design() {
     d.sites = "photo";
     d.colors = "photo";
     d.pieces = $("pieces").value;
+    // K glasses found in the photo, or (0) each piece snapped to the palette.
     d.glasses = $("glasses").value;
+    if (Number(d.glasses) > 0) delete d.palette;
     d.focus = fmt(state.focus[0]) + "," + fmt(state.focus[1]);
     delete d["distinct-neighbors"];
   }
@@ -123,6 +125,7 @@ async function refresh() {
 
 function showPattern(answer, ms) {
   state.layout = answer.layout;
+  state.bom = answer.bom;
   state.name = answer.name;
   const box = $("pattern");
   box.innerHTML = answer.svg.replace(/^<\?xml[^>]*>\s*/, "");
@@ -387,7 +390,7 @@ function updateOutputs() {
   $("jitter-out").textContent = $("jitter").value;
   $("came-out").textContent = Number($("came").value) === 0 ? "no lead" : $("came").value + " mm";
   $("pieces-out").textContent = $("pieces").value;
-  $("glasses-out").textContent = Number($("glasses").value) === 0 ? "every piece its own" : $("glasses").value;
+  $("glasses-out").textContent = Number($("glasses").value) === 0 ? "the palette's" : $("glasses").value;
   drawCropBox();
 }
 

@@ -19,9 +19,9 @@ object {
   SG_Place_Metres(union { object { Pane } SG_Surface(Pane_Outline, SG_N_Cathedral) }, Pane_Width, Pane_Height, <0, 0, 0>)
 }
 
-// Daylight behind: a bright panel seen through the glass, and a sun that
-// throws the lead's shadow forward.
-object { SG_Backlight(Win_W * 3, Win_H * 3, Win_Big, 1.15) translate y * Win_H / 2 }
+// Daylight behind: a bright panel just larger than the window, seen through
+// the glass against a dark room, and a sun that throws the lead's shadow.
+object { SG_Backlight(Win_W * 1.02, Win_H * 1.02, Win_Big * 0.05, 1.0) translate y * Win_H / 2 }
 light_source { <0.3, 1.2, 3> * Win_Big, rgb <1.0, 0.96, 0.88> * 1.6 }
 // A dim light from the room: the lead's soft highlight.
 light_source { <-1.0, 1.2, -2.5> * Win_Big, rgb 0.3 shadowless }
