@@ -20,7 +20,7 @@ add_custom_command(OUTPUT ${studio_embedded}
   DEPENDS ${studio_assets} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   COMMENT "Embedding the studio's page and render scene" VERBATIM)
 set_source_files_properties(${studio_embedded} PROPERTIES COMPILE_OPTIONS -O0)  # constant data only
-add_library(glassgen_studio STATIC design.cpp render.cpp server.cpp sessions.cpp studio_main.cpp shop_zip.cpp
+add_library(glassgen_studio STATIC page_design.cpp render.cpp server.cpp sessions.cpp studio_main.cpp shop_zip.cpp
             ${studio_embedded})
 target_include_directories(glassgen_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glassgen_studio PUBLIC glassgen_app

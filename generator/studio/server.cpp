@@ -16,7 +16,7 @@
 #include "app/cli.h"
 #include "assets.h"
 #include "color/palette.h"
-#include "design.h"
+#include "page_design.h"
 #include "photo/image.h"
 #include "util/error.h"
 #include "util/json_writer.h"

@@ -10,7 +10,7 @@
 
 #include "app/options.h"
 #include "color/palette.h"
-#include "pattern/pieces.h"
+#include "design/pieces.h"
 #include "util/error.h"
 #include "util/json_writer.h"
 #include "util/parse.h"
@@ -140,13 +140,11 @@ void ApplyOverrides(const WindowOptions& o, const Layout& layout, CellColors& co
   }
 }
 
-std::string OverridesJson(const std::vector<GlassOverride>& overrides) {
-  JsonWriter w;
+void WriteOverridesJson(const std::vector<GlassOverride>& overrides, JsonWriter& w) {
   w.Raw("[");
   for (size_t k = 0; k < overrides.size(); ++k)
     w.Raw(k ? ", {" : "{").Key("piece", false).Int(overrides[k].piece).Key("glass").String(overrides[k].glass).Raw("}");
   w.Raw("]");
-  return w.str();
 }
 
 std::vector<std::string> DesignArgs(const std::vector<std::string>& args) {
@@ -166,12 +164,10 @@ std::vector<std::string> DesignArgs(const std::vector<std::string>& args) {
   return out;
 }
 
-std::string ArgsJson(const std::vector<std::string>& args) {
-  JsonWriter w;
+void WriteArgsJson(const std::vector<std::string>& args, JsonWriter& w) {
   w.Raw("[");
   for (size_t k = 0; k < args.size(); ++k) (k ? w.Raw(", ") : w).String(args[k]);
   w.Raw("]");
-  return w.str();
 }
 
 std::vector<std::string> ExpandDesign(const std::vector<std::string>& args) {

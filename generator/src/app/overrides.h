@@ -32,14 +32,16 @@ std::vector<GlassOverride> ParseOverrides(const std::vector<std::string>& values
 // window does not have or a glass the palette does not have.
 void ApplyOverrides(const WindowOptions& o, const Layout& layout, CellColors& colors);
 
+class JsonWriter;
+
 // NAME.json's "overrides" value.
-std::string OverridesJson(const std::vector<GlassOverride>& overrides);
+void WriteOverridesJson(const std::vector<GlassOverride>& overrides, JsonWriter& w);
 
 // The arguments NAME.json records ("args"): the window's own, without the
 // ones that cannot change it (--out, --formats, --threads, -q, -v) and with
 // --photo by its file name, so the record does not depend on where it ran.
 std::vector<std::string> DesignArgs(const std::vector<std::string>& args);
-std::string ArgsJson(const std::vector<std::string>& args);
+void WriteArgsJson(const std::vector<std::string>& args, JsonWriter& w);
 
 // `glassgen window --design FILE ...`: FILE's "args" and "overrides" (as
 // --override flags) before the other arguments, less any flag those repeat;

@@ -41,6 +41,7 @@ function design() {
     joining: $("joining").value,
     came: $("came").value,
     "distinct-neighbors": $("distinct").checked,
+    "fix-small": $("fix-small").value,
   };
   if (state.photo && $("use-photo").checked) {
     d.photo = true;
@@ -70,7 +71,7 @@ function applyDesign(d) {
     $("height").value = h || w;
   }
   set("cell", d.cell); set("jitter", d.jitter); set("seed", d.seed); set("palette", d.palette);
-  set("joining", d.joining); set("came", d.came); set("pieces", d.pieces); set("glasses", d.glasses);
+  set("joining", d.joining); set("fix-small", d["fix-small"]); set("came", d.came); set("pieces", d.pieces); set("glasses", d.glasses);
   $("distinct").checked = !!d["distinct-neighbors"];
   if (d.focus) state.focus = d.focus.split(",").map(Number);
   state.overrides = new Map((d.overrides || []).map((o) => [Number(o.piece), String(o.glass)]));
@@ -395,7 +396,7 @@ function updateOutputs() {
 }
 
 function wire() {
-  for (const id of ["name", "outline", "width", "height", "cell", "jitter", "seed", "joining", "came", "distinct",
+  for (const id of ["name", "outline", "width", "height", "cell", "jitter", "seed", "joining", "came", "distinct", "fix-small",
                     "pieces", "glasses", "use-photo"])
     $(id).addEventListener("input", () => { updateOutputs(); schedule(); });
   $("units").addEventListener("change", () => {
