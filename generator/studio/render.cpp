@@ -33,18 +33,16 @@ bool ParseProgress(const std::string& line, double* fraction) {
 }
 
 // The child: its own process group (Cancel kills it whole), killed with the
-// server, output to `out_fd`. Only async-signal-safe calls before exec.
-[[noreturn]] void ExecPovray(const std::string& dir, const std::vector<std::string>& args, int out_fd) {
+// server, output to `out_fd`. Only async-signal-safe calls between fork and
+// exec (the server has other threads): everything is prepared before.
+[[noreturn]] void ExecPovray(const char* dir, char* const* argv, int out_fd) {
   setpgid(0, 0);
   prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (chdir(dir.c_str()) != 0) _exit(127);
+  if (chdir(dir) != 0) _exit(127);
   dup2(out_fd, 1);
   dup2(out_fd, 2);
   close(out_fd);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  execvp("povray", argv.data());
+  execvp("povray", argv);
   _exit(127);
 }
 
@@ -103,6 +101,9 @@ bool RenderJob::RenderStage(const std::string& stage, int width, int height) {
   const std::vector<std::string> args = {"povray", stage + ".ini", "+Istudio.pov", "+O" + out,
                                          "+W" + std::to_string(width), "+H" + std::to_string(height), "+L.", "-D",
                                          "+WT2"};
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   pid_t pid = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -111,7 +112,7 @@ bool RenderJob::RenderStage(const std::string& stage, int width, int height) {
       return false;
     }
     pid = fork();
-    if (pid == 0) ExecPovray(dir_, args, fds[1]);
+    if (pid == 0) ExecPovray(dir_.c_str(), argv.data(), fds[1]);
     child_ = pid;
   }
   close(fds[1]);

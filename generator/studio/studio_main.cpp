@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <ostream>
 #include <pthread.h>
+#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
@@ -28,14 +29,16 @@ std::string TempRoot() {
   return pattern;
 }
 
-// Opens the desktop's browser; the URL is printed either way.
+// Opens the desktop's browser; the URL is printed either way. xdg-open runs
+// in a grandchild, so no zombie is left behind.
 void OpenBrowser(const std::string& url, std::ostream& err) {
   const pid_t pid = fork();
   if (pid == 0) {
-    execlp("xdg-open", "xdg-open", url.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
+    if (fork() == 0) execlp("xdg-open", "xdg-open", url.c_str(), static_cast<char*>(nullptr));
+    _exit(0);
   }
   if (pid < 0) err << "glassgen: studio: --open: cannot start xdg-open; open " << url << "\n";
+  else waitpid(pid, nullptr, 0);
 }
 
 }  // namespace
