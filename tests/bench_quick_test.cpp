@@ -33,7 +33,7 @@ struct Part {
   bool headline_table = false;           // the cells' table on top of the report
 };
 
-const std::vector<const char*> kSections = {"anchor", "cells", "scaling", "render", "others", "crackle", "photo", "nudge"};
+const std::vector<const char*> kSections = {"anchor", "cells", "scaling", "render", "others", "crackle", "photo", "nudge", "studio"};
 
 class BenchQuick : public ::testing::TestWithParam<Part> {};
 
@@ -110,7 +110,8 @@ INSTANTIATE_TEST_SUITE_P(
              {"## 5. What a POV-Ray user writes instead"},
              {"crackle_flat.png", "crackle_lit.png", "ours_lit.png", "ours_lead_geometry.png"},
              {}},
-        Part{"photo", "photo", {"## Photo windows"}, {"photo.png"}, {}}),
+        Part{"photo", "photo", {"## Photo windows"}, {"photo.png"}, {}},
+        Part{"studio", "studio", {"## Studio preview latency"}, {}, {}}),
     [](const ::testing::TestParamInfo<Part>& i) { return std::string(i.param.name); });
 
 }  // namespace

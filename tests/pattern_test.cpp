@@ -760,13 +760,16 @@ TEST(PatternCli, JoiningLeadIsTheDefaultByteForByte) {
   ASSERT_EQ(Glassgen(args + " --out " + a, a + ".log"), 0) << Slurp(a + ".log");
   ASSERT_EQ(Glassgen(args + " --joining lead --out " + b, b + ".log"), 0) << Slurp(b + ".log");
   ASSERT_EQ(Glassgen(args + " --joining foil --out " + f, f + ".log"), 0) << Slurp(f + ".log");
-  // NAME.inc's header quotes the command line, which names --out and --joining.
+  // NAME.inc's header quotes the command line, which names --out and
+  // --joining, and NAME.json records the arguments as given ("args").
   auto body = [](const std::string& path) {
     std::string s = Slurp(path);
-    if (path.size() > 4 && path.compare(path.size() - 4, 4, ".inc") == 0) {
-      size_t c = s.find("// Command: ");
+    auto drop_line = [&s](const char* start) {
+      size_t c = s.find(start);
       if (c != std::string::npos) s.erase(c, s.find('\n', c) - c);
-    }
+    };
+    if (path.size() > 4 && path.compare(path.size() - 4, 4, ".inc") == 0) drop_line("// Command: ");
+    if (path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0) drop_line("\"args\": ");
     return s;
   };
   int files = 0;

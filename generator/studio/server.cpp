@@ -150,6 +150,9 @@ void PostPhoto(Tabs& tabs, const StudioOptions& o, const Request& req, Response&
 void PostPattern(Tabs& tabs, const Request& req, Response& res) {
   auto tab = TabOf(tabs, req, res);
   if (!tab) return;
+  const unsigned long long mine = ++tab->patterns;
+  std::lock_guard<std::mutex> one_at_a_time(tab->pattern_mutex);
+  if (mine != tab->patterns.load()) return res.set_content("{\"superseded\": true}", "application/json");
   const Run r = RunWindowArgs(TabArgs(*tab, Edited(req.body, {{"print", nullptr}})), "svg,json,bom");
   if (Failed(r, res)) return;
   std::string name;

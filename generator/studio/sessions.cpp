@@ -71,7 +71,8 @@ void Tabs::DropIdle() {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto now = std::chrono::steady_clock::now();
     for (auto it = tabs_.begin(); it != tabs_.end();)
-      if (now - it->second.seen > kTabTimeout) {
+      // A handler holding the tab (a long window) keeps it.
+      if (now - it->second.seen > kTabTimeout && it->second.tab.use_count() == 1) {
         gone.push_back(it->second.tab);
         it = tabs_.erase(it);
       } else {

@@ -1,7 +1,10 @@
 // The studio's tabs: each has a random id, a folder of the server's own (its
 // photo, its renders) and at most one render. A tab the server has not heard
-// from for kTabTimeout is gone: its render is killed and its folder removed.
+// from for kTabTimeout, and with no request under way, is gone: its render
+// is killed and its folder removed. (The page pings every 5 s and says
+// goodbye when it closes; the timeout is for tabs that could not.)
 #pragma once
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -12,7 +15,7 @@
 
 namespace glassgen::studio {
 
-constexpr std::chrono::seconds kTabTimeout{20};
+constexpr std::chrono::seconds kTabTimeout{30};
 
 struct Tab {
   std::string dir;         // the server's folder for this tab
@@ -20,6 +23,10 @@ struct Tab {
   std::unique_ptr<RenderJob> render;
   int renders = 0;
   std::mutex mutex;  // photo_path, render
+  // Patterns run one at a time per tab; one that waited while a newer one
+  // arrived is skipped (a slider's burst of designs costs two runs, not ten).
+  std::mutex pattern_mutex;
+  std::atomic<unsigned long long> patterns{0};
 };
 
 class Tabs {

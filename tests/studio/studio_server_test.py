@@ -138,6 +138,24 @@ class StudioServer(unittest.TestCase):
         self.assertEqual(self.studio.request("POST", "/api/photo?tab=" + tabs[0], photo_png())[0], 200)
         self.assertEqual(self.pattern(tabs[1], dict(DESIGN, photo=True))[0], 400)
 
+    def test_a_burst_in_one_tab_runs_the_newest(self):
+        """Six designs at once in one tab (a slider dragged): every answer is 200, the waiting ones are skipped."""
+        tab = self.studio.tab()
+        answers = []
+
+        def run(k):
+            answers.append(json.loads(self.pattern(tab, dict(DESIGN, seed=str(k)))[2]))
+
+        threads = [threading.Thread(target=run, args=(k,)) for k in range(6)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        made = [a for a in answers if not a.get("superseded")]
+        self.assertGreaterEqual(len(made), 1)
+        self.assertGreaterEqual(len(answers) - len(made), 1, "none skipped")
+        self.assertEqual(len(answers), 6)
+
     def test_render_is_cancelled_and_killed_with_its_tab(self):
         tab = self.studio.tab()
         self.assertEqual(self.studio.request("POST", "/api/render?tab=" + tab, DESIGN)[0], 202)

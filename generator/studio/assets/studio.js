@@ -114,7 +114,7 @@ async function refresh() {
   try {
     const res = await postDesign("/api/pattern");
     const answer = await res.json();
-    if (id !== state.request) return;  // a newer design is on its way
+    if (id !== state.request || answer.superseded) return;  // a newer design is on its way
     showPattern(answer, performance.now() - t0);
     showError("");
   } catch (e) {
