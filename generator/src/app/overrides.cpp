@@ -112,7 +112,7 @@ std::vector<GlassOverride> ParseOverrides(const std::vector<std::string>& values
 
 void ApplyOverrides(const WindowOptions& o, const Layout& layout, CellColors& colors) {
   if (o.overrides.empty()) return;
-  const Palette palette = LoadPalette("--palette", o.color.palette);
+  const Palette palette = ResolvePalette(o.color);  // a catalogue (--palette catalog) too
   const PieceSet set = BuildPieces(layout, o.pattern.pieces);
   for (const GlassOverride& g : o.overrides) {
     if (g.piece > static_cast<int>(set.order.size()))

@@ -211,6 +211,8 @@ void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::
                                                   : ComputeColors(r.layout, o.color);
   ApplyOverrides(o, r.layout, r.colors);
   clock.Done("colours");
+  r.glass = AssignGlass(r.layout, r.colors, o.glass);
+  clock.Done("glass");
   if (o.Wants("png") || o.Wants("inc"))
     r.image_size = ImageSize(o, r.layout.outline.width, r.layout.outline.height);
   if (o.Wants("png")) {
@@ -223,7 +225,7 @@ void RunStages(const WindowOptions& o, WindowResults& r, OutputSet& files, std::
     clock.Done("came geometry");
   }
   if (WantsPattern(o)) {
-    r.pattern = BuildPattern(r.layout, r.colors.codes, r.colors.colors, o.pattern);
+    r.pattern = BuildPattern(r.layout, r.colors.codes, r.colors.colors, o.pattern, &r.glass);
     clock.Done("pieces");
     if (!o.core.quiet)
       for (const auto& c : r.pattern->set.changes) out << "glassgen: " << o.core.name << ": --fix-small: " << c << "\n";

@@ -91,12 +91,43 @@ Bom ComputeBom(const Layout& layout, const PieceSet& set, const std::vector<std:
   return b;
 }
 
+void SetGlassCosts(Bom& b, const std::function<GlassCostInfo(const std::string&)>& info, double price_per_piece) {
+  b.glass_cost = 0;
+  b.priced = price_per_piece > 0;
+  for (BomGlass& g : b.glass) {
+    const GlassCostInfo i = info(g.code);
+    g.name = i.name, g.price_m2 = i.price_m2, g.sheet_w = i.sheet_w, g.sheet_h = i.sheet_h, g.sheets = i.sheets;
+    g.cost = g.sheets * g.sheet_w * g.sheet_h * 1e-6 * g.price_m2;
+    b.glass_cost += g.cost;
+    b.priced = b.priced || g.price_m2 > 0;
+  }
+  b.price_per_piece = price_per_piece;
+  b.labour_cost = b.pieces * price_per_piece;
+  b.total_cost = b.glass_cost + b.labour_cost;
+}
+
+namespace {
+// A CSV field: names may hold commas or quotes.
+std::string Csv(const std::string& v) {
+  if (v.find_first_of(",\"\n") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+}  // namespace
+
 std::string BomToCsv(const Bom& b) {
-  std::string s = "section,item,color,pieces,area_m2,waste_factor,order_area_m2,length_m,lengths_6ft,count\n";
-  for (const BomGlass& g : b.glass)
+  // The last four columns (glass rows and the cost rows; the others end at
+  // count): the glass's name, its sheets, its price per m^2 (labour: per
+  // piece) and the cost.
+  std::string s =
+      "section,item,color,pieces,area_m2,waste_factor,order_area_m2,length_m,lengths_6ft,count,name,sheets,price,cost\n";
+  for (const BomGlass& g : b.glass) {
     s += "glass," + g.code + "," + HexColor(g.color) + "," + std::to_string(g.pieces) + "," +
-         Fixed(g.area_mm2 * 1e-6, 6) + "," + Fixed(b.waste, 2) + "," +
-         Fixed(g.area_mm2 * 1e-6 * (1 + b.waste), 6) + ",,,\n";
+         Fixed(g.area_mm2 * 1e-6, 6) + "," + Fixed(b.waste, 2) + "," + Fixed(g.area_mm2 * 1e-6 * (1 + b.waste), 6) +
+         ",,,," + Csv(g.name) + "," + (g.sheets > 0 ? std::to_string(g.sheets) : "") + "," +
+         (g.price_m2 > 0 ? Fixed(g.price_m2, 2) : "") + "," + (g.price_m2 > 0 ? Fixed(g.cost, 2) : "") + "\n";
+  }
   s += "glass,total,," + std::to_string(b.pieces) + "," + Fixed(b.glass_area_mm2 * 1e-6, 6) + "," +
        Fixed(b.waste, 2) + "," + Fixed(b.glass_area_mm2 * 1e-6 * (1 + b.waste), 6) + ",,,\n";
   if (b.foil) {
@@ -112,6 +143,12 @@ std::string BomToCsv(const Bom& b) {
        std::to_string(b.border_lengths) + ",\n";
   s += "solder,joints,,,,,,,," + std::to_string(b.joints) + "\n";
   s += "pieces,total,,,,,,,," + std::to_string(b.pieces) + "\n";
+  if (b.priced) {
+    s += "cost,glass,,,,,,,,,,,," + Fixed(b.glass_cost, 2) + "\n";
+    s += "cost,labour,," + std::to_string(b.pieces) + ",,,,,,,,," + Fixed(b.price_per_piece, 2) + "," +
+         Fixed(b.labour_cost, 2) + "\n";
+    s += "cost,total,,,,,,,,,,,," + Fixed(b.total_cost, 2) + "\n";
+  }
   return s;
 }
 
@@ -121,7 +158,11 @@ void WriteBomJson(const Bom& b, JsonWriter& w) {
     const BomGlass& g = b.glass[k];
     w.Raw(k ? ", {" : "{").Key("code", false).String(g.code).Key("color").String(HexColor(g.color));
     w.Key("pieces").Int(g.pieces).Key("area_m2").Number(g.area_mm2 * 1e-6);
-    w.Key("order_area_m2").Number(g.area_mm2 * 1e-6 * (1 + b.waste)).Raw("}");
+    w.Key("order_area_m2").Number(g.area_mm2 * 1e-6 * (1 + b.waste));
+    if (!g.name.empty()) w.Key("name").String(g.name);
+    if (g.sheets > 0) w.Key("sheets").Int(g.sheets).Key("sheet_mm").Raw("[").Number(g.sheet_w).Raw(", ").Number(g.sheet_h).Raw("]");
+    if (g.price_m2 > 0) w.Key("price_m2").Number(g.price_m2).Key("cost").Number(g.cost);
+    w.Raw("}");
   }
   w.Raw("]").Key("waste_factor").Number(b.waste).Key("glass_area_m2").Number(b.glass_area_mm2 * 1e-6);
   if (b.foil) {
@@ -136,7 +177,12 @@ void WriteBomJson(const Bom& b, JsonWriter& w) {
   }
   w.Raw("{").Key("face_mm", false).Number(b.border_came_face);
   w.Key("length_m").Number(b.border_came_m).Key("lengths_6ft").Int(b.border_lengths).Raw("}}");
-  w.Key("solder_joints").Int(b.joints).Key("pieces").Int(b.pieces).Raw("}");
+  w.Key("solder_joints").Int(b.joints).Key("pieces").Int(b.pieces);
+  if (b.priced) {
+    w.Key("cost").Raw("{").Key("glass", false).Number(b.glass_cost).Key("price_per_piece").Number(b.price_per_piece);
+    w.Key("labour").Number(b.labour_cost).Key("total").Number(b.total_cost).Raw("}");
+  }
+  w.Raw("}");
 }
 
 }  // namespace glassgen
