@@ -4,13 +4,14 @@
 # the library at build time (embed.cmake).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+# Every include of the POV-Ray library: NAME.inc includes some of them.
+file(GLOB studio_pov_library CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/pov/*.inc)
 set(studio_assets
+  ${studio_pov_library}
   ${CMAKE_CURRENT_SOURCE_DIR}/assets/studio.html
   ${CMAKE_CURRENT_SOURCE_DIR}/assets/studio.js
   ${CMAKE_CURRENT_SOURCE_DIR}/assets/studio.css
   ${CMAKE_CURRENT_SOURCE_DIR}/assets/studio.pov
-  ${CMAKE_SOURCE_DIR}/pov/stainedglass.inc
-  ${CMAKE_SOURCE_DIR}/pov/glass_surfaces.inc
   ${CMAKE_SOURCE_DIR}/scenes/quality/draft.ini
   ${CMAKE_SOURCE_DIR}/scenes/quality/preview.ini)
 string(REPLACE ";" "|" studio_asset_list "${studio_assets}")  # one argument (embed.cmake splits it)

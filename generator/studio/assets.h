@@ -4,6 +4,7 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace glassgen::studio {
 
@@ -12,6 +13,8 @@ struct Asset {
   const unsigned char* data;
   size_t size;
 };
+
+std::vector<const Asset*> AllAssets();
 
 // nullptr when there is no asset of that name.
 const Asset* FindAsset(const std::string& name);

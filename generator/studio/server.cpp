@@ -206,8 +206,12 @@ void PostRender(Tabs& tabs, const Request& req, Response& res) {
   std::filesystem::remove_all(tab->dir + "/render" + std::to_string(tab->renders - 1), ec);
   std::filesystem::create_directories(dir);
   FileBytes files = r.files;
-  for (const char* a : {"studio.pov", "stainedglass.inc", "glass_surfaces.inc", "draft.ini", "preview.ini"})
-    files[a] = AssetText(*FindAsset(a));
+  for (const Asset* a : AllAssets()) {
+    const std::string name = a->name;
+    if (name.size() > 4 && (name.compare(name.size() - 4, 4, ".inc") == 0 || name.compare(name.size() - 4, 4, ".ini") == 0 ||
+                            name == "studio.pov"))
+      files[name] = AssetText(*a);
+  }
   for (const auto& [name, bytes] : files) {
     std::ofstream f(dir + "/" + name, std::ios::binary);
     f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));

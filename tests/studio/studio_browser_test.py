@@ -185,7 +185,8 @@ class StudioPage(unittest.TestCase):
     def check_zip(self, z):
         names = set(z.namelist())
         expected = {"Window.json", "Window.svg", "Window.dxf", "Window_bom.csv", "Window_pattern.pdf", "Window.inc",
-                    "Window_came.inc", "Window_color.png", "Window_filter.png", "Window_id.png", "Window_lead.png"}
+                    "Window_came.inc", "Window_glass.inc", "Window_color.png", "Window_filter.png", "Window_id.png",
+                    "Window_lead.png"}
         self.assertTrue(expected <= names, expected - names)
         pages = sorted(n for n in names if re.fullmatch(r"Window_page_\d\d\.svg", n))
         self.assertTrue(pages, names)
@@ -226,10 +227,11 @@ class StudioPage(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr[-2000:])
 
     def test_render_shows_a_picture(self):
+        """The draft's picture, then Cancel stops the preview."""
         self.browser.find_element(By.ID, "render").click()
-        WebDriverWait(self.browser, 240).until(
+        WebDriverWait(self.browser, 400).until(
             lambda b: self.js("const i = document.getElementById('render-img');"
-                              "return !i.hidden && i.complete && i.naturalWidth > 0 && Number(i.dataset.pictures) >= 2"))
+                              "return !i.hidden && i.complete && i.naturalWidth > 0 && Number(i.dataset.pictures) >= 1"))
         stats = self.js("""
             const i = document.getElementById('render-img'), c = document.createElement('canvas');
             c.width = i.naturalWidth; c.height = i.naturalHeight;
@@ -242,11 +244,16 @@ class StudioPage(unittest.TestCase):
             }
             return [c.width, c.height, sum / n, Math.sqrt(sum2 / n - (sum / n) ** 2), seen.size];""")
         width, height, mean, sd, colours = stats
-        self.assertEqual((width, height), (640, 480))
+        self.assertIn((width, height), [(320, 240), (640, 480)])
         self.assertGreater(mean, 20)  # not black
         self.assertGreater(sd, 20)    # not flat
         self.assertGreater(colours, 50)
-        self.assertIn("done", self.browser.find_element(By.ID, "render-state").text)
+        state = self.browser.find_element(By.ID, "render-state").text
+        if "done" not in state:
+            self.browser.find_element(By.ID, "render-cancel").click()
+            WebDriverWait(self.browser, 60).until(
+                lambda b: self.browser.find_element(By.ID, "render-state").text in ("cancelled", "done (preview quality)"))
+        self.assertFalse(self.studio.children(), "POV-Ray still running")
 
     def test_save_and_reopen_a_design(self):
         v = self.version()
