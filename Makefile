@@ -55,6 +55,8 @@ TEST_PACKAGES   += python3-ezdxf python3-venv poppler-utils
 # (tests/studio/), test photos and pixel checks with Pillow.
 TEST_PACKAGES   += chromium chromium-driver python3-selenium python3-pil
 EZDXF_PYPI := ezdxf==1.4.*
+# svgelements for tests/curves_cli_test.cpp (SVG arcs read back by a reader of its own).
+SVGELEMENTS_PYPI := svgelements==1.9.*
 FUZZ_PACKAGES   := clang libclang-rt-14-dev
 DEBIAN_PACKAGES  = $(BUILD_PACKAGES) $(RENDER_PACKAGES) $(TEST_PACKAGES) $(FUZZ_PACKAGES)
 
@@ -110,10 +112,11 @@ build-tiles: deps-tiles
 	$(call configure,OFF)
 	cmake --build $(BUILD) -j $(JOBS) --target glassgen stitch
 
-# ezdxf 1.4 for tests/dxf_test.cpp (pip is a no-op when it is already there).
+# ezdxf 1.4 for tests/dxf_test.cpp, svgelements for tests/curves_cli_test.cpp
+# (pip is a no-op when they are already there).
 $(BUILD)/venv/.ezdxf: Makefile | deps-test
 	/usr/bin/python3 -m venv $(BUILD)/venv
-	$(BUILD)/venv/bin/pip install -q --disable-pip-version-check '$(EZDXF_PYPI)'
+	$(BUILD)/venv/bin/pip install -q --disable-pip-version-check '$(EZDXF_PYPI)' '$(SVGELEMENTS_PYPI)'
 	touch $@
 
 test: build $(BUILD)/venv/.ezdxf

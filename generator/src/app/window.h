@@ -17,6 +17,7 @@
 #include "came/came.h"
 #include "cells/cells.h"
 #include "color/colors.h"
+#include "curves/lead_curves.h"
 #include "design/nudge_lattice.h"
 #include "export/stage.h"
 #include "glass/glass.h"
@@ -32,11 +33,13 @@ namespace glassgen {
 struct WindowResults {
   Layout layout;
   std::optional<LatticeNudge> nudge;    // --fix-small nudge on a lattice: what moved
+  std::optional<CurveStats> curves;     // --lines curved
   std::vector<int> under_came;          // interior pieces the came face covers entirely
   CellColors colors;
   WindowGlass glass;                    // each cell's glass and grain
   std::optional<LayerSize> image_size;  // with png or inc (NAME.inc's texture needs it)
   std::optional<CameGeometry> came;     // with inc and --came-style geometry
+  std::optional<Layout> came_layout;    // --lines curved: the curves sampled for the came (its cells and vertices)
   std::optional<Pattern> pattern;       // with svg, dxf, bom or --print
   int pages = 0;                        // --print pages written
   std::optional<Photo> photo;           // --photo, read once for sites and colours

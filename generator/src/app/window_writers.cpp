@@ -28,6 +28,12 @@ void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter&
                                   }
                                   w.Raw("]");
                                 }});
+  if (r.curves)
+    extras.top_level.push_back({"lines", [&](JsonWriter& w) {
+                                  w.Raw("{").Key("kind", false).String("curved").Key("curve").Number(o.core.curve);
+                                  w.Key("curves").Int(r.curves->curves).Key("eased_vertices").Int(r.curves->eased);
+                                  w.Key("fix_rounds").Int(r.curves->fix_rounds).Raw("}");
+                                }});
   if (o.Wants("png"))
     extras.top_level.push_back({"images", [&](JsonWriter& w) { WriteImagesJson(n, *r.image_size, w); }});
   extras.top_level.push_back({"came", [&](JsonWriter& w) { WriteCameJson(o.came, r.came ? &*r.came : nullptr, w); }});
@@ -53,11 +59,12 @@ void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter&
 std::vector<IncSection> WindowIncSections(const WindowOptions& o, const WindowResults& r) {
   const std::string& n = o.core.name;
   const bool data = r.came && r.came->facet_count > 0;  // came geometry: NAME_came.inc holds it
-  const std::string object = data ? CameObjectSdl(r.layout, *r.came, o.came.params, o.came.repr, n) : "";
+  const Layout& came_layout = r.came_layout ? *r.came_layout : r.layout;  // curved: the came's sampled cells
+  const std::string object = data ? CameObjectSdl(came_layout, *r.came, o.came.params, o.came.repr, n) : "";
   const bool pieces = data && std::any_of(r.came->cells.begin(), r.came->cells.end(),
                                           [](const CameCell& c) { return c.inset.size() >= 3; });
   IncSection came{CameInc(n, o.came, object), "", ""};
-  if (data) came.data_file = n + "_came.inc", came.data_text = CameDataInc(r.layout, *r.came, o.came.params, n);
+  if (data) came.data_file = n + "_came.inc", came.data_text = CameDataInc(came_layout, *r.came, o.came.params, n);
   return {
       {TextureInc(n, *r.image_size, o.Wants("png"), o.core.joining == "foil"), "", ""},
       std::move(came),
@@ -98,6 +105,9 @@ std::vector<std::string> WindowSummary(const WindowOptions& o, const WindowResul
                   r.nudge->moved, r.nudge->max_mm, r.nudge->mean_mm, r.nudge->nudge.flagged_left);
     s.push_back(buf);
   }
+  if (r.curves)
+    s.push_back("curved lines: " + std::to_string(r.curves->curves) + " curves (" + std::to_string(r.curves->eased) +
+                " vertices eased)");
   if (o.Wants("png")) s.push_back("png " + std::to_string(r.image_size->width) + "x" + std::to_string(r.image_size->height));
   if (r.came) s.push_back("came " + ToString(o.came.repr) + " " + std::to_string(r.came->facet_count) + " facets");
   if (r.pattern)
