@@ -524,6 +524,12 @@ def section_nest(H):
     return s
 
 
+def section_studio(H):
+    import studio_bench  # generator/bench/studio_bench.py
+    ctx = {"build": ARGS.build, "say": say, "table": table}
+    return studio_bench.section(ARGS, H, ctx)
+
+
 def section_render(H):
     try:
         import render_bench  # generator/bench/render_bench.py
@@ -549,7 +555,7 @@ def main():
     sections = []
     skip = set(os.environ.get("BENCH_SKIP", "").replace(",", " ").split())
     for fn in (section_anchor, section_cells, section_scaling, section_render, section_others, section_crackle,
-               section_photo, section_nudge, section_nest, section_curves):
+               section_photo, section_nudge, section_nest, section_curves, section_studio):
         only = os.environ.get("BENCH_ONLY", "").replace(",", " ").split()
         if fn.__name__.replace("section_", "") in skip or (only and fn.__name__.replace("section_", "") not in only):
             sections.append("## %s\n\nnot measured: skipped (BENCH_SKIP / BENCH_ONLY)\n\n"

@@ -116,7 +116,8 @@ glassgen_module(glass PUBLIC glassgen_color glassgen_photo PRIVATE nlohmann_json
 glassgen_module(nest PUBLIC glassgen_geom)
 glassgen_module(export PUBLIC glassgen_design glassgen_raster glassgen_came glassgen_glass glassgen_nest)
 add_dependencies(glassgen_export glassgen_pdf_cairo)
-glassgen_module(app PUBLIC glassgen_layout_json glassgen_curves glassgen_export glassgen_photo glassgen_glass PRIVATE CLI11::CLI11
+glassgen_module(app PUBLIC glassgen_layout_json glassgen_curves glassgen_export glassgen_photo glassgen_glass
+                PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json
                 EXCLUDE app/options.cpp)
 target_sources(glassgen_app PRIVATE $<TARGET_OBJECTS:glassgen_app_options>)
 # Build time (`make scene` compiles only bin/glassgen): CPU seconds per file

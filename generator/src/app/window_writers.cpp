@@ -15,7 +15,10 @@ namespace glassgen {
 void WriteWindowJson(const WindowOptions& o, const WindowResults& r, JsonWriter& w) {
   const std::string& n = o.core.name;
   LayoutJsonExtras extras;
-  // Top-level sections in file order.
+  // Top-level sections in file order: what the window was made from first.
+  extras.top_level.push_back({"args", [&o](JsonWriter& w) { WriteArgsJson(o.args, w); }});
+  if (!o.overrides.empty())
+    extras.top_level.push_back({"overrides", [&o](JsonWriter& w) { WriteOverridesJson(o.overrides, w); }});
   if (!r.under_came.empty())
     extras.top_level.push_back({"covered_by_came", [&r](JsonWriter& w) {
                                   w.Raw("[");
