@@ -110,11 +110,17 @@ TEST(CurvedLines, CurveZeroIsTheStraightWindowByteForByte) {
   args.insert(args.end(), {"--out", b, "--lines", "curved", "--curve", "0"});
   ASSERT_EQ(glassgen_test::Glassgen(args).code, 0);
   for (const char* f : {"W.svg", "W.dxf", "W_pattern.pdf", "W_bom.csv"}) EXPECT_EQ(Slurp(a + "/" + f), Slurp(b + "/" + f)) << f;
-  std::string curved = Slurp(b + "/W.json");
-  const size_t at = curved.find("\n \"lines\": {\"kind\": \"curved\", \"curve\": 0, \"curves\": 0,");
-  ASSERT_NE(at, std::string::npos);
-  curved.erase(at, curved.find('\n', at + 1) - at);
-  EXPECT_EQ(Slurp(a + "/W.json"), curved);
+  // NAME.json's "args" records the flags as given, so it differs by the two asked for.
+  const auto erase_line = [](std::string& json, const std::string& start) {
+    const size_t at = json.find(start);
+    if (at != std::string::npos) json.erase(at, json.find('\n', at + 1) - at);
+    return at != std::string::npos;
+  };
+  std::string straight = Slurp(a + "/W.json"), curved = Slurp(b + "/W.json");
+  ASSERT_TRUE(erase_line(curved, "\n \"lines\": {\"kind\": \"curved\", \"curve\": 0, \"curves\": 0,"));
+  ASSERT_TRUE(erase_line(straight, "\n \"args\": ["));
+  ASSERT_TRUE(erase_line(curved, "\n \"args\": ["));
+  EXPECT_EQ(straight, curved);
 }
 
 TEST(CurvedLines, BytesDoNotDependOnThreads) {
