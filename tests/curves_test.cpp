@@ -10,6 +10,7 @@
 #include "geom/outline.h"
 #include "design/pieces.h"
 #include "raster/layers.h"
+#include "support/image.h"
 
 namespace glassgen {
 namespace {
@@ -133,17 +134,8 @@ TEST(CurvedLayers, LeadWidthEvenAlongCurves) {
   o.came = 6.35;
   const LayerSize size = ChooseLayerSize(400, 300, 4, 0, 1e4);
   const Layers L = RasterizeLayers(layout, {}, {}, size, o, LayerMask{false});
-  const double sx = 400.0 / L.width, sy = 300.0 / L.height;
-  auto lead_at = [&](Vec2 p) {  // bilinear
-    const double fc = p.x / sx - 0.5, fr = (300 - p.y) / sy - 0.5;
-    const int c = static_cast<int>(std::floor(fc)), r = static_cast<int>(std::floor(fr));
-    const double tx = fc - c, ty = fr - r;
-    auto at = [&](int cc, int rr) {
-      cc = std::clamp(cc, 0, L.width - 1), rr = std::clamp(rr, 0, L.height - 1);
-      return static_cast<double>(L.lead[static_cast<size_t>(rr) * L.width + cc]);
-    };
-    return (1 - ty) * ((1 - tx) * at(c, r) + tx * at(c + 1, r)) + ty * ((1 - tx) * at(c, r + 1) + tx * at(c + 1, r + 1));
-  };
+  const double sx = 400.0 / L.width;  // mm per texel
+  auto lead_at = [&](Vec2 p) { return glassgen_test::SampleBilinear(L.lead, L.width, L.height, 400, 300, p.x, p.y); };
   auto half = [&](Vec2 q, Vec2 n) {
     for (double s = 0; s < 3 * o.came; s += 0.002)
       if (lead_at(q + s * n) < 0.5) return s;

@@ -198,16 +198,9 @@ TEST(Layers, LeadWidthSameAtMidpointsAndNextToVertices) {
   LayerOptions o;
   o.came = 6.35;
   Layers L = RasterizeLayers(layout, {}, {}, SizeFor(layout, w.ppm), o, LayerMask{false});
-  const double sx = layout.outline.width / L.width, sy = layout.outline.height / L.height;
+  const double sx = layout.outline.width / L.width;  // mm per texel
   auto lead_at = [&](Vec2 p) {
-    double fc = p.x / sx - 0.5, fr = (layout.outline.height - p.y) / sy - 0.5;
-    int c = static_cast<int>(std::floor(fc)), r = static_cast<int>(std::floor(fr));
-    double tx = fc - c, ty = fr - r;
-    auto at = [&](int cc, int rr) {
-      cc = std::clamp(cc, 0, L.width - 1), rr = std::clamp(rr, 0, L.height - 1);
-      return static_cast<double>(L.lead[static_cast<size_t>(rr) * L.width + cc]);
-    };
-    return (1 - ty) * ((1 - tx) * at(c, r) + tx * at(c + 1, r)) + ty * ((1 - tx) * at(c, r + 1) + tx * at(c + 1, r + 1));
+    return glassgen_test::SampleBilinear(L.lead, L.width, L.height, layout.outline.width, layout.outline.height, p.x, p.y);
   };
   // Half-width from edge point q along unit normal nrm: first drop below 0.5.
   auto half_width = [&](Vec2 q, Vec2 nrm) {

@@ -84,6 +84,18 @@ Image ReadImageWithMetadata(const std::string& path) {
   return lib.api->read(path);
 }
 
+double SampleBilinear(const std::vector<float>& plane, int w, int h, double width_mm, double height_mm,
+                      double x_mm, double y_mm) {
+  const double fc = x_mm * w / width_mm - 0.5, fr = (height_mm - y_mm) * h / height_mm - 0.5;
+  const int c = static_cast<int>(std::floor(fc)), r = static_cast<int>(std::floor(fr));
+  const double tx = fc - c, ty = fr - r;
+  auto at = [&](int cc, int rr) {
+    cc = std::clamp(cc, 0, w - 1), rr = std::clamp(rr, 0, h - 1);
+    return static_cast<double>(plane[static_cast<size_t>(rr) * w + cc]);
+  };
+  return (1 - ty) * ((1 - tx) * at(c, r) + tx * at(c + 1, r)) + ty * ((1 - tx) * at(c, r + 1) + tx * at(c + 1, r + 1));
+}
+
 float SrgbToLinear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
 
 Image Linearized(Image img) {

@@ -45,6 +45,11 @@ float SrgbToLinear(float v);
 // SrgbToLinear on the colour channels (not alpha).
 Image Linearized(Image img);
 
+// A w x h row-major plane (row 0 at the top) sampled bilinearly at a point in
+// mm of a width_mm x height_mm window (y up), edges clamped.
+double SampleBilinear(const std::vector<float>& plane, int w, int h, double width_mm, double height_mm,
+                      double x_mm, double y_mm);
+
 // How a written test picture stores its values.
 enum class Stored { kUint8, kUint16 };
 

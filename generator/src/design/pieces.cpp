@@ -152,14 +152,7 @@ void Recut(Piece& p, double half_heart, double allowance, const Polygon& outline
 // dropped when thinner than a score line (as InsetPiece does).
 void RecutCurved(Piece& p, const CellView& cell, double half_heart, double allowance, const Polygon& outline) {
   const ArcRing ring = cell.Ring();
-  std::vector<double> dist;
-  std::vector<Arc> arcs;
-  for (int k = 0; k < cell.size(); ++k) {
-    arcs.clear();
-    cell.EdgeArcs(k, arcs);
-    dist.insert(dist.end(), arcs.size(), cell.across(k) == kBorder ? allowance : half_heart);
-  }
-  ArcRing cut = InsetRing(ring, dist, outline, allowance);
+  ArcRing cut = InsetRing(ring, cell.RingInsets(half_heart, allowance), outline, allowance);
   const double area = cut.size() >= 3 ? RingArea(cut) : 0;
   if (!(area > 0) || 2 * area < kScoreWidth * RingLength(cut)) cut = {};
   p.cut = std::move(cut.points);

@@ -55,6 +55,17 @@ ArcRing CellView::Ring() const {
   return ring;
 }
 
+std::vector<double> CellView::RingInsets(double inner, double border) const {
+  std::vector<double> dist;
+  std::vector<Arc> arcs;
+  for (int k = 0; k < n_; ++k) {
+    arcs.clear();
+    EdgeArcs(k, arcs);
+    dist.insert(dist.end(), arcs.size(), across(k) == kBorder ? border : inner);
+  }
+  return dist;
+}
+
 std::vector<int> CellView::Across() const {
   std::vector<int> out(static_cast<size_t>(n_));
   for (int k = 0; k < n_; ++k) out[static_cast<size_t>(k)] = across(k);

@@ -80,6 +80,8 @@ class CellView {
   void EdgeArcs(int k, std::vector<Arc>& out) const;
   // The cell's boundary as a ring of arcs (a biarc's joint is smooth).
   ArcRing Ring() const;
+  // One inset distance per arc of Ring(): `border` on the outline, `inner` elsewhere.
+  std::vector<double> RingInsets(double inner, double border) const;
   std::vector<int> Neighbors() const;  // sorted distinct cells across an edge
   std::vector<int> Across() const;     // across(k) for every edge, a copy
 

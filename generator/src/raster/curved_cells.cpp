@@ -16,14 +16,7 @@ CurvedCellGeom MakeCurvedCell(const CellView& c, double ri, double rb, const Pol
   CurvedCellGeom g;
   g.ring = c.Ring();
   if (ri > 0 || rb > 0) {
-    std::vector<double> dist;
-    std::vector<Arc> arcs;
-    for (int k = 0; k < c.size(); ++k) {
-      arcs.clear();
-      c.EdgeArcs(k, arcs);
-      dist.insert(dist.end(), arcs.size(), c.across(k) == kBorder ? rb : ri);
-    }
-    g.glass = InsetRing(g.ring, dist, rb > 0 ? outline : Polygon{}, rb);
+    g.glass = InsetRing(g.ring, c.RingInsets(ri, rb), rb > 0 ? outline : Polygon{}, rb);
   } else {
     g.glass = g.ring;
   }
